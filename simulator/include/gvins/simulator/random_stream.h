@@ -1,0 +1,32 @@
+#pragma once
+/// Seeded random streams, one per purpose (route, imu, gnss, odometer, camera, perturbation): the same
+/// scenario seed gives bit-identical data, and changing one sensor's settings never shifts another sensor's
+/// noise. Never std::random_device.
+
+#include <cstdint>
+#include <random>
+#include <string_view>
+
+namespace gvins::sim {
+
+/// Seed of the stream for one purpose: a SplitMix64 hash of the scenario seed and the purpose name.
+uint64_t streamSeed(uint64_t scenario_seed, std::string_view purpose);
+
+/// A random stream with normal and uniform draws. std::mt19937_64 is specified exactly by the standard;
+/// the normal draws use our own Box-Muller transform (std::normal_distribution differs between libraries).
+class RandomStream {
+ public:
+  RandomStream(uint64_t scenario_seed, std::string_view purpose) : engine_(streamSeed(scenario_seed, purpose)) {}
+
+  /// Standard normal N(0, 1).
+  double normal();
+  /// Uniform in [0, 1).
+  double uniform();
+
+ private:
+  std::mt19937_64 engine_;
+  bool has_spare_ = false;
+  double spare_ = 0.0;
+};
+
+}  // namespace gvins::sim

@@ -1,0 +1,42 @@
+#include "gvins/simulator/random_stream.h"
+
+#include <cmath>
+
+namespace gvins::sim {
+
+namespace {
+uint64_t splitMix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+}  // namespace
+
+uint64_t streamSeed(uint64_t scenario_seed, std::string_view purpose) {
+  uint64_t h = splitMix64(scenario_seed);
+  for (char c : purpose) h = splitMix64(h ^ static_cast<unsigned char>(c));
+  return h;
+}
+
+double RandomStream::uniform() {
+  // 53 random bits into [0, 1): exact and identical on every platform.
+  return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+}
+
+double RandomStream::normal() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  double u1 = uniform();
+  while (u1 <= 0.0) u1 = uniform();
+  const double u2 = uniform();
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  const double a = 2.0 * 3.14159265358979323846 * u2;
+  spare_ = r * std::sin(a);
+  has_spare_ = true;
+  return r * std::cos(a);
+}
+
+}  // namespace gvins::sim

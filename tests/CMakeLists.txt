@@ -1,0 +1,23 @@
+# Unit tests (GoogleTest, label "unit"), scenario tests (label "scenario") and benchmarks.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per library folder: tests/<area>/*.cpp -> gvins_<area>_tests.
+function(gvins_add_unit_tests area)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp")
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(gvins_${area}_tests ${sources})
+  target_link_libraries(gvins_${area}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(gvins_${area}_tests PRIVATE
+    GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVINS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gvins_target_defaults(gvins_${area}_tests)
+  gtest_discover_tests(gvins_${area}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+gvins_add_unit_tests(common gvins_common)
+gvins_add_unit_tests(estimator gvins_estimator)
+gvins_add_unit_tests(simulator gvins_simulator)
+# Cross-module tests (simulator feeding the estimator, CLI tools) live here.
+gvins_add_unit_tests(tools gvins_tools)
