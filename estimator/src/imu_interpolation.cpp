@@ -1,0 +1,238 @@
+#include "gvins/estimator/imu_interpolation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "gvins/common/error.h"
+
+namespace gvins {
+namespace {
+
+// Scalar exact split: returns first, writes second, with first + second == whole when 0 <= first <= whole (or the
+// mirrored negative case). The part of at least half the whole is computed as a difference of two numbers within
+// a factor two of each other, which is exact (Sterbenz); the other part then is exact as well.
+double splitScalar(double whole, double first_target, double* second) {
+  const bool inside = (whole >= 0.0) ? (first_target >= 0.0 && first_target <= whole)
+                                     : (first_target <= 0.0 && first_target >= whole);
+  if (!inside) {
+    *second = whole - first_target;
+    return first_target;
+  }
+  if (std::abs(first_target) <= 0.5 * std::abs(whole)) {
+    *second = whole - first_target;  // |second| >= |whole|/2: whole - second is exact
+    return whole - *second;
+  }
+  *second = whole - first_target;  // |first| >= |whole|/2: exact
+  return first_target;
+}
+
+ImuSample rateSample(TimeNs t0, TimeNs t1, const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel) {
+  ImuSample s;
+  s.t = t1;
+  s.dt = nsToSeconds(t1 - t0);
+  s.dtheta = gyro * s.dt;
+  s.dvel = accel * s.dt;
+  return s;
+}
+
+}  // namespace
+
+TimeNs imuSampleStart(const ImuSample& s) { return s.t - secondsToNs(s.dt); }
+
+void splitExact(const Eigen::Vector3d& whole, const Eigen::Vector3d& first_target, Eigen::Vector3d* first,
+                Eigen::Vector3d* second) {
+  for (int i = 0; i < 3; ++i) {
+    double sec = 0.0;
+    (*first)(i) = splitScalar(whole(i), first_target(i), &sec);
+    (*second)(i) = sec;
+  }
+}
+
+ImuSplit splitImuSample(const ImuSample& s, TimeNs t_split) {
+  const TimeNs start = imuSampleStart(s);
+  GVINS_ASSERT(start < t_split && t_split < s.t, "split time outside the sample interval");
+  const double frac = static_cast<double>(t_split - start) / static_cast<double>(s.t - start);
+  ImuSplit out;
+  out.first = s;
+  out.second = s;
+  out.first.t = t_split;
+  splitExact(s.dtheta, frac * s.dtheta, &out.first.dtheta, &out.second.dtheta);
+  splitExact(s.dvel, frac * s.dvel, &out.first.dvel, &out.second.dvel);
+  out.first.dt = splitScalar(s.dt, frac * s.dt, &out.second.dt);
+  return out;
+}
+
+std::optional<ImuSample> RateToIncrementConverter::add(const ImuRateSample& r) {
+  if (last_ && r.t <= last_->t) {
+    throw InputError("IMU rate reading at " + std::to_string(nsToSeconds(r.t)) +
+                     " s is not after the previous one at " + std::to_string(nsToSeconds(last_->t)) + " s");
+  }
+  std::optional<ImuSample> out;
+  if (last_) {
+    const bool trapezoid = method_ == RateIntegration::kTrapezoid;
+    const Eigen::Vector3d gyro = trapezoid ? Eigen::Vector3d(0.5 * (last_->gyro + r.gyro)) : r.gyro;
+    const Eigen::Vector3d accel = trapezoid ? Eigen::Vector3d(0.5 * (last_->accel + r.accel)) : r.accel;
+    out = rateSample(last_->t, r.t, gyro, accel);
+    out->odometer_speed = r.odometer_speed;
+  }
+  last_ = r;
+  return out;
+}
+
+std::vector<ImuSample> ratesToIncrements(const std::vector<ImuRateSample>& rates, RateIntegration method) {
+  RateToIncrementConverter conv(method);
+  std::vector<ImuSample> out;
+  for (const ImuRateSample& r : rates) {
+    if (std::optional<ImuSample> s = conv.add(r)) out.push_back(*s);
+  }
+  return out;
+}
+
+bool isImuGap(TimeNs t_prev, TimeNs t_cur, double nominal_dt) {
+  return nsToSeconds(t_cur - t_prev) > 1.5 * nominal_dt;
+}
+
+std::vector<ImuSample> bridgeGap(const ImuSample& before, const ImuSample& after, double nominal_dt,
+                                 ImuGap* gap) {
+  GVINS_ASSERT(nominal_dt > 0.0 && before.dt > 0.0 && after.dt > 0.0 && after.t > before.t,
+               "bridgeGap needs two ordered samples with positive dt");
+  const TimeNs t_begin = before.t;
+  const double T = nsToSeconds(after.t - t_begin);
+  const bool covers = std::abs(after.dt - T) < 0.5 * nominal_dt;
+  // Mean rates of the neighbours, attributed to their interval midpoints (s, relative to t_begin).
+  const Eigen::Vector3d w_a = before.dtheta / before.dt, f_a = before.dvel / before.dt;
+  const double m_a = -0.5 * before.dt;
+  std::vector<ImuSample> out;
+  if (covers) {
+    // Rate line through before's mean rate and the gap's own mean rate: its integral over the gap is exactly
+    // after's increment for any slope, since the sub-interval midpoints average to the gap midpoint.
+    const Eigen::Vector3d w_g = after.dtheta / after.dt, f_g = after.dvel / after.dt;
+    const double m_g = 0.5 * T;
+    const Eigen::Vector3d sw = (w_g - w_a) / (m_g - m_a), sf = (f_g - f_a) / (m_g - m_a);
+    const int n = std::max(2, static_cast<int>(std::lround(T / nominal_dt)));
+    ImuSample rest = after;
+    rest.dt = T;
+    TimeNs t0 = t_begin;
+    for (int i = 1; i < n; ++i) {
+      const TimeNs t1 = t_begin + static_cast<TimeNs>(std::llround(static_cast<double>(after.t - t_begin) * i / n));
+      const double h = nsToSeconds(t1 - t0);
+      const double mid = nsToSeconds(t0 - t_begin) + 0.5 * h;
+      ImuSample part = rest;
+      part.t = t1;
+      Eigen::Vector3d remaining;
+      splitExact(rest.dtheta, h * (w_g + sw * (mid - m_g)), &part.dtheta, &remaining);
+      rest.dtheta = remaining;
+      splitExact(rest.dvel, h * (f_g + sf * (mid - m_g)), &part.dvel, &remaining);
+      rest.dvel = remaining;
+      part.dt = h;
+      rest.dt = nsToSeconds(after.t - t1);
+      out.push_back(part);
+      t0 = t1;
+    }
+    out.push_back(rest);
+  } else {
+    // Increments of the hole are lost: integrate the rate line through both neighbours' mean rates.
+    const TimeNs hole_end = imuSampleStart(after);
+    const double m_b = nsToSeconds(after.t - t_begin) - 0.5 * after.dt;
+    const Eigen::Vector3d w_b = after.dtheta / after.dt, f_b = after.dvel / after.dt;
+    const Eigen::Vector3d sw = (w_b - w_a) / (m_b - m_a), sf = (f_b - f_a) / (m_b - m_a);
+    const double hole = nsToSeconds(hole_end - t_begin);
+    const int n = std::max(1, static_cast<int>(std::lround(hole / nominal_dt)));
+    TimeNs t0 = t_begin;
+    for (int i = 1; i <= n; ++i) {
+      const TimeNs t1 = t_begin + static_cast<TimeNs>(std::llround(static_cast<double>(hole_end - t_begin) * i / n));
+      const double mid = nsToSeconds(t0 - t_begin) + 0.5 * nsToSeconds(t1 - t0);
+      ImuSample part = rateSample(t0, t1, w_a + sw * (mid - m_a), f_a + sf * (mid - m_a));
+      part.odometer_speed = after.odometer_speed;
+      out.push_back(part);
+      t0 = t1;
+    }
+    out.push_back(after);
+  }
+  if (gap) {
+    gap->t_begin = t_begin;
+    gap->t_end = after.t;
+    gap->bridged_samples = static_cast<int>(out.size());
+    gap->increments_lost = !covers;
+  }
+  return out;
+}
+
+ImuBuffer::ImuBuffer(double nominal_dt) : nominal_dt_(nominal_dt) {
+  if (!(nominal_dt > 0.0)) throw InputError("IMU nominal sample interval must be positive");
+}
+
+void ImuBuffer::push(const ImuSample& s) {
+  if (!(s.dt > 0.0)) {
+    throw InputError("IMU sample at " + std::to_string(nsToSeconds(s.t)) + " s has non-positive dt");
+  }
+  if (samples_.empty()) {
+    samples_.push_back(s);
+    return;
+  }
+  const ImuSample& last = samples_.back();
+  if (s.t <= last.t) {
+    throw InputError("IMU sample at " + std::to_string(nsToSeconds(s.t)) + " s is not after the previous one at " +
+                     std::to_string(nsToSeconds(last.t)) + " s");
+  }
+  if (isImuGap(last.t, s.t, nominal_dt_)) {
+    ImuGap gap;
+    const std::vector<ImuSample> bridged = bridgeGap(last, s, nominal_dt_, &gap);
+    samples_.insert(samples_.end(), bridged.begin(), bridged.end());
+    gaps_.push_back(gap);
+    return;
+  }
+  ImuSample fixed = s;
+  fixed.dt = nsToSeconds(s.t - last.t);
+  samples_.push_back(fixed);
+}
+
+TimeNs ImuBuffer::startTime() const {
+  GVINS_ASSERT(!samples_.empty(), "empty IMU buffer");
+  return imuSampleStart(samples_.front());
+}
+
+TimeNs ImuBuffer::endTime() const {
+  GVINS_ASSERT(!samples_.empty(), "empty IMU buffer");
+  return samples_.back().t;
+}
+
+std::optional<ImuInterval> ImuBuffer::extract(TimeNs t0, TimeNs t1) const {
+  if (samples_.empty() || t0 >= t1 || t0 < startTime() || t1 > endTime()) return std::nullopt;
+  ImuInterval out;
+  // First sample ending after t0.
+  auto it = std::upper_bound(samples_.begin(), samples_.end(), t0,
+                             [](TimeNs t, const ImuSample& s) { return t < s.t; });
+  GVINS_ASSERT(it != samples_.end(), "IMU buffer extraction past the end");
+  ImuSample cur = *it;
+  const TimeNs cur_start = (it == samples_.begin()) ? imuSampleStart(cur) : std::prev(it)->t;
+  if (cur_start < t0) {
+    const ImuSplit sp = splitImuSample(cur, t0);
+    out.previous = sp.first;
+    cur = sp.second;
+  } else if (it != samples_.begin()) {
+    out.previous = *std::prev(it);
+  } else {
+    out.previous.t = t0;
+    out.previous.dt = 0.0;  // nothing before t0: no coning/sculling correction for the first sample
+  }
+  while (true) {
+    if (cur.t >= t1) {
+      if (cur.t > t1) cur = splitImuSample(cur, t1).first;
+      out.samples.push_back(cur);
+      break;
+    }
+    out.samples.push_back(cur);
+    ++it;
+    GVINS_ASSERT(it != samples_.end(), "IMU buffer extraction past the end");
+    cur = *it;
+  }
+  return out;
+}
+
+void ImuBuffer::discardBefore(TimeNs t) {
+  while (samples_.size() >= 2 && samples_[1].t <= t) samples_.pop_front();
+}
+
+}  // namespace gvins
