@@ -63,6 +63,34 @@ ImuSplit splitImuSample(const ImuSample& s, TimeNs t_split) {
   return out;
 }
 
+ImuSplit splitImuSample(const ImuSample& s, TimeNs t_split, const ImuSample& previous) {
+  if (!(previous.dt > 0.0)) return splitImuSample(s, t_split);
+  const TimeNs start = imuSampleStart(s);
+  GVINS_ASSERT(start < t_split && t_split < s.t, "split time outside the sample interval");
+  const double h = s.dt;
+  const double frac = static_cast<double>(t_split - start) / static_cast<double>(s.t - start);
+  const double h1 = frac * h;
+  // Rate line r(τ) = r̄ + σ (τ - h/2), τ from the interval start, σ from the two mean rates at their midpoints.
+  // First part: ∫_0^h1 r = h1 r̄ + σ h1 (h1 - h)/2.
+  const double c = 0.5 * h1 * (h1 - h) / (0.5 * (h + previous.dt));
+  auto first_target = [&](const Eigen::Vector3d& whole, const Eigen::Vector3d& prev_whole) {
+    const Eigen::Vector3d slope_h = whole / h - prev_whole / previous.dt;  // σ (h + h_p)/2
+    Eigen::Vector3d target = frac * whole + c * slope_h;
+    for (int i = 0; i < 3; ++i) {
+      target(i) = whole(i) >= 0.0 ? std::clamp(target(i), 0.0, whole(i)) : std::clamp(target(i), whole(i), 0.0);
+    }
+    return target;
+  };
+  ImuSplit out;
+  out.first = s;
+  out.second = s;
+  out.first.t = t_split;
+  splitExact(s.dtheta, first_target(s.dtheta, previous.dtheta), &out.first.dtheta, &out.second.dtheta);
+  splitExact(s.dvel, first_target(s.dvel, previous.dvel), &out.first.dvel, &out.second.dvel);
+  out.first.dt = splitScalar(s.dt, frac * s.dt, &out.second.dt);
+  return out;
+}
+
 std::optional<ImuSample> RateToIncrementConverter::add(const ImuRateSample& r) {
   if (last_ && r.t <= last_->t) {
     throw InputError("IMU rate reading at " + std::to_string(nsToSeconds(r.t)) +
@@ -201,34 +229,40 @@ TimeNs ImuBuffer::endTime() const {
 std::optional<ImuInterval> ImuBuffer::extract(TimeNs t0, TimeNs t1) const {
   if (samples_.empty() || t0 >= t1 || t0 < startTime() || t1 > endTime()) return std::nullopt;
   ImuInterval out;
-  // First sample ending after t0.
+  // Splits use the linear-rate model with the original preceding sample, the model of the mechanization's
+  // two-sample corrections (see splitImuSample). The part ending at a node time t is the same whichever interval
+  // asks for it, so consecutive intervals tile the stream exactly (nodes closer than one sample excepted).
+  ImuSample none;
+  none.dt = 0.0;
   auto it = std::upper_bound(samples_.begin(), samples_.end(), t0,
                              [](TimeNs t, const ImuSample& s) { return t < s.t; });
   GVINS_ASSERT(it != samples_.end(), "IMU buffer extraction past the end");
-  ImuSample cur = *it;
-  const TimeNs cur_start = (it == samples_.begin()) ? imuSampleStart(cur) : std::prev(it)->t;
-  if (cur_start < t0) {
-    const ImuSplit sp = splitImuSample(cur, t0);
+  const ImuSample& prev_orig = (it == samples_.begin()) ? none : *std::prev(it);
+  const TimeNs start = (it == samples_.begin()) ? imuSampleStart(*it) : std::prev(it)->t;
+  if (start < t0) {
+    // t0 inside *it: split there; if t1 is inside the same sample, cut at t1 first.
+    const ImuSample piece = (it->t > t1) ? splitImuSample(*it, t1, prev_orig).first : *it;
+    const ImuSplit sp = splitImuSample(piece, t0, prev_orig);
     out.previous = sp.first;
-    cur = sp.second;
+    out.samples.push_back(sp.second);
+    if (piece.t == t1) return out;
+    ++it;
   } else if (it != samples_.begin()) {
     out.previous = *std::prev(it);
   } else {
-    out.previous.t = t0;
-    out.previous.dt = 0.0;  // nothing before t0: no coning/sculling correction for the first sample
+    out.previous = none;
+    out.previous.t = t0;  // nothing before t0: no coning/sculling correction for the first sample
   }
-  while (true) {
-    if (cur.t >= t1) {
-      if (cur.t > t1) cur = splitImuSample(cur, t1).first;
-      out.samples.push_back(cur);
-      break;
+  for (; it != samples_.end(); ++it) {
+    if (it->t >= t1) {
+      out.samples.push_back(it->t > t1 ? splitImuSample(*it, t1, it == samples_.begin() ? none : *std::prev(it)).first
+                                      : *it);
+      return out;
     }
-    out.samples.push_back(cur);
-    ++it;
-    GVINS_ASSERT(it != samples_.end(), "IMU buffer extraction past the end");
-    cur = *it;
+    out.samples.push_back(*it);
   }
-  return out;
+  GVINS_ASSERT(false, "IMU buffer extraction past the end");
+  return std::nullopt;
 }
 
 void ImuBuffer::discardBefore(TimeNs t) {

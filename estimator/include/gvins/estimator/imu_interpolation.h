@@ -36,6 +36,14 @@ struct ImuSplit {
 /// to the original bit-exactly. dt is split the same way; the odometer speed is copied to both parts.
 ImuSplit splitImuSample(const ImuSample& s, TimeNs t_split);
 
+/// Splits a sample at t_split assuming rates that vary linearly in time, with the slope taken from the mean rates of
+/// `previous` (the sample ending where `s` begins) and of `s` — the same rate model the two-sample coning/sculling
+/// corrections of the mechanization use, so mechanizing the parts reproduces mechanizing the whole much more closely
+/// than after a constant-rate split. Per component the first part is clamped into [0, whole], which keeps the
+/// bit-exact add-back of splitImuSample (a component whose rate crosses zero inside the interval falls back towards
+/// the constant-rate split). Without a usable previous sample (dt <= 0) this is splitImuSample.
+ImuSplit splitImuSample(const ImuSample& s, TimeNs t_split, const ImuSample& previous);
+
 /// One rate-output IMU reading at time t: angular rate (rad/s) and specific force (m/s^2), body FRD.
 struct ImuRateSample {
   TimeNs t = 0;
