@@ -118,7 +118,7 @@ std::vector<ImuSample> ratesToIncrements(const std::vector<ImuRateSample>& rates
 }
 
 bool isImuGap(TimeNs t_prev, TimeNs t_cur, double nominal_dt) {
-  return nsToSeconds(t_cur - t_prev) > 1.5 * nominal_dt;
+  return t_cur - t_prev > secondsToNs(1.5 * nominal_dt);  // in ns: no rounding ambiguity at the threshold
 }
 
 std::vector<ImuSample> bridgeGap(const ImuSample& before, const ImuSample& after, double nominal_dt,
