@@ -20,6 +20,7 @@ Eigen::Vector3d earthRateInBody(double lat, double roll, double pitch, double ya
 
 ZeroVelocityResult detectZeroVelocity(const std::vector<ImuSample>& window, const ZeroVelocityOptions& options,
                                       std::optional<double> latitude, std::optional<double> yaw) {
+  options.validate();
   ZeroVelocityResult r;
   const int n = static_cast<int>(window.size());
   if (n < 2) return r;

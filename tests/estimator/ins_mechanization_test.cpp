@@ -164,5 +164,49 @@ TEST(InsMechanization, MovingTrajectoryAblations) {
   EXPECT_GT(c.pos, 100.0 * full.pos);
 }
 
+// A sensor with bias and scale-factor errors, compensated with the true errors, mechanizes like the perfect sensor.
+TEST(InsMechanization, BiasAndScaleCompensation) {
+  const LocalFrame frame(Geodetic{30.0 * kDegToRad, 114.0 * kDegToRad, 25.0});
+  const InsMechanization ins(frame);
+  auto truth = [](double t) { return test::movingTruth(t); };
+  ImuCompensation comp;
+  comp.bias.gyro = Eigen::Vector3d(2e-4, -1e-4, 5e-5);
+  comp.bias.accel = Eigen::Vector3d(0.02, -0.03, 0.05);
+  comp.gyro_scale = Eigen::Vector3d(300e-6, -500e-6, 1000e-6);
+  comp.accel_scale = Eigen::Vector3d(-200e-6, 400e-6, 800e-6);
+  auto corrupt = [&](ImuSample s) {
+    s.dtheta = (Eigen::Vector3d::Ones() + comp.gyro_scale).cwiseProduct(s.dtheta) + comp.bias.gyro * s.dt;
+    s.dvel = (Eigen::Vector3d::Ones() + comp.accel_scale).cwiseProduct(s.dvel) + comp.bias.accel * s.dt;
+    return s;
+  };
+  NavState ideal = test::truthState(truth, 0), real = ideal, uncompensated = ideal;
+  ImuSample prev = test::exactSample(frame, truth, -kDtNs, 0);
+  ImuSample prev_raw = corrupt(prev);
+  for (long k = 1; k <= 2000; ++k) {
+    const ImuSample cur = test::exactSample(frame, truth, (k - 1) * kDtNs, k * kDtNs);
+    const ImuSample raw = corrupt(cur);
+    ideal = ins.propagate(ideal, prev, cur, ImuBias{});
+    real = ins.propagate(real, prev_raw, raw, comp);
+    uncompensated = ins.propagate(uncompensated, prev_raw, raw, comp.bias);
+    prev = cur;
+    prev_raw = raw;
+  }
+  EXPECT_LT((real.p_w_b - ideal.p_w_b).norm(), 1e-9);
+  EXPECT_LT(rotationAngleBetween(real.q_w_b, ideal.q_w_b), 1e-12);
+  EXPECT_GT((uncompensated.p_w_b - ideal.p_w_b).norm(), 0.1);  // the scale factors alone matter
+  // Compensation leaves a "no previous sample" marker alone.
+  ImuSample none;
+  none.dt = 0.0;
+  none.dtheta.setConstant(1.0);
+  EXPECT_EQ(comp.apply(none).dtheta, none.dtheta);
+}
+
+TEST(InsMechanization, MovingTrajectoryAt60N) {
+  const MovingResult r = runMoving(60.0, InsOptions{}, 60.0);
+  std::printf("moving 60 s at 60N: pos %.3e m, vel %.3e m/s, att %.3e rad\n", r.pos, r.vel, r.att);
+  EXPECT_LT(r.pos, 2e-5);
+  EXPECT_LT(r.att, 1e-9);
+}
+
 }  // namespace
 }  // namespace gvins
