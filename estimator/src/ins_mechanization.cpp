@@ -69,9 +69,6 @@ NavState InsMechanization::propagateCompensated(const NavState& s, const ImuSamp
   const Eigen::Vector3d dv_sf = u + 0.5 * (thu - zeta.cross(u)) +
                                 (th.cross(thu) + zeta.cross(zeta.cross(u)) - 2.0 * zeta.cross(thu)) / 6.0 +
                                 R0 * inc.dvel_sculling_b;
-  // Rotation of w w.r.t. inertial space over the interval: C_w(k)^w(k-1) = Exp(-ω_ie^w dt).
-  const Eigen::Quaterniond q_ww = options_.earth_rotation ? quatExp(-zeta) : Eigen::Quaterniond::Identity();
-
   // Gravity at the mid-interval position and Coriolis at the mid-interval velocity (extrapolated): the midpoint
   // rule is second-order accurate, a start-of-interval evaluation only first-order.
   const Eigen::Vector3d p_mid = s.p_w_b + 0.5 * dt * s.v_w_b;
@@ -84,8 +81,14 @@ NavState InsMechanization::propagateCompensated(const NavState& s, const ImuSamp
   out.v_w_b = s.v_w_b + dv;
   // Trapezoid position: exact for linear velocity within the interval.
   out.p_w_b = s.p_w_b + 0.5 * dt * (s.v_w_b + out.v_w_b);
-  // q_w_b(k) = Exp(-ω dt) ⊗ q_w_b(k-1) ⊗ Exp(φ): body rotation w.r.t. inertial on the right, w rotation on the left.
-  out.q_w_b = (q_ww * s.q_w_b * quatExp(inc.phi_b)).normalized();
+  // q_w_b(k) = Exp(-ζ) ⊗ q_w_b(k-1) ⊗ Exp(φ): the w rotation w.r.t. inertial space (C_w(k)^w(k-1)) on the left, the
+  // body rotation w.r.t. inertial space on the right. Evaluated as q_w_b(k-1) ⊗ [Exp(-R0^T ζ) ⊗ Exp(φ)], the same
+  // rotation, so that at rest the bracket is the identity to ~1e-23 rad and the attitude does not collect a
+  // rounding error every step (the left-multiplied form drifts ~1e-16 rad per step, 7e-11 rad per hour).
+  const Eigen::Quaterniond dq = options_.earth_rotation
+                                    ? Eigen::Quaterniond(quatExp(-(R0.transpose() * zeta)) * quatExp(inc.phi_b))
+                                    : quatExp(inc.phi_b);
+  out.q_w_b = (s.q_w_b * dq).normalized();
   return out;
 }
 

@@ -57,8 +57,9 @@ const Eigen::Vector3d kStaticRpy(3.0 * kDegToRad, -5.0 * kDegToRad, 123.0 * kDeg
 
 TEST(InsMechanization, StaticOneHourAt30N) {
   const StaticResult r = runStatic(30.0, Eigen::Vector3d::Zero(), kStaticRpy, 3600.0, InsOptions{});
-  RecordProperty("pos_drift_m", std::to_string(r.pos_drift));
-  EXPECT_LT(r.pos_drift, 1e-3);
+  EXPECT_LT(r.pos_drift, 1e-3);  // the aim
+  // Measured 5.5e-9 m and 0 rad: the integration is exact at rest up to rounding (doc/ins_mechanization.md §4).
+  EXPECT_LT(r.pos_drift, 1e-6);
   EXPECT_LT(r.vel_drift, 1e-6);
   EXPECT_LT(r.att_drift, 1e-6);
   std::printf("static 1 h 30N: pos %.3e m, vel %.3e m/s, att %.3e rad\n", r.pos_drift, r.vel_drift, r.att_drift);
@@ -67,6 +68,7 @@ TEST(InsMechanization, StaticOneHourAt30N) {
 TEST(InsMechanization, StaticOneHourAt60N) {
   const StaticResult r = runStatic(60.0, Eigen::Vector3d::Zero(), kStaticRpy, 3600.0, InsOptions{});
   EXPECT_LT(r.pos_drift, 1e-3);
+  EXPECT_LT(r.pos_drift, 1e-6);  // measured 4.9e-8 m
   EXPECT_LT(r.vel_drift, 1e-6);
   EXPECT_LT(r.att_drift, 1e-6);
   std::printf("static 1 h 60N: pos %.3e m, vel %.3e m/s, att %.3e rad\n", r.pos_drift, r.vel_drift, r.att_drift);
