@@ -44,6 +44,18 @@ NavState InsMechanization::propagate(const NavState& s, const ImuSample& prev, c
   return propagateCompensated(s, comp.apply(prev), comp.apply(cur));
 }
 
+NavState InsMechanization::propagate(const NavState& s, const ImuInterval& interval,
+                                     const ImuCompensation& comp) const {
+  NavState out = s;
+  ImuSample prev = comp.apply(interval.previous);
+  for (const ImuSample& raw : interval.samples) {
+    const ImuSample cur = comp.apply(raw);
+    out = propagateCompensated(out, prev, cur);
+    prev = cur;
+  }
+  return out;
+}
+
 NavState InsMechanization::propagateCompensated(const NavState& s, const ImuSample& prev,
                                                 const ImuSample& cur) const {
   const double dt = cur.dt;

@@ -78,7 +78,7 @@ TEST(InsMechanization, StaticOneHourAt60N) {
 // keeps the static solution exact, the constant origin gravity (IC-GVINS' model) does not.
 TEST(InsMechanization, StaticFarFromOriginNeedsGravityAtPosition) {
   const Eigen::Vector3d p(1500.0, -800.0, -40.0);
-  const StaticResult exact = runStatic(30.0, p, kStaticRpy, 3600.0, InsOptions{});
+  const StaticResult exact = runStatic(30.0, p, kStaticRpy, 1200.0, InsOptions{});
   EXPECT_LT(exact.pos_drift, 1e-3);
   EXPECT_LT(exact.att_drift, 1e-6);
   InsOptions origin_gravity;

@@ -170,7 +170,9 @@ TEST(ImuSplit, BufferExtractionAtNodesMatchesWhole) {
     ASSERT_EQ(iv->previous.t, t0);
     ASSERT_EQ(iv->samples.front().t - secondsToNs(iv->samples.front().dt), t0);
     ASSERT_EQ(iv->samples.back().t, t1);
+    const NavState via_interval = ins.propagate(s, *iv, ImuCompensation{});
     s = mechanize(ins, s, iv->previous, iv->samples, ImuBias{});
+    ASSERT_EQ(via_interval.p_w_b, s.p_w_b);
     t0 = t1;
     ++nodes;
   }

@@ -12,6 +12,7 @@
 #include "gvins/common/measurements.h"
 #include "gvins/common/nav_state.h"
 #include "gvins/estimator/imu_compensation.h"
+#include "gvins/estimator/imu_interpolation.h"
 
 namespace gvins {
 
@@ -56,6 +57,9 @@ class InsMechanization {
   NavState propagate(const NavState& s, const ImuSample& prev, const ImuSample& cur, const ImuBias& bias) const {
     return propagate(s, prev, cur, ImuCompensation(bias));
   }
+  /// Mechanizes all samples of an interval cut out by ImuBuffer::extract (its `previous` starts the coning/sculling
+  /// chain); `s.t` must be the interval start. Returns the state at the end of the last sample.
+  NavState propagate(const NavState& s, const ImuInterval& interval, const ImuCompensation& comp) const;
   /// Same on already compensated increments.
   NavState propagateCompensated(const NavState& s, const ImuSample& prev, const ImuSample& cur) const;
 
