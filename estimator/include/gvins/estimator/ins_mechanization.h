@@ -24,7 +24,7 @@ struct InsOptions {
   /// Gravity evaluated at the (mid-interval) position; false: the constant origin gravity g^w(0), as IC-GVINS.
   bool gravity_at_position = true;
   /// Two-sample coning and sculling corrections from the previous sample (i2Nav / Savage). Off: single-sample
-  /// (still includes the first-order rotation correction ½ Δθ × Δv).
+  /// (still includes the in-interval rotation correction ½Δθ×Δv + ⅙Δθ×(Δθ×Δv)).
   bool coning_sculling = true;
 };
 
