@@ -31,7 +31,8 @@ TEST(TumTrajectory, WriterEmitsEightSingleSpaceFieldsWithExactSow) {
   p.p = Eigen::Vector3d(1.25, -2.5, 1234567.125);
   p.q = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);  // w x y z
   const std::string line = formatTumLine(p);
-  EXPECT_EQ(line, "357473.004082001 1.250000 -2.500000 1234567.125000 0.500000000 -0.500000000 0.500000000 0.500000000");
+  EXPECT_EQ(line,
+            "357473.004082001 1.250000 -2.500000 1234567.125000 0.500000000 -0.500000000 0.500000000 0.500000000");
   EXPECT_EQ(line.find("  "), std::string::npos);
   EXPECT_NE(line.back(), ' ');
 }
@@ -73,7 +74,8 @@ TEST(TumTrajectory, ReaderAppliesGpsWeek) {
 }
 
 TEST(TumTrajectory, BadInputNamesFileLineAndField) {
-  EXPECT_EQ(errorOf("1 0 0 0 0 0 0 1\n2 0 0 0 0 0 1\n"), "traj.txt:2: expected 8 fields (t x y z qx qy qz qw), found 7");
+  EXPECT_EQ(errorOf("1 0 0 0 0 0 0 1\n2 0 0 0 0 0 1\n"),
+            "traj.txt:2: expected 8 fields (t x y z qx qy qz qw), found 7");
   EXPECT_EQ(errorOf("1 0 0 0 0 0 0 1 9\n"), "traj.txt:1: expected 8 fields (t x y z qx qy qz qw), found 9");
   EXPECT_EQ(errorOf("1 0 nan 0 0 0 0 1\n"), "traj.txt:1: y: value is not finite: 'nan'");
   EXPECT_EQ(errorOf("1 0 0 inf 0 0 0 1\n"), "traj.txt:1: z: value is not finite: 'inf'");

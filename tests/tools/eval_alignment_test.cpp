@@ -1,6 +1,4 @@
 // Every alignment mode against hand-made cases with a known offset.
-#include "gvins/tools/trajectory_alignment.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 #include "gvins/common/rotation.h"
 #include "gvins/tools/absolute_errors.h"
 #include "gvins/tools/error_statistics.h"
+#include "gvins/tools/trajectory_alignment.h"
 
 namespace gvins::tools {
 namespace {
@@ -40,10 +39,10 @@ std::vector<StampedPose> transformInverse(const std::vector<StampedPose>& truth,
   return est;
 }
 
-const Eigen::Matrix3d kR = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()))
-                               .toRotationMatrix();
+const Eigen::Matrix3d kR =
+    (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()) *
+     Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
 const Eigen::Vector3d kT(120.0, -45.5, 3.25);
 
 TEST(EvalAlignment, Se3RecoversKnownOffsetExactly) {

@@ -1,8 +1,8 @@
 // Association edge cases: evo nearest (not one-to-one, inclusive tolerance, first index on ties, shorter
 // trajectory drives) and rpg greedy one-to-one (strict tolerance).
-#include "gvins/tools/trajectory_association.h"
-
 #include <gtest/gtest.h>
+
+#include "gvins/tools/trajectory_association.h"
 
 namespace gvins::tools {
 namespace {

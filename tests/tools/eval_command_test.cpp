@@ -194,8 +194,7 @@ TEST(EvalCommand, BadUsageGivesExitTwo) {
 
 TEST(EvalCommand, BadOutageFileNamesLineAndField) {
   const std::string f = writeTemp("eval_outages.txt", "# start duration\n357100 20\n357200 abc\n");
-  const RunResult r =
-      run({"--truth", dataFile("truth.txt"), "--est", dataFile("estimate.txt"), "--outages", f});
+  const RunResult r = run({"--truth", dataFile("truth.txt"), "--est", dataFile("estimate.txt"), "--outages", f});
   EXPECT_EQ(r.code, kExitUsage);
   EXPECT_NE(r.err.find(f + ":3: duration_s: not a valid number"), std::string::npos) << r.err;
   const std::string g = writeTemp("eval_outages_ok.txt", "357100 20 # first\n357230 30\n");

@@ -6,12 +6,11 @@
 // The issue asks for agreement to 1e-6 relative; the test asserts 1e-9.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
-
-#include <Eigen/Eigenvalues>
 
 #include "gvins/common/rotation.h"
 #include "gvins/tools/trajectory_metrics.h"
@@ -73,8 +72,8 @@ void refAlign(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Ve
   my /= static_cast<double>(y.size());
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
   for (std::size_t k = 0; k < x.size(); ++k) S += (x[k] - mx) * (y[k] - my).transpose();
-  const double Sxx = S(0, 0), Sxy = S(0, 1), Sxz = S(0, 2), Syx = S(1, 0), Syy = S(1, 1), Syz = S(1, 2),
-               Szx = S(2, 0), Szy = S(2, 1), Szz = S(2, 2);
+  const double Sxx = S(0, 0), Sxy = S(0, 1), Sxz = S(0, 2), Syx = S(1, 0), Syy = S(1, 1), Syz = S(1, 2), Szx = S(2, 0),
+               Szy = S(2, 1), Szz = S(2, 2);
   Eigen::Matrix4d N;
   N << Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx,  //
       Syz - Szy, Sxx - Syy - Szz, Sxy + Syx, Szx + Sxz,   //
@@ -128,8 +127,8 @@ struct RefResult {
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> evo_pairs;  // evo --all_pairs form
 };
 
-RefResult reference(const std::vector<StampedPose>& gt_all, const std::vector<StampedPose>& est_all,
-                    AlignmentMode mode, const std::vector<double>& distances) {
+RefResult reference(const std::vector<StampedPose>& gt_all, const std::vector<StampedPose>& est_all, AlignmentMode mode,
+                    const std::vector<double>& distances) {
   RefResult r;
   const auto pairs = refAssociate(gt_all, est_all, 0.01);
   r.n_matched = pairs.size();
@@ -144,7 +143,8 @@ RefResult reference(const std::vector<StampedPose>& gt_all, const std::vector<St
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   double c = 1.0;
-  if (mode == AlignmentMode::kSe3 || mode == AlignmentMode::kSim3) refAlign(x, y, mode == AlignmentMode::kSim3, R, t, c);
+  if (mode == AlignmentMode::kSe3 || mode == AlignmentMode::kSim3)
+    refAlign(x, y, mode == AlignmentMode::kSim3, R, t, c);
   std::vector<double> ate, are;
   for (std::size_t k = 0; k < G.size(); ++k) {
     Eigen::Matrix4d Pk = P[k];
@@ -239,7 +239,7 @@ std::vector<StampedPose> randomEstimate(std::mt19937_64& rng, const std::vector<
     drift += 0.02 * Eigen::Vector3d(nd(rng), nd(rng), nd(rng));
     rot_drift += 0.001 * Eigen::Vector3d(nd(rng), nd(rng), nd(rng));
     if (k > truth.size() / 3 && k < truth.size() / 3 + 25) continue;  // a 2.5 s hole
-    if (k % 11 == 5) continue;                                      // and scattered drop-outs
+    if (k % 11 == 5) continue;                                        // and scattered drop-outs
     StampedPose e;
     e.t = truth[k].t + 1000 * jitter_us(rng);
     e.p = R_off * ((truth[k].p + drift) / scale) + t_off;

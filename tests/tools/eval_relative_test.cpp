@@ -1,13 +1,12 @@
 // Relative errors over travelled distance: hand-computed circle cases, the gap case (no rpg index shift),
 // and the O(N log N) pair search against the rpg linear scan.
-#include "gvins/tools/relative_errors.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "gvins/common/rotation.h"
+#include "gvins/tools/relative_errors.h"
 #include "gvins/tools/trajectory_association.h"
 
 namespace gvins::tools {

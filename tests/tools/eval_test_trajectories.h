@@ -4,11 +4,10 @@
 //   GVINS_WRITE_EVAL_DATA=1 build/release/tests/gvins_tools_tests --gtest_filter='EvalShippedData.*'
 // No random numbers: the route and the errors are closed-form, so the files do not depend on an RNG.
 
-#include <cmath>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
 
 #include "gvins/common/gps_time.h"
 #include "gvins/common/io/tum_trajectory.h"
@@ -22,11 +21,11 @@ inline constexpr int kEvalPoses = 300;             // 1 Hz, 300 s
 // Yaw rate (rad/s) of the example route: static 10 s, then straight and turning sections.
 inline double exampleYawRate(double t) {
   if (t < 40.0) return 0.0;
-  if (t < 70.0) return 0.05 * std::sin(kPi * (t - 40.0) / 30.0);             // left bend, ~54°
+  if (t < 70.0) return 0.05 * std::sin(kPi * (t - 40.0) / 30.0);  // left bend, ~54°
   if (t < 120.0) return 0.0;
-  if (t < 160.0) return -0.06 * std::sin(kPi * (t - 120.0) / 40.0);          // right bend, ~-88°
-  if (t < 220.0) return 0.02 * std::sin(2.0 * kPi * (t - 160.0) / 60.0);     // S-curve
-  return 0.04;                                                              // steady turn
+  if (t < 160.0) return -0.06 * std::sin(kPi * (t - 120.0) / 40.0);       // right bend, ~-88°
+  if (t < 220.0) return 0.02 * std::sin(2.0 * kPi * (t - 160.0) / 60.0);  // S-curve
+  return 0.04;                                                            // steady turn
 }
 // Speed (m/s): static for 10 s, ramps to 5 m/s over 10 s.
 inline double exampleSpeed(double t) {
@@ -67,10 +66,9 @@ inline std::vector<StampedPose> makeExampleTruth() {
 // w, then a global SE(3) offset (1.5° tilt, 1° yaw, translation) so that se3 alignment has work to do.
 inline std::vector<StampedPose> makeExampleEstimate(const std::vector<StampedPose>& truth) {
   std::vector<StampedPose> out;
-  const Eigen::Matrix3d R_off =
-      (Eigen::AngleAxisd(1.0 * kDegToRad, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(1.5 * kDegToRad, Eigen::Vector3d(1.0, 1.0, 0.0).normalized()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d R_off = (Eigen::AngleAxisd(1.0 * kDegToRad, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(1.5 * kDegToRad, Eigen::Vector3d(1.0, 1.0, 0.0).normalized()))
+                                    .toRotationMatrix();
   const Eigen::Vector3d t_off(4.0, -2.5, 0.8);
   for (std::size_t k = 0; k < truth.size(); ++k) {
     const double t = static_cast<double>(k);
@@ -79,8 +77,8 @@ inline std::vector<StampedPose> makeExampleEstimate(const std::vector<StampedPos
     e.t += 3'000'000;
     const Eigen::Vector3d drift(0.004 * t + 0.3 * std::sin(0.05 * t), 0.002 * t - 0.2 * std::cos(0.07 * t) + 0.2,
                                 0.05 * std::sin(0.03 * t));
-    const Eigen::Quaterniond dq = quatExp(Eigen::Vector3d(0.002 * std::sin(0.1 * t), 0.001 * std::cos(0.13 * t),
-                                                          0.0005 * t * kDegToRad));
+    const Eigen::Quaterniond dq =
+        quatExp(Eigen::Vector3d(0.002 * std::sin(0.1 * t), 0.001 * std::cos(0.13 * t), 0.0005 * t * kDegToRad));
     e.p = R_off * (truth[k].p + drift) + t_off;
     e.q = (Eigen::Quaterniond(R_off) * truth[k].q * dq).normalized();
     out.push_back(e);

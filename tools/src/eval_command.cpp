@@ -93,7 +93,8 @@ EvalArgs parseArgs(const Args& args) {
       a.json = true;
       continue;
     }
-    if (k + 1 >= args.size()) throw InputError(opt + ": " + (opt.rfind("--", 0) == 0 ? "missing value" : "unknown option"));
+    if (k + 1 >= args.size())
+      throw InputError(opt + ": " + (opt.rfind("--", 0) == 0 ? "missing value" : "unknown option"));
     const std::string& value = args[++k];
     if (opt == "--truth") {
       a.truth = value;
@@ -120,8 +121,7 @@ EvalArgs parseArgs(const Args& args) {
     } else if (opt == "--outage") {
       const std::size_t colon = value.find(':');
       if (colon == std::string::npos) throw InputError(opt + ": expected START:LEN, got '" + value + "'");
-      a.outage_args.emplace_back(parseNumber(value.substr(0, colon), opt),
-                                 parseNumber(value.substr(colon + 1), opt));
+      a.outage_args.emplace_back(parseNumber(value.substr(0, colon), opt), parseNumber(value.substr(colon + 1), opt));
     } else if (opt == "--week") {
       const double w = parseNumber(value, opt);
       if (w < 0.0 || w != std::floor(w)) throw InputError(opt + ": must be a non-negative integer");

@@ -99,8 +99,7 @@ std::string formatTumLine(const StampedPose& pose, const TumWriteFormat& format)
   char buffer[320];
   const int pd = format.position_decimals;
   const int qd = format.quaternion_decimals;
-  const int n = std::snprintf(buffer, sizeof(buffer),
-                              "%" PRId64 ".%09" PRId64 " %.*f %.*f %.*f %.*f %.*f %.*f %.*f",
+  const int n = std::snprintf(buffer, sizeof(buffer), "%" PRId64 ".%09" PRId64 " %.*f %.*f %.*f %.*f %.*f %.*f %.*f",
                               in_week / kNsPerSecond, in_week % kNsPerSecond, pd, pose.p.x(), pd, pose.p.y(), pd,
                               pose.p.z(), qd, pose.q.x(), qd, pose.q.y(), qd, pose.q.z(), qd, pose.q.w());
   GVINS_ASSERT(n > 0 && n < static_cast<int>(sizeof(buffer)), "TUM line does not fit the buffer");

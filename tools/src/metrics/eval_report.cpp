@@ -35,13 +35,13 @@ void appendRow(std::string& s, const char* label, const ErrorStatistics& st) {
 std::string formatEvalTable(const EvalResult& r) {
   std::string s;
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "poses: truth %zu, estimate %zu, associated %zu; alignment %s", r.n_truth,
-                r.n_est, r.n_matched, alignmentModeName(r.alignment));
+  std::snprintf(buf, sizeof(buf), "poses: truth %zu, estimate %zu, associated %zu; alignment %s", r.n_truth, r.n_est,
+                r.n_matched, alignmentModeName(r.alignment));
   s += buf;
   if (r.alignment == AlignmentMode::kSim3) s += " (scale " + fmt("%.9f", r.transform.scale) + ")";
   s += "\n\n";
-  std::snprintf(buf, sizeof(buf), "%-22s %6s %11s %11s %11s %11s %11s %11s\n", "metric", "n", "rmse", "mean",
-                "median", "std", "min", "max");
+  std::snprintf(buf, sizeof(buf), "%-22s %6s %11s %11s %11s %11s %11s %11s\n", "metric", "n", "rmse", "mean", "median",
+                "std", "min", "max");
   s += buf;
   appendRow(s, "ATE (m)", r.ate_m);
   appendRow(s, "ARE (deg)", r.are_deg);
@@ -85,8 +85,8 @@ std::string formatEvalJson(const EvalResult& r) {
       s += num(r.transform.R(row, col));
     }
   }
-  s += "],\"translation\":[" + num(r.transform.t.x()) + "," + num(r.transform.t.y()) + "," +
-       num(r.transform.t.z()) + "]}";
+  s += "],\"translation\":[" + num(r.transform.t.x()) + "," + num(r.transform.t.y()) + "," + num(r.transform.t.z()) +
+       "]}";
   s += ",\"ate_m\":";
   appendStats(s, r.ate_m);
   s += ",\"are_deg\":";

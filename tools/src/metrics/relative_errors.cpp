@@ -42,9 +42,8 @@ std::vector<IndexPair> findDistancePairs(const std::vector<double>& D, double d,
     // err(j) = fl(|D_j − target|). Rounded subtraction is monotone in D_j, so err is non-increasing for
     // D_j < target and non-decreasing for D_j >= target: the minimum is at k−1 or at k, where k is the
     // first index with D_j >= target.
-    const std::size_t k =
-        static_cast<std::size_t>(std::lower_bound(D.begin() + static_cast<std::ptrdiff_t>(i), D.end(), target) -
-                                 D.begin());
+    const std::size_t k = static_cast<std::size_t>(
+        std::lower_bound(D.begin() + static_cast<std::ptrdiff_t>(i), D.end(), target) - D.begin());
     bool found = false;
     std::size_t best = 0;
     double best_err = max_diff;

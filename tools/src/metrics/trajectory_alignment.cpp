@@ -1,8 +1,7 @@
 #include "gvins/tools/trajectory_alignment.h"
 
-#include <cmath>
-
 #include <Eigen/SVD>
+#include <cmath>
 
 #include "gvins/common/error.h"
 
@@ -10,11 +9,16 @@ namespace gvins::tools {
 
 const char* alignmentModeName(AlignmentMode mode) {
   switch (mode) {
-    case AlignmentMode::kNone: return "none";
-    case AlignmentMode::kSe3: return "se3";
-    case AlignmentMode::kSim3: return "sim3";
-    case AlignmentMode::kPosYaw: return "posyaw";
-    case AlignmentMode::kOrigin: return "origin";
+    case AlignmentMode::kNone:
+      return "none";
+    case AlignmentMode::kSe3:
+      return "se3";
+    case AlignmentMode::kSim3:
+      return "sim3";
+    case AlignmentMode::kPosYaw:
+      return "posyaw";
+    case AlignmentMode::kOrigin:
+      return "origin";
   }
   return "?";
 }
@@ -125,11 +129,16 @@ Sim3Transform computeAlignment(const std::vector<StampedPose>& est, const std::v
     y.push_back(truth[k].p);
   }
   switch (mode) {
-    case AlignmentMode::kNone: return Sim3Transform{};
-    case AlignmentMode::kSe3: return umeyamaAlignment(x, y, false);
-    case AlignmentMode::kSim3: return umeyamaAlignment(x, y, true);
-    case AlignmentMode::kPosYaw: return posYawAlignment(x, y);
-    case AlignmentMode::kOrigin: return originAlignment(est.front(), truth.front());
+    case AlignmentMode::kNone:
+      return Sim3Transform{};
+    case AlignmentMode::kSe3:
+      return umeyamaAlignment(x, y, false);
+    case AlignmentMode::kSim3:
+      return umeyamaAlignment(x, y, true);
+    case AlignmentMode::kPosYaw:
+      return posYawAlignment(x, y);
+    case AlignmentMode::kOrigin:
+      return originAlignment(est.front(), truth.front());
   }
   GVINS_ASSERT(false, "unhandled alignment mode");
   return Sim3Transform{};

@@ -16,7 +16,7 @@ EvalResult evaluateTrajectories(const std::vector<StampedPose>& truth, const std
   r.n_matched = a.size();
   if (a.size() < 2) {
     throw InputError("--est: only " + std::to_string(a.size()) +
-                         " poses associate with the truth (need 2; check the time stamps and --max-dt)");
+                     " poses associate with the truth (need 2; check the time stamps and --max-dt)");
   }
   const std::vector<StampedPose> gt = selectPoses(truth, a.truth_index);
   const std::vector<StampedPose> es = selectPoses(est, a.est_index);

@@ -28,8 +28,8 @@ AttitudeAxisErrors attitudeAxisErrors(const std::vector<StampedPose>& truth, con
 /// Horizontal (x, y of w: north, east) and vertical (z: down) position errors, used by the GNSS/INS
 /// accuracy targets; pass unaligned poses for "no alignment" figures.
 struct PositionComponentErrors {
-  std::vector<double> horizontal_m;  ///< sqrt(dx² + dy²) per pose (m)
-  std::vector<double> vertical_m;    ///< |dz| per pose (m)
+  std::vector<double> horizontal_m;      ///< sqrt(dx² + dy²) per pose (m)
+  std::vector<double> vertical_m;        ///< |dz| per pose (m)
   ErrorStatistics horizontal, vertical;  ///< statistics (rmse = horizontal / vertical RMS)
 };
 PositionComponentErrors positionComponentErrors(const std::vector<StampedPose>& truth,

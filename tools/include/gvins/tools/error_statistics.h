@@ -9,14 +9,14 @@ namespace gvins::tools {
 
 /// Statistics of a list of errors (units of the errors). All zero when n == 0.
 struct ErrorStatistics {
-  std::size_t n = 0;   ///< number of samples
-  double rmse = 0.0;   ///< sqrt(mean(e²))
-  double mean = 0.0;   ///< mean(e)
-  double median = 0.0; ///< middle value; mean of the two middle values for even n (numpy.median)
-  double std = 0.0;    ///< population standard deviation (ddof 0, numpy.std)
-  double min = 0.0;    ///< smallest error
-  double max = 0.0;    ///< largest error
-  double sse = 0.0;    ///< Σ e²
+  std::size_t n = 0;    ///< number of samples
+  double rmse = 0.0;    ///< sqrt(mean(e²))
+  double mean = 0.0;    ///< mean(e)
+  double median = 0.0;  ///< middle value; mean of the two middle values for even n (numpy.median)
+  double std = 0.0;     ///< population standard deviation (ddof 0, numpy.std)
+  double min = 0.0;     ///< smallest error
+  double max = 0.0;     ///< largest error
+  double sse = 0.0;     ///< Σ e²
 };
 
 /// Computes the statistics of `errors` (may be empty).

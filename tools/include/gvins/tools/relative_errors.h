@@ -44,14 +44,14 @@ struct RelativeErrorOptions {
 
 /// Relative errors at one distance.
 struct RelativeErrorAtDistance {
-  double distance_m = 0.0;              ///< nominal d (m)
-  std::vector<IndexPair> pairs;         ///< pairs evaluated (empty if fewer than min_pairs)
-  std::vector<double> trans_m;          ///< ‖t(E)‖ per pair (m), E = (T_gt,i⁻¹ T_gt,j)⁻¹ (T_est,i⁻¹ T_est,j)
-  std::vector<double> trans_percent;    ///< RTE: ‖t(E)‖ / d · 100 (nominal d) per pair (%)
-  std::vector<double> rot_deg;          ///< RRE: angle(R_E) per pair (deg)
-  ErrorStatistics rte_percent;          ///< statistics of trans_percent
-  ErrorStatistics rre_deg;              ///< statistics of rot_deg
-  ErrorStatistics trans_stats_m;        ///< statistics of trans_m
+  double distance_m = 0.0;            ///< nominal d (m)
+  std::vector<IndexPair> pairs;       ///< pairs evaluated (empty if fewer than min_pairs)
+  std::vector<double> trans_m;        ///< ‖t(E)‖ per pair (m), E = (T_gt,i⁻¹ T_gt,j)⁻¹ (T_est,i⁻¹ T_est,j)
+  std::vector<double> trans_percent;  ///< RTE: ‖t(E)‖ / d · 100 (nominal d) per pair (%)
+  std::vector<double> rot_deg;        ///< RRE: angle(R_E) per pair (deg)
+  ErrorStatistics rte_percent;        ///< statistics of trans_percent
+  ErrorStatistics rre_deg;            ///< statistics of rot_deg
+  ErrorStatistics trans_stats_m;      ///< statistics of trans_m
 };
 
 /// Relative errors of associated (paired, same length) poses. Pairs come from the truth path. The

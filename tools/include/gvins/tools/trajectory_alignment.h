@@ -3,10 +3,9 @@
 /// Umeyama (IEEE TPAMI 13(4), 1991) on positions only, as evo (core/geometry.py umeyama_alignment) and
 /// rpg_trajectory_evaluation (align_utils.py) do; orientations play no part in the fit.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "gvins/common/io/tum_trajectory.h"
 

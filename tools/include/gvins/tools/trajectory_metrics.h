@@ -30,13 +30,13 @@ struct EvalResult {
   std::size_t n_est = 0;      ///< estimate poses read
   std::size_t n_matched = 0;  ///< associated pairs
   AlignmentMode alignment = AlignmentMode::kNone;
-  Sim3Transform transform;    ///< alignment applied to the estimate for the absolute errors
-  ErrorStatistics ate_m;      ///< ATE: translation error after alignment (m)
-  ErrorStatistics are_deg;    ///< ARE: rotation error angle after alignment (deg)
-  AttitudeAxisErrors attitude;                   ///< per-axis attitude errors after alignment (deg)
-  PositionComponentErrors position_unaligned;    ///< horizontal / vertical errors, no alignment (m)
-  std::vector<RelativeErrorAtDistance> relative; ///< RTE / RRE per distance
-  OutageReport outages;                          ///< drift per outage (no alignment)
+  Sim3Transform transform;                        ///< alignment applied to the estimate for the absolute errors
+  ErrorStatistics ate_m;                          ///< ATE: translation error after alignment (m)
+  ErrorStatistics are_deg;                        ///< ARE: rotation error angle after alignment (deg)
+  AttitudeAxisErrors attitude;                    ///< per-axis attitude errors after alignment (deg)
+  PositionComponentErrors position_unaligned;     ///< horizontal / vertical errors, no alignment (m)
+  std::vector<RelativeErrorAtDistance> relative;  ///< RTE / RRE per distance
+  OutageReport outages;                           ///< drift per outage (no alignment)
 };
 
 /// Evaluates `est` against `truth` (both with strictly increasing time). Throws InputError if fewer than

@@ -5,12 +5,11 @@
 /// (github.com/MichaelGrupp/evo, tools/file_interface.py): its reader splits on single spaces and rejects
 /// double or trailing spaces, so the writer emits exactly 8 single-space separated fields.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <iosfwd>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "gvins/common/gps_time.h"
 
@@ -18,9 +17,9 @@ namespace gvins {
 
 /// One pose of a trajectory: T_w_b at time t.
 struct StampedPose {
-  TimeNs t = 0;                                             ///< GPS time (ns)
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();              ///< p_w_b (m), body origin in w
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();    ///< R_w_b, unit Hamilton quaternion
+  TimeNs t = 0;                                           ///< GPS time (ns)
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();            ///< p_w_b (m), body origin in w
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< R_w_b, unit Hamilton quaternion
 };
 
 /// Number formatting of the writer.
@@ -51,7 +50,7 @@ void writeTumTrajectory(std::ostream& out, const std::vector<StampedPose>& poses
                         const TumWriteFormat& format = {});
 
 /// Writes poses to a file (see the stream overload). Throws InputError if the file cannot be written.
-void writeTumTrajectory(const std::string& path, const std::vector<StampedPose>& poses,
-                        const std::string& header = "", const TumWriteFormat& format = {});
+void writeTumTrajectory(const std::string& path, const std::vector<StampedPose>& poses, const std::string& header = "",
+                        const TumWriteFormat& format = {});
 
 }  // namespace gvins
