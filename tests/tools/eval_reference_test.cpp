@@ -125,6 +125,7 @@ struct RefResult {
   RefStats ate, are;
   std::vector<RefRelative> rel;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> evo_pairs;  // evo --all_pairs form
+  std::vector<RefRelative> evo_consecutive;                                 // evo default RPE
 };
 
 RefResult reference(const std::vector<StampedPose>& gt_all, const std::vector<StampedPose>& est_all, AlignmentMode mode,
@@ -146,10 +147,12 @@ RefResult reference(const std::vector<StampedPose>& gt_all, const std::vector<St
   if (mode == AlignmentMode::kSe3 || mode == AlignmentMode::kSim3)
     refAlign(x, y, mode == AlignmentMode::kSim3, R, t, c);
   std::vector<double> ate, are;
+  std::vector<Eigen::Vector3d> aligned;
   for (std::size_t k = 0; k < G.size(); ++k) {
     Eigen::Matrix4d Pk = P[k];
     Pk.topRightCorner<3, 1>() *= c;
     const Eigen::Matrix4d Pa = homogeneous(R, t) * Pk;
+    aligned.push_back(Pa.topRightCorner<3, 1>());
     const Eigen::Matrix4d E = Pa.inverse() * G[k];  // evo APE: E = P⁻¹ Q
     ate.push_back((Pa.topRightCorner<3, 1>() - G[k].topRightCorner<3, 1>()).norm());
     are.push_back(refAngle(E.topLeftCorner<3, 3>()) * kRadToDeg);
@@ -200,6 +203,31 @@ RefResult reference(const std::vector<StampedPose>& gt_all, const std::vector<St
     rel.rre = refStats(rre);
     r.rel.push_back(rel);
     r.evo_pairs.push_back(evo);
+    // evo default -u m: ids where the path along the aligned estimate since the last id reaches d.
+    RefRelative cons;
+    std::vector<std::size_t> ids;
+    double path = 0.0;
+    for (std::size_t k = 0; k < aligned.size(); ++k) {
+      if (k > 0) path += (aligned[k] - aligned[k - 1]).norm();
+      if (path >= d) {
+        ids.push_back(k);
+        path = 0.0;
+      }
+    }
+    std::vector<double> crte, crre;
+    for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
+      cons.pairs.emplace_back(ids[k], ids[k + 1]);
+      Eigen::Matrix4d Pi = P[ids[k]], Pj = P[ids[k + 1]];
+      Pi.topRightCorner<3, 1>() *= c;
+      Pj.topRightCorner<3, 1>() *= c;
+      const Eigen::Matrix4d E = (G[ids[k]].inverse() * G[ids[k + 1]]).inverse() *
+                                ((homogeneous(R, t) * Pi).inverse() * (homogeneous(R, t) * Pj));
+      crte.push_back(E.topRightCorner<3, 1>().norm() / d * 100.0);
+      crre.push_back(refAngle(E.topLeftCorner<3, 3>()) * kRadToDeg);
+    }
+    cons.rte = refStats(crte);
+    cons.rre = refStats(crre);
+    r.evo_consecutive.push_back(cons);
   }
   return r;
 }
@@ -273,6 +301,14 @@ void compareAll(const EvalResult& got, const RefResult& ref, double& worst) {
     ASSERT_EQ(ref.evo_pairs[k].size(), got.relative[k].pairs.size());
     cmp(got.relative[k].rte_percent, ref.rel[k].rte);
     cmp(got.relative[k].rre_deg, ref.rel[k].rre);
+    const RelativeErrorAtDistance& c = got.relative_evo_consecutive.at(k);
+    ASSERT_EQ(c.pairs.size(), ref.evo_consecutive[k].pairs.size());
+    for (std::size_t p = 0; p < c.pairs.size(); ++p) {
+      ASSERT_EQ(c.pairs[p].i, ref.evo_consecutive[k].pairs[p].first);
+      ASSERT_EQ(c.pairs[p].j, ref.evo_consecutive[k].pairs[p].second);
+    }
+    cmp(c.rte_percent, ref.evo_consecutive[k].rte);
+    cmp(c.rre_deg, ref.evo_consecutive[k].rre);
   }
 }
 
@@ -288,6 +324,7 @@ TEST(EvalReference, AgreesWithIndependentImplementationOnRandomTrajectories) {
       EvalOptions opt;
       opt.alignment = mode;
       opt.relative.distances_m = distances;
+      opt.evo_consecutive = true;
       const EvalResult got = evaluateTrajectories(truth, est, opt);
       const RefResult ref = reference(truth, est, mode, distances);
       ASSERT_GT(ref.rel[2].pairs.size(), 50u);

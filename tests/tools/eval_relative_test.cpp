@@ -158,6 +158,22 @@ TEST(EvalRelative, GapDoesNotShiftPairs) {
   EXPECT_GT(worst, 5.0) << worst;
 }
 
+TEST(EvalRelative, EvoConsecutivePairsResetThePathAtEachId) {
+  // Steps of 1 m with a stationary pose: path 0,1,2,2,3,4,5,6,7 at k = 0..8; d = 2.5.
+  std::vector<StampedPose> poses;
+  const double x[] = {0, 1, 2, 2, 3, 4, 5, 6, 7};
+  for (double v : x) {
+    StampedPose p;
+    p.p = Eigen::Vector3d(v, 0, 0);
+    poses.push_back(p);
+  }
+  // Accumulated since the last id: k=4 reaches 3 >= 2.5 -> id 4; then k=7 reaches 3 -> id 7.
+  const std::vector<IndexPair> expected = {{4, 7}};
+  EXPECT_EQ(evoConsecutivePairs(poses, 2.5), expected);
+  const std::vector<IndexPair> unit = {{1, 2}, {2, 4}, {4, 5}, {5, 6}, {6, 7}, {7, 8}};
+  EXPECT_EQ(evoConsecutivePairs(poses, 1.0), unit);
+}
+
 TEST(EvalRelative, TooFewPairsGiveEmptyResult) {
   const auto truth = circle(400);
   RelativeErrorOptions opt;

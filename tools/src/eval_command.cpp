@@ -33,8 +33,10 @@ const char* const kUsage =
     "                        or unique (rpg: greedy one-to-one, |dt| < max-dt)\n"
     "  --distances LIST      comma-separated sub-trajectory lengths in m for RTE/RRE (default 50,100,150,200)\n"
     "  --outages FILE        outage intervals, one 'start_sow duration_s' per line, for the drift report\n"
-    "  --outage START:LEN    one outage interval (SOW s : s); may be repeated\n"
+    "  --outage START:LEN    outage interval(s) (SOW s : s), comma-separated list; may be repeated\n"
     "  --week N              GPS week of the first record of every file (default 0)\n"
+    "  --evo-rpe             also report evo's default RPE (consecutive pairs along the estimate path,\n"
+    "                        what evo < 1.22 gives without --all_pairs --pairs_from_reference)\n"
     "  --json                machine-readable JSON instead of the table\n"
     "  --help                this text\n"
     "\n"
@@ -93,6 +95,10 @@ EvalArgs parseArgs(const Args& args) {
       a.json = true;
       continue;
     }
+    if (opt == "--evo-rpe") {
+      a.options.evo_consecutive = true;
+      continue;
+    }
     if (k + 1 >= args.size())
       throw InputError(opt + ": " + (opt.rfind("--", 0) == 0 ? "missing value" : "unknown option"));
     const std::string& value = args[++k];
@@ -119,9 +125,14 @@ EvalArgs parseArgs(const Args& args) {
     } else if (opt == "--outages") {
       a.outage_file = value;
     } else if (opt == "--outage") {
-      const std::size_t colon = value.find(':');
-      if (colon == std::string::npos) throw InputError(opt + ": expected START:LEN, got '" + value + "'");
-      a.outage_args.emplace_back(parseNumber(value.substr(0, colon), opt), parseNumber(value.substr(colon + 1), opt));
+      // START:LEN[,START:LEN...]
+      std::stringstream ss(value);
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        const std::size_t colon = item.find(':');
+        if (colon == std::string::npos) throw InputError(opt + ": expected START:LEN, got '" + item + "'");
+        a.outage_args.emplace_back(parseNumber(item.substr(0, colon), opt), parseNumber(item.substr(colon + 1), opt));
+      }
     } else if (opt == "--week") {
       const double w = parseNumber(value, opt);
       if (w < 0.0 || w != std::floor(w)) throw InputError(opt + ": must be a non-negative integer");

@@ -30,6 +30,33 @@ void appendRow(std::string& s, const char* label, const ErrorStatistics& st) {
   s += buf;
 }
 
+void appendRelativeRows(std::string& s, const std::vector<RelativeErrorAtDistance>& rels, const char* tag) {
+  for (const RelativeErrorAtDistance& rel : rels) {
+    char label[64];
+    std::snprintf(label, sizeof(label), "RTE%s %g m (%%)", tag, rel.distance_m);
+    appendRow(s, label, rel.rte_percent);
+    std::snprintf(label, sizeof(label), "RRE%s %g m (deg)", tag, rel.distance_m);
+    appendRow(s, label, rel.rre_deg);
+  }
+}
+
+void appendRelativeJson(std::string& s, const std::vector<RelativeErrorAtDistance>& rels) {
+  s += "[";
+  for (std::size_t k = 0; k < rels.size(); ++k) {
+    const RelativeErrorAtDistance& rel = rels[k];
+    if (k > 0) s += ",";
+    s += "{\"distance_m\":" + num(rel.distance_m) + ",\"pairs\":" + std::to_string(rel.pairs.size()) +
+         ",\"rte_percent\":";
+    appendStats(s, rel.rte_percent);
+    s += ",\"rre_deg\":";
+    appendStats(s, rel.rre_deg);
+    s += ",\"trans_m\":";
+    appendStats(s, rel.trans_stats_m);
+    s += "}";
+  }
+  s += "]";
+}
+
 }  // namespace
 
 std::string formatEvalTable(const EvalResult& r) {
@@ -50,12 +77,10 @@ std::string formatEvalTable(const EvalResult& r) {
   appendRow(s, "yaw error (deg)", r.attitude.yaw);
   appendRow(s, "horiz. unaligned (m)", r.position_unaligned.horizontal);
   appendRow(s, "vert. unaligned (m)", r.position_unaligned.vertical);
-  for (const RelativeErrorAtDistance& rel : r.relative) {
-    char label[64];
-    std::snprintf(label, sizeof(label), "RTE %g m (%%)", rel.distance_m);
-    appendRow(s, label, rel.rte_percent);
-    std::snprintf(label, sizeof(label), "RRE %g m (deg)", rel.distance_m);
-    appendRow(s, label, rel.rre_deg);
+  appendRelativeRows(s, r.relative, "");
+  if (!r.relative_evo_consecutive.empty()) {
+    s += "\nevo default RPE (consecutive pairs along the estimate path, each >= d; % of nominal d)\n";
+    appendRelativeRows(s, r.relative_evo_consecutive, " evo");
   }
   if (!r.outages.outages.empty()) {
     s += "\noutage drift (no alignment)\n";
@@ -101,20 +126,11 @@ std::string formatEvalJson(const EvalResult& r) {
   appendStats(s, r.position_unaligned.horizontal);
   s += ",\"vertical\":";
   appendStats(s, r.position_unaligned.vertical);
-  s += "},\"relative\":[";
-  for (std::size_t k = 0; k < r.relative.size(); ++k) {
-    const RelativeErrorAtDistance& rel = r.relative[k];
-    if (k > 0) s += ",";
-    s += "{\"distance_m\":" + num(rel.distance_m) + ",\"pairs\":" + std::to_string(rel.pairs.size()) +
-         ",\"rte_percent\":";
-    appendStats(s, rel.rte_percent);
-    s += ",\"rre_deg\":";
-    appendStats(s, rel.rre_deg);
-    s += ",\"trans_m\":";
-    appendStats(s, rel.trans_stats_m);
-    s += "}";
-  }
-  s += "],\"outages\":{\"rms_max_horizontal_m\":" + num(r.outages.rms_max_horizontal_m) + ",\"intervals\":[";
+  s += "},\"relative\":";
+  appendRelativeJson(s, r.relative);
+  s += ",\"relative_evo_consecutive\":";
+  appendRelativeJson(s, r.relative_evo_consecutive);
+  s += ",\"outages\":{\"rms_max_horizontal_m\":" + num(r.outages.rms_max_horizontal_m) + ",\"intervals\":[";
   for (std::size_t k = 0; k < r.outages.outages.size(); ++k) {
     const OutageDrift& d = r.outages.outages[k];
     if (k > 0) s += ",";

@@ -93,6 +93,60 @@ Eigen::Isometry3d toIsometry(const StampedPose& p) {
 
 }  // namespace
 
+RelativeErrorAtDistance relativeErrorsOfPairs(const std::vector<StampedPose>& truth,
+                                              const std::vector<StampedPose>& est, double scale, double d,
+                                              std::vector<IndexPair> pairs) {
+  GVINS_ASSERT(truth.size() == est.size(), "relative errors need associated (paired) trajectories");
+  RelativeErrorAtDistance r;
+  r.distance_m = d;
+  for (const IndexPair& pr : pairs) {
+    GVINS_ASSERT(pr.i <= pr.j && pr.j < truth.size(), "pair index out of range");
+    const Eigen::Isometry3d dT_gt = toIsometry(truth[pr.i]).inverse() * toIsometry(truth[pr.j]);
+    Eigen::Isometry3d dT_est = toIsometry(est[pr.i]).inverse() * toIsometry(est[pr.j]);
+    dT_est.translation() *= scale;
+    const Eigen::Isometry3d E = dT_gt.inverse() * dT_est;
+    const double t_err = E.translation().norm();
+    const Eigen::Quaterniond qE(E.linear());
+    const double angle = 2.0 * std::atan2(qE.vec().norm(), std::fabs(qE.w()));
+    r.trans_m.push_back(t_err);
+    r.trans_percent.push_back(t_err / d * 100.0);
+    r.rot_deg.push_back(angle * kRadToDeg);
+  }
+  r.pairs = std::move(pairs);
+  r.rte_percent = computeStatistics(r.trans_percent);
+  r.rre_deg = computeStatistics(r.rot_deg);
+  r.trans_stats_m = computeStatistics(r.trans_m);
+  return r;
+}
+
+std::vector<IndexPair> evoConsecutivePairs(const std::vector<StampedPose>& poses, double d) {
+  std::vector<std::size_t> ids;
+  double path = 0.0;
+  for (std::size_t k = 1; k < poses.size(); ++k) {
+    path += (poses[k].p - poses[k - 1].p).norm();
+    if (path >= d) {
+      ids.push_back(k);
+      path = 0.0;
+    }
+  }
+  std::vector<IndexPair> pairs;
+  for (std::size_t k = 1; k < ids.size(); ++k) pairs.push_back({ids[k - 1], ids[k]});
+  return pairs;
+}
+
+std::vector<RelativeErrorAtDistance> relativeErrorsEvoConsecutive(const std::vector<StampedPose>& truth,
+                                                                  const std::vector<StampedPose>& est, double scale,
+                                                                  const std::vector<double>& distances_m) {
+  std::vector<StampedPose> scaled = est;
+  for (StampedPose& p : scaled) p.p *= scale;
+  std::vector<RelativeErrorAtDistance> results;
+  for (double d : distances_m) {
+    if (!(d > 0.0) || !std::isfinite(d)) throw InputError("--distances: distances must be positive");
+    results.push_back(relativeErrorsOfPairs(truth, est, scale, d, evoConsecutivePairs(scaled, d)));
+  }
+  return results;
+}
+
 std::vector<RelativeErrorAtDistance> relativeErrors(const std::vector<StampedPose>& truth,
                                                     const std::vector<StampedPose>& est, double scale,
                                                     const RelativeErrorOptions& options) {
@@ -102,27 +156,9 @@ std::vector<RelativeErrorAtDistance> relativeErrors(const std::vector<StampedPos
   std::vector<RelativeErrorAtDistance> results;
   for (double d : options.distances_m) {
     if (!(d > 0.0) || !std::isfinite(d)) throw InputError("--distances: distances must be positive");
-    RelativeErrorAtDistance r;
-    r.distance_m = d;
     std::vector<IndexPair> pairs = findDistancePairs(D, d, options.max_diff_ratio * d);
     if (pairs.size() < options.min_pairs) pairs.clear();
-    for (const IndexPair& pr : pairs) {
-      const Eigen::Isometry3d dT_gt = toIsometry(truth[pr.i]).inverse() * toIsometry(truth[pr.j]);
-      Eigen::Isometry3d dT_est = toIsometry(est[pr.i]).inverse() * toIsometry(est[pr.j]);
-      dT_est.translation() *= scale;
-      const Eigen::Isometry3d E = dT_gt.inverse() * dT_est;
-      const double t_err = E.translation().norm();
-      const Eigen::Quaterniond qE(E.linear());
-      const double angle = 2.0 * std::atan2(qE.vec().norm(), std::fabs(qE.w()));
-      r.trans_m.push_back(t_err);
-      r.trans_percent.push_back(t_err / d * 100.0);
-      r.rot_deg.push_back(angle * kRadToDeg);
-    }
-    r.pairs = std::move(pairs);
-    r.rte_percent = computeStatistics(r.trans_percent);
-    r.rre_deg = computeStatistics(r.rot_deg);
-    r.trans_stats_m = computeStatistics(r.trans_m);
-    results.push_back(std::move(r));
+    results.push_back(relativeErrorsOfPairs(truth, est, scale, d, std::move(pairs)));
   }
   return results;
 }

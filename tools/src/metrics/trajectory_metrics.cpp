@@ -29,6 +29,9 @@ EvalResult evaluateTrajectories(const std::vector<StampedPose>& truth, const std
   r.position_unaligned = positionComponentErrors(gt, es);
   // Relative errors use the unaligned estimate; only the sim3 scale enters (rpg compute_relative_error).
   r.relative = relativeErrors(gt, es, r.transform.scale, options.relative);
+  if (options.evo_consecutive) {
+    r.relative_evo_consecutive = relativeErrorsEvoConsecutive(gt, es, r.transform.scale, options.relative.distances_m);
+  }
   r.outages = outageDrift(gt, es, options.outages);
   return r;
 }

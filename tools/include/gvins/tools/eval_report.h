@@ -16,6 +16,7 @@ std::string formatEvalTable(const EvalResult& result);
 ///  "ate_m":STATS,"are_deg":STATS,"attitude_deg":{"roll":STATS,"pitch":STATS,"yaw":STATS},
 ///  "position_unaligned_m":{"horizontal":STATS,"vertical":STATS},
 ///  "relative":[{"distance_m","pairs","rte_percent":STATS,"rre_deg":STATS,"trans_m":STATS}, ...],
+///  "relative_evo_consecutive":[same layout; empty unless EvalOptions::evo_consecutive],
 ///  "outages":{"rms_max_horizontal_m","intervals":[{"start_s","duration_s","n","max_horizontal_m",
 ///  "t_max_s","final_horizontal_m"}, ...]}}
 /// with STATS = {"n","rmse","mean","median","std","min","max","sse"}; times are SOW (s).

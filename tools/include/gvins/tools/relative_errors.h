@@ -54,6 +54,24 @@ struct RelativeErrorAtDistance {
   ErrorStatistics trans_stats_m;      ///< statistics of trans_m
 };
 
+/// evo's default RPE pairs for `-d d -u m` without --all_pairs (filters.filter_pairs_by_path): walking along
+/// `poses`, an id is emitted each time the path accumulated since the previous id reaches >= d; pairs are
+/// consecutive ids (id_k, id_{k+1}). The first segment [0, id_0] is never evaluated and pairs span >= d.
+/// evo measures this path on the (aligned) estimate; pass the estimate's poses.
+std::vector<IndexPair> evoConsecutivePairs(const std::vector<StampedPose>& poses, double d);
+
+/// Relative errors of the given pairs at nominal distance d (see RelativeErrorAtDistance; no min_pairs rule).
+RelativeErrorAtDistance relativeErrorsOfPairs(const std::vector<StampedPose>& truth,
+                                              const std::vector<StampedPose>& est, double scale, double d,
+                                              std::vector<IndexPair> pairs);
+
+/// evo's default (consecutive, estimate path) RPE, as an IC-GVINS-era evo (< v1.22, no --pairs_from_reference)
+/// computes it, for comparison with published tables: pairs from evoConsecutivePairs on the estimate with
+/// its positions scaled by `scale`, errors as relativeErrorsOfPairs. One result per distance.
+std::vector<RelativeErrorAtDistance> relativeErrorsEvoConsecutive(const std::vector<StampedPose>& truth,
+                                                                  const std::vector<StampedPose>& est, double scale,
+                                                                  const std::vector<double>& distances_m);
+
 /// Relative errors of associated (paired, same length) poses. Pairs come from the truth path. The
 /// estimate's relative translation is multiplied by `scale` (the sim3 alignment scale; 1 otherwise) — no
 /// other part of the alignment affects relative errors. One result per options.distances_m entry.

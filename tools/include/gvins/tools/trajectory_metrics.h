@@ -22,6 +22,7 @@ struct EvalOptions {
   AlignmentMode alignment = AlignmentMode::kNone;  ///< default: GNSS-fused output lives in the truth frame
   RelativeErrorOptions relative;
   std::vector<OutageInterval> outages;  ///< outage intervals for the drift report (may be empty)
+  bool evo_consecutive = false;         ///< also compute evo's default consecutive RPE (estimate path)
 };
 
 /// Results of evaluateTrajectories.
@@ -36,7 +37,9 @@ struct EvalResult {
   AttitudeAxisErrors attitude;                    ///< per-axis attitude errors after alignment (deg)
   PositionComponentErrors position_unaligned;     ///< horizontal / vertical errors, no alignment (m)
   std::vector<RelativeErrorAtDistance> relative;  ///< RTE / RRE per distance
-  OutageReport outages;                           ///< drift per outage (no alignment)
+  /// evo default consecutive RPE per distance (only with EvalOptions::evo_consecutive)
+  std::vector<RelativeErrorAtDistance> relative_evo_consecutive;
+  OutageReport outages;  ///< drift per outage (no alignment)
 };
 
 /// Evaluates `est` against `truth` (both with strictly increasing time). Throws InputError if fewer than
