@@ -127,7 +127,7 @@ TEST(EvalCommand, ShippedExampleTable) {
 
 TEST(EvalCommand, JsonParsesBackToTheSameNumbers) {
   const RunResult r = run({"--truth", dataFile("truth.txt"), "--est", dataFile("estimate.txt"), "--align", "sim3",
-                           "--json", "--outage", "357100:20", "--distances", "50,100"});
+                           "--json", "--outage", "357100:20", "--distances", "50,100", "--evo-rpe"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   const FlatJson j(r.out);
   ASSERT_TRUE(j.ok()) << r.out;
@@ -138,6 +138,7 @@ TEST(EvalCommand, JsonParsesBackToTheSameNumbers) {
   opt.alignment = AlignmentMode::kSim3;
   opt.relative.distances_m = {50.0, 100.0};
   opt.outages = {{fromWeekSow(0, 357100.0), secondsToNs(20.0)}};
+  opt.evo_consecutive = true;
   const EvalResult e = evaluateTrajectories(truth, est, opt);
   EXPECT_EQ(j.strings.at("alignment.mode"), "sim3");
   EXPECT_EQ(j.numbers.at("n_matched"), static_cast<double>(e.n_matched));
@@ -157,6 +158,8 @@ TEST(EvalCommand, JsonParsesBackToTheSameNumbers) {
   EXPECT_EQ(j.numbers.at("outages.intervals[0].max_horizontal_m"), e.outages.outages[0].max_horizontal_m);
   EXPECT_EQ(j.numbers.at("outages.intervals[0].start_s"), 357100.0);
   EXPECT_EQ(j.numbers.at("outages.rms_max_horizontal_m"), e.outages.rms_max_horizontal_m);
+  EXPECT_EQ(j.numbers.at("relative_evo_consecutive[1].rte_percent.rmse"),
+            e.relative_evo_consecutive[1].rte_percent.rmse);
   EXPECT_GT(e.relative[0].pairs.size(), 100u);
 }
 
