@@ -1,0 +1,47 @@
+#pragma once
+/// IMU error files, `imu_err.txt` (estimator output) and `truth_imu_err.txt` (simulator truth), DESIGN §4:
+///   SOW (s), gyro bias xyz (deg/h), accel bias xyz (mGal) [, gyro scale factor xyz, accel scale factor xyz
+///   (ppm)]   — 7 or 13 columns (the KF-GINS layout), the same on every line. Body FRD.
+///
+/// Reading policy (errors throw InputError "file:line: field: message"; warnings go to the ReadReport):
+/// - error: malformed number, NaN/Inf, column count not 7/13 or changing within the file, SOW outside
+///   [0, 604800), time going backwards, the same timestamp twice with different values;
+/// - warning + skip: a line identical to the previous one (read_warning::kDuplicateLine).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gvins/common/gps_time.h"
+#include "gvins/common/io/gnss_file.h"
+#include "gvins/common/io/read_result.h"
+#include "gvins/common/nav_state.h"
+
+namespace gvins {
+
+/// 1 deg/h in rad/s.
+inline constexpr double kDegPerHourToRadPerSecond = 3.14159265358979323846 / 180.0 / 3600.0;
+/// 1 mGal in m/s^2.
+inline constexpr double kMilliGalToMeterPerSecond2 = 1e-5;
+/// 1 ppm as a ratio.
+inline constexpr double kPpm = 1e-6;
+
+/// IMU errors at one time (SI).
+struct ImuErrorRecord {
+  TimeNs t = 0;
+  ImuBias bias;                              ///< gyro rad/s, accel m/s^2
+  std::optional<Eigen::Vector3d> gyro_scale;   ///< scale-factor error (ratio, 1e-6 = 1 ppm)
+  std::optional<Eigen::Vector3d> accel_scale;  ///< scale-factor error (ratio)
+};
+
+/// Reads an IMU error file (deg/h, mGal, ppm converted to SI). Throws InputError (see the policy above).
+ReadResult<ImuErrorRecord> readImuErrorFile(const std::string& path, const TimeReadOptions& options = {});
+
+/// Writes records with a `#` header: SOW with 9 decimals, values with 17 significant digits in deg/h, mGal,
+/// ppm. 13 columns if every record has both scale factors, 7 if none has; a mix throws InputError, as does an
+/// I/O failure.
+void writeImuErrorFile(const std::string& path, const std::vector<ImuErrorRecord>& records);
+
+}  // namespace gvins

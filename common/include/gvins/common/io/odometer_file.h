@@ -1,0 +1,27 @@
+#pragma once
+/// `odometer.txt` (DESIGN §4): one sample per line,
+///   SOW (s), forward speed (m/s) [, per-wheel speeds (m/s) ...]   — 2 or more columns, the same on every line.
+/// Used when the odometer is not in imu.txt column 8. A negative speed is valid (reversing).
+///
+/// Reading policy (errors throw InputError "file:line: field: message"; warnings go to the ReadReport):
+/// - error: malformed number, NaN/Inf, fewer than 2 columns or a count changing within the file, SOW outside
+///   [0, 604800), time going backwards, the same timestamp twice with different values;
+/// - warning + skip: a line identical to the previous one (read_warning::kDuplicateLine).
+
+#include <string>
+#include <vector>
+
+#include "gvins/common/io/gnss_file.h"
+#include "gvins/common/io/read_result.h"
+#include "gvins/common/measurements.h"
+
+namespace gvins {
+
+/// Reads an odometer.txt file. Throws InputError (see the policy above).
+ReadResult<OdometerSample> readOdometerFile(const std::string& path, const TimeReadOptions& options = {});
+
+/// Writes samples as odometer.txt with a `#` header (SOW with 9 decimals, speeds with 17 significant digits).
+/// Every sample must have the same number of wheel speeds (else InputError); I/O failure throws InputError.
+void writeOdometerFile(const std::string& path, const std::vector<OdometerSample>& samples);
+
+}  // namespace gvins

@@ -1,0 +1,143 @@
+#include "text_table.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdarg>
+#include <cstring>
+
+#include "gvins/common/error.h"
+
+namespace gvins::io_detail {
+
+namespace {
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+}  // namespace
+
+TextTableReader::TextTableReader(const std::string& path) : in_(path), path_(path) {
+  if (!in_) throw InputError(path, 0, "", std::string("cannot open for reading: ") + std::strerror(errno));
+}
+
+bool TextTableReader::next() {
+  while (std::getline(in_, buffer_)) {
+    ++line_;
+    fields_.clear();
+    std::string_view s(buffer_);
+    const std::size_t hash = s.find('#');
+    if (hash != std::string_view::npos) s = s.substr(0, hash);
+    std::size_t i = 0;
+    while (i < s.size()) {
+      while (i < s.size() && isSpace(s[i])) ++i;
+      const std::size_t start = i;
+      while (i < s.size() && !isSpace(s[i])) ++i;
+      if (i > start) fields_.push_back(s.substr(start, i - start));
+    }
+    if (!fields_.empty()) return true;
+  }
+  if (in_.bad()) throw InputError(path_, line_, "", "read error");
+  return false;
+}
+
+void TextTableReader::requireColumns(std::initializer_list<std::size_t> allowed, const char* what) const {
+  for (std::size_t n : allowed) {
+    if (columns() == n) return;
+  }
+  fail("columns", std::string("expected ") + what + " columns, got " + std::to_string(columns()));
+}
+
+double TextTableReader::number(std::size_t i, const char* name) const {
+  std::string_view s = fields_[i];
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) {
+    fail(name, "not a number: '" + std::string(fields_[i]) + "'");
+  }
+  if (!std::isfinite(v)) fail(name, "must be finite, got '" + std::string(fields_[i]) + "'");
+  return v;
+}
+
+double TextTableReader::sow() const {
+  const double s = number(0, "sow");
+  if (s < 0.0 || s >= static_cast<double>(kSecondsPerWeek)) {
+    fail("sow", "seconds of week out of range [0, 604800), got " + std::string(fields_[0]));
+  }
+  return s;
+}
+
+void TextTableReader::fail(std::string_view field, const std::string& message) const {
+  throw InputError(path_, line_, std::string(field), message);
+}
+
+std::string TextTableReader::location(std::string_view field, const std::string& message) const {
+  return InputError(path_, line_, std::string(field), message).what();
+}
+
+bool TimeOrderCheck::accept(const TextTableReader& reader, TimeNs t, const std::vector<double>& values,
+                            const std::string& text_key, ReadReport& report) {
+  if (has_last_) {
+    if (t < last_t_) {
+      reader.fail("sow", "time goes backwards: " + std::string(reader.field(0)) + " after line " +
+                             std::to_string(last_line_) + " (" + formatSow(last_t_) + ")");
+    }
+    if (t == last_t_) {
+      if (values == last_values_ && text_key == last_text_) {
+        report.warn(read_warning::kDuplicateLine,
+                    reader.location("", "duplicate of line " + std::to_string(last_line_) + ", skipped"));
+        return false;
+      }
+      reader.fail("sow", "duplicate timestamp " + std::string(reader.field(0)) + " with different data (line " +
+                             std::to_string(last_line_) + ")");
+    }
+  }
+  has_last_ = true;
+  last_t_ = t;
+  last_line_ = reader.line();
+  last_values_ = values;
+  last_text_ = text_key;
+  return true;
+}
+
+std::string formatSow(TimeNs t) {
+  int64_t rem = t % kNsPerWeek;
+  if (rem < 0) rem += kNsPerWeek;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%lld.%09lld", static_cast<long long>(rem / kNsPerSecond),
+                static_cast<long long>(rem % kNsPerSecond));
+  return buf;
+}
+
+TextFileWriter::TextFileWriter(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "w")) {
+  if (file_ == nullptr) {
+    throw InputError(path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno));
+  }
+}
+
+TextFileWriter::~TextFileWriter() {
+  // A destructor must not throw: an unclosed writer (exception in flight) just releases the file.
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void TextFileWriter::write(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
+    throw InputError(path_, 0, "", std::string("write failed: ") + std::strerror(errno));
+  }
+}
+
+void TextFileWriter::printf(const char* format, ...) {
+  std::va_list args;
+  va_start(args, format);
+  const int n = std::vfprintf(file_, format, args);
+  va_end(args);
+  if (n < 0) throw InputError(path_, 0, "", std::string("write failed: ") + std::strerror(errno));
+}
+
+void TextFileWriter::close() {
+  if (file_ == nullptr) return;
+  const bool failed = std::ferror(file_) != 0;
+  const int rc = std::fclose(file_);
+  file_ = nullptr;
+  if (failed || rc != 0) throw InputError(path_, 0, "", std::string("write failed: ") + std::strerror(errno));
+}
+
+}  // namespace gvins::io_detail
