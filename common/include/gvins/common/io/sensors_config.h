@@ -1,0 +1,89 @@
+#pragma once
+/// `sensors.yaml`: the calibration of a dataset (DESIGN §4) — IMU rate and the ASSUMED IMU noise (what the
+/// estimator is told, not necessarily what the sensor does), optional GPS week, camera intrinsics, distortion,
+/// resolution, extrinsic T_b_c and time offset td, GNSS antenna lever arm, odometer lever arm and mounting
+/// angles. Schema and units: doc/sensors_yaml.md. The struct holds SI values; the loader converts the
+/// datasheet units named in the keys (deg/√h, deg/h, mGal, hours, deg) once.
+///
+/// Loading is strict: unknown keys, missing required keys, wrong types, NaN/Inf and out-of-range values
+/// throw InputError naming the file, the line and the key path (e.g. "sensors.yaml:7: camera.fx: must be > 0").
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace gvins {
+
+/// Assumed IMU noise (SI). Defaults: the OB_GINS template values (MEMS grade: 0.24 deg/√h, 0.24 m/s/√h,
+/// 50 deg/h, 250 mGal, 1 h).
+struct ImuNoiseConfig {
+  double arw = 0.24 * 3.14159265358979323846 / 180.0 / 60.0;  ///< angular random walk (rad/√s)
+  double vrw = 0.24 / 60.0;                                   ///< velocity random walk (m/s/√s)
+  double gyro_bias_std = 50.0 * 3.14159265358979323846 / 180.0 / 3600.0;  ///< Gauss-Markov σ (rad/s)
+  double accel_bias_std = 250.0e-5;                           ///< Gauss-Markov σ (m/s^2)
+  double corr_time = 3600.0;                                  ///< bias correlation time (s)
+};
+
+/// IMU section.
+struct ImuConfig {
+  double rate_hz = 200.0;  ///< nominal sample rate (Hz)
+  ImuNoiseConfig noise;    ///< assumed noise
+};
+
+/// Pinhole camera with radial-tangential distortion (OpenCV model k1 k2 p1 p2 k3), pixel convention of DESIGN §3.
+struct CameraConfig {
+  int width = 0;     ///< image width (px)
+  int height = 0;    ///< image height (px)
+  double fx = 0.0;   ///< focal length x (px)
+  double fy = 0.0;   ///< focal length y (px)
+  double cx = 0.0;   ///< principal point x (px)
+  double cy = 0.0;   ///< principal point y (px)
+  double k1 = 0.0;   ///< radial distortion
+  double k2 = 0.0;   ///< radial distortion
+  double p1 = 0.0;   ///< tangential distortion
+  double p2 = 0.0;   ///< tangential distortion
+  double k3 = 0.0;   ///< radial distortion (optional in the file, 0 if absent)
+  Eigen::Quaterniond q_b_c = Eigen::Quaterniond::Identity();  ///< R_b_c (camera to body), unit
+  Eigen::Vector3d t_b_c = Eigen::Vector3d::Zero();            ///< camera centre in body FRD (m)
+  double td = 0.0;   ///< time offset (s): a frame stamped t_cam was exposed at IMU time t_cam + td
+};
+
+/// GNSS section.
+struct GnssConfig {
+  Eigen::Vector3d lever_arm_b = Eigen::Vector3d::Zero();  ///< antenna phase centre in body FRD (m)
+};
+
+/// Wheel-odometer section.
+struct OdometerConfig {
+  Eigen::Vector3d lever_arm_b = Eigen::Vector3d::Zero();  ///< wheel contact point / odometer origin in body FRD (m)
+  /// Mounting angles (rad): roll, pitch, yaw (ZYX, rotation.h) of R_v_b, body to vehicle frame (the i2Nav
+  /// "bodyangle" C_b^v); the odometer measures speed along the vehicle x axis.
+  Eigen::Vector3d rpy_v_b = Eigen::Vector3d::Zero();
+};
+
+/// The whole sensors.yaml.
+struct SensorsConfig {
+  ImuConfig imu;                          ///< required
+  std::optional<int> gps_week;            ///< GPS week of the data's first record; absent: unknown (0 used)
+  std::optional<CameraConfig> camera;     ///< absent: no camera
+  std::optional<GnssConfig> gnss;         ///< absent: no lever arm known (GNSS files may still exist)
+  std::optional<OdometerConfig> odometer; ///< absent: no odometer calibration
+
+  /// Throws InputError "source: key.path: message" for a value that is non-finite or out of range.
+  void validate(const std::string& source = "sensors.yaml") const;
+};
+
+/// Loads and validates a sensors.yaml file. Throws InputError (I/O, YAML syntax, keys, values).
+SensorsConfig loadSensorsConfig(const std::string& path);
+/// Parses YAML text; `source` names it in errors.
+SensorsConfig parseSensorsConfig(const std::string& yaml_text, const std::string& source = "sensors.yaml");
+
+/// The YAML text of a configuration (17 significant digits; values in datasheet units load back to ~1e-16
+/// relative, SI values that need no unit conversion bit-exactly).
+std::string sensorsConfigToYaml(const SensorsConfig& config);
+/// Writes sensorsConfigToYaml(config) to a file. Validates first; throws InputError on bad values or I/O failure.
+void writeSensorsConfig(const std::string& path, const SensorsConfig& config);
+
+}  // namespace gvins

@@ -1,0 +1,290 @@
+#include "gvins/common/io/sensors_config.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "gvins/common/error.h"
+#include "gvins/common/rotation.h"
+#include "text_table.h"
+
+namespace gvins {
+
+namespace {
+
+constexpr double kDegPerSqrtHour = kDegToRad / 60.0;    // deg/√h -> rad/√s
+constexpr double kMPerSPerSqrtHour = 1.0 / 60.0;        // m/s/√h -> m/s/√s
+constexpr double kDegPerHour = kDegToRad / 3600.0;      // deg/h -> rad/s
+constexpr double kMilliGal = 1e-5;                      // mGal -> m/s^2
+constexpr double kHour = 3600.0;                        // h -> s
+
+/// One YAML map being read: every accessor records its key; finish() rejects the keys nobody asked for.
+class YamlMap {
+ public:
+  YamlMap(const YAML::Node& node, std::string path, const std::string& source)
+      : node_(node), path_(std::move(path)), source_(source) {
+    if (!node_.IsMap()) fail(node_, "", "must be a map");
+  }
+
+  double number(const char* key) { return toNumber(required(key), key); }
+  int integer(const char* key) {
+    const YAML::Node n = required(key);
+    int v = 0;
+    if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) fail(n, key, "must be an integer");
+    return v;
+  }
+  /// True if an optional key is present (it then counts as known for finish()).
+  bool has(const char* key) {
+    used_.insert(key);
+    return static_cast<bool>(node_[key]);
+  }
+  /// A list of numbers with a length in [min_size, max_size].
+  std::vector<double> list(const char* key, std::size_t min_size, std::size_t max_size) {
+    const YAML::Node n = required(key);
+    if (!n.IsSequence() || n.size() < min_size || n.size() > max_size) {
+      fail(n, key, min_size == max_size ? "must be a list of " + std::to_string(min_size) + " numbers"
+                                        : "must be a list of " + std::to_string(min_size) + " to " +
+                                              std::to_string(max_size) + " numbers");
+    }
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n.size(); ++i) v.push_back(toNumber(n[i], key));
+    return v;
+  }
+  Eigen::Vector3d vec3(const char* key) {
+    const std::vector<double> v = list(key, 3, 3);
+    return {v[0], v[1], v[2]};
+  }
+  YamlMap section(const char* key) { return YamlMap(required(key), keyPath(key), source_); }
+
+  /// Rejects unknown keys.
+  void finish() const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (used_.count(k) == 0) fail(kv.first, k, "unknown key");
+    }
+  }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& message) const {
+    const int line = n.Mark().is_null() ? 0 : n.Mark().line + 1;
+    throw InputError(source_, line, keyPath(key), message);
+  }
+  std::string keyPath(const std::string& key) const {
+    if (key.empty()) return path_;
+    return path_.empty() ? key : path_ + "." + key;
+  }
+
+ private:
+  YAML::Node required(const char* key) {
+    used_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) fail(node_, key, "missing required key");
+    return n;
+  }
+  double toNumber(const YAML::Node& n, const char* key) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "must be a number");
+    if (!std::isfinite(v)) fail(n, key, "must be finite");
+    return v;
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  std::string source_;
+  std::set<std::string> used_;
+};
+
+void positive(double v, const std::string& source, const char* key) {
+  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(source, 0, key, "must be > 0, got " + std::to_string(v));
+}
+void nonNegative(double v, const std::string& source, const char* key) {
+  if (!(v >= 0.0) || !std::isfinite(v)) throw InputError(source, 0, key, "must be >= 0, got " + std::to_string(v));
+}
+void finiteVec(const Eigen::Vector3d& v, double max_abs, const std::string& source, const char* key) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(v[i]) || std::abs(v[i]) > max_abs) {
+      throw InputError(source, 0, key, "each component must be finite and within ±" + std::to_string(max_abs));
+    }
+  }
+}
+
+SensorsConfig parseRoot(const YAML::Node& root_node, const std::string& source) {
+  if (!root_node || root_node.IsNull()) throw InputError(source, 0, "", "empty file");
+  YamlMap root(root_node, "", source);
+  SensorsConfig c;
+  {
+    YamlMap imu = root.section("imu");
+    c.imu.rate_hz = imu.number("rate_hz");
+    YamlMap noise = imu.section("noise");
+    c.imu.noise.arw = noise.number("arw_deg_per_sqrt_hr") * kDegPerSqrtHour;
+    c.imu.noise.vrw = noise.number("vrw_m_per_s_per_sqrt_hr") * kMPerSPerSqrtHour;
+    c.imu.noise.gyro_bias_std = noise.number("gyro_bias_std_deg_per_hr") * kDegPerHour;
+    c.imu.noise.accel_bias_std = noise.number("accel_bias_std_mgal") * kMilliGal;
+    c.imu.noise.corr_time = noise.number("corr_time_hr") * kHour;
+    noise.finish();
+    imu.finish();
+  }
+  if (root.has("gps_week")) c.gps_week = root.integer("gps_week");
+  if (root.has("camera")) {
+    YamlMap cam = root.section("camera");
+    CameraConfig k;
+    k.width = cam.integer("width");
+    k.height = cam.integer("height");
+    k.fx = cam.number("fx");
+    k.fy = cam.number("fy");
+    k.cx = cam.number("cx");
+    k.cy = cam.number("cy");
+    const std::vector<double> d = cam.list("distortion", 4, 5);
+    k.k1 = d[0];
+    k.k2 = d[1];
+    k.p1 = d[2];
+    k.p2 = d[3];
+    k.k3 = d.size() == 5 ? d[4] : 0.0;
+    const std::vector<double> q = cam.list("q_b_c", 4, 4);
+    const Eigen::Quaterniond q_raw(q[3], q[0], q[1], q[2]);
+    // Hand-written quaternions carry few digits: accept them close to unit and normalize once here.
+    if (std::abs(q_raw.norm() - 1.0) > 1e-3) {
+      throw InputError(source, 0, "camera.q_b_c", "must be a unit quaternion (x, y, z, w), norm is " +
+                                                      std::to_string(q_raw.norm()));
+    }
+    k.q_b_c = q_raw.normalized();
+    k.t_b_c = cam.vec3("t_b_c");
+    k.td = cam.number("td");
+    cam.finish();
+    c.camera = k;
+  }
+  if (root.has("gnss")) {
+    YamlMap g = root.section("gnss");
+    c.gnss = GnssConfig{g.vec3("lever_arm")};
+    g.finish();
+  }
+  if (root.has("odometer")) {
+    YamlMap o = root.section("odometer");
+    OdometerConfig oc;
+    oc.lever_arm_b = o.vec3("lever_arm");
+    oc.rpy_v_b = o.vec3("mounting_angles_deg") * kDegToRad;
+    o.finish();
+    c.odometer = oc;
+  }
+  root.finish();
+  c.validate(source);
+  return c;
+}
+
+}  // namespace
+
+void SensorsConfig::validate(const std::string& source) const {
+  if (!(imu.rate_hz > 0.0) || imu.rate_hz > 1e5 || !std::isfinite(imu.rate_hz)) {
+    throw InputError(source, 0, "imu.rate_hz", "must be in (0, 100000] Hz, got " + std::to_string(imu.rate_hz));
+  }
+  positive(imu.noise.arw, source, "imu.noise.arw_deg_per_sqrt_hr");
+  positive(imu.noise.vrw, source, "imu.noise.vrw_m_per_s_per_sqrt_hr");
+  nonNegative(imu.noise.gyro_bias_std, source, "imu.noise.gyro_bias_std_deg_per_hr");
+  nonNegative(imu.noise.accel_bias_std, source, "imu.noise.accel_bias_std_mgal");
+  positive(imu.noise.corr_time, source, "imu.noise.corr_time_hr");
+  if (gps_week && (*gps_week < 0 || *gps_week > 100000)) {
+    throw InputError(source, 0, "gps_week", "must be in [0, 100000], got " + std::to_string(*gps_week));
+  }
+  if (camera) {
+    const CameraConfig& k = *camera;
+    if (k.width <= 0) throw InputError(source, 0, "camera.width", "must be > 0, got " + std::to_string(k.width));
+    if (k.height <= 0) throw InputError(source, 0, "camera.height", "must be > 0, got " + std::to_string(k.height));
+    positive(k.fx, source, "camera.fx");
+    positive(k.fy, source, "camera.fy");
+    if (!(k.cx >= 0.0 && k.cx <= k.width)) {
+      throw InputError(source, 0, "camera.cx", "must be within [0, width], got " + std::to_string(k.cx));
+    }
+    if (!(k.cy >= 0.0 && k.cy <= k.height)) {
+      throw InputError(source, 0, "camera.cy", "must be within [0, height], got " + std::to_string(k.cy));
+    }
+    for (double d : {k.k1, k.k2, k.p1, k.p2, k.k3}) {
+      if (!std::isfinite(d)) throw InputError(source, 0, "camera.distortion", "must be finite");
+    }
+    if (!k.q_b_c.coeffs().allFinite() || std::abs(k.q_b_c.norm() - 1.0) > 1e-6) {
+      throw InputError(source, 0, "camera.q_b_c", "must be a unit quaternion");
+    }
+    finiteVec(k.t_b_c, 100.0, source, "camera.t_b_c");
+    if (!std::isfinite(k.td) || std::abs(k.td) > 1.0) {
+      throw InputError(source, 0, "camera.td", "must be within [-1, 1] s, got " + std::to_string(k.td));
+    }
+  }
+  if (gnss) finiteVec(gnss->lever_arm_b, 100.0, source, "gnss.lever_arm");
+  if (odometer) {
+    finiteVec(odometer->lever_arm_b, 100.0, source, "odometer.lever_arm");
+    finiteVec(odometer->rpy_v_b, kPi, source, "odometer.mounting_angles_deg");
+  }
+}
+
+SensorsConfig parseSensorsConfig(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  return parseRoot(root, source);
+}
+
+SensorsConfig loadSensorsConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseSensorsConfig(ss.str(), path);
+}
+
+std::string sensorsConfigToYaml(const SensorsConfig& c) {
+  std::string s;
+  char buf[512];
+  auto line = [&](const char* fmt, auto... args) {
+    std::snprintf(buf, sizeof buf, fmt, args...);
+    s += buf;
+  };
+  auto vec = [&](const char* indent, const char* key, const Eigen::Vector3d& v) {
+    line("%s%s: [%.17g, %.17g, %.17g]\n", indent, key, v.x(), v.y(), v.z());
+  };
+  s += "# sensors.yaml: dataset calibration (schema: doc/sensors_yaml.md)\n";
+  s += "imu:\n";
+  line("  rate_hz: %.17g\n", c.imu.rate_hz);
+  s += "  noise:  # assumed noise, datasheet units\n";
+  line("    arw_deg_per_sqrt_hr: %.17g\n", c.imu.noise.arw / kDegPerSqrtHour);
+  line("    vrw_m_per_s_per_sqrt_hr: %.17g\n", c.imu.noise.vrw / kMPerSPerSqrtHour);
+  line("    gyro_bias_std_deg_per_hr: %.17g\n", c.imu.noise.gyro_bias_std / kDegPerHour);
+  line("    accel_bias_std_mgal: %.17g\n", c.imu.noise.accel_bias_std / kMilliGal);
+  line("    corr_time_hr: %.17g\n", c.imu.noise.corr_time / kHour);
+  if (c.gps_week) line("gps_week: %d\n", *c.gps_week);
+  if (c.camera) {
+    const CameraConfig& k = *c.camera;
+    s += "camera:\n";
+    line("  width: %d\n  height: %d\n", k.width, k.height);
+    line("  fx: %.17g\n  fy: %.17g\n  cx: %.17g\n  cy: %.17g\n", k.fx, k.fy, k.cx, k.cy);
+    line("  distortion: [%.17g, %.17g, %.17g, %.17g, %.17g]  # k1 k2 p1 p2 k3\n", k.k1, k.k2, k.p1, k.p2, k.k3);
+    line("  q_b_c: [%.17g, %.17g, %.17g, %.17g]  # x y z w, R_b_c\n", k.q_b_c.x(), k.q_b_c.y(), k.q_b_c.z(),
+         k.q_b_c.w());
+    vec("  ", "t_b_c", k.t_b_c);
+    line("  td: %.17g  # s, t_imu = t_cam + td\n", k.td);
+  }
+  if (c.gnss) {
+    s += "gnss:\n";
+    vec("  ", "lever_arm", c.gnss->lever_arm_b);
+  }
+  if (c.odometer) {
+    s += "odometer:\n";
+    vec("  ", "lever_arm", c.odometer->lever_arm_b);
+    vec("  ", "mounting_angles_deg", c.odometer->rpy_v_b * kRadToDeg);
+  }
+  return s;
+}
+
+void writeSensorsConfig(const std::string& path, const SensorsConfig& config) {
+  config.validate(path);
+  io_detail::TextFileWriter w(path);
+  w.write(sensorsConfigToYaml(config));
+  w.close();
+}
+
+}  // namespace gvins
