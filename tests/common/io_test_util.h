@@ -1,0 +1,57 @@
+#pragma once
+// Helpers of the dataset I/O tests: fresh temporary folders, text files, and checks of InputError messages.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <string>
+
+#include "gvins/common/error.h"
+
+namespace gvins::test {
+
+/// An empty folder unique to this test process and name.
+inline std::string freshDir(const std::string& name) {
+  const std::filesystem::path p =
+      std::filesystem::path(::testing::TempDir()) / ("gvins_io_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p.string();
+}
+
+/// Writes `content` verbatim (binary, so CRLF stays CRLF) to dir/name and returns the path.
+inline std::string writeText(const std::string& dir, const std::string& name, const std::string& content) {
+  const std::string path = (std::filesystem::path(dir) / name).string();
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  return path;
+}
+
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// Message of the InputError thrown by f, or "<no error>" (so that substring checks fail visibly).
+inline std::string inputErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+/// Checks that f throws InputError whose message contains every part.
+inline void expectInputError(const std::function<void()>& f, std::initializer_list<const char*> parts) {
+  const std::string msg = inputErrorOf(f);
+  for (const char* part : parts) {
+    EXPECT_NE(msg.find(part), std::string::npos) << "message '" << msg << "' lacks '" << part << "'";
+  }
+}
+
+}  // namespace gvins::test
