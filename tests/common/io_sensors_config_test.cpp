@@ -1,0 +1,165 @@
+// sensors.yaml: load with unit conversion, write/load round trip, optional sections, strict key checks.
+
+#include "gvins/common/io/sensors_config.h"
+
+#include <gtest/gtest.h>
+
+#include "gvins/common/rotation.h"
+#include "io_test_util.h"
+
+namespace gvins {
+namespace {
+
+using test::expectInputError;
+
+const char* kFull = R"(# a complete file
+imu:
+  rate_hz: 200
+  noise:
+    arw_deg_per_sqrt_hr: 0.1
+    vrw_m_per_s_per_sqrt_hr: 0.1
+    gyro_bias_std_deg_per_hr: 25
+    accel_bias_std_mgal: 200
+    corr_time_hr: 1
+gps_week: 2100
+camera:
+  width: 752
+  height: 480
+  fx: 458.654
+  fy: 457.296
+  cx: 367.215
+  cy: 248.375
+  distortion: [-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05]
+  q_b_c: [0.5, 0.5, 0.5, 0.5]
+  t_b_c: [0.1, -0.05, 0.02]
+  td: 0.005
+gnss:
+  lever_arm: [-0.073, 0.302, 0.087]
+odometer:
+  lever_arm: [-0.64, -0.628, 2.122]
+  mounting_angles_deg: [0, -0.30, -1.09]
+)";
+
+const char* kMinimal = R"(imu:
+  rate_hz: 100
+  noise: {arw_deg_per_sqrt_hr: 0.24, vrw_m_per_s_per_sqrt_hr: 0.24, gyro_bias_std_deg_per_hr: 50,
+          accel_bias_std_mgal: 250, corr_time_hr: 1}
+)";
+
+TEST(SensorsConfig, LoadsAndConvertsToSi) {
+  const SensorsConfig c = parseSensorsConfig(kFull);
+  EXPECT_EQ(c.imu.rate_hz, 200.0);
+  EXPECT_NEAR(c.imu.noise.arw, 0.1 * kDegToRad / 60.0, 1e-18);     // rad/√s
+  EXPECT_NEAR(c.imu.noise.vrw, 0.1 / 60.0, 1e-18);                 // m/s/√s
+  EXPECT_NEAR(c.imu.noise.gyro_bias_std, 25.0 * kDegToRad / 3600.0, 1e-18);
+  EXPECT_NEAR(c.imu.noise.accel_bias_std, 200e-5, 1e-18);
+  EXPECT_EQ(c.imu.noise.corr_time, 3600.0);
+  ASSERT_TRUE(c.gps_week.has_value());
+  EXPECT_EQ(*c.gps_week, 2100);
+  ASSERT_TRUE(c.camera.has_value());
+  EXPECT_EQ(c.camera->width, 752);
+  EXPECT_EQ(c.camera->fx, 458.654);
+  EXPECT_EQ(c.camera->p2, 1.76187114e-05);
+  EXPECT_EQ(c.camera->k3, 0.0);
+  // (x, y, z, w) = (0.5, 0.5, 0.5, 0.5): 120° about (1,1,1), maps camera z (forward) to body x.
+  const Eigen::Vector3d z_in_b = c.camera->q_b_c * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR((z_in_b - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-15);
+  EXPECT_EQ(c.camera->t_b_c, Eigen::Vector3d(0.1, -0.05, 0.02));
+  EXPECT_EQ(c.camera->td, 0.005);
+  ASSERT_TRUE(c.gnss.has_value());
+  EXPECT_EQ(c.gnss->lever_arm_b, Eigen::Vector3d(-0.073, 0.302, 0.087));
+  ASSERT_TRUE(c.odometer.has_value());
+  EXPECT_NEAR(c.odometer->rpy_v_b.y(), -0.30 * kDegToRad, 1e-18);
+}
+
+TEST(SensorsConfig, OptionalSectionsMayBeAbsent) {
+  const SensorsConfig c = parseSensorsConfig(kMinimal);
+  EXPECT_EQ(c.imu.rate_hz, 100.0);
+  EXPECT_FALSE(c.gps_week.has_value());
+  EXPECT_FALSE(c.camera.has_value());
+  EXPECT_FALSE(c.gnss.has_value());
+  EXPECT_FALSE(c.odometer.has_value());
+}
+
+TEST(SensorsConfig, WriteLoadRoundTrip) {
+  SensorsConfig c = parseSensorsConfig(kFull);
+  c.camera->k3 = 1e-3;
+  c.camera->q_b_c = quaternionFromEuler(Eigen::Vector3d(0.1, -0.2, 1.7));
+  const std::string path = test::freshDir("sensors_rt") + "/sensors.yaml";
+  writeSensorsConfig(path, c);
+  const SensorsConfig d = loadSensorsConfig(path);
+  EXPECT_EQ(d.imu.rate_hz, c.imu.rate_hz);
+  EXPECT_NEAR(d.imu.noise.arw, c.imu.noise.arw, 1e-16 * c.imu.noise.arw);
+  EXPECT_NEAR(d.imu.noise.vrw, c.imu.noise.vrw, 1e-16 * c.imu.noise.vrw);
+  EXPECT_NEAR(d.imu.noise.gyro_bias_std, c.imu.noise.gyro_bias_std, 1e-16 * c.imu.noise.gyro_bias_std);
+  EXPECT_NEAR(d.imu.noise.accel_bias_std, c.imu.noise.accel_bias_std, 1e-16 * c.imu.noise.accel_bias_std);
+  EXPECT_EQ(d.imu.noise.corr_time, c.imu.noise.corr_time);
+  EXPECT_EQ(d.gps_week, c.gps_week);
+  EXPECT_EQ(d.camera->width, c.camera->width);
+  EXPECT_EQ(d.camera->height, c.camera->height);
+  EXPECT_EQ(d.camera->fx, c.camera->fx);
+  EXPECT_EQ(d.camera->cy, c.camera->cy);
+  EXPECT_EQ(d.camera->k1, c.camera->k1);
+  EXPECT_EQ(d.camera->k3, c.camera->k3);
+  EXPECT_NEAR(rotationAngleBetween(d.camera->q_b_c, c.camera->q_b_c), 0.0, 1e-15);
+  EXPECT_EQ(d.camera->t_b_c, c.camera->t_b_c);
+  EXPECT_EQ(d.camera->td, c.camera->td);
+  EXPECT_EQ(d.gnss->lever_arm_b, c.gnss->lever_arm_b);
+  EXPECT_EQ(d.odometer->lever_arm_b, c.odometer->lever_arm_b);
+  EXPECT_NEAR((d.odometer->rpy_v_b - c.odometer->rpy_v_b).norm(), 0.0, 1e-17);
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+TEST(SensorsConfig, BadInputNamesFileLineAndKey) {
+  struct Case {
+    std::string text;
+    std::vector<const char*> parts;
+  };
+  const std::string full = kFull;
+  const Case cases[] = {
+      {replaced(full, "  fx: 458.654", "  fx: -458.654"), {"sensors.yaml", "camera.fx", "must be > 0"}},
+      {replaced(full, "  fx: 458.654", "  fx: abc"), {"sensors.yaml:14:", "camera.fx", "must be a number"}},
+      {replaced(full, "  fx: 458.654", "  fx: .nan"), {"sensors.yaml:14:", "camera.fx", "finite"}},
+      {replaced(full, "  fx: 458.654\n", ""), {"sensors.yaml", "camera.fx", "missing required key"}},
+      {replaced(full, "  rate_hz: 200", "  rate_hz: 200\n  rate: 100"), {"sensors.yaml:4:", "imu.rate", "unknown key"}},
+      {replaced(full, "gps_week: 2100", "gps_week: 2100\nlidar: 1"), {"sensors.yaml:11:", "lidar", "unknown key"}},
+      {replaced(full, "    corr_time_hr: 1\n", ""), {"imu.noise.corr_time_hr", "missing required key"}},
+      {replaced(full, "corr_time_hr: 1", "corr_time_hr: 0"), {"imu.noise.corr_time_hr", "must be > 0"}},
+      {replaced(full, "arw_deg_per_sqrt_hr: 0.1", "arw: 0.1"), {"imu.noise.arw_deg_per_sqrt_hr", "missing required key"}},
+      {replaced(full, "[0.5, 0.5, 0.5, 0.5]", "[0.5, 0.5, 0.5, 0.7]"), {"camera.q_b_c", "unit quaternion"}},
+      {replaced(full, "[0.5, 0.5, 0.5, 0.5]", "[0.5, 0.5, 0.5]"), {"sensors.yaml:19:", "camera.q_b_c", "list of 4"}},
+      {replaced(full, "  width: 752", "  width: 752.5"), {"sensors.yaml:12:", "camera.width", "integer"}},
+      {replaced(full, "  cx: 367.215", "  cx: 800"), {"camera.cx", "[0, width]"}},
+      {replaced(full, "  td: 0.005", "  td: 3"), {"camera.td", "[-1, 1]"}},
+      {replaced(full, "gps_week: 2100", "gps_week: -3"), {"gps_week", "[0, 100000]"}},
+      {replaced(full, "[-0.073, 0.302, 0.087]", "[-0.073, 0.302]"), {"gnss.lever_arm", "list of 3"}},
+      {replaced(full, "imu:\n  rate_hz: 200", "imu:\n  rate_hz: [200"), {"sensors.yaml", "YAML syntax error"}},
+      {"camera: {}\n", {"sensors.yaml", "imu", "missing required key"}},
+      {"", {"sensors.yaml", "empty file"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const std::string msg = test::inputErrorOf([&] { parseSensorsConfig(c.text); });
+    for (const char* part : c.parts) EXPECT_NE(msg.find(part), std::string::npos) << msg << " lacks " << part;
+  }
+  expectInputError([] { loadSensorsConfig("/nonexistent/sensors.yaml"); }, {"/nonexistent/sensors.yaml", "cannot open"});
+}
+
+TEST(SensorsConfig, ValidateRejectsBadStructValues) {
+  SensorsConfig c;
+  c.validate();  // in-class defaults are valid
+  c.imu.noise.arw = -1.0;
+  expectInputError([&] { c.validate("cfg"); }, {"cfg", "imu.noise.arw_deg_per_sqrt_hr", "must be > 0"});
+  c = SensorsConfig{};
+  c.camera = CameraConfig{};  // zero intrinsics
+  expectInputError([&] { c.validate(); }, {"camera.width", "must be > 0"});
+}
+
+}  // namespace
+}  // namespace gvins
