@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gvins/common/io/camera_file.h"
 #include "gvins/common/io/imu_error_record.h"
 #include "gvins/common/io/nav_record.h"
 #include "gvins/common/io/sensors_config.h"

@@ -1,0 +1,176 @@
+// DatasetReader over a folder written by writeDataset: contents, merge order with ties, optional files, errors.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "gvins/common/io/dataset_reader.h"
+#include "gvins/common/io/dataset_writer.h"
+#include "gvins/common/io/nav_record.h"
+#include "gvins/common/rotation.h"
+#include "io_test_util.h"
+
+namespace gvins {
+namespace {
+
+using test::expectInputError;
+using test::freshDir;
+
+constexpr int kWeek = 2190;
+
+DatasetContents makeContents() {
+  DatasetContents c;
+  c.sensors.imu.rate_hz = 100.0;
+  CameraConfig cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.fx = cam.fy = 400.0;
+  cam.cx = 320.0;
+  cam.cy = 240.0;
+  c.sensors.camera = cam;
+  c.sensors.gnss = GnssConfig{Eigen::Vector3d(0.1, 0.2, -0.3)};
+  const TimeNs t0 = fromWeekSow(kWeek, 604798.0);  // the stream crosses a week rollover after 2 s
+  for (int i = 1; i <= 400; ++i) {                  // 4 s of 100 Hz IMU
+    ImuSample s;
+    s.t = t0 + i * 10'000'000LL;
+    s.dt = 0.01;
+    s.dtheta = Eigen::Vector3d(1e-5 * i, 0, 0);
+    s.dvel = Eigen::Vector3d(0, 0, -0.098);
+    c.imu.push_back(s);
+  }
+  for (int i = 0; i <= 4; ++i) {  // 1 Hz GNSS at integer seconds: ties with IMU samples
+    GnssFix f;
+    f.t = t0 + i * kNsPerSecond;
+    f.position = Geodetic{30.0 * kDegToRad, 114.0 * kDegToRad, 20.0 + i};
+    f.std_ned = Eigen::Vector3d(0.01, 0.01, 0.03);
+    c.gnss.push_back(f);
+  }
+  for (int i = 0; i < 40; ++i) {  // 10 Hz odometer, ties with IMU
+    OdometerSample o;
+    o.t = t0 + i * 100'000'000LL;
+    o.speed = 2.0;
+    c.odometer.push_back(o);
+  }
+  for (int i = 0; i < 20; ++i) {  // 5 Hz camera, ties with everything at whole seconds
+    ImageFrame f;
+    f.t = t0 + i * 200'000'000LL;
+    c.images.push_back(f);
+  }
+  NavRecord n;
+  n.t = t0;
+  n.position = Geodetic{30.0 * kDegToRad, 114.0 * kDegToRad, 20.0};
+  c.truth.push_back(n);
+  return c;
+}
+
+TEST(Dataset, WriteThenReadMergesInTimeAndRankOrder) {
+  const std::string dir = freshDir("dataset_rt");
+  const DatasetContents c = makeContents();
+  writeDataset(dir, c);
+  for (const char* f : {"sensors.yaml", "imu.txt", "gnss.pos", "odometer.txt", "cam0.txt", "truth.nav"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  }
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/cam0"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/truth_imu_err.txt"));
+
+  DatasetReader reader(dir);
+  ASSERT_TRUE(reader.sensors().gps_week.has_value());
+  EXPECT_EQ(*reader.sensors().gps_week, kWeek);  // set by the writer from the data
+  EXPECT_EQ(reader.sensors().camera->fx, 400.0);
+  EXPECT_EQ(reader.imu().size(), c.imu.size());
+  EXPECT_EQ(reader.gnss().size(), c.gnss.size());
+  EXPECT_EQ(reader.odometer().size(), c.odometer.size());
+  EXPECT_EQ(reader.images().size(), c.images.size());
+  EXPECT_EQ(reader.size(), 400u + 5u + 40u + 20u);
+  EXPECT_EQ(reader.totalReport().total(), 0u);
+  EXPECT_EQ(reader.reports().count("gnss.pos"), 1u);
+  EXPECT_EQ(reader.imu().back().t, c.imu.back().t);  // absolute time restored across the rollover
+  EXPECT_EQ(reader.gnss()[3].t, c.gnss[3].t);
+  EXPECT_EQ(reader.images()[5].path, (std::filesystem::path(dir) / "cam0" / imageFileName(c.images[5].t)).string());
+  EXPECT_DOUBLE_EQ(reader.imu()[0].dt, 0.01);
+
+  // Merge: non-decreasing time; at equal time the rank never decreases (IMU, odometer, GNSS, image).
+  std::size_t n = 0;
+  std::size_t ties_checked = 0;
+  std::optional<Measurement> prev;
+  std::array<std::size_t, 4> per_type{};
+  while (std::optional<Measurement> m = reader.next()) {
+    ++n;
+    ++per_type[m->index()];
+    if (prev) {
+      ASSERT_LE(measurementTime(*prev), measurementTime(*m));
+      if (measurementTime(*prev) == measurementTime(*m)) {
+        ASSERT_LT(measurementOrderRank(*prev), measurementOrderRank(*m));
+        ++ties_checked;
+      }
+    }
+    prev = m;
+  }
+  EXPECT_EQ(n, reader.size());
+  EXPECT_EQ(per_type[0], 400u);
+  EXPECT_EQ(per_type[1], 5u);
+  EXPECT_EQ(per_type[2], 40u);
+  EXPECT_EQ(per_type[3], 20u);
+  // Ties: IMU-odometer at 39 tenths (t0 itself has no IMU), GNSS at 5 s, camera at 20 frames.
+  EXPECT_GT(ties_checked, 50u);
+  // The first measurements at t0: odometer, then GNSS, then image (no IMU sample at t0).
+  reader.rewind();
+  EXPECT_TRUE(std::holds_alternative<OdometerSample>(*reader.next()));
+  EXPECT_TRUE(std::holds_alternative<GnssFix>(*reader.next()));
+  EXPECT_TRUE(std::holds_alternative<ImageFrame>(*reader.next()));
+  const std::optional<Measurement> fourth = reader.next();
+  ASSERT_TRUE(std::holds_alternative<ImuSample>(*fourth));
+  EXPECT_EQ(std::get<ImuSample>(*fourth).t, c.imu[0].t);
+}
+
+TEST(Dataset, OptionalFilesMayBeAbsentRequiredOnesNot) {
+  const std::string dir = freshDir("dataset_min");
+  DatasetContents c = makeContents();
+  c.gnss.clear();
+  c.odometer.clear();
+  c.images.clear();
+  c.sensors.camera.reset();
+  writeDataset(dir, c);
+  DatasetReader reader(dir);
+  EXPECT_EQ(reader.size(), 400u);
+  EXPECT_FALSE(reader.sensors().camera.has_value());
+  EXPECT_EQ(reader.reports().count("gnss.pos"), 0u);
+  expectInputError([&] { DatasetReader r(dir, DatasetReaderOptions{true, false}); }, {"gnss.pos", "not found"});
+
+  std::filesystem::remove(dir + "/imu.txt");
+  expectInputError([&] { DatasetReader r(dir); }, {"imu.txt", "required file not found"});
+  std::filesystem::remove(dir + "/sensors.yaml");
+  expectInputError([&] { DatasetReader r(dir); }, {"sensors.yaml", "cannot open"});
+  expectInputError([&] { DatasetReader r(dir + "/nope"); }, {"nope", "dataset folder not found"});
+}
+
+TEST(Dataset, ErrorsAndWarningsOfFilesPropagate) {
+  const std::string dir = freshDir("dataset_bad");
+  writeDataset(dir, makeContents());
+  // Append a σ = 0 epoch: counted in the report of gnss.pos, epoch skipped.
+  {
+    std::ofstream out(dir + "/gnss.pos", std::ios::app);
+    out << "3.000000000 30 114 20 0 0.01 0.03\n";
+  }
+  DatasetReader reader(dir);
+  EXPECT_EQ(reader.gnss().size(), 5u);
+  EXPECT_EQ(reader.reports().at("gnss.pos").count(read_warning::kGnssSigmaZero), 1u);
+  EXPECT_EQ(reader.totalReport().count(read_warning::kGnssSigmaZero), 1u);
+  // A broken IMU line names its file and line.
+  {
+    std::ofstream out(dir + "/imu.txt", std::ios::app);
+    out << "3.5 0 0 0 0 0\n";
+  }
+  expectInputError([&] { DatasetReader r(dir); }, {"imu.txt:403:", "columns"});
+}
+
+TEST(Dataset, WriterRejectsInconsistentWeekAndEmptyImu) {
+  DatasetContents c = makeContents();
+  c.sensors.gps_week = kWeek + 1;
+  expectInputError([&] { writeDataset(freshDir("dataset_week"), c); }, {"sensors.gps_week", "differs"});
+  c.imu.clear();
+  expectInputError([&] { writeDataset(freshDir("dataset_empty"), c); }, {"imu", "at least one IMU sample"});
+}
+
+}  // namespace
+}  // namespace gvins
