@@ -26,8 +26,9 @@ constexpr double kHour = 3600.0;                        // h -> s
 /// One YAML map being read: every accessor records its key; finish() rejects the keys nobody asked for.
 class YamlMap {
  public:
-  YamlMap(const YAML::Node& node, std::string path, const std::string& source)
-      : node_(node), path_(std::move(path)), source_(source) {
+  /// `lines` collects the line of every key read (key path -> 1-based line), for range errors found later.
+  YamlMap(const YAML::Node& node, std::string path, const std::string& source, std::map<std::string, int>* lines)
+      : node_(node), path_(std::move(path)), source_(source), lines_(lines) {
     if (!node_.IsMap()) fail(node_, "", "must be a map");
   }
 
@@ -59,7 +60,7 @@ class YamlMap {
     const std::vector<double> v = list(key, 3, 3);
     return {v[0], v[1], v[2]};
   }
-  YamlMap section(const char* key) { return YamlMap(required(key), keyPath(key), source_); }
+  YamlMap section(const char* key) { return YamlMap(required(key), keyPath(key), source_, lines_); }
 
   /// Rejects unknown keys.
   void finish() const {
@@ -83,6 +84,7 @@ class YamlMap {
     used_.insert(key);
     const YAML::Node n = node_[key];
     if (!n) fail(node_, key, "missing required key");
+    if (!n.Mark().is_null()) (*lines_)[keyPath(key)] = n.Mark().line + 1;
     return n;
   }
   double toNumber(const YAML::Node& n, const char* key) const {
@@ -96,25 +98,47 @@ class YamlMap {
   std::string path_;
   std::string source_;
   std::set<std::string> used_;
+  std::map<std::string, int>* lines_;
 };
 
-void positive(double v, const std::string& source, const char* key) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(source, 0, key, "must be > 0, got " + std::to_string(v));
-}
-void nonNegative(double v, const std::string& source, const char* key) {
-  if (!(v >= 0.0) || !std::isfinite(v)) throw InputError(source, 0, key, "must be >= 0, got " + std::to_string(v));
-}
-void finiteVec(const Eigen::Vector3d& v, double max_abs, const std::string& source, const char* key) {
-  for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(v[i]) || std::abs(v[i]) > max_abs) {
-      throw InputError(source, 0, key, "each component must be finite and within ±" + std::to_string(max_abs));
+/// Throws range errors with the line of the offending key when the values came from a file.
+class Checker {
+ public:
+  Checker(const std::string& source, const std::map<std::string, int>* lines) : source_(source), lines_(lines) {}
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    int line = 0;
+    if (lines_ != nullptr) {
+      const auto it = lines_->find(key);
+      if (it != lines_->end()) line = it->second;
+    }
+    throw InputError(source_, line, key, message);
+  }
+  /// `to_key_unit` converts the SI value back to the unit the key names, for the message.
+  void positive(double v, const char* key, double to_key_unit = 1.0) const {
+    if (!(v > 0.0) || !std::isfinite(v)) fail(key, "must be > 0, got " + std::to_string(v * to_key_unit));
+  }
+  void nonNegative(double v, const char* key, double to_key_unit = 1.0) const {
+    if (!(v >= 0.0) || !std::isfinite(v)) fail(key, "must be >= 0, got " + std::to_string(v * to_key_unit));
+  }
+  void finiteVec(const Eigen::Vector3d& v, double max_abs, const char* key) const {
+    for (int i = 0; i < 3; ++i) {
+      if (!std::isfinite(v[i]) || std::abs(v[i]) > max_abs) {
+        fail(key, "each component must be finite and within ±" + std::to_string(max_abs));
+      }
     }
   }
-}
+
+ private:
+  const std::string& source_;
+  const std::map<std::string, int>* lines_;
+};
+
+void validateConfig(const SensorsConfig& c, const Checker& check);
 
 SensorsConfig parseRoot(const YAML::Node& root_node, const std::string& source) {
   if (!root_node || root_node.IsNull()) throw InputError(source, 0, "", "empty file");
-  YamlMap root(root_node, "", source);
+  std::map<std::string, int> lines;
+  YamlMap root(root_node, "", source, &lines);
   SensorsConfig c;
   {
     YamlMap imu = root.section("imu");
@@ -148,8 +172,8 @@ SensorsConfig parseRoot(const YAML::Node& root_node, const std::string& source) 
     const Eigen::Quaterniond q_raw(q[3], q[0], q[1], q[2]);
     // Hand-written quaternions carry few digits: accept them close to unit and normalize once here.
     if (std::abs(q_raw.norm() - 1.0) > 1e-3) {
-      throw InputError(source, 0, "camera.q_b_c", "must be a unit quaternion (x, y, z, w), norm is " +
-                                                      std::to_string(q_raw.norm()));
+      Checker(source, &lines).fail("camera.q_b_c", "must be a unit quaternion (x, y, z, w), norm is " +
+                                                       std::to_string(q_raw.norm()));
     }
     k.q_b_c = q_raw.normalized();
     k.t_b_c = cam.vec3("t_b_c");
@@ -171,53 +195,62 @@ SensorsConfig parseRoot(const YAML::Node& root_node, const std::string& source) 
     c.odometer = oc;
   }
   root.finish();
-  c.validate(source);
+  validateConfig(c, Checker(source, &lines));
   return c;
+}
+
+void validateConfig(const SensorsConfig& c, const Checker& check) {
+  const ImuConfig& imu = c.imu;
+  const std::optional<int>& gps_week = c.gps_week;
+  const std::optional<CameraConfig>& camera = c.camera;
+  const std::optional<GnssConfig>& gnss = c.gnss;
+  const std::optional<OdometerConfig>& odometer = c.odometer;
+  if (!(imu.rate_hz > 0.0) || imu.rate_hz > 1e5 || !std::isfinite(imu.rate_hz)) {
+    check.fail("imu.rate_hz", "must be in (0, 100000] Hz, got " + std::to_string(imu.rate_hz));
+  }
+  check.positive(imu.noise.arw, "imu.noise.arw_deg_per_sqrt_hr", 1.0 / kDegPerSqrtHour);
+  check.positive(imu.noise.vrw, "imu.noise.vrw_m_per_s_per_sqrt_hr", 1.0 / kMPerSPerSqrtHour);
+  check.nonNegative(imu.noise.gyro_bias_std, "imu.noise.gyro_bias_std_deg_per_hr", 1.0 / kDegPerHour);
+  check.nonNegative(imu.noise.accel_bias_std, "imu.noise.accel_bias_std_mgal", 1.0 / kMilliGal);
+  check.positive(imu.noise.corr_time, "imu.noise.corr_time_hr", 1.0 / kHour);
+  if (gps_week && (*gps_week < 0 || *gps_week > 100000)) {
+    check.fail("gps_week", "must be in [0, 100000], got " + std::to_string(*gps_week));
+  }
+  if (camera) {
+    const CameraConfig& k = *camera;
+    if (k.width <= 0) check.fail("camera.width", "must be > 0, got " + std::to_string(k.width));
+    if (k.height <= 0) check.fail("camera.height", "must be > 0, got " + std::to_string(k.height));
+    check.positive(k.fx, "camera.fx");
+    check.positive(k.fy, "camera.fy");
+    if (!(k.cx >= 0.0 && k.cx <= k.width)) {
+      check.fail("camera.cx", "must be within [0, width], got " + std::to_string(k.cx));
+    }
+    if (!(k.cy >= 0.0 && k.cy <= k.height)) {
+      check.fail("camera.cy", "must be within [0, height], got " + std::to_string(k.cy));
+    }
+    for (double d : {k.k1, k.k2, k.p1, k.p2, k.k3}) {
+      if (!std::isfinite(d)) check.fail("camera.distortion", "must be finite");
+    }
+    if (!k.q_b_c.coeffs().allFinite() || std::abs(k.q_b_c.norm() - 1.0) > 1e-6) {
+      check.fail("camera.q_b_c", "must be a unit quaternion");
+    }
+    check.finiteVec(k.t_b_c, 100.0, "camera.t_b_c");
+    if (!std::isfinite(k.td) || std::abs(k.td) > 1.0) {
+      check.fail("camera.td", "must be within [-1, 1] s, got " + std::to_string(k.td));
+    }
+  }
+  if (gnss) check.finiteVec(gnss->lever_arm_b, 100.0, "gnss.lever_arm");
+  if (odometer) {
+    check.finiteVec(odometer->lever_arm_b, 100.0, "odometer.lever_arm");
+    if (!odometer->rpy_v_b.allFinite() || odometer->rpy_v_b.cwiseAbs().maxCoeff() > kPi) {
+      check.fail("odometer.mounting_angles_deg", "each angle must be finite and within ±180 deg");
+    }
+  }
 }
 
 }  // namespace
 
-void SensorsConfig::validate(const std::string& source) const {
-  if (!(imu.rate_hz > 0.0) || imu.rate_hz > 1e5 || !std::isfinite(imu.rate_hz)) {
-    throw InputError(source, 0, "imu.rate_hz", "must be in (0, 100000] Hz, got " + std::to_string(imu.rate_hz));
-  }
-  positive(imu.noise.arw, source, "imu.noise.arw_deg_per_sqrt_hr");
-  positive(imu.noise.vrw, source, "imu.noise.vrw_m_per_s_per_sqrt_hr");
-  nonNegative(imu.noise.gyro_bias_std, source, "imu.noise.gyro_bias_std_deg_per_hr");
-  nonNegative(imu.noise.accel_bias_std, source, "imu.noise.accel_bias_std_mgal");
-  positive(imu.noise.corr_time, source, "imu.noise.corr_time_hr");
-  if (gps_week && (*gps_week < 0 || *gps_week > 100000)) {
-    throw InputError(source, 0, "gps_week", "must be in [0, 100000], got " + std::to_string(*gps_week));
-  }
-  if (camera) {
-    const CameraConfig& k = *camera;
-    if (k.width <= 0) throw InputError(source, 0, "camera.width", "must be > 0, got " + std::to_string(k.width));
-    if (k.height <= 0) throw InputError(source, 0, "camera.height", "must be > 0, got " + std::to_string(k.height));
-    positive(k.fx, source, "camera.fx");
-    positive(k.fy, source, "camera.fy");
-    if (!(k.cx >= 0.0 && k.cx <= k.width)) {
-      throw InputError(source, 0, "camera.cx", "must be within [0, width], got " + std::to_string(k.cx));
-    }
-    if (!(k.cy >= 0.0 && k.cy <= k.height)) {
-      throw InputError(source, 0, "camera.cy", "must be within [0, height], got " + std::to_string(k.cy));
-    }
-    for (double d : {k.k1, k.k2, k.p1, k.p2, k.k3}) {
-      if (!std::isfinite(d)) throw InputError(source, 0, "camera.distortion", "must be finite");
-    }
-    if (!k.q_b_c.coeffs().allFinite() || std::abs(k.q_b_c.norm() - 1.0) > 1e-6) {
-      throw InputError(source, 0, "camera.q_b_c", "must be a unit quaternion");
-    }
-    finiteVec(k.t_b_c, 100.0, source, "camera.t_b_c");
-    if (!std::isfinite(k.td) || std::abs(k.td) > 1.0) {
-      throw InputError(source, 0, "camera.td", "must be within [-1, 1] s, got " + std::to_string(k.td));
-    }
-  }
-  if (gnss) finiteVec(gnss->lever_arm_b, 100.0, source, "gnss.lever_arm");
-  if (odometer) {
-    finiteVec(odometer->lever_arm_b, 100.0, source, "odometer.lever_arm");
-    finiteVec(odometer->rpy_v_b, kPi, source, "odometer.mounting_angles_deg");
-  }
-}
+void SensorsConfig::validate(const std::string& source) const { validateConfig(*this, Checker(source, nullptr)); }
 
 SensorsConfig parseSensorsConfig(const std::string& yaml_text, const std::string& source) {
   YAML::Node root;
