@@ -22,11 +22,6 @@
 
 namespace gvins {
 
-/// Options of the readers whose files carry only SOW.
-struct TimeReadOptions {
-  int week = 0;  ///< GPS week of the first record (SOW is unwrapped from it; 0 if unknown)
-};
-
 /// Reads a gnss.pos file; lat/lon are returned in rad. Throws InputError (see the policy above).
 ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions& options = {});
 

@@ -15,7 +15,6 @@
 #include <Eigen/Core>
 
 #include "gvins/common/gps_time.h"
-#include "gvins/common/io/gnss_file.h"
 #include "gvins/common/io/read_result.h"
 #include "gvins/common/nav_state.h"
 

@@ -20,7 +20,6 @@
 
 #include "gvins/common/earth.h"
 #include "gvins/common/gps_time.h"
-#include "gvins/common/io/gnss_file.h"
 #include "gvins/common/io/read_result.h"
 
 namespace gvins {

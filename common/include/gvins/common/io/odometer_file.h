@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "gvins/common/io/gnss_file.h"
 #include "gvins/common/io/read_result.h"
 #include "gvins/common/measurements.h"
 

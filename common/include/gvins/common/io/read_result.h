@@ -1,11 +1,16 @@
 #pragma once
-/// The result of reading one data file: its records plus the counted warnings.
+/// The result of reading one data file (its records plus the counted warnings), and the common read option.
 
 #include <vector>
 
 #include "gvins/common/io/read_report.h"
 
 namespace gvins {
+
+/// Options of the readers whose files carry only SOW.
+struct TimeReadOptions {
+  int week = 0;  ///< GPS week of the first record (SOW is unwrapped from it; 0 if unknown)
+};
 
 /// Records of one file in file (= time) order, and the warnings of the read.
 template <class Record>
