@@ -154,6 +154,11 @@ TEST(NavFile, RoundTrip) {
   }
 }
 
+TEST(NavFile, WeekOptionOutOfRangeIsAnError) {
+  const std::string path = writeText(freshDir("nav_weekopt"), "gvins.nav", "0 1 30 114 20 0 0 0 0 0 90\n");
+  expectInputError([&] { readNavFile(path, TimeReadOptions{20000}); }, {"gvins.nav", "week", "[0, 10000]"});
+}
+
 TEST(NavFile, WeekZeroPlaceholderUsesOption) {
   const std::string dir = freshDir("nav_week0");
   const std::string path = writeText(dir, "gvins.nav", "0 604799.5 30 114 20 0 0 0 0 0 90\n0 0.5 30 114 20 0 0 0 0 0 -90\n");
@@ -173,8 +178,9 @@ TEST(NavFile, BadInputNamesFileLineAndField) {
   };
   const Case cases[] = {
       {"2100 10 30 114 20 0 0 0 0 0", "columns", "got 10"},
-      {"-1 10 30 114 20 0 0 0 0 0 0", "week", "non-negative integer"},
-      {"2100.5 10 30 114 20 0 0 0 0 0 0", "week", "non-negative integer"},
+      {"-1 10 30 114 20 0 0 0 0 0 0", "week", "integer in [0, 10000]"},
+      {"2100.5 10 30 114 20 0 0 0 0 0 0", "week", "integer in [0, 10000]"},
+      {"21000 10 30 114 20 0 0 0 0 0 0", "week", "integer in [0, 10000]"},
       {"2100 604800 30 114 20 0 0 0 0 0 0", "sow", "out of range"},
       {"2100 10 95 114 20 0 0 0 0 0 0", "latitude", "[-90, 90]"},
       {"2100 10 30 -181 20 0 0 0 0 0 0", "longitude", "[-180, 180]"},

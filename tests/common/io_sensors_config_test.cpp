@@ -140,7 +140,7 @@ TEST(SensorsConfig, BadInputNamesFileLineAndKey) {
       {replaced(full, "  width: 752", "  width: 752.5"), {"sensors.yaml:12:", "camera.width", "integer"}},
       {replaced(full, "  cx: 367.215", "  cx: 800"), {"sensors.yaml:16:", "camera.cx", "[0, width]"}},
       {replaced(full, "  td: 0.005", "  td: 3"), {"sensors.yaml:21:", "camera.td", "[-1, 1]"}},
-      {replaced(full, "gps_week: 2100", "gps_week: -3"), {"sensors.yaml:10:", "gps_week", "[0, 100000]"}},
+      {replaced(full, "gps_week: 2100", "gps_week: -3"), {"sensors.yaml:10:", "gps_week", "[0, 10000]"}},
       {replaced(full, "[-0.073, 0.302, 0.087]", "[-0.073, 0.302]"), {"gnss.lever_arm", "list of 3"}},
       {replaced(full, "imu:\n  rate_hz: 200", "imu:\n  rate_hz: [200"), {"sensors.yaml", "YAML syntax error"}},
       {"camera: {}\n", {"sensors.yaml", "imu", "missing required key"}},

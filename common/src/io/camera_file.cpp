@@ -21,6 +21,7 @@ void checkName(const io_detail::TextTableReader& reader, std::string_view name) 
 }  // namespace
 
 ReadResult<ImageFrame> readCameraFile(const std::string& path, const CameraReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
   const fs::path dir = options.image_dir.empty() ? fs::path(path).parent_path() / "cam0" : fs::path(options.image_dir);
   ReadResult<ImageFrame> out;
   io_detail::TextTableReader reader(path);

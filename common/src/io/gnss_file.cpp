@@ -25,6 +25,7 @@ std::string show(double v) {
 }  // namespace
 
 ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
   ReadResult<GnssFix> out;
   TextTableReader reader(path);
   SowUnwrapper unwrapper(options.week);

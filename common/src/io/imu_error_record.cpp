@@ -12,6 +12,7 @@ constexpr const char* kNames[] = {"sow",           "gyro_bias_x",   "gyro_bias_y
 }  // namespace
 
 ReadResult<ImuErrorRecord> readImuErrorFile(const std::string& path, const TimeReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
   ReadResult<ImuErrorRecord> out;
   io_detail::TextTableReader reader(path);
   SowUnwrapper unwrapper(options.week);

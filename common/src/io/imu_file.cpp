@@ -10,6 +10,7 @@ namespace gvins {
 using io_detail::TextTableReader;
 
 ReadResult<ImuSample> readImuFile(const std::string& path, const ImuReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
   if (!(options.nominal_rate_hz > 0.0) || !std::isfinite(options.nominal_rate_hz)) {
     throw InputError(path, 0, "nominal_rate_hz", "must be > 0, got " + std::to_string(options.nominal_rate_hz));
   }

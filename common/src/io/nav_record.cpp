@@ -21,6 +21,7 @@ std::string show(double v) {
 }  // namespace
 
 ReadResult<NavRecord> readNavFile(const std::string& path, const TimeReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
   ReadResult<NavRecord> out;
   io_detail::TextTableReader reader(path);
   SowUnwrapper unwrapper(options.week);
@@ -29,8 +30,9 @@ ReadResult<NavRecord> readNavFile(const std::string& path, const TimeReadOptions
   while (reader.next()) {
     reader.requireColumns({11}, "11");
     for (std::size_t i = 0; i < 11; ++i) v[i] = reader.number(i, kNames[i]);
-    if (v[0] < 0.0 || v[0] != std::floor(v[0]) || v[0] > 1e5) {
-      reader.fail("week", "must be a non-negative integer, got " + std::string(reader.field(0)));
+    if (v[0] < 0.0 || v[0] != std::floor(v[0]) || v[0] > io_detail::kMaxGpsWeek) {
+      reader.fail("week", "must be an integer in [0, " + std::to_string(io_detail::kMaxGpsWeek) + "], got " +
+                              std::string(reader.field(0)));
     }
     if (v[1] < 0.0 || v[1] >= static_cast<double>(kSecondsPerWeek)) {
       reader.fail("sow", "seconds of week out of range [0, 604800), got " + std::string(reader.field(1)));

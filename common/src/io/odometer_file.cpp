@@ -6,6 +6,7 @@
 namespace gvins {
 
 ReadResult<OdometerSample> readOdometerFile(const std::string& path, const TimeReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
   ReadResult<OdometerSample> out;
   io_detail::TextTableReader reader(path);
   SowUnwrapper unwrapper(options.week);

@@ -213,8 +213,8 @@ void validateConfig(const SensorsConfig& c, const Checker& check) {
   check.nonNegative(imu.noise.gyro_bias_std, "imu.noise.gyro_bias_std_deg_per_hr", 1.0 / kDegPerHour);
   check.nonNegative(imu.noise.accel_bias_std, "imu.noise.accel_bias_std_mgal", 1.0 / kMilliGal);
   check.positive(imu.noise.corr_time, "imu.noise.corr_time_hr", 1.0 / kHour);
-  if (gps_week && (*gps_week < 0 || *gps_week > 100000)) {
-    check.fail("gps_week", "must be in [0, 100000], got " + std::to_string(*gps_week));
+  if (gps_week && (*gps_week < 0 || *gps_week > io_detail::kMaxGpsWeek)) {
+    check.fail("gps_week", "must be in [0, 10000], got " + std::to_string(*gps_week));
   }
   if (camera) {
     const CameraConfig& k = *camera;

@@ -98,6 +98,13 @@ bool TimeOrderCheck::accept(const TextTableReader& reader, TimeNs t, const std::
   return true;
 }
 
+void checkWeekOption(const std::string& path, int week) {
+  if (week < 0 || week > kMaxGpsWeek) {
+    throw InputError(path, 0, "week", "read option must be in [0, " + std::to_string(kMaxGpsWeek) + "], got " +
+                                          std::to_string(week));
+  }
+}
+
 std::string formatSow(TimeNs t) {
   int64_t rem = t % kNsPerWeek;
   if (rem < 0) rem += kNsPerWeek;

@@ -67,6 +67,11 @@ class TimeOrderCheck {
   std::string last_text_;
 };
 
+/// Largest GPS week the readers accept (year 2171; int64 nanoseconds overflow near week 15250).
+inline constexpr int kMaxGpsWeek = 10000;
+/// Throws InputError naming `path` unless 0 <= week <= kMaxGpsWeek.
+void checkWeekOption(const std::string& path, int week);
+
 /// Seconds of week of t with exactly 9 decimals (integer arithmetic, no rounding loss).
 std::string formatSow(TimeNs t);
 

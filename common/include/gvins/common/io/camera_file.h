@@ -22,7 +22,7 @@ namespace gvins {
 
 /// Options of readCameraFile.
 struct CameraReadOptions {
-  int week = 0;             ///< GPS week of the first frame (SOW is unwrapped from it; 0 if unknown)
+  int week = 0;             ///< GPS week of the first frame (SOW is unwrapped from it; 0 if unknown), [0, 10000]
   std::string image_dir;    ///< folder of the images; empty: "cam0" beside the cam0.txt file
   bool check_files = false; ///< throw InputError if an image file does not exist
 };

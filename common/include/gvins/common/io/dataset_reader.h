@@ -40,11 +40,17 @@ class DatasetReader : public MeasurementStream {
   /// Starts the stream again from the first measurement.
   void rewind();
 
+  /// The dataset folder as given.
   const std::string& directory() const { return dir_; }
+  /// The loaded and validated sensors.yaml.
   const SensorsConfig& sensors() const { return sensors_; }
+  /// All IMU samples of imu.txt, in time order (never empty).
   const std::vector<ImuSample>& imu() const { return imu_; }
+  /// All accepted GNSS epochs of gnss.pos (empty if the file is absent).
   const std::vector<GnssFix>& gnss() const { return gnss_; }
+  /// All samples of odometer.txt (empty if absent; imu.txt column 8 stays in ImuSample::odometer_speed).
   const std::vector<OdometerSample>& odometer() const { return odometer_; }
+  /// All frames of cam0.txt, paths into cam0/, no pixels (empty if absent).
   const std::vector<ImageFrame>& images() const { return images_; }
   /// Warnings per file name ("imu.txt", "gnss.pos", "odometer.txt", "cam0.txt"); files read without warnings
   /// have an empty report, absent files no entry.

@@ -21,7 +21,7 @@ namespace gvins {
 
 /// Options of readImuFile.
 struct ImuReadOptions {
-  int week = 0;                   ///< GPS week of the first sample (SOW is unwrapped from it; 0 if unknown)
+  int week = 0;                   ///< GPS week of the first sample (SOW is unwrapped from it; 0 if unknown), [0, 10000]
   double nominal_rate_hz = 200.0; ///< IMU rate (Hz): dt of the first sample and the gap threshold
 };
 

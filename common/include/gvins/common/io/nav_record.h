@@ -7,7 +7,7 @@
 /// Week 0 is the i2Nav placeholder for "unknown": such records take their week from the read option.
 ///
 /// Reading policy (errors throw InputError "file:line: field: message"; warnings go to the ReadReport):
-/// - error: malformed number, NaN/Inf, column count not 11, a week that is negative or not an integer, SOW
+/// - error: malformed number, NaN/Inf, column count not 11, a week that is not an integer in [0, 10000], SOW
 ///   outside [0, 604800), |latitude| > 90°, |longitude| > 180°, height outside [−10 km, 100 km],
 ///   |roll| > 180°, |pitch| > 90°, yaw outside [−180, 360], time going backwards, the same timestamp twice with
 ///   different values;

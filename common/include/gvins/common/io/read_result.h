@@ -9,7 +9,7 @@ namespace gvins {
 
 /// Options of the readers whose files carry only SOW.
 struct TimeReadOptions {
-  int week = 0;  ///< GPS week of the first record (SOW is unwrapped from it; 0 if unknown)
+  int week = 0;  ///< GPS week of the first record (SOW is unwrapped from it; 0 if unknown), [0, 10000]
 };
 
 /// Records of one file in file (= time) order, and the warnings of the read.
