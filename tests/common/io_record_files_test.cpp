@@ -161,7 +161,8 @@ TEST(NavFile, WeekOptionOutOfRangeIsAnError) {
 
 TEST(NavFile, WeekZeroPlaceholderUsesOption) {
   const std::string dir = freshDir("nav_week0");
-  const std::string path = writeText(dir, "gvins.nav", "0 604799.5 30 114 20 0 0 0 0 0 90\n0 0.5 30 114 20 0 0 0 0 0 -90\n");
+  const std::string path =
+      writeText(dir, "gvins.nav", "0 604799.5 30 114 20 0 0 0 0 0 90\n0 0.5 30 114 20 0 0 0 0 0 -90\n");
   const ReadResult<NavRecord> r = readNavFile(path, TimeReadOptions{2100});
   ASSERT_EQ(r.records.size(), 2u);
   EXPECT_EQ(r.records[0].t, fromWeekSow(2100, 604799.5));

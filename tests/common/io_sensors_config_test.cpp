@@ -133,9 +133,12 @@ TEST(SensorsConfig, BadInputNamesFileLineAndKey) {
       {replaced(full, "  rate_hz: 200", "  rate_hz: 200\n  rate: 100"), {"sensors.yaml:4:", "imu.rate", "unknown key"}},
       {replaced(full, "gps_week: 2100", "gps_week: 2100\nlidar: 1"), {"sensors.yaml:11:", "lidar", "unknown key"}},
       {replaced(full, "    corr_time_hr: 1\n", ""), {"imu.noise.corr_time_hr", "missing required key"}},
-      {replaced(full, "corr_time_hr: 1", "corr_time_hr: 0"), {"sensors.yaml:9:", "imu.noise.corr_time_hr", "must be > 0"}},
-      {replaced(full, "arw_deg_per_sqrt_hr: 0.1", "arw: 0.1"), {"imu.noise.arw_deg_per_sqrt_hr", "missing required key"}},
-      {replaced(full, "[0.5, 0.5, 0.5, 0.5]", "[0.5, 0.5, 0.5, 0.7]"), {"sensors.yaml:19:", "camera.q_b_c", "unit quaternion"}},
+      {replaced(full, "corr_time_hr: 1", "corr_time_hr: 0"),
+       {"sensors.yaml:9:", "imu.noise.corr_time_hr", "must be > 0"}},
+      {replaced(full, "arw_deg_per_sqrt_hr: 0.1", "arw: 0.1"),
+       {"imu.noise.arw_deg_per_sqrt_hr", "missing required key"}},
+      {replaced(full, "[0.5, 0.5, 0.5, 0.5]", "[0.5, 0.5, 0.5, 0.7]"),
+       {"sensors.yaml:19:", "camera.q_b_c", "unit quaternion"}},
       {replaced(full, "[0.5, 0.5, 0.5, 0.5]", "[0.5, 0.5, 0.5]"), {"sensors.yaml:19:", "camera.q_b_c", "list of 4"}},
       {replaced(full, "  width: 752", "  width: 752.5"), {"sensors.yaml:12:", "camera.width", "integer"}},
       {replaced(full, "  cx: 367.215", "  cx: 800"), {"sensors.yaml:16:", "camera.cx", "[0, width]"}},
@@ -151,7 +154,8 @@ TEST(SensorsConfig, BadInputNamesFileLineAndKey) {
     const std::string msg = test::inputErrorOf([&] { parseSensorsConfig(c.text); });
     for (const char* part : c.parts) EXPECT_NE(msg.find(part), std::string::npos) << msg << " lacks " << part;
   }
-  expectInputError([] { loadSensorsConfig("/nonexistent/sensors.yaml"); }, {"/nonexistent/sensors.yaml", "cannot open"});
+  expectInputError([] { loadSensorsConfig("/nonexistent/sensors.yaml"); },
+                   {"/nonexistent/sensors.yaml", "cannot open"});
 }
 
 TEST(SensorsConfig, ValidateRejectsBadStructValues) {
