@@ -1,0 +1,53 @@
+#pragma once
+/// The simulator: a scenario in, ground truth and all (non-camera) sensor data out, in memory. An in-process
+/// MeasurementStream over the data (no disk), and a writer of the dataset folder of DESIGN §4.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gvins/common/measurement_stream.h"
+#include "gvins/simulator/scenario.h"
+#include "gvins/simulator/sensor_models.h"
+#include "gvins/simulator/truth_trajectory.h"
+
+namespace gvins::sim {
+
+/// Everything the simulator generates (time-ordered within each vector).
+struct SimulatedData {
+  std::vector<ImuSample> imu;                 ///< 200 Hz increments, FRD, noise as the truth profile says
+  std::vector<GnssFix> gnss;                  ///< valid fixes (state none omitted)
+  std::vector<OdometerSample> odometer;       ///< empty when the odometer rides in ImuSample::odometer_speed
+  std::vector<ImuErrorTruth> imu_error;       ///< true IMU errors, one per IMU sample
+  std::vector<GnssEpochTruth> gnss_truth;     ///< one per epoch, including outages
+};
+
+/// Progress report: fraction done in [0, 1] and a phase name.
+using ProgressCallback = std::function<void(double fraction, const char* phase)>;
+
+class Simulator {
+ public:
+  /// Runs the whole scenario (truth, IMU, GNSS, odometer). Throws InputError for undrivable routes.
+  explicit Simulator(Scenario scenario, const ProgressCallback& progress = {});
+
+  const Scenario& scenario() const { return scenario_; }
+  const TruthTrajectory& truth() const { return *truth_; }
+  const SimulatedData& data() const { return data_; }
+
+  /// A stream over the generated data in DESIGN §2 order (IMU, odometer, GNSS at equal times). The stream
+  /// refers to this simulator, which must outlive it.
+  std::unique_ptr<MeasurementStream> stream() const;
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<TruthTrajectory> truth_;
+  SimulatedData data_;
+};
+
+/// Writes the dataset folder (DESIGN §4): imu.txt, gnss.pos, odometer.txt (unless in imu.txt), sensors.yaml,
+/// truth.nav, truth.txt, truth_imu_err.txt, gnss_truth.txt and manifest.yaml. Creates `dir`. Throws InputError
+/// on I/O failure.
+void writeDataset(const Simulator& sim, const std::string& dir, const ProgressCallback& progress = {});
+
+}  // namespace gvins::sim

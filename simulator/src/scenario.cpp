@@ -1,0 +1,405 @@
+#include "gvins/simulator/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gvins/common/error.h"
+#include "gvins/common/rotation.h"
+#include "yaml_reader.h"
+
+namespace gvins::sim {
+
+namespace {
+
+using detail::YamlMap;
+
+constexpr double kDegPerHr = kDegToRad / 3600.0;
+constexpr double kMGal = 1e-5;
+constexpr double kG = 9.80665;
+
+// Reads the IMU error keys on top of a named base profile. Units are in the key names.
+ImuErrorProfile readImuProfile(const YamlMap& m, const std::string& default_profile) {
+  const std::string name = m.getString("profile", default_profile);
+  ImuErrorProfile p;
+  try {
+    p = imuProfile(name);
+  } catch (const InputError& e) {
+    m.fail("profile", e.what());
+  }
+  auto rd = [&](const char* key, double& field, double to_si) {
+    if (m.has(key)) {
+      const double v = m.getDouble(key);
+      m.checkNonNegative(key, v);
+      field = v * to_si;
+    } else {
+      m.getDouble(key, 0.0);  // marks the key as known
+    }
+  };
+  rd("arw_deg_per_sqrt_hr", p.gyro_white, kDegToRad / 60.0);
+  rd("vrw_m_per_s_per_sqrt_hr", p.accel_white, 1.0 / 60.0);
+  rd("gyro_bias_gm_std_deg_per_hr", p.gyro_bias_gm_std, kDegPerHr);
+  rd("gyro_bias_gm_tau_s", p.gyro_bias_gm_tau, 1.0);
+  rd("accel_bias_gm_std_mgal", p.accel_bias_gm_std, kMGal);
+  rd("accel_bias_gm_tau_s", p.accel_bias_gm_tau, 1.0);
+  rd("gyro_bias_rw_deg_per_hr_per_sqrt_hr", p.gyro_bias_rw, kDegPerHr / 60.0);
+  rd("accel_bias_rw_mgal_per_sqrt_hr", p.accel_bias_rw, kMGal / 60.0);
+  rd("gyro_turn_on_deg_per_hr", p.gyro_turn_on, kDegPerHr);
+  rd("accel_turn_on_mgal", p.accel_turn_on, kMGal);
+  rd("gyro_scale_ppm", p.gyro_scale, 1e-6);
+  rd("accel_scale_ppm", p.accel_scale, 1e-6);
+  rd("gyro_misalignment_deg", p.gyro_misalignment, kDegToRad);
+  rd("accel_misalignment_deg", p.accel_misalignment, kDegToRad);
+  rd("gyro_quantum_rad", p.gyro_quantum, 1.0);
+  rd("accel_quantum_m_per_s", p.accel_quantum, 1.0);
+  rd("gyro_g_sensitivity_deg_per_hr_per_g", p.gyro_g_sensitivity, kDegPerHr / kG);
+  rd("gyro_saturation_deg_per_s", p.gyro_saturation, kDegToRad);
+  rd("accel_saturation_g", p.accel_saturation, kG);
+  rd("bias_corr_time_s", p.bias_corr_time, 1.0);
+  if (p.gyro_bias_gm_std > 0 && p.gyro_bias_gm_tau <= 0) m.fail("gyro_bias_gm_tau_s", "must be > 0");
+  if (p.accel_bias_gm_std > 0 && p.accel_bias_gm_tau <= 0) m.fail("accel_bias_gm_tau_s", "must be > 0");
+  if (p.bias_corr_time <= 0) m.fail("bias_corr_time_s", "must be > 0");
+  m.finish();
+  return p;
+}
+
+GnssStateError readGnssState(const YamlMap& m, GnssStateError e) {
+  auto rd = [&](const char* key, double& field) {
+    field = m.getDouble(key, field);
+    m.checkNonNegative(key, field);
+  };
+  rd("white_h_m", e.white_h);
+  rd("white_v_m", e.white_v);
+  rd("gm_h_m", e.gm_h);
+  rd("gm_v_m", e.gm_v);
+  e.gm_tau = m.getDouble("gm_tau_s", e.gm_tau);
+  m.checkPositive("gm_tau_s", e.gm_tau);
+  m.finish();
+  return e;
+}
+
+std::vector<TimeWindow> readWindows(const YamlMap& parent, const std::string& key) {
+  std::vector<TimeWindow> out;
+  for (const YamlMap& w : parent.getMapList(key)) {
+    TimeWindow base;
+    base.start = w.getDouble("start_s");
+    base.length = w.getDouble("length_s");
+    w.checkNonNegative("start_s", base.start);
+    w.checkPositive("length_s", base.length);
+    const double period = w.getDouble("period_s", 0.0);
+    const int count = w.getInt("count", period > 0 ? 1000000 : 1);
+    const double until = w.getDouble("until_s", 1e12);
+    if (period > 0 && period <= base.length) w.fail("period_s", "must exceed length_s");
+    if (count < 1) w.fail("count", "must be >= 1");
+    w.finish();
+    for (int i = 0; i < count; ++i) {
+      TimeWindow t{base.start + i * period, base.length};
+      if (t.start >= until || (period <= 0 && i > 0)) break;
+      out.push_back(t);
+      if (period <= 0) break;
+      if (t.start > 1e7) break;  // guards an unbounded schedule
+    }
+  }
+  return out;
+}
+
+GnssFixState parseFixState(const YamlMap& m, const std::string& key) {
+  const std::string s = m.getString(key);
+  if (s == "fixed") return GnssFixState::kFixed;
+  if (s == "float") return GnssFixState::kFloat;
+  if (s == "single") return GnssFixState::kSingle;
+  if (s == "none") return GnssFixState::kNone;
+  m.fail(key, "expected fixed, float, single or none");
+}
+
+void readRoute(const YamlMap& r, const std::string& repo_root, RouteConfig& route) {
+  const std::string type = r.getString("type");
+  route.static_start = r.getDouble("static_start_s", route.static_start);
+  r.checkRange("static_start_s", route.static_start, 10.0, 3600.0);
+  route.static_end = r.getDouble("static_end_s", route.static_end);
+  r.checkRange("static_end_s", route.static_end, 0.0, 3600.0);
+  route.initial_heading = r.getDouble("initial_heading_deg", 0.0) * kDegToRad;
+  const YamlMap lim = r.getMap("limits");
+  route.limits.max_accel = lim.getDouble("max_accel_mps2", route.limits.max_accel);
+  lim.checkRange("max_accel_mps2", route.limits.max_accel, 0.01, 10.0);
+  route.limits.max_jerk = lim.getDouble("max_jerk_mps3", route.limits.max_jerk);
+  lim.checkRange("max_jerk_mps3", route.limits.max_jerk, 0.01, 50.0);
+  route.limits.max_yaw_rate = lim.getDouble("max_yaw_rate_dps", 30.0) * kDegToRad;
+  lim.checkRange("max_yaw_rate_dps", route.limits.max_yaw_rate * kRadToDeg, 0.1, 180.0);
+  route.limits.max_yaw_accel = lim.getDouble("max_yaw_accel_dps2", 20.0) * kDegToRad;
+  lim.checkRange("max_yaw_accel_dps2", route.limits.max_yaw_accel * kRadToDeg, 0.1, 360.0);
+  route.limits.max_lateral_accel = lim.getDouble("max_lateral_accel_mps2", route.limits.max_lateral_accel);
+  lim.checkRange("max_lateral_accel_mps2", route.limits.max_lateral_accel, 0.05, 10.0);
+  lim.finish();
+
+  if (type == "segments") {
+    route.kind = RouteConfig::Kind::kSegments;
+    bool moved = false;
+    for (const YamlMap& s : r.getMapList("segments", true)) {
+      RouteSegment seg;
+      const std::string kind = s.getString("type");
+      if (kind == "straight") {
+        seg.kind = RouteSegment::Kind::kStraight;
+        seg.length = s.getDouble("length_m");
+        s.checkRange("length_m", seg.length, 0.1, 1e6);
+      } else if (kind == "arc") {
+        seg.kind = RouteSegment::Kind::kArc;
+        seg.radius = s.getDouble("radius_m");
+        s.checkRange("radius_m", seg.radius, 0.5, 1e6);
+        seg.angle = s.getDouble("angle_deg") * kDegToRad;
+        if (seg.angle == 0.0 || std::abs(seg.angle) > 4 * kPi) s.fail("angle_deg", "must be non-zero, |angle| <= 720");
+      } else if (kind == "stop") {
+        seg.kind = RouteSegment::Kind::kStop;
+        seg.duration = s.getDouble("duration_s");
+        s.checkRange("duration_s", seg.duration, 0.0, 36000.0);
+      } else {
+        s.fail("type", "expected straight, arc or stop");
+      }
+      if (seg.kind != RouteSegment::Kind::kStop) {
+        seg.speed = s.getDouble("speed_mps");
+        s.checkRange("speed_mps", seg.speed, 0.1, 40.0);
+        if (seg.speed > 0.5) moved = true;
+      }
+      s.finish();
+      route.segments.push_back(seg);
+    }
+    if (route.segments.empty()) r.fail("segments", "needs at least one segment");
+    if (!moved) r.fail("segments", "the route must move faster than 0.5 m/s somewhere");
+  } else if (type == "waypoints") {
+    route.kind = RouteConfig::Kind::kWaypoints;
+    const YAML::Node wps = r.raw("waypoints_ne_m");
+    if (!wps || !wps.IsSequence() || wps.size() < 2) r.fail("waypoints_ne_m", "expected a list of >= 2 [north, east] pairs");
+    for (size_t i = 0; i < wps.size(); ++i) {
+      if (!wps[i].IsSequence() || wps[i].size() != 2) {
+        r.fail("waypoints_ne_m", "entry " + std::to_string(i) + " is not a [north, east] pair");
+      }
+      route.waypoints_ne.emplace_back(wps[i][0].as<double>(), wps[i][1].as<double>());
+    }
+    route.cruise_speed = r.getDouble("cruise_speed_mps", route.cruise_speed);
+    r.checkRange("cruise_speed_mps", route.cruise_speed, 0.6, 40.0);
+  } else if (type == "replay") {
+    route.kind = RouteConfig::Kind::kReplay;
+    std::string f = r.getString("file");
+    std::filesystem::path p(f);
+    if (p.is_relative() && !repo_root.empty()) p = std::filesystem::path(repo_root) / p;
+    route.replay_file = p.lexically_normal().string();
+    route.replay_max_duration = r.getDouble("max_duration_s", 0.0);
+    r.checkNonNegative("max_duration_s", route.replay_max_duration);
+    route.replay_min_spacing = r.getDouble("min_spacing_m", route.replay_min_spacing);
+    r.checkRange("min_spacing_m", route.replay_min_spacing, 0.1, 100.0);
+  } else {
+    r.fail("type", "expected segments, waypoints or replay");
+  }
+  if (route.kind != RouteConfig::Kind::kSegments) {
+    route.lookahead_min = r.getDouble("lookahead_min_m", route.lookahead_min);
+    r.checkRange("lookahead_min_m", route.lookahead_min, 0.5, 100.0);
+    route.lookahead_time = r.getDouble("lookahead_time_s", route.lookahead_time);
+    r.checkRange("lookahead_time_s", route.lookahead_time, 0.1, 10.0);
+  }
+  r.finish();
+}
+
+void readTerrain(const YamlMap& t, TerrainConfig& terrain) {
+  for (const YamlMap& f : t.getMapList("features")) {
+    TerrainFeature tf;
+    const std::string kind = f.getString("type");
+    tf.at = f.getDouble("at_m");
+    f.checkNonNegative("at_m", tf.at);
+    if (kind == "slope") {
+      tf.kind = TerrainFeature::Kind::kSlope;
+      tf.grade = f.getDouble("grade_percent") / 100.0;
+      f.checkRange("grade_percent", tf.grade * 100.0, -30.0, 30.0);
+      tf.length = f.getDouble("transition_m", 5.0);
+      f.checkRange("transition_m", tf.length, 0.5, 1000.0);
+      tf.hold = f.getDouble("hold_m", 0.0);
+      f.checkNonNegative("hold_m", tf.hold);
+    } else if (kind == "bump" || kind == "pothole") {
+      tf.kind = kind == "bump" ? TerrainFeature::Kind::kBump : TerrainFeature::Kind::kPothole;
+      tf.length = f.getDouble("length_m");
+      f.checkRange("length_m", tf.length, 0.1, 20.0);
+      tf.height = f.getDouble(kind == "bump" ? "height_m" : "depth_m");
+      f.checkRange(kind == "bump" ? "height_m" : "depth_m", tf.height, 0.001, 0.5);
+      const std::string side = f.getString("side", "both");
+      if (side == "both") tf.side = TerrainFeature::Side::kBoth;
+      else if (side == "left") tf.side = TerrainFeature::Side::kLeft;
+      else if (side == "right") tf.side = TerrainFeature::Side::kRight;
+      else f.fail("side", "expected both, left or right");
+    } else {
+      f.fail("type", "expected slope, bump or pothole");
+    }
+    f.finish();
+    terrain.features.push_back(tf);
+  }
+  const YamlMap v = t.getMap("vibration");
+  terrain.vibration_amplitude = v.getDouble("amplitude_m", 0.0);
+  v.checkRange("amplitude_m", terrain.vibration_amplitude, 0.0, 0.05);
+  terrain.vibration_frequency = v.getDouble("frequency_hz", terrain.vibration_frequency);
+  v.checkRange("frequency_hz", terrain.vibration_frequency, 0.5, 40.0);
+  v.finish();
+  t.finish();
+}
+
+void readGnss(const YamlMap& g, GnssConfig& gnss) {
+  gnss.enabled = g.getBool("enabled", true);
+  gnss.rate = g.getDouble("rate_hz", 1.0);
+  if (gnss.rate != 1.0 && gnss.rate != 2.0 && gnss.rate != 5.0 && gnss.rate != 10.0) {
+    g.fail("rate_hz", "expected 1, 2, 5 or 10 (epochs at integer fractions of a GPS second)");
+  }
+  const YamlMap st = g.getMap("states");
+  gnss.fixed = readGnssState(st.getMap("fixed"), gnss.fixed);
+  gnss.floating = readGnssState(st.getMap("float"), gnss.floating);
+  gnss.single = readGnssState(st.getMap("single"), gnss.single);
+  st.finish();
+  const std::string rep = g.getString("reported_sigma", "honest");
+  if (rep == "honest") gnss.reported = GnssConfig::Reported::kHonest;
+  else if (rep == "optimistic") gnss.reported = GnssConfig::Reported::kOptimistic;
+  else if (rep == "pessimistic") gnss.reported = GnssConfig::Reported::kPessimistic;
+  else g.fail("reported_sigma", "expected honest, optimistic or pessimistic");
+  gnss.reported_factor = g.getDouble("reported_sigma_factor", gnss.reported_factor);
+  g.checkRange("reported_sigma_factor", gnss.reported_factor, 1.0, 100.0);
+  gnss.outages = readWindows(g, "outages");
+  gnss.no_gnss_after = g.getDouble("no_gnss_after_s", -1.0);
+  for (const YamlMap& j : g.getMapList("jumps")) {
+    GnssJump jump;
+    jump.start = j.getDouble("start_s");
+    j.checkNonNegative("start_s", jump.start);
+    jump.length = j.getDouble("length_s", 1.0);
+    j.checkPositive("length_s", jump.length);
+    jump.offset_ned = j.getVector3("offset_ned_m");
+    jump.reported_std = j.getDouble("reported_std_m", jump.reported_std);
+    j.checkPositive("reported_std_m", jump.reported_std);
+    j.finish();
+    gnss.jumps.push_back(jump);
+  }
+  for (const YamlMap& d : g.getMapList("degraded")) {
+    GnssDegraded deg;
+    deg.start = d.getDouble("start_s");
+    d.checkNonNegative("start_s", deg.start);
+    deg.length = d.getDouble("length_s");
+    d.checkPositive("length_s", deg.length);
+    deg.state = parseFixState(d, "state");
+    d.finish();
+    gnss.degraded.push_back(deg);
+  }
+  g.finish();
+}
+
+void readOdometer(const YamlMap& o, OdometerConfig& odo) {
+  odo.enabled = o.getBool("enabled", odo.enabled);
+  odo.in_imu = o.getBool("in_imu", odo.in_imu);
+  odo.rate = o.getDouble("rate_hz", odo.rate);
+  o.checkRange("rate_hz", odo.rate, 1.0, 1000.0);
+  odo.scale_std = o.getDouble("scale_std_percent", odo.scale_std * 100.0) / 100.0;
+  o.checkRange("scale_std_percent", odo.scale_std * 100.0, 0.0, 20.0);
+  odo.scale_drift_std = o.getDouble("scale_drift_std_percent", odo.scale_drift_std * 100.0) / 100.0;
+  o.checkRange("scale_drift_std_percent", odo.scale_drift_std * 100.0, 0.0, 20.0);
+  odo.scale_drift_tau = o.getDouble("scale_drift_tau_s", odo.scale_drift_tau);
+  o.checkPositive("scale_drift_tau_s", odo.scale_drift_tau);
+  odo.white = o.getDouble("white_mps", odo.white);
+  o.checkRange("white_mps", odo.white, 0.0, 5.0);
+  odo.quantum = o.getDouble("quantum_mps", odo.quantum);
+  o.checkRange("quantum_mps", odo.quantum, 0.0, 1.0);
+  odo.slips = readWindows(o, "slips");
+  odo.slip_factor = o.getDouble("slip_factor", odo.slip_factor);
+  o.checkRange("slip_factor", odo.slip_factor, -1.0, 10.0);
+  o.finish();
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& file, const std::string& repo_root) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line + 1, "", std::string("YAML syntax: ") + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(file, 0, "", "a scenario file must be a YAML map");
+  Scenario sc;
+  sc.file = file;
+  const YamlMap top(root, file, "");
+  try {
+    sc.name = top.getString("name");
+    sc.description = top.getString("description", "");
+
+    const YamlMap o = top.getMap("origin", true);
+    sc.origin.lat = o.getDouble("lat_deg") * kDegToRad;
+    o.checkRange("lat_deg", sc.origin.lat * kRadToDeg, -85.0, 85.0);
+    sc.origin.lon = o.getDouble("lon_deg") * kDegToRad;
+    o.checkRange("lon_deg", sc.origin.lon * kRadToDeg, -180.0, 360.0);
+    sc.origin.h = o.getDouble("h_m");
+    o.checkRange("h_m", sc.origin.h, -500.0, 9000.0);
+    o.finish();
+
+    const YamlMap t = top.getMap("start_time", true);
+    sc.start_week = t.getInt("gps_week");
+    t.checkRange("gps_week", sc.start_week, 0, 9999);
+    sc.start_sow = t.getDouble("sow_s");
+    t.checkRange("sow_s", sc.start_sow, 0.0, 604800.0 - 86400.0);
+    t.finish();
+    sc.start_time = fromWeekSow(sc.start_week, sc.start_sow);
+
+    const YamlMap seeds = top.getMap("seeds");
+    sc.seed = static_cast<uint64_t>(seeds.getInt("scenario", 1));
+    seeds.finish();
+
+    readRoute(top.getMap("route", true), repo_root, sc.route);
+    readTerrain(top.getMap("terrain"), sc.terrain);
+
+    const YamlMap v = top.getMap("vehicle");
+    sc.vehicle.wheelbase = v.getDouble("wheelbase_m", sc.vehicle.wheelbase);
+    v.checkRange("wheelbase_m", sc.vehicle.wheelbase, 0.1, 10.0);
+    sc.vehicle.track = v.getDouble("track_m", sc.vehicle.track);
+    v.checkRange("track_m", sc.vehicle.track, 0.1, 5.0);
+    sc.vehicle.antenna_lever_b = v.getVector3("antenna_lever_b_m", sc.vehicle.antenna_lever_b);
+    sc.vehicle.odometer_lever_b = v.getVector3("odometer_lever_b_m", sc.vehicle.odometer_lever_b);
+    if (sc.vehicle.antenna_lever_b.norm() > 10.0) v.fail("antenna_lever_b_m", "longer than 10 m");
+    if (sc.vehicle.odometer_lever_b.norm() > 10.0) v.fail("odometer_lever_b_m", "longer than 10 m");
+    v.finish();
+
+    const YamlMap sensors = top.getMap("sensors", true);
+    const YamlMap imu = sensors.getMap("imu", true);
+    sc.imu.rate = imu.getDouble("rate_hz", sc.imu.rate);
+    if (sc.imu.rate != 100.0 && sc.imu.rate != 200.0 && sc.imu.rate != 400.0 && sc.imu.rate != 1000.0) {
+      imu.fail("rate_hz", "expected 100, 200, 400 or 1000");
+    }
+    sc.imu.earth_rotation = imu.getBool("earth_rotation", true);
+    sc.imu.truth = readImuProfile(imu.getMap("truth", true), "ideal");
+    sc.imu.assumed = readImuProfile(imu.getMap("assumed"), "icgvins");
+    imu.finish();
+    readGnss(sensors.getMap("gnss"), sc.gnss);
+    readOdometer(sensors.getMap("odometer"), sc.odometer);
+    // Camera extension point: kept raw for the camera simulator, which validates it with its own loader.
+    sc.camera = sensors.raw("camera");
+    sensors.finish();
+
+    sc.scene = top.getString("scene", "");
+
+    const YamlMap e = top.getMap("expect");
+    sc.expect.ate_position = e.getDouble("ate_position_m", -1.0);
+    sc.expect.ate_attitude = e.getDouble("ate_attitude_deg", -1.0);
+    if (sc.expect.ate_attitude > 0) sc.expect.ate_attitude *= kDegToRad;
+    sc.expect.max_outage_drift = e.getDouble("max_outage_drift_m", -1.0);
+    sc.expect.rte_percent = e.getDouble("rte_percent", -1.0);
+    e.finish();
+    top.finish();
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line + 1, "", std::string("YAML: ") + e.msg);
+  }
+  return sc;
+}
+
+Scenario loadScenario(const std::string& path, const std::string& repo_root) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string root = repo_root;
+  if (root.empty()) {
+    root = std::filesystem::absolute(std::filesystem::path(path)).parent_path().parent_path().string();
+  }
+  return parseScenario(ss.str(), path, root);
+}
+
+}  // namespace gvins::sim

@@ -1,0 +1,229 @@
+#include "gvins/simulator/sensor_models.h"
+
+#include <cmath>
+
+#include "gvins/common/rotation.h"
+
+namespace gvins::sim {
+
+namespace {
+// 4-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 7.
+constexpr double kGlNodes[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+constexpr double kGlWeights[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+}  // namespace
+
+void exactImuIncrement(const TruthTrajectory& truth, double t0, double t1, Eigen::Vector3d* dtheta,
+                       Eigen::Vector3d* dvel, int subintervals) {
+  Eigen::Vector3d th = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+  const double piece = (t1 - t0) / subintervals;
+  for (int k = 0; k < subintervals; ++k) {
+    const double a = t0 + k * piece;
+    const double half = piece / 2.0, mid = a + half;
+    for (int i = 0; i < 4; ++i) {
+      const TruthState s = truth.at(mid + half * kGlNodes[i]);
+      th += kGlWeights[i] * half * s.omega_ib_b;
+      dv += kGlWeights[i] * half * s.dvel_integrand;
+    }
+  }
+  dv += truth.at(t1).v_b - truth.at(t0).v_b;
+  *dtheta = th;
+  *dvel = dv;
+}
+
+ImuErrorModel::ImuErrorModel(const ImuErrorProfile& profile, double dt, uint64_t seed)
+    : p_(profile), dt_(dt), noise_(seed, "imu.noise") {
+  RandomStream c(seed, "imu.constants");
+  // Fixed draw order so every constant keeps its value when another one changes.
+  for (int i = 0; i < 3; ++i) gyro_turn_on_[i] = p_.gyro_turn_on * c.normal();
+  for (int i = 0; i < 3; ++i) accel_turn_on_[i] = p_.accel_turn_on * c.normal();
+  for (int i = 0; i < 3; ++i) gyro_matrix_(i, i) += p_.gyro_scale * c.normal();
+  for (int i = 0; i < 3; ++i) accel_matrix_(i, i) += p_.accel_scale * c.normal();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      gyro_matrix_(i, j) = p_.gyro_misalignment * c.normal();
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      accel_matrix_(i, j) = p_.accel_misalignment * c.normal();
+    }
+  }
+  for (int i = 0; i < 3; ++i) gyro_g_sens_[i] = p_.gyro_g_sensitivity * c.normal();
+  // Gauss-Markov states start in their stationary distribution.
+  for (int i = 0; i < 3; ++i) gyro_gm_[i] = p_.gyro_bias_gm_std * c.normal();
+  for (int i = 0; i < 3; ++i) accel_gm_[i] = p_.accel_bias_gm_std * c.normal();
+  updateTotals();
+}
+
+void ImuErrorModel::updateTotals() {
+  gyro_bias_total_ = gyro_turn_on_ + gyro_gm_ + gyro_rw_;
+  accel_bias_total_ = accel_turn_on_ + accel_gm_ + accel_rw_;
+}
+
+void ImuErrorModel::apply(const Eigen::Vector3d& dtheta_true, const Eigen::Vector3d& dvel_true, Eigen::Vector3d* dtheta,
+                          Eigen::Vector3d* dvel) {
+  double n[18];
+  for (double& x : n) x = noise_.normal();
+  Eigen::Vector3d w = dtheta_true / dt_;
+  Eigen::Vector3d f = dvel_true / dt_;
+  for (int i = 0; i < 3; ++i) {
+    if (p_.gyro_saturation > 0) w[i] = std::clamp(w[i], -p_.gyro_saturation, p_.gyro_saturation);
+    if (p_.accel_saturation > 0) f[i] = std::clamp(f[i], -p_.accel_saturation, p_.accel_saturation);
+  }
+  const double sq = std::sqrt(dt_);
+  Eigen::Vector3d th = gyro_matrix_ * w * dt_ + (gyro_bias_total_ + gyro_g_sens_.cwiseProduct(f)) * dt_;
+  Eigen::Vector3d dv = accel_matrix_ * f * dt_ + accel_bias_total_ * dt_;
+  for (int i = 0; i < 3; ++i) {
+    // White rate noise of density σ integrates to σ·√dt per increment.
+    th[i] += p_.gyro_white * sq * n[i];
+    dv[i] += p_.accel_white * sq * n[3 + i];
+  }
+  if (p_.gyro_quantum > 0) {
+    gyro_residual_ += th;
+    th = (gyro_residual_ / p_.gyro_quantum).array().round() * p_.gyro_quantum;
+    gyro_residual_ -= th;
+  }
+  if (p_.accel_quantum > 0) {
+    accel_residual_ += dv;
+    dv = (accel_residual_ / p_.accel_quantum).array().round() * p_.accel_quantum;
+    accel_residual_ -= dv;
+  }
+  *dtheta = th;
+  *dvel = dv;
+  // Exact discretization of the first-order Gauss-Markov process; random walk b += q·√dt·N.
+  const double pg = p_.gyro_bias_gm_std > 0 ? std::exp(-dt_ / p_.gyro_bias_gm_tau) : 0.0;
+  const double pa = p_.accel_bias_gm_std > 0 ? std::exp(-dt_ / p_.accel_bias_gm_tau) : 0.0;
+  const double qg = p_.gyro_bias_gm_std * std::sqrt(1.0 - pg * pg);
+  const double qa = p_.accel_bias_gm_std * std::sqrt(1.0 - pa * pa);
+  for (int i = 0; i < 3; ++i) {
+    gyro_gm_[i] = pg * gyro_gm_[i] + qg * n[6 + i];
+    accel_gm_[i] = pa * accel_gm_[i] + qa * n[9 + i];
+    gyro_rw_[i] += p_.gyro_bias_rw * sq * n[12 + i];
+    accel_rw_[i] += p_.accel_bias_rw * sq * n[15 + i];
+  }
+  updateTotals();
+}
+
+namespace {
+bool inWindow(const std::vector<TimeWindow>& w, double t) {
+  for (const TimeWindow& x : w) {
+    if (t >= x.start && t < x.start + x.length) return true;
+  }
+  return false;
+}
+}  // namespace
+
+void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<GnssFix>* fixes,
+                  std::vector<GnssEpochTruth>* epochs) {
+  fixes->clear();
+  epochs->clear();
+  const GnssConfig& g = sc.gnss;
+  if (!g.enabled) return;
+  RandomStream rng(sc.seed, "gnss");
+  const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond / g.rate));
+  const double dt = 1.0 / g.rate;
+  // Gauss-Markov error states per fix state (fixed, float, single) × NED, started stationary, always advanced.
+  const GnssStateError* errs[3] = {&g.fixed, &g.floating, &g.single};
+  Eigen::Vector3d gm[3];
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 3; ++i) gm[k][i] = (i < 2 ? errs[k]->gm_h : errs[k]->gm_v) * rng.normal();
+  }
+  TimeNs t = ((truth.startTime() + step - 1) / step) * step;  // first epoch at or after the start
+  if (t == truth.startTime()) t += step;                      // the first epoch follows the first IMU sample
+  for (; t <= truth.endTime(); t += step) {
+    const TruthState s = truth.atTime(t);
+    const double rel = s.time;
+    double n[12];
+    for (double& x : n) x = rng.normal();
+    for (int k = 0; k < 3; ++k) {
+      const double phi = std::exp(-dt / errs[k]->gm_tau);
+      const double q = std::sqrt(1.0 - phi * phi);
+      for (int i = 0; i < 3; ++i) gm[k][i] = phi * gm[k][i] + q * (i < 2 ? errs[k]->gm_h : errs[k]->gm_v) * n[3 * k + i];
+    }
+    GnssFixState state = GnssFixState::kFixed;
+    for (const GnssDegraded& d : g.degraded) {
+      if (rel >= d.start && rel < d.start + d.length) state = d.state;
+    }
+    if (inWindow(g.outages, rel) || (g.no_gnss_after >= 0 && rel >= g.no_gnss_after)) state = GnssFixState::kNone;
+    GnssEpochTruth et;
+    et.t = t;
+    et.state = state;
+    Eigen::Vector3d sigma = Eigen::Vector3d::Zero();
+    if (state != GnssFixState::kNone) {
+      const int k = state == GnssFixState::kFixed ? 0 : (state == GnssFixState::kFloat ? 1 : 2);
+      const GnssStateError& e = *errs[k];
+      for (int i = 0; i < 3; ++i) {
+        const double white = i < 2 ? e.white_h : e.white_v;
+        const double gms = i < 2 ? e.gm_h : e.gm_v;
+        et.error_ned[i] = gm[k][i] + white * n[9 + i];
+        sigma[i] = std::hypot(white, gms);
+      }
+      if (g.reported == GnssConfig::Reported::kOptimistic) sigma /= g.reported_factor;
+      if (g.reported == GnssConfig::Reported::kPessimistic) sigma *= g.reported_factor;
+      for (const GnssJump& j : g.jumps) {
+        if (rel >= j.start && rel < j.start + j.length) {
+          et.error_ned += j.offset_ned;
+          sigma.setConstant(j.reported_std);
+          et.jump = true;
+        }
+      }
+    }
+    epochs->push_back(et);
+    if (state == GnssFixState::kNone) continue;
+    const Eigen::Vector3d r_ant = s.r_e + rotationEcefFromNed(s.geo.lat, s.geo.lon) * s.R_n_b * sc.vehicle.antenna_lever_b;
+    Geodetic geo = ecefToGeodetic(r_ant);
+    geo.lat += et.error_ned.x() / (meridianRadius(geo.lat) + geo.h);
+    geo.lon += et.error_ned.y() / ((primeVerticalRadius(geo.lat) + geo.h) * std::cos(geo.lat));
+    geo.h -= et.error_ned.z();
+    GnssFix fix;
+    fix.t = t;
+    fix.position = geo;
+    fix.std_ned = sigma;
+    fix.state = state;
+    fixes->push_back(fix);
+  }
+}
+
+double trueOdometerSpeed(const TruthState& s, const Eigen::Vector3d& lever_b) {
+  return (s.v_b + s.omega_eb_b.cross(lever_b)).x();
+}
+
+std::vector<OdometerSample> simulateOdometer(const Scenario& sc, const TruthTrajectory& truth,
+                                             const std::vector<TimeNs>& imu_times) {
+  std::vector<OdometerSample> out;
+  const OdometerConfig& o = sc.odometer;
+  if (!o.enabled) return out;
+  RandomStream rng(sc.seed, "odometer");
+  std::vector<TimeNs> times = imu_times;
+  double dt = 1.0 / sc.imu.rate;
+  if (!o.in_imu) {
+    times.clear();
+    const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond / o.rate));
+    dt = 1.0 / o.rate;
+    for (TimeNs t = truth.startTime() + step; t <= truth.endTime(); t += step) times.push_back(t);
+  }
+  const double scale0 = o.scale_std * rng.normal();
+  double drift = o.scale_drift_std * rng.normal();
+  const double phi = std::exp(-dt / o.scale_drift_tau);
+  const double q = o.scale_drift_std * std::sqrt(1.0 - phi * phi);
+  out.reserve(times.size());
+  for (TimeNs t : times) {
+    const TruthState s = truth.atTime(t);
+    const double n1 = rng.normal(), n2 = rng.normal();
+    double v = trueOdometerSpeed(s, sc.vehicle.odometer_lever_b) * (1.0 + scale0 + drift);
+    if (inWindow(o.slips, s.time)) v *= 1.0 + o.slip_factor;
+    if (std::abs(s.speed) > 1e-9) v += o.white * n1;  // a wheel at rest reads exactly zero
+    if (o.quantum > 0) v = std::round(v / o.quantum) * o.quantum;
+    drift = phi * drift + q * n2;
+    OdometerSample os;
+    os.t = t;
+    os.speed = v;
+    out.push_back(os);
+  }
+  return out;
+}
+
+}  // namespace gvins::sim

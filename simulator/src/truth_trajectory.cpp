@@ -1,0 +1,405 @@
+#include "gvins/simulator/truth_trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "gvins/common/error.h"
+#include "gvins/common/rotation.h"
+#include "gvins/simulator/random_stream.h"
+#include "route_profile.h"
+
+namespace gvins::sim {
+
+namespace {
+// ODE state: map north X = (φ−φ0)·M0 and east Y = (λ−λ0)·N0·cosφ0 (metre-scaled geodetic offsets, so that
+// absolute tolerances are in metres and offsets keep full double precision), heading ψ from north, horizontal
+// distance s, and the driver's speed v, acceleration a, curvature κ and curvature rate κ̇.
+constexpr int kStates = 8;
+enum { kX = 0, kY, kPsi, kS, kV, kA, kK, kKd };
+
+struct Basics {
+  double lat, lon, h, h_dot, psi, s, v, a, kappa;
+  double pitch, roll, pitch_dot, roll_dot;
+  double lat_dot, lon_dot, psi_dot;
+};
+}  // namespace
+
+struct TruthTrajectory::Model {
+  Scenario sc;
+  RouteConfig::Kind kind = RouteConfig::Kind::kSegments;
+  detail::SegmentPlan plan;
+  detail::Terrain terrain{TerrainConfig{}};
+  detail::Polyline path;
+  double path_end = 0.0;          // driver: arc parameter where it must stop
+  std::vector<double> rec_t, rec_sigma, rec_v;  // replay schedule (s since start, m, m/s)
+  size_t hint = 0;                // polyline search hint, updated between CVODE outputs only
+  double lat0 = 0, lon0 = 0, h0 = 0, m0 = 1, n0c = 1;
+  double vib_phase[3] = {0, 0, 0};
+
+  double lat(double x) const { return lat0 + x / m0; }
+  double lon(double y) const { return lon0 + y / n0c; }
+
+  double replaySchedule(double t, double* sigma) const {
+    if (rec_t.empty()) return 0.0;
+    if (t <= rec_t.front()) {
+      *sigma = rec_sigma.front();
+      return 0.0;
+    }
+    if (t >= rec_t.back()) {
+      *sigma = rec_sigma.back();
+      return 0.0;
+    }
+    const size_t i = static_cast<size_t>(std::upper_bound(rec_t.begin(), rec_t.end(), t) - rec_t.begin()) - 1;
+    const double w = (t - rec_t[i]) / (rec_t[i + 1] - rec_t[i]);
+    *sigma = rec_sigma[i] + w * (rec_sigma[i + 1] - rec_sigma[i]);
+    return rec_v[i] + w * (rec_v[i + 1] - rec_v[i]);
+  }
+
+  Basics basics(double t, const double* y) const {
+    Basics b{};
+    b.lat = lat(y[kX]);
+    b.lon = lon(y[kY]);
+    b.psi = y[kPsi];
+    b.s = y[kS];
+    if (kind == RouteConfig::Kind::kSegments) {
+      b.v = plan.speed.value(t);
+      b.a = plan.speed.derivative(t);
+      b.kappa = plan.curvature.value(b.s);
+    } else {
+      b.v = y[kV];
+      b.a = y[kA];
+      b.kappa = y[kK];
+    }
+    const double half = sc.vehicle.wheelbase / 2.0;
+    double zlf, zrf, zlr, zrr, dlf, drf, dlr, drr;
+    terrain.heights(b.s + half, &zlf, &zrf, &dlf, &drf);
+    terrain.heights(b.s - half, &zlr, &zrr, &dlr, &drr);
+    const double zf = 0.5 * (zlf + zrf), zr = 0.5 * (zlr + zrr), zl = 0.5 * (zlf + zlr), zrt = 0.5 * (zrf + zrr);
+    const double dzf = 0.5 * (dlf + drf), dzr = 0.5 * (dlr + drr), dzl = 0.5 * (dlf + dlr), dzrt = 0.5 * (drf + drr);
+    const double L = sc.vehicle.wheelbase, W = sc.vehicle.track;
+    const double tp = (zf - zr) / L, tr = (zl - zrt) / W;
+    b.pitch = std::atan(tp);
+    b.roll = std::atan(tr);
+    b.pitch_dot = b.v * (dzf - dzr) / L / (1.0 + tp * tp);
+    b.roll_dot = b.v * (dzl - dzrt) / W / (1.0 + tr * tr);
+    double zv = 0.0, zv_dot = 0.0;
+    const double amp = sc.terrain.vibration_amplitude;
+    if (amp > 0.0) {
+      // Vertical vibration that fades in with speed (m(v) = v²/(v² + 0.25)), zero at rest.
+      const double m = b.v * b.v / (b.v * b.v + 0.25);
+      const double m_dot = 2.0 * b.v * 0.25 / ((b.v * b.v + 0.25) * (b.v * b.v + 0.25)) * b.a;
+      const double f[3] = {0.7, 1.0, 1.45}, c[3] = {0.5, 1.0, 0.35};
+      double sum = 0.0, sum_dot = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double w = 2.0 * kPi * sc.terrain.vibration_frequency * f[i];
+        sum += c[i] * std::sin(w * t + vib_phase[i]);
+        sum_dot += c[i] * w * std::cos(w * t + vib_phase[i]);
+      }
+      zv = amp * m * sum;
+      zv_dot = amp * (m_dot * sum + m * sum_dot);
+    }
+    b.h = h0 + 0.5 * (zf + zr) + zv;
+    b.h_dot = b.v * 0.5 * (dzf + dzr) + zv_dot;
+    const double vn = b.v * std::cos(b.psi), ve = b.v * std::sin(b.psi);
+    b.lat_dot = vn / (meridianRadius(b.lat) + b.h);
+    b.lon_dot = ve / ((primeVerticalRadius(b.lat) + b.h) * std::cos(b.lat));
+    // Geodesic curvature κ plus the turning of north along the path (λ̇ sin φ): κ = 0 is a geodesic.
+    b.psi_dot = b.v * b.kappa + b.lon_dot * std::sin(b.lat);
+    return b;
+  }
+
+  void rhs(double t, const double* y, double* dy) const {
+    const Basics b = basics(t, y);
+    dy[kX] = b.lat_dot * m0;
+    dy[kY] = b.lon_dot * n0c;
+    dy[kPsi] = b.psi_dot;
+    dy[kS] = b.v;
+    for (int i = kV; i < kStates; ++i) dy[i] = 0.0;
+    if (kind == RouteConfig::Kind::kSegments) return;
+    const RouteLimits& lim = sc.route.limits;
+    // Pure pursuit (Coulter 1992): steer onto the arc through the lookahead point on the path.
+    const Eigen::Vector2d p(y[kX], y[kY]);
+    size_t hint_copy = hint;
+    const double sigma = path.project(p, &hint_copy);
+    const double ld = std::max(sc.route.lookahead_min, b.v * sc.route.lookahead_time);
+    const Eigen::Vector2d d = path.pointAt(sigma + ld) - p;
+    const double alpha = wrapToPi(std::atan2(d.y(), d.x()) - b.psi);
+    const double kappa_max = 0.5;
+    const double kappa_cmd = kappa_max * std::tanh(2.0 * std::sin(alpha) / std::max(d.norm(), 0.1) / kappa_max);
+    const double wk = 2.0 * kPi * 0.8;
+    dy[kK] = y[kKd];
+    dy[kKd] = wk * wk * (kappa_cmd - y[kK]) - 2.0 * wk * y[kKd];
+    // Speed command: cruise or the recorded schedule, limited in curves and braking to the end of the path.
+    double v_cmd = 0.0;
+    if (t >= sc.route.static_start) {
+      double end = path_end;
+      if (kind == RouteConfig::Kind::kWaypoints) {
+        v_cmd = sc.route.cruise_speed;
+      } else {
+        double sigma_rec = 0.0;
+        v_cmd = std::max(0.0, replaySchedule(t, &sigma_rec) + 0.3 * (sigma_rec - sigma));
+      }
+      const double kap = std::max({std::abs(y[kK]), std::abs(kappa_cmd), 1e-6});
+      v_cmd = std::min({v_cmd, std::sqrt(lim.max_lateral_accel / kap), lim.max_yaw_rate / kap,
+                        std::sqrt(lim.max_accel * std::max(0.0, end - sigma))});
+    }
+    constexpr double kTauV = 1.0, kTauA = 0.2;  // overdamped: no speed overshoot below zero
+    const double a_des = lim.max_accel * std::tanh((v_cmd - y[kV]) / (lim.max_accel * kTauV));
+    dy[kV] = y[kA];
+    dy[kA] = lim.max_jerk * std::tanh((a_des - y[kA]) / (lim.max_jerk * kTauA));
+  }
+};
+
+namespace {
+int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  static_cast<const TruthTrajectory::Model*>(user)->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+std::string resolveReplayFile(const std::string& given) {
+  if (std::filesystem::exists(given)) return given;
+  if (const char* dir = std::getenv("GVINS_DATA_DIR")) {
+    const std::filesystem::path p = std::filesystem::path(dir) / std::filesystem::path(given).filename();
+    if (std::filesystem::exists(p)) return p.string();
+  }
+  return "";
+}
+
+// Reads an i2Nav .pos file (SOW lat lon h ...) into map coordinates relative to the model's origin.
+void loadReplay(TruthTrajectory::Model& m) {
+  const std::string file = resolveReplayFile(m.sc.route.replay_file);
+  if (file.empty()) {
+    throw InputError(m.sc.file, 0, "route.file",
+                     "replay file not found: " + m.sc.route.replay_file + " (or set GVINS_DATA_DIR)");
+  }
+  std::ifstream in(file);
+  std::vector<double> t;
+  std::vector<Eigen::Vector2d> xy;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    double sow, lat, lon, h;
+    if (!(ls >> sow)) continue;
+    if (!(ls >> lat >> lon >> h)) throw InputError(file, line_no, "", "expected SOW lat lon h");
+    if (!t.empty() && sow <= t.back()) throw InputError(file, line_no, "", "time not increasing");
+    t.push_back(sow);
+    xy.emplace_back((lat * kDegToRad - m.lat0) * m.m0, (lon * kDegToRad - m.lon0) * m.n0c);
+  }
+  if (t.size() < 10) throw InputError(file, 0, "", "fewer than 10 epochs");
+  const double t0 = t.front();
+  const double max_t = m.sc.route.replay_max_duration > 0 ? m.sc.route.replay_max_duration : 1e300;
+  // Smoothed track (±2 epochs moving average), decimated to points at least min_spacing apart.
+  std::vector<Eigen::Vector2d> smooth(xy.size());
+  for (size_t i = 0; i < xy.size(); ++i) {
+    Eigen::Vector2d acc = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (int k = -2; k <= 2; ++k) {
+      const long j = static_cast<long>(i) + k;
+      if (j < 0 || j >= static_cast<long>(xy.size())) continue;
+      acc += xy[j];
+      ++n;
+    }
+    smooth[i] = acc / n;
+  }
+  std::vector<Eigen::Vector2d> kept{smooth.front()};
+  size_t last_used = 0;
+  for (size_t i = 1; i < smooth.size() && t[i] - t0 <= max_t; ++i) {
+    if ((smooth[i] - kept.back()).norm() >= m.sc.route.replay_min_spacing) kept.push_back(smooth[i]);
+    last_used = i;
+  }
+  if (kept.size() < 3) throw InputError(file, 0, "", "the recorded track does not move");
+  m.path = detail::Polyline(kept);
+  // Schedule: recorded progress along the polyline, its speed, shifted so the recording starts at 0.
+  size_t hint = 0;
+  for (size_t i = 0; i <= last_used; ++i) {
+    m.rec_t.push_back(t[i] - t0);
+    m.rec_sigma.push_back(std::max(m.rec_sigma.empty() ? 0.0 : m.rec_sigma.back(), m.path.project(smooth[i], &hint)));
+  }
+  m.rec_v.assign(m.rec_t.size(), 0.0);
+  for (size_t i = 0; i + 1 < m.rec_t.size(); ++i) {
+    m.rec_v[i] = (m.rec_sigma[i + 1] - m.rec_sigma[i]) / (m.rec_t[i + 1] - m.rec_t[i]);
+  }
+  m.path_end = m.rec_sigma.back();
+}
+}  // namespace
+
+TruthTrajectory::TruthTrajectory(const Scenario& sc, void (*progress)(double, void*), void* progress_user)
+    : model_(std::make_unique<Model>()), frame_(sc.origin), start_time_(sc.start_time) {
+  Model& m = *model_;
+  m.sc = sc;
+  m.kind = sc.route.kind;
+  m.terrain = detail::Terrain(sc.terrain);
+  m.lat0 = sc.origin.lat;
+  m.lon0 = sc.origin.lon;
+  m.h0 = sc.origin.h;
+  m.m0 = meridianRadius(m.lat0) + m.h0;
+  m.n0c = (primeVerticalRadius(m.lat0) + m.h0) * std::cos(m.lat0);
+  RandomStream route_rng(sc.seed, "route");
+  for (double& p : m.vib_phase) p = 2.0 * kPi * route_rng.uniform();
+
+  double y0[kStates] = {0, 0, sc.route.initial_heading, 0, 0, 0, 0, 0};
+  double max_time = 0.0;
+  if (m.kind == RouteConfig::Kind::kSegments) {
+    m.plan = detail::planSegments(sc.route, sc.file);
+    max_time = m.plan.end_time;
+  } else {
+    if (m.kind == RouteConfig::Kind::kWaypoints) {
+      m.path = detail::Polyline(detail::densify(sc.route.waypoints_ne, 1.0));
+      m.path_end = m.path.length();
+      max_time = sc.route.static_start + 3.0 * m.path_end / sc.route.cruise_speed + 600.0;
+    } else {
+      loadReplay(m);
+      max_time = sc.route.static_start + m.rec_t.back() + 600.0;
+    }
+    const auto& pts = m.path.points();
+    y0[kX] = pts[0].x();
+    y0[kY] = pts[0].y();
+    const Eigen::Vector2d d0 = pts[std::min<size_t>(pts.size() - 1, 3)] - pts[0];
+    y0[kPsi] = std::atan2(d0.y(), d0.x());
+  }
+
+  SUNContext ctx = nullptr;
+  GVINS_ASSERT(SUNContext_Create(nullptr, &ctx) == 0, "SUNContext_Create");
+  N_Vector y = N_VNew_Serial(kStates, ctx);
+  N_Vector atol = N_VNew_Serial(kStates, ctx);
+  double* yp = N_VGetArrayPointer(y);
+  double* ap = N_VGetArrayPointer(atol);
+  const double tol[kStates] = {1e-10, 1e-10, 1e-13, 1e-10, 1e-11, 1e-11, 1e-13, 1e-13};
+  for (int i = 0; i < kStates; ++i) {
+    yp[i] = y0[i];
+    ap[i] = tol[i];
+  }
+  void* cv = CVodeCreate(CV_ADAMS, ctx);
+  GVINS_ASSERT(cv != nullptr, "CVodeCreate");
+  GVINS_ASSERT(CVodeInit(cv, cvodeRhs, 0.0, y) == CV_SUCCESS, "CVodeInit");
+  GVINS_ASSERT(CVodeSVtolerances(cv, 1e-12, atol) == CV_SUCCESS, "CVodeSVtolerances");
+  CVodeSetUserData(cv, model_.get());
+  CVodeSetMaxNumSteps(cv, 1000000);
+  CVodeSetMaxStep(cv, 0.05);  // never step over a short speed bump or ramp
+  SUNNonlinearSolver nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
+  CVodeSetNonlinearSolver(cv, nls);
+
+  grid_dt_ = std::min(0.005, 1.0 / sc.imu.rate);
+  const long max_samples = static_cast<long>(std::ceil(max_time / grid_dt_)) + 2;
+  double dy[kStates];
+  double end_time = (m.kind == RouteConfig::Kind::kSegments) ? max_time : -1.0;
+  for (long k = 0; k < max_samples; ++k) {
+    const double tk = k * grid_dt_;
+    if (k > 0) {
+      double tret = 0.0;
+      const int flag = CVode(cv, tk, y, &tret, CV_NORMAL);
+      GVINS_ASSERT(flag >= 0, "CVode failed with flag " + std::to_string(flag));
+    }
+    m.rhs(tk, yp, dy);
+    grid_y_.insert(grid_y_.end(), yp, yp + kStates);
+    grid_dy_.insert(grid_dy_.end(), dy, dy + kStates);
+    if (m.kind != RouteConfig::Kind::kSegments) {
+      const double sigma = m.path.project(Eigen::Vector2d(yp[kX], yp[kY]), &m.hint);
+      if (end_time < 0 && tk > sc.route.static_start + 5.0 && sigma > m.path_end - 2.0 && std::abs(yp[kV]) < 0.01) {
+        end_time = tk + sc.route.static_end;
+      }
+    }
+    if (progress && k % 20000 == 0) progress(tk / max_time, progress_user);
+    if (end_time >= 0 && tk >= end_time) break;
+  }
+  long steps = 0;
+  CVodeGetNumSteps(cv, &steps);
+  cvode_steps_ = steps;
+  CVodeFree(&cv);
+  SUNNonlinSolFree(nls);
+  N_VDestroy(y);
+  N_VDestroy(atol);
+  SUNContext_Free(&ctx);
+  const long n = static_cast<long>(grid_y_.size() / kStates);
+  duration_ = (n - 1) * grid_dt_;
+  if (m.kind != RouteConfig::Kind::kSegments && end_time < 0) {
+    throw InputError(sc.file, 0, "route", "the driver did not reach the end of the path in time");
+  }
+}
+
+TruthTrajectory::~TruthTrajectory() = default;
+
+TimeNs TruthTrajectory::endTime() const { return start_time_ + secondsToNs(duration_); }
+
+double TruthTrajectory::totalDistance() const { return grid_y_[grid_y_.size() - kStates + kS]; }
+
+TruthState TruthTrajectory::atTime(TimeNs t, bool derivatives) const {
+  return at(nsToSeconds(t - start_time_), derivatives);
+}
+
+TruthState TruthTrajectory::at(double time, bool derivatives) const {
+  time = std::clamp(time, 0.0, duration_);
+  const long n = static_cast<long>(grid_y_.size() / kStates);
+  long i = static_cast<long>(std::floor(time / grid_dt_));
+  i = std::clamp(i, 0L, n - 2);
+  const double h = grid_dt_;
+  const double u = (time - i * h) / h;
+  // Cubic Hermite with the exact derivatives at both grid samples: error ~ h⁴/384 · y⁽⁴⁾.
+  const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u), h01 = u * u * (3 - 2 * u),
+               h11 = u * u * (u - 1);
+  double y[kStates];
+  const double* y0 = &grid_y_[i * kStates];
+  const double* y1 = &grid_y_[(i + 1) * kStates];
+  const double* d0 = &grid_dy_[i * kStates];
+  const double* d1 = &grid_dy_[(i + 1) * kStates];
+  for (int k = 0; k < kStates; ++k) y[k] = h00 * y0[k] + h10 * h * d0[k] + h01 * y1[k] + h11 * h * d1[k];
+  TruthState st = evaluate(time, y);
+  if (derivatives) {
+    const double dt = 1e-4;
+    const TruthState a = at(time - dt), b = at(time + dt);
+    const double span = b.time - a.time;
+    if (span > 0) {
+      st.a_w = (b.v_w - a.v_w) / span;
+      st.alpha_b = (b.omega_eb_b - a.omega_eb_b) / span;
+      st.f_b = (b.v_b - a.v_b) / span + st.dvel_integrand;
+    }
+  }
+  return st;
+}
+
+TruthState TruthTrajectory::evaluate(double time, const double* y) const {
+  const Model& m = *model_;
+  const Basics b = m.basics(time, y);
+  TruthState st;
+  st.time = time;
+  st.t = start_time_ + secondsToNs(time);
+  st.geo = Geodetic{b.lat, b.lon, b.h};
+  st.s = b.s;
+  st.speed = b.v;
+  st.rpy = Eigen::Vector3d(b.roll, b.pitch, b.psi);
+  st.R_n_b = rotationFromEuler(st.rpy);
+  st.rpy = eulerFromRotation(st.R_n_b);
+  st.v_n = Eigen::Vector3d(b.v * std::cos(b.psi), b.v * std::sin(b.psi), -b.h_dot);
+  st.r_e = geodeticToEcef(st.geo);
+  st.p_w = frame_.ecefToLocal(st.r_e);
+  const Eigen::Matrix3d R_w_n = frame_.rotationWFromEcef() * rotationEcefFromNed(b.lat, b.lon);
+  st.v_w = R_w_n * st.v_n;
+  st.R_w_b = R_w_n * st.R_n_b;
+  const Eigen::Matrix3d R_b_n = st.R_n_b.transpose();
+  st.v_b = R_b_n * st.v_n;
+  const Eigen::Vector3d omega_en_n(b.lon_dot * std::cos(b.lat), -b.lat_dot, -b.lon_dot * std::sin(b.lat));
+  const Eigen::Vector3d omega_ie_n = m.sc.imu.earth_rotation ? earthRateNed(b.lat) : Eigen::Vector3d::Zero();
+  const double sr = std::sin(b.roll), cr = std::cos(b.roll), sp = std::sin(b.pitch), cp = std::cos(b.pitch);
+  // ZYX Euler rates to body rates of b relative to n.
+  const Eigen::Vector3d omega_nb_b(b.roll_dot - b.psi_dot * sp, b.pitch_dot * cr + b.psi_dot * sr * cp,
+                                   -b.pitch_dot * sr + b.psi_dot * cr * cp);
+  st.omega_eb_b = omega_nb_b + R_b_n * omega_en_n;
+  st.omega_ib_b = st.omega_eb_b + R_b_n * omega_ie_n;
+  const Eigen::Vector3d g_n(0.0, 0.0, normalGravity(b.lat, b.h));
+  st.dvel_integrand = st.omega_eb_b.cross(st.v_b) + R_b_n * (2.0 * omega_ie_n.cross(st.v_n) - g_n);
+  return st;
+}
+
+}  // namespace gvins::sim

@@ -1,0 +1,62 @@
+#pragma once
+// Strict YAML map reading for the scenario loader: every key read is recorded, and finish() rejects the keys
+// nobody asked for. Errors name the file, the line (from yaml-cpp's mark) and the full key path.
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "gvins/common/error.h"
+
+namespace gvins::sim::detail {
+
+class YamlMap {
+ public:
+  /// `node` must be a map (or null for an absent optional section, which then reads as empty).
+  YamlMap(const YAML::Node& node, std::string file, std::string path);
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+  bool has(const std::string& key) const;
+
+  double getDouble(const std::string& key) const;                       // required
+  double getDouble(const std::string& key, double fallback) const;      // optional
+  int getInt(const std::string& key) const;
+  int getInt(const std::string& key, int fallback) const;
+  bool getBool(const std::string& key, bool fallback) const;
+  std::string getString(const std::string& key) const;
+  std::string getString(const std::string& key, const std::string& fallback) const;
+  Eigen::Vector3d getVector3(const std::string& key, const Eigen::Vector3d& fallback) const;
+  Eigen::Vector3d getVector3(const std::string& key) const;
+  /// A sub-map (absent -> an empty map unless required).
+  YamlMap getMap(const std::string& key, bool required = false) const;
+  /// A sequence of maps.
+  std::vector<YamlMap> getMapList(const std::string& key, bool required = false) const;
+  /// The raw node (for extension sections validated elsewhere); marks the key as known.
+  YAML::Node raw(const std::string& key) const;
+
+  /// Throws on any key that was never asked for.
+  void finish() const;
+
+  /// An InputError at this map's key `key` (key may be empty for the map itself).
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  /// Range checks that name the key.
+  void checkRange(const std::string& key, double value, double lo, double hi) const;
+  void checkPositive(const std::string& key, double value) const;
+  void checkNonNegative(const std::string& key, double value) const;
+
+ private:
+  YAML::Node node(const std::string& key, bool required) const;
+  std::string keyPath(const std::string& key) const;
+  int lineOf(const std::string& key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  mutable std::set<std::string> used_;
+};
+
+}  // namespace gvins::sim::detail

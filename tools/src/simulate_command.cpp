@@ -1,0 +1,93 @@
+// `gvins simulate SCENARIO [--seed N] --out DIR`: runs the simulator and writes the dataset folder (DESIGN §4, §6).
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "gvins/common/error.h"
+#include "gvins/simulator/simulator.h"
+#include "gvins/tools/subcommands.h"
+
+namespace gvins::tools {
+
+namespace {
+void printHelp(FILE* out) {
+  std::fprintf(out,
+               "usage: gvins simulate SCENARIO [--seed N] --out DIR\n\n"
+               "Simulates the scenario (truth, IMU, GNSS, odometer) and writes the dataset folder DIR:\n"
+               "imu.txt, gnss.pos, odometer.txt, sensors.yaml, truth.nav, truth.txt, truth_imu_err.txt,\n"
+               "gnss_truth.txt, manifest.yaml.\n\n"
+               "  --seed N   overrides the scenario's seeds.scenario\n"
+               "  --out DIR  output folder (created)\n"
+               "  --quiet    no progress bar\n");
+}
+
+// A one-line progress bar on a terminal only (stderr), so logs and pipes stay clean.
+void progressBar(double fraction, const char* phase) {
+  static int last = -1;
+  const int pct = static_cast<int>(fraction * 100.0);
+  if (pct == last) return;
+  last = pct;
+  const int width = 40;
+  const int filled = pct * width / 100;
+  std::fprintf(stderr, "\r[%.*s%*s] %3d%% %-8s", filled, "########################################", width - filled,
+               "", pct, phase);
+  if (pct >= 100) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+}  // namespace
+
+int runSimulate(const Args& args) {
+  std::string scenario_path, out_dir;
+  long long seed = -1;
+  bool quiet = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      printHelp(stdout);
+      return kExitOk;
+    } else if (a == "--seed" && i + 1 < args.size()) {
+      char* end = nullptr;
+      seed = std::strtoll(args[++i].c_str(), &end, 10);
+      if (*end != '\0' || seed < 0) {
+        std::fprintf(stderr, "gvins simulate: --seed expects a non-negative integer\n");
+        return kExitUsage;
+      }
+    } else if (a == "--out" && i + 1 < args.size()) {
+      out_dir = args[++i];
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] != '-' && scenario_path.empty()) {
+      scenario_path = a;
+    } else {
+      std::fprintf(stderr, "gvins simulate: unexpected argument '%s'\n\n", a.c_str());
+      printHelp(stderr);
+      return kExitUsage;
+    }
+  }
+  if (scenario_path.empty() || out_dir.empty()) {
+    printHelp(stderr);
+    return kExitUsage;
+  }
+  try {
+    sim::Scenario sc = sim::loadScenario(scenario_path);
+    if (seed >= 0) sc.seed = static_cast<uint64_t>(seed);
+    const bool bar = !quiet && isatty(fileno(stderr));
+    sim::ProgressCallback cb;
+    if (bar) cb = [](double f, const char* phase) { progressBar(0.8 * f, phase); };
+    sim::Simulator simulator(std::move(sc), cb);
+    sim::ProgressCallback wcb;
+    if (bar) wcb = [](double f, const char* phase) { progressBar(0.8 + 0.2 * f, phase); };
+    sim::writeDataset(simulator, out_dir, wcb);
+    std::fprintf(stdout, "simulated %s: %.1f s, %.1f m, %zu IMU, %zu GNSS fixes -> %s\n",
+                 simulator.scenario().name.c_str(), simulator.truth().duration(), simulator.truth().totalDistance(),
+                 simulator.data().imu.size(), simulator.data().gnss.size(), out_dir.c_str());
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "gvins simulate: %s\n", e.what());
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+}  // namespace gvins::tools
