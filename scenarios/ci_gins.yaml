@@ -1,6 +1,6 @@
 # CI: open-sky GNSS/INS, RTK fixed throughout, ADIS16465-class IMU. 20 s static, then a loop with turns.
 name: ci_gins
-description: Open-sky loop with RTK fixed and an ADIS16465 IMU (about 100 s).
+description: "Open-sky loop with RTK fixed and an ADIS16465 IMU (about 100 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}

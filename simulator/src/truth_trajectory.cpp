@@ -145,7 +145,9 @@ struct TruthTrajectory::Model {
         v_cmd = sc.route.cruise_speed;
       } else {
         double sigma_rec = 0.0;
-        v_cmd = std::max(0.0, replaySchedule(t, &sigma_rec) + 0.3 * (sigma_rec - sigma));
+        const double v_rec = replaySchedule(t, &sigma_rec);
+        // Progress feedback keeps the replay on the recorded timing, bounded so speeds stay realistic.
+        v_cmd = std::clamp(v_rec + 0.3 * (sigma_rec - sigma), 0.0, 1.1 * v_rec + 0.5);
       }
       const double kap = std::max({std::abs(y[kK]), std::abs(kappa_cmd), 1e-6});
       v_cmd = std::min({v_cmd, std::sqrt(lim.max_lateral_accel / kap), lim.max_yaw_rate / kap,
@@ -221,10 +223,11 @@ void loadReplay(TruthTrajectory::Model& m) {
   }
   if (kept.size() < 3) throw InputError(file, 0, "", "the recorded track does not move");
   m.path = detail::Polyline(kept);
-  // Schedule: recorded progress along the polyline, its speed, shifted so the recording starts at 0.
+  // Schedule: recorded progress along the polyline and its speed; the recording starts when the static start ends
+  // (recorded SOW = scenario SOW + static_start when start_time.sow_s is set to the first epoch - static_start).
   size_t hint = 0;
   for (size_t i = 0; i <= last_used; ++i) {
-    m.rec_t.push_back(t[i] - t0);
+    m.rec_t.push_back(t[i] - t0 + m.sc.route.static_start);
     m.rec_sigma.push_back(std::max(m.rec_sigma.empty() ? 0.0 : m.rec_sigma.back(), m.path.project(smooth[i], &hint)));
   }
   m.rec_v.assign(m.rec_t.size(), 0.0);
@@ -261,7 +264,7 @@ TruthTrajectory::TruthTrajectory(const Scenario& sc, void (*progress)(double, vo
       max_time = sc.route.static_start + 3.0 * m.path_end / sc.route.cruise_speed + 600.0;
     } else {
       loadReplay(m);
-      max_time = sc.route.static_start + m.rec_t.back() + 600.0;
+      max_time = m.rec_t.back() + 600.0;
     }
     const auto& pts = m.path.points();
     y0[kX] = pts[0].x();
