@@ -120,6 +120,12 @@ void readRoute(const YamlMap& r, const std::string& repo_root, RouteConfig& rout
   route.static_end = r.getDouble("static_end_s", route.static_end);
   r.checkRange("static_end_s", route.static_end, 0.0, 3600.0);
   route.initial_heading = r.getDouble("initial_heading_deg", 0.0) * kDegToRad;
+  {
+    const Eigen::Vector3d ne = r.getVector3("start_ned_m", Eigen::Vector3d::Zero());
+    if (ne.z() != 0.0) r.fail("start_ned_m", "the down component must be 0 (the route starts on the origin's height)");
+    if (ne.head<2>().norm() > 50000.0) r.fail("start_ned_m", "more than 50 km from the origin");
+    route.start_ne = ne.head<2>();
+  }
   const YamlMap lim = r.getMap("limits");
   route.limits.max_accel = lim.getDouble("max_accel_mps2", route.limits.max_accel);
   lim.checkRange("max_accel_mps2", route.limits.max_accel, 0.01, 10.0);

@@ -116,64 +116,76 @@ bool inWindow(const std::vector<TimeWindow>& w, double t) {
 }
 }  // namespace
 
+GnssErrorModel::GnssErrorModel(const GnssConfig& config, uint64_t seed) : g_(config), rng_(seed, "gnss") {
+  const GnssStateError* errs[3] = {&g_.fixed, &g_.floating, &g_.single};
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 3; ++i) gm_[k][i] = (i < 2 ? errs[k]->gm_h : errs[k]->gm_v) * rng_.normal();
+  }
+}
+
+GnssEpochTruth GnssErrorModel::next(double rel, Eigen::Vector3d* reported_std) {
+  const double dt = 1.0 / g_.rate;
+  const GnssStateError* errs[3] = {&g_.fixed, &g_.floating, &g_.single};
+  double n[12];
+  for (double& x : n) x = rng_.normal();
+  for (int k = 0; k < 3; ++k) {
+    // Exact discretization of the first-order Gauss-Markov error.
+    const double phi = std::exp(-dt / errs[k]->gm_tau);
+    const double q = std::sqrt(1.0 - phi * phi);
+    for (int i = 0; i < 3; ++i) {
+      gm_[k][i] = phi * gm_[k][i] + q * (i < 2 ? errs[k]->gm_h : errs[k]->gm_v) * n[3 * k + i];
+    }
+  }
+  GnssFixState state = GnssFixState::kFixed;
+  for (const GnssDegraded& d : g_.degraded) {
+    if (rel >= d.start && rel < d.start + d.length) state = d.state;
+  }
+  if (inWindow(g_.outages, rel) || (g_.no_gnss_after >= 0 && rel >= g_.no_gnss_after)) state = GnssFixState::kNone;
+  GnssEpochTruth et;
+  et.state = state;
+  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();
+  if (state != GnssFixState::kNone) {
+    const int k = state == GnssFixState::kFixed ? 0 : (state == GnssFixState::kFloat ? 1 : 2);
+    const GnssStateError& e = *errs[k];
+    for (int i = 0; i < 3; ++i) {
+      const double white = i < 2 ? e.white_h : e.white_v;
+      const double gms = i < 2 ? e.gm_h : e.gm_v;
+      et.error_ned[i] = gm_[k][i] + white * n[9 + i];
+      sigma[i] = std::hypot(white, gms);
+    }
+    if (g_.reported == GnssConfig::Reported::kOptimistic) sigma /= g_.reported_factor;
+    if (g_.reported == GnssConfig::Reported::kPessimistic) sigma *= g_.reported_factor;
+    for (const GnssJump& j : g_.jumps) {
+      if (rel >= j.start && rel < j.start + j.length) {
+        et.error_ned += j.offset_ned;
+        sigma.setConstant(j.reported_std);
+        et.jump = true;
+      }
+    }
+  }
+  *reported_std = sigma;
+  return et;
+}
+
 void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<GnssFix>* fixes,
                   std::vector<GnssEpochTruth>* epochs) {
   fixes->clear();
   epochs->clear();
   const GnssConfig& g = sc.gnss;
   if (!g.enabled) return;
-  RandomStream rng(sc.seed, "gnss");
+  GnssErrorModel model(g, sc.seed);
   const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond / g.rate));
-  const double dt = 1.0 / g.rate;
-  // Gauss-Markov error states per fix state (fixed, float, single) × NED, started stationary, always advanced.
-  const GnssStateError* errs[3] = {&g.fixed, &g.floating, &g.single};
-  Eigen::Vector3d gm[3];
-  for (int k = 0; k < 3; ++k) {
-    for (int i = 0; i < 3; ++i) gm[k][i] = (i < 2 ? errs[k]->gm_h : errs[k]->gm_v) * rng.normal();
-  }
   TimeNs t = ((truth.startTime() + step - 1) / step) * step;  // first epoch at or after the start
   if (t == truth.startTime()) t += step;                      // the first epoch follows the first IMU sample
   for (; t <= truth.endTime(); t += step) {
     const TruthState s = truth.atTime(t);
-    const double rel = s.time;
-    double n[12];
-    for (double& x : n) x = rng.normal();
-    for (int k = 0; k < 3; ++k) {
-      const double phi = std::exp(-dt / errs[k]->gm_tau);
-      const double q = std::sqrt(1.0 - phi * phi);
-      for (int i = 0; i < 3; ++i) gm[k][i] = phi * gm[k][i] + q * (i < 2 ? errs[k]->gm_h : errs[k]->gm_v) * n[3 * k + i];
-    }
-    GnssFixState state = GnssFixState::kFixed;
-    for (const GnssDegraded& d : g.degraded) {
-      if (rel >= d.start && rel < d.start + d.length) state = d.state;
-    }
-    if (inWindow(g.outages, rel) || (g.no_gnss_after >= 0 && rel >= g.no_gnss_after)) state = GnssFixState::kNone;
-    GnssEpochTruth et;
+    Eigen::Vector3d sigma;
+    GnssEpochTruth et = model.next(s.time, &sigma);
     et.t = t;
-    et.state = state;
-    Eigen::Vector3d sigma = Eigen::Vector3d::Zero();
-    if (state != GnssFixState::kNone) {
-      const int k = state == GnssFixState::kFixed ? 0 : (state == GnssFixState::kFloat ? 1 : 2);
-      const GnssStateError& e = *errs[k];
-      for (int i = 0; i < 3; ++i) {
-        const double white = i < 2 ? e.white_h : e.white_v;
-        const double gms = i < 2 ? e.gm_h : e.gm_v;
-        et.error_ned[i] = gm[k][i] + white * n[9 + i];
-        sigma[i] = std::hypot(white, gms);
-      }
-      if (g.reported == GnssConfig::Reported::kOptimistic) sigma /= g.reported_factor;
-      if (g.reported == GnssConfig::Reported::kPessimistic) sigma *= g.reported_factor;
-      for (const GnssJump& j : g.jumps) {
-        if (rel >= j.start && rel < j.start + j.length) {
-          et.error_ned += j.offset_ned;
-          sigma.setConstant(j.reported_std);
-          et.jump = true;
-        }
-      }
-    }
     epochs->push_back(et);
-    if (state == GnssFixState::kNone) continue;
-    const Eigen::Vector3d r_ant = s.r_e + rotationEcefFromNed(s.geo.lat, s.geo.lon) * s.R_n_b * sc.vehicle.antenna_lever_b;
+    if (et.state == GnssFixState::kNone) continue;
+    const Eigen::Vector3d r_ant =
+        s.r_e + rotationEcefFromNed(s.geo.lat, s.geo.lon) * s.R_n_b * sc.vehicle.antenna_lever_b;
     Geodetic geo = ecefToGeodetic(r_ant);
     geo.lat += et.error_ned.x() / (meridianRadius(geo.lat) + geo.h);
     geo.lon += et.error_ned.y() / ((primeVerticalRadius(geo.lat) + geo.h) * std::cos(geo.lat));
@@ -182,7 +194,7 @@ void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<
     fix.t = t;
     fix.position = geo;
     fix.std_ned = sigma;
-    fix.state = state;
+    fix.state = et.state;
     fixes->push_back(fix);
   }
 }

@@ -256,6 +256,9 @@ TruthTrajectory::TruthTrajectory(const Scenario& sc, void (*progress)(double, vo
   double max_time = 0.0;
   if (m.kind == RouteConfig::Kind::kSegments) {
     m.plan = detail::planSegments(sc.route, sc.file);
+    // The start offset is a geodetic offset: X, Y are metre-scaled latitude/longitude differences.
+    y0[kX] = sc.route.start_ne.x();
+    y0[kY] = sc.route.start_ne.y();
     max_time = m.plan.end_time;
   } else {
     if (m.kind == RouteConfig::Kind::kWaypoints) {
@@ -360,7 +363,7 @@ TruthState TruthTrajectory::at(double time, bool derivatives) const {
   for (int k = 0; k < kStates; ++k) y[k] = h00 * y0[k] + h10 * h * d0[k] + h01 * y1[k] + h11 * h * d1[k];
   TruthState st = evaluate(time, y);
   if (derivatives) {
-    const double dt = 1e-4;
+    const double dt = 5e-6;
     const TruthState a = at(time - dt), b = at(time + dt);
     const double span = b.time - a.time;
     if (span > 0) {

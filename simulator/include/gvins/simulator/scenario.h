@@ -44,6 +44,7 @@ struct RouteConfig {
   double static_start = 20.0;                  ///< s standing still at the start (>= 10)
   double static_end = 5.0;                     ///< s standing still at the end
   double initial_heading = 0.0;                ///< rad from north (segments, waypoints)
+  Eigen::Vector2d start_ne = Eigen::Vector2d::Zero();  ///< segments: start north/east of the origin (m)
   RouteLimits limits;
   std::vector<RouteSegment> segments;          ///< kSegments
   std::vector<Eigen::Vector2d> waypoints_ne;   ///< kWaypoints: north/east (m) from the origin

@@ -73,6 +73,21 @@ struct GnssEpochTruth {
   bool jump = false;                                    ///< a wrong fix (jump) with small reported σ
 };
 
+/// The GNSS error process alone (no truth needed): fix state from the schedule, Gauss-Markov + white error per
+/// fix state (all three GM processes always advance, 12 normals per epoch), the reported σ and the faults.
+class GnssErrorModel {
+ public:
+  GnssErrorModel(const GnssConfig& config, uint64_t seed);
+  /// The next epoch at `rel_time` (s since the scenario start; epochs 1/rate apart). Returns the truth record
+  /// (state, error) and the reported σ (NED, m).
+  GnssEpochTruth next(double rel_time, Eigen::Vector3d* reported_std);
+
+ private:
+  GnssConfig g_;
+  RandomStream rng_;
+  Eigen::Vector3d gm_[3];
+};
+
 /// GNSS-RTK epochs at integer GPS seconds over the truth, with fix states, correlated errors and faults.
 /// Stream "gnss". Returns the output fixes (state none omitted) and the per-epoch truth.
 void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<GnssFix>* fixes,

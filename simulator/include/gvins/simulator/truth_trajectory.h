@@ -62,7 +62,7 @@ class TruthTrajectory {
   const LocalFrame& frame() const { return frame_; }
 
   /// State at a time (s since start, clamped to [0, duration]). `derivatives` adds a_w, alpha_b and f_b by
-  /// central differences of the dense output (1e-4 s step; accurate to ~1e-8 relative).
+  /// central differences of the dense output (5e-6 s step: truncation ~1e-9 relative at speed bumps, round-off ~1e-10 m/s^2).
   TruthState at(double time, bool derivatives = false) const;
   TruthState atTime(TimeNs t, bool derivatives = false) const;
 
