@@ -1,5 +1,7 @@
 #include "gvins/tools/subcommands.h"
 
+#include "gvins/tools/eval_command.h"
+
 namespace gvins::tools {
 
 int runSimulate(const Args& args);  // simulate_command.cpp
@@ -8,6 +10,7 @@ int runSimulate(const Args& args);  // simulate_command.cpp
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> kTable = {
       {"simulate", "write a simulated dataset folder from a scenario file", &runSimulate},
+      {"eval", "ATE/ARE, RTE %/RRE over travelled distance, outage drift of a TUM trajectory", runEvalCommand},
   };
   return kTable;
 }
