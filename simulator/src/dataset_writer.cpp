@@ -1,5 +1,6 @@
-// Dataset folder writer (DESIGN §4). Kept local to the simulator until the shared writers of branch `io` land;
-// the formats are the i2Nav ones the DESIGN fixes.
+// Dataset folder writer (DESIGN §4): the shared writers of common/io (imu.txt, gnss.pos, odometer.txt,
+// sensors.yaml, truth.nav, truth_imu_err.txt), the TUM writer (truth.txt), plus the simulator's own
+// gnss_truth.txt and manifest.yaml.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gvins/common/error.h"
+#include "gvins/common/io/dataset_writer.h"
+#include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/rotation.h"
 #include "gvins/simulator/simulator.h"
 
@@ -32,10 +35,6 @@ File openFile(const std::filesystem::path& p) {
 }
 
 double sowOf(TimeNs t) { return toWeekSow(t).sow; }
-
-void emitVector(YAML::Emitter& e, const Eigen::Vector3d& v) {
-  e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
-}
 
 // One error term: its continuous value with units and the per-sample value at the IMU interval dt.
 void emitTerm(YAML::Emitter& e, const char* name, double continuous, const char* unit, double per_sample,
@@ -82,6 +81,28 @@ void emitProfile(YAML::Emitter& e, const ImuErrorProfile& p, double dt) {
   e << YAML::EndMap;
 }
 
+// What the estimator is told: the assumed IMU profile, the rates and the mounting (doc/sensors_yaml.md).
+SensorsConfig sensorsConfigOf(const Scenario& sc) {
+  SensorsConfig c;
+  c.imu.rate_hz = sc.imu.rate;
+  const ImuErrorProfile& a = sc.imu.assumed;
+  c.imu.noise.arw = a.gyro_white;
+  c.imu.noise.vrw = a.accel_white;
+  c.imu.noise.gyro_bias_std = a.gyro_bias_gm_std;
+  c.imu.noise.accel_bias_std = a.accel_bias_gm_std;
+  c.imu.noise.corr_time = a.bias_corr_time;
+  c.gps_week = sc.start_week;
+  gvins::GnssConfig g;
+  g.lever_arm_b = sc.vehicle.antenna_lever_b;
+  c.gnss = g;
+  if (sc.odometer.enabled) {
+    gvins::OdometerConfig o;
+    o.lever_arm_b = sc.vehicle.odometer_lever_b;
+    c.odometer = o;
+  }
+  return c;
+}
+
 void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p);
   if (!out) throw InputError(p.string(), 0, "", "cannot open for writing");
@@ -99,26 +120,47 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
   const SimulatedData& d = sim.data();
   const TruthTrajectory& truth = sim.truth();
 
-  {
-    File f = openFile(dir / "imu.txt");
-    std::fprintf(f.get(), "# SOW dtheta_xyz(rad) dvel_xyz(m/s)%s; body FRD, increments over (t-dt, t]\n",
-                 sc.odometer.enabled && sc.odometer.in_imu ? " odometer_speed(m/s)" : "");
-    for (const ImuSample& s : d.imu) {
-      std::fprintf(f.get(), "%.9f %.15e %.15e %.15e %.15e %.15e %.15e", sowOf(s.t), s.dtheta.x(), s.dtheta.y(),
-                   s.dtheta.z(), s.dvel.x(), s.dvel.y(), s.dvel.z());
-      if (s.odometer_speed) std::fprintf(f.get(), " %.6f", *s.odometer_speed);
-      std::fputc('\n', f.get());
+  const double dt = 1.0 / sc.imu.rate;
+  DatasetContents contents;
+  contents.sensors = sensorsConfigOf(sc);
+  contents.imu = d.imu;
+  contents.gnss = d.gnss;
+  contents.odometer = d.odometer;
+  std::vector<StampedPose> poses;
+  const size_t n = d.imu.size();
+  contents.truth.reserve(n + 1);
+  poses.reserve(n + 1);
+  contents.truth_imu_errors.reserve(n);
+  // Truth at the start and at every IMU timestamp.
+  for (size_t k = 0; k <= n; ++k) {
+    const TimeNs t = k == 0 ? truth.startTime() : d.imu[k - 1].t;
+    const TruthState s = truth.atTime(t);
+    NavRecord r;
+    r.t = t;
+    r.position = s.geo;
+    r.v_ned = s.v_n;
+    r.roll_pitch_yaw = s.rpy;
+    contents.truth.push_back(r);
+    StampedPose p;
+    p.t = t;
+    p.p = s.p_w;
+    p.q = s.q_w_b().normalized();
+    poses.push_back(p);
+    if (k > 0) {
+      const ImuErrorTruth& e = d.imu_error[k - 1];
+      ImuErrorRecord er;
+      er.t = e.t;
+      er.bias.gyro = e.gyro_bias;
+      er.bias.accel = e.accel_bias;
+      er.gyro_scale = e.gyro_scale;
+      er.accel_scale = e.accel_scale;
+      contents.truth_imu_errors.push_back(er);
     }
   }
-  if (progress) progress(0.3, "imu.txt");
-  {
-    File f = openFile(dir / "gnss.pos");
-    std::fprintf(f.get(), "# SOW lat(deg) lon(deg) h(m) sigma_N sigma_E sigma_D (m); antenna phase centre\n");
-    for (const GnssFix& g : d.gnss) {
-      std::fprintf(f.get(), "%.3f %.12f %.12f %.5f %.5f %.5f %.5f\n", sowOf(g.t), g.position.lat * kRadToDeg,
-                   g.position.lon * kRadToDeg, g.position.h, g.std_ned.x(), g.std_ned.y(), g.std_ned.z());
-    }
-  }
+  if (progress) progress(0.3, "truth");
+  gvins::writeDataset(dir.string(), contents);
+  if (progress) progress(0.8, "files");
+  writeTumTrajectory((dir / "truth.txt").string(), poses, "SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)");
   {
     File f = openFile(dir / "gnss_truth.txt");
     std::fprintf(f.get(), "# SOW state(0 none,1 single,2 float,3 fixed) error_N error_E error_D (m) jump(0/1)\n");
@@ -126,76 +168,6 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       std::fprintf(f.get(), "%.3f %d %.6f %.6f %.6f %d\n", sowOf(g.t), static_cast<int>(g.state), g.error_ned.x(),
                    g.error_ned.y(), g.error_ned.z(), g.jump ? 1 : 0);
     }
-  }
-  if (!d.odometer.empty()) {
-    File f = openFile(dir / "odometer.txt");
-    std::fprintf(f.get(), "# SOW forward_speed(m/s)\n");
-    for (const OdometerSample& o : d.odometer) std::fprintf(f.get(), "%.9f %.6f\n", sowOf(o.t), o.speed);
-  }
-  {
-    // Truth at every IMU timestamp plus the start.
-    File nav = openFile(dir / "truth.nav");
-    File tum = openFile(dir / "truth.txt");
-    File err = openFile(dir / "truth_imu_err.txt");
-    std::fprintf(tum.get(), "# SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)\n");
-    std::fprintf(err.get(), "# SOW gyro_bias_xyz(deg/h) accel_bias_xyz(mGal) gyro_scale_xyz(ppm) accel_scale_xyz(ppm)\n");
-    const size_t n = d.imu.size();
-    for (size_t k = 0; k <= n; ++k) {
-      const TimeNs t = k == 0 ? truth.startTime() : d.imu[k - 1].t;
-      const TruthState s = truth.atTime(t);
-      const GpsWeekSow ws = toWeekSow(t);
-      std::fprintf(nav.get(), "%d %.9f %.12f %.12f %.5f %.6f %.6f %.6f %.9f %.9f %.9f\n", ws.week, ws.sow,
-                   s.geo.lat * kRadToDeg, s.geo.lon * kRadToDeg, s.geo.h, s.v_n.x(), s.v_n.y(), s.v_n.z(),
-                   s.rpy.x() * kRadToDeg, s.rpy.y() * kRadToDeg, s.rpy.z() * kRadToDeg);
-      const Eigen::Quaterniond q = s.q_w_b().normalized();
-      std::fprintf(tum.get(), "%.9f %.6f %.6f %.6f %.12f %.12f %.12f %.12f\n", ws.sow, s.p_w.x(), s.p_w.y(), s.p_w.z(),
-                   q.x(), q.y(), q.z(), q.w());
-      if (k > 0) {
-        const ImuErrorTruth& e = d.imu_error[k - 1];
-        std::fprintf(err.get(), "%.9f %.6f %.6f %.6f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f\n", ws.sow,
-                     e.gyro_bias.x() / kDegPerHr, e.gyro_bias.y() / kDegPerHr, e.gyro_bias.z() / kDegPerHr,
-                     e.accel_bias.x() / kMGal, e.accel_bias.y() / kMGal, e.accel_bias.z() / kMGal,
-                     e.gyro_scale.x() * 1e6, e.gyro_scale.y() * 1e6, e.gyro_scale.z() * 1e6, e.accel_scale.x() * 1e6,
-                     e.accel_scale.y() * 1e6, e.accel_scale.z() * 1e6);
-      }
-    }
-  }
-  if (progress) progress(0.8, "truth");
-  const double dt = 1.0 / sc.imu.rate;
-  {
-    // What the estimator is told: the assumed profile, mounting and rates.
-    YAML::Emitter e;
-    const ImuErrorProfile& a = sc.imu.assumed;
-    e << YAML::BeginMap;
-    e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "rate_hz" << YAML::Value << sc.imu.rate;
-    e << YAML::Key << "arw_deg_per_sqrt_hr" << YAML::Value << a.gyro_white / (kDegToRad / 60.0);
-    e << YAML::Key << "vrw_m_per_s_per_sqrt_hr" << YAML::Value << a.accel_white * 60.0;
-    e << YAML::Key << "gyro_bias_std_deg_per_hr" << YAML::Value << a.gyro_bias_gm_std / kDegPerHr;
-    e << YAML::Key << "accel_bias_std_mgal" << YAML::Value << a.accel_bias_gm_std / kMGal;
-    e << YAML::Key << "bias_corr_time_s" << YAML::Value << a.bias_corr_time;
-    e << YAML::Key << "gyro_scale_std_ppm" << YAML::Value << a.gyro_scale * 1e6;
-    e << YAML::Key << "accel_scale_std_ppm" << YAML::Value << a.accel_scale * 1e6;
-    e << YAML::EndMap;
-    e << YAML::Key << "gnss" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "antenna_lever_b_m" << YAML::Value;
-    emitVector(e, sc.vehicle.antenna_lever_b);
-    e << YAML::EndMap;
-    e << YAML::Key << "odometer" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "enabled" << YAML::Value << sc.odometer.enabled;
-    e << YAML::Key << "in_imu" << YAML::Value << sc.odometer.in_imu;
-    e << YAML::Key << "rate_hz" << YAML::Value << (sc.odometer.in_imu ? sc.imu.rate : sc.odometer.rate);
-    e << YAML::Key << "lever_b_m" << YAML::Value;
-    emitVector(e, sc.vehicle.odometer_lever_b);
-    e << YAML::Key << "speed_std_mps" << YAML::Value << sc.odometer.white;
-    e << YAML::EndMap;
-    e << YAML::Key << "origin" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "lat_deg" << YAML::Value << YAML::Precision(12) << sc.origin.lat * kRadToDeg;
-    e << YAML::Key << "lon_deg" << YAML::Value << sc.origin.lon * kRadToDeg;
-    e << YAML::Key << "h_m" << YAML::Value << sc.origin.h;
-    e << YAML::EndMap;
-    e << YAML::EndMap;
-    writeText(dir / "sensors.yaml", e.c_str());
   }
   {
     YAML::Emitter e;
@@ -230,6 +202,12 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
         << YAML::Value << w.length << YAML::EndMap;
     }
     e << YAML::EndSeq;
+    e << YAML::EndMap;
+    e << YAML::Key << "odometer" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "enabled" << YAML::Value << sc.odometer.enabled << YAML::Key << "in_imu_txt" << YAML::Value
+      << sc.odometer.in_imu << YAML::Key << "white_mps" << YAML::Value << sc.odometer.white << YAML::Key
+      << "scale_std" << YAML::Value << sc.odometer.scale_std << YAML::Key << "scale_drift_std" << YAML::Value
+      << sc.odometer.scale_drift_std << YAML::Key << "quantum_mps" << YAML::Value << sc.odometer.quantum;
     e << YAML::EndMap;
     e << YAML::Key << "files" << YAML::Value << YAML::Flow << YAML::BeginSeq << "imu.txt" << "gnss.pos"
       << "gnss_truth.txt" << "sensors.yaml" << "truth.nav" << "truth.txt" << "truth_imu_err.txt" << YAML::EndSeq;
