@@ -15,46 +15,12 @@
 namespace gvins::sim {
 namespace {
 
-// A 10-minute noise-free route with turns, stops, slopes and bumps.
-std::string tenMinuteRoute(const std::string& start_ned) {
-  return R"(
-name: roundtrip
-origin: {lat_deg: 30.5, lon_deg: 114.3, h_m: 20.0}
-start_time: {gps_week: 2200, sow_s: 100000}
-route:
-  type: segments
-  static_start_s: 20
-  static_end_s: 10
-  start_ned_m: )" + start_ned + R"(
-  initial_heading_deg: 10
-  limits: {max_accel_mps2: 0.5, max_jerk_mps3: 0.5, max_yaw_rate_dps: 30, max_yaw_accel_dps2: 20}
-  segments:
-    - {type: straight, length_m: 60, speed_mps: 2.0}
-    - {type: arc, radius_m: 6, angle_deg: 90, speed_mps: 1.5}
-    - {type: straight, length_m: 80, speed_mps: 2.5}
-    - {type: stop, duration_s: 15}
-    - {type: arc, radius_m: 8, angle_deg: -135, speed_mps: 1.5}
-    - {type: straight, length_m: 120, speed_mps: 3.0}
-    - {type: arc, radius_m: 5, angle_deg: 270, speed_mps: 1.5}
-    - {type: straight, length_m: 100, speed_mps: 2.0}
-    - {type: stop, duration_s: 20}
-    - {type: arc, radius_m: 10, angle_deg: 180, speed_mps: 2.0}
-    - {type: straight, length_m: 300, speed_mps: 2.0}
-    - {type: arc, radius_m: 6, angle_deg: -90, speed_mps: 1.5}
-    - {type: straight, length_m: 290, speed_mps: 2.0}
-terrain:
-  features:
-    - {type: slope, at_m: 30, grade_percent: 8, transition_m: 6, hold_m: 20}
-    - {type: slope, at_m: 300, grade_percent: -5, transition_m: 8, hold_m: 40}
-    - {type: bump, at_m: 120, length_m: 1.0, height_m: 0.05}
-    - {type: pothole, at_m: 200, length_m: 0.8, depth_m: 0.04, side: left}
-    - {type: bump, at_m: 500, length_m: 1.0, height_m: 0.05, side: right}
-    - {type: bump, at_m: 800, length_m: 1.0, height_m: 0.05}
-sensors:
-  imu: {rate_hz: 200, truth: {profile: ideal}}
-  gnss: {enabled: false}
-  odometer: {enabled: false}
-)";
+// The 10-minute noise-free route with turns, stops, slopes and bumps (scenarios/roundtrip_10min.yaml), started
+// `start_ne` north/east of the origin.
+Scenario tenMinuteRoute(const Eigen::Vector2d& start_ne = Eigen::Vector2d::Zero()) {
+  Scenario sc = loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/roundtrip_10min.yaml");
+  sc.route.start_ne = start_ne;
+  return sc;
 }
 
 // Reference mechanization in the Earth-fixed w frame (NED at the origin). Attitude: two-sample coning,
@@ -85,7 +51,7 @@ void refStep(const LocalFrame& frame, const ImuSample& prev, const ImuSample& cu
 }
 
 TEST(ImuExactness, QuadratureConverged) {
-  const Scenario sc = parseScenario(tenMinuteRoute("[0, 0, 0]"), "roundtrip.yaml");
+  const Scenario sc = tenMinuteRoute();
   const TruthTrajectory truth(sc);
   double max_th = 0.0, max_dv = 0.0;
   // Over bumps, turns and ramps: one 4-point Gauss-Legendre panel vs eight.
@@ -101,7 +67,7 @@ TEST(ImuExactness, QuadratureConverged) {
 }
 
 TEST(ImuExactness, StaticReadsEarthRateAndGravity) {
-  const Scenario sc = parseScenario(tenMinuteRoute("[0, 0, 0]"), "roundtrip.yaml");
+  const Scenario sc = tenMinuteRoute();
   const TruthTrajectory truth(sc);
   Eigen::Vector3d th, dv;
   exactImuIncrement(truth, 5.0, 5.005, &th, &dv);
@@ -115,7 +81,7 @@ TEST(ImuExactness, StaticReadsEarthRateAndGravity) {
 TEST(ImuExactness, AngularRateMatchesAttitude) {
   // Body attitude w.r.t. inertial space over 1 s of turning over a bump: R_e_b0ᵀ Exp(ω_ie^e Δt) R_e_b1 must
   // equal the product of the rotation increments integrated finely from ω_ib^b.
-  const Scenario sc = parseScenario(tenMinuteRoute("[0, 0, 0]"), "roundtrip.yaml");
+  const Scenario sc = tenMinuteRoute();
   const TruthTrajectory truth(sc);
   const LocalFrame& f = truth.frame();
   for (double t0 : {45.0, 70.0, 130.0, 300.0}) {
@@ -137,7 +103,7 @@ TEST(ImuExactness, DvelMatchesIndependentSpecificForce) {
   // The increments use integration by parts (no acceleration). Check them against the specific force built from
   // central-difference accelerations, f = R_b_w (a_w + 2 ω_ie × v_w − g_w), integrated by 8-panel quadrature,
   // over the harshest places: the bumps (at 120, 200, 500, 800 m) and the turns.
-  const Scenario sc = parseScenario(tenMinuteRoute("[0, 0, 0]"), "roundtrip.yaml");
+  const Scenario sc = tenMinuteRoute();
   const TruthTrajectory truth(sc);
   const LocalFrame& f = truth.frame();
   double worst = 0.0;
@@ -169,9 +135,9 @@ TEST(ImuExactness, DvelMatchesIndependentSpecificForce) {
   EXPECT_LT(worst, 5e-10);
 }
 
-void roundTrip(const std::string& start_ned, double* worst_p, double* worst_v, double* att_10min, double* drift) {
+void roundTrip(const Eigen::Vector2d& start_ne, double* worst_p, double* worst_v, double* att_10min, double* drift) {
   *worst_p = *worst_v = *att_10min = *drift = 1e9;
-  const Scenario sc = parseScenario(tenMinuteRoute(start_ned), "roundtrip.yaml");
+  const Scenario sc = tenMinuteRoute(start_ne);
   const Simulator sim(sc);
   const TruthTrajectory& truth = sim.truth();
   const auto& imu = sim.data().imu;
@@ -196,7 +162,7 @@ void roundTrip(const std::string& start_ned, double* worst_p, double* worst_v, d
 
 TEST(ImuExactness, RoundTripNearOrigin) {
   double p, v, a, d;
-  roundTrip("[0, 0, 0]", &p, &v, &a, &d);
+  roundTrip(Eigen::Vector2d::Zero(), &p, &v, &a, &d);
   RecordProperty("worst_60s_position_m", std::to_string(p));
   std::printf("round trip at origin: worst 60 s window |dp| %.3e m |dv| %.3e m/s; 10 min attitude %.3e deg, "
               "position drift %.3e m\n", p, v, a * kRadToDeg, d);
@@ -207,7 +173,7 @@ TEST(ImuExactness, RoundTripNearOrigin) {
 
 TEST(ImuExactness, RoundTrip2kmFromOrigin) {
   double p, v, a, d;
-  roundTrip("[1500, -1300, 0]", &p, &v, &a, &d);
+  roundTrip(Eigen::Vector2d(1500.0, -1300.0), &p, &v, &a, &d);
   std::printf("round trip 2 km out: worst 60 s window |dp| %.3e m |dv| %.3e m/s; 10 min attitude %.3e deg, "
               "position drift %.3e m\n", p, v, a * kRadToDeg, d);
   EXPECT_LT(p, 1e-3);
