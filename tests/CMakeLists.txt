@@ -21,3 +21,12 @@ gvins_add_unit_tests(estimator gvins_estimator)
 gvins_add_unit_tests(simulator gvins_simulator)
 # Cross-module tests (simulator feeding the estimator, CLI tools) live here.
 gvins_add_unit_tests(tools gvins_tools)
+
+# Benchmarks (Google Benchmark): simulator speed (tests/bench/bench_simulator.cpp).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(gvins_benchmarks bench/bench_simulator.cpp)
+  target_link_libraries(gvins_benchmarks PRIVATE gvins_simulator benchmark::benchmark)
+  target_compile_definitions(gvins_benchmarks PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gvins_target_defaults(gvins_benchmarks)
+endif()
