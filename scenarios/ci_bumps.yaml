@@ -19,7 +19,7 @@ terrain:
     - {type: pothole, at_m: 25, length_m: 0.4, depth_m: 0.04, side: left}
     - {type: bump, at_m: 60, length_m: 0.5, height_m: 0.06}
     - {type: pothole, at_m: 80, length_m: 0.4, depth_m: 0.03, side: right}
-  vibration: {amplitude_m: 0.0005, frequency_hz: 12}
+  vibration: {amplitude_m: 0.0002, frequency_hz: 12}
 vehicle:
   wheelbase_m: 0.6
   track_m: 0.5

@@ -6,7 +6,7 @@ namespace gvins::sim {
 
 namespace {
 void truthProgress(double f, void* user) {
-  const auto* cb = static_cast<const ProgressCallback*>(user);
+  const auto* cb = static_cast<ProgressCallback*>(user);
   if (*cb) (*cb)(0.5 * f, "truth");
 }
 
@@ -32,7 +32,8 @@ class SimulatedStream final : public MeasurementStream {
 }  // namespace
 
 Simulator::Simulator(Scenario scenario, const ProgressCallback& progress) : scenario_(std::move(scenario)) {
-  truth_ = std::make_unique<TruthTrajectory>(scenario_, &truthProgress, const_cast<ProgressCallback*>(&progress));
+  ProgressCallback truth_cb = progress;  // a mutable copy to hand through CVODE's void* user pointer
+  truth_ = std::make_unique<TruthTrajectory>(scenario_, &truthProgress, &truth_cb);
   const double dt = 1.0 / scenario_.imu.rate;
   const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond * dt));
   const long n = static_cast<long>(std::floor(truth_->duration() / dt + 1e-9));

@@ -51,19 +51,24 @@ void refStep(const LocalFrame& frame, const ImuSample& prev, const ImuSample& cu
 }
 
 TEST(ImuExactness, QuadratureConverged) {
-  const Scenario sc = tenMinuteRoute();
-  const TruthTrajectory truth(sc);
-  double max_th = 0.0, max_dv = 0.0;
-  // Over bumps, turns and ramps: one 4-point Gauss-Legendre panel vs eight.
-  for (double t = 20.0; t < truth.duration() - 1.0; t += 0.737) {
-    Eigen::Vector3d th1, dv1, th8, dv8;
-    exactImuIncrement(truth, t, t + 0.005, &th1, &dv1, 1);
-    exactImuIncrement(truth, t, t + 0.005, &th8, &dv8, 8);
-    max_th = std::max(max_th, (th1 - th8).norm());
-    max_dv = std::max(max_dv, (dv1 - dv8).norm());
+  // Over bumps, turns, ramps and (ci_bumps) vibration: one 4-point Gauss-Legendre panel vs eight.
+  for (const bool vibration : {false, true}) {
+    const Scenario sc =
+        vibration ? loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_bumps.yaml") : tenMinuteRoute();
+    const TruthTrajectory truth(sc);
+    double max_th = 0.0, max_dv = 0.0;
+    for (double t = 15.0; t < truth.duration() - 1.0; t += vibration ? 0.0737 : 0.737) {
+      Eigen::Vector3d th1, dv1, th8, dv8;
+      exactImuIncrement(truth, t, t + 0.005, &th1, &dv1, 1);
+      exactImuIncrement(truth, t, t + 0.005, &th8, &dv8, 8);
+      max_th = std::max(max_th, (th1 - th8).norm());
+      max_dv = std::max(max_dv, (dv1 - dv8).norm());
+    }
+    std::printf("quadrature (%s): |dtheta| %.2e rad, |dvel| %.2e m/s\n", vibration ? "ci_bumps, vibration" : "roundtrip",
+                max_th, max_dv);
+    EXPECT_LT(max_th, 1e-13);
+    EXPECT_LT(max_dv, 1e-12);
   }
-  EXPECT_LT(max_th, 1e-12);
-  EXPECT_LT(max_dv, 1e-11);
 }
 
 TEST(ImuExactness, StaticReadsEarthRateAndGravity) {
