@@ -146,7 +146,9 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
     p.p = s.p_w;
     p.q = s.q_w_b().normalized();
     poses.push_back(p);
-    if (k > 0) {
+    // The biases move slowly: truth_imu_err.txt holds them at 10 Hz (every 0.1 s of GPS time), which keeps a
+    // 30-minute dataset ~75 MB smaller; the in-process data keep every sample.
+    if (k > 0 && t % (kNsPerSecond / 10) == 0) {
       const ImuErrorTruth& e = d.imu_error[k - 1];
       ImuErrorRecord er;
       er.t = e.t;

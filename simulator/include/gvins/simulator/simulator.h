@@ -46,7 +46,8 @@ class Simulator {
 };
 
 /// Writes the dataset folder (DESIGN §4): imu.txt, gnss.pos, odometer.txt (unless in imu.txt), sensors.yaml,
-/// truth.nav, truth.txt, truth_imu_err.txt, gnss_truth.txt and manifest.yaml. Creates `dir`. Throws InputError
+/// truth.nav, truth.txt (truth at the start and every IMU time), truth_imu_err.txt (10 Hz), gnss_truth.txt and
+/// manifest.yaml. Creates `dir`. Throws InputError
 /// on I/O failure.
 void writeDataset(const Simulator& sim, const std::string& dir, const ProgressCallback& progress = {});
 
