@@ -162,7 +162,8 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
   if (progress) progress(0.3, "truth");
   gvins::writeDataset(dir.string(), contents);
   if (progress) progress(0.8, "files");
-  writeTumTrajectory((dir / "truth.txt").string(), poses, "SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)");
+  writeTumTrajectory((dir / "truth.txt").string(), poses,
+                     "SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)");
   {
     File f = openFile(dir / "gnss_truth.txt");
     std::fprintf(f.get(), "# SOW state(0 none,1 single,2 float,3 fixed) error_N error_E error_D (m) jump(0/1)\n");
@@ -177,8 +178,11 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
     e << YAML::Key << "scenario" << YAML::Value << sc.name;
     e << YAML::Key << "scenario_file" << YAML::Value << sc.file;
     e << YAML::Key << "seed" << YAML::Value << sc.seed;
-    e << YAML::Key << "streams" << YAML::Value << YAML::Flow << YAML::BeginSeq << "route" << "imu.constants"
-      << "imu.noise" << "gnss" << "odometer" << YAML::EndSeq;
+    e << YAML::Key << "streams" << YAML::Value << YAML::Flow << YAML::BeginSeq << "route"
+      << "imu.constants"
+      << "imu.noise"
+      << "gnss"
+      << "odometer" << YAML::EndSeq;
     e << YAML::Key << "versions" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "sundials" << YAML::Value << SUNDIALS_VERSION;
     e << YAML::Key << "eigen" << YAML::Value
@@ -207,12 +211,17 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
     e << YAML::EndMap;
     e << YAML::Key << "odometer" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "enabled" << YAML::Value << sc.odometer.enabled << YAML::Key << "in_imu_txt" << YAML::Value
-      << sc.odometer.in_imu << YAML::Key << "white_mps" << YAML::Value << sc.odometer.white << YAML::Key
-      << "scale_std" << YAML::Value << sc.odometer.scale_std << YAML::Key << "scale_drift_std" << YAML::Value
+      << sc.odometer.in_imu << YAML::Key << "white_mps" << YAML::Value << sc.odometer.white << YAML::Key << "scale_std"
+      << YAML::Value << sc.odometer.scale_std << YAML::Key << "scale_drift_std" << YAML::Value
       << sc.odometer.scale_drift_std << YAML::Key << "quantum_mps" << YAML::Value << sc.odometer.quantum;
     e << YAML::EndMap;
-    e << YAML::Key << "files" << YAML::Value << YAML::Flow << YAML::BeginSeq << "imu.txt" << "gnss.pos"
-      << "gnss_truth.txt" << "sensors.yaml" << "truth.nav" << "truth.txt" << "truth_imu_err.txt" << YAML::EndSeq;
+    e << YAML::Key << "files" << YAML::Value << YAML::Flow << YAML::BeginSeq << "imu.txt"
+      << "gnss.pos"
+      << "gnss_truth.txt"
+      << "sensors.yaml"
+      << "truth.nav"
+      << "truth.txt"
+      << "truth_imu_err.txt" << YAML::EndSeq;
     e << YAML::EndMap;
     writeText(dir / "manifest.yaml", e.c_str());
   }

@@ -19,11 +19,11 @@
 namespace gvins::sim {
 
 namespace {
-constexpr double kDegPerHr = kDegToRad / 3600.0;     // rad/s per deg/h
-constexpr double kArw = kDegToRad / 60.0;             // rad/s/√Hz per deg/√h
-constexpr double kVrw = 1.0 / 60.0;                   // m/s^2/√Hz per m/s/√h
-constexpr double kMicroG = 9.80665e-6;                // m/s^2 per µg
-constexpr double kMGal = 1e-5;                        // m/s^2 per mGal
+constexpr double kDegPerHr = kDegToRad / 3600.0;  // rad/s per deg/h
+constexpr double kArw = kDegToRad / 60.0;         // rad/s/√Hz per deg/√h
+constexpr double kVrw = 1.0 / 60.0;               // m/s^2/√Hz per m/s/√h
+constexpr double kMicroG = 9.80665e-6;            // m/s^2 per µg
+constexpr double kMGal = 1e-5;                    // m/s^2 per mGal
 }  // namespace
 
 ImuErrorProfile imuProfile(const std::string& name) {

@@ -42,8 +42,8 @@ class RampSum {
 
 /// The planned speed (in time) and curvature (along the path) of a segments route.
 struct SegmentPlan {
-  RampSum speed;       ///< horizontal speed (m/s) as a function of time since start (s)
-  RampSum curvature;   ///< geodesic curvature (1/m, positive = right turn) as a function of distance s (m)
+  RampSum speed;          ///< horizontal speed (m/s) as a function of time since start (s)
+  RampSum curvature;      ///< geodesic curvature (1/m, positive = right turn) as a function of distance s (m)
   double end_time = 0.0;  ///< s, end of the route including the final static period
 };
 

@@ -175,7 +175,8 @@ void readRoute(const YamlMap& r, const std::string& repo_root, RouteConfig& rout
   } else if (type == "waypoints") {
     route.kind = RouteConfig::Kind::kWaypoints;
     const YAML::Node wps = r.raw("waypoints_ne_m");
-    if (!wps || !wps.IsSequence() || wps.size() < 2) r.fail("waypoints_ne_m", "expected a list of >= 2 [north, east] pairs");
+    if (!wps || !wps.IsSequence() || wps.size() < 2)
+      r.fail("waypoints_ne_m", "expected a list of >= 2 [north, east] pairs");
     for (size_t i = 0; i < wps.size(); ++i) {
       if (!wps[i].IsSequence() || wps[i].size() != 2) {
         r.fail("waypoints_ne_m", "entry " + std::to_string(i) + " is not a [north, east] pair");
@@ -227,10 +228,14 @@ void readTerrain(const YamlMap& t, TerrainConfig& terrain) {
       tf.height = f.getDouble(kind == "bump" ? "height_m" : "depth_m");
       f.checkRange(kind == "bump" ? "height_m" : "depth_m", tf.height, 0.001, 0.5);
       const std::string side = f.getString("side", "both");
-      if (side == "both") tf.side = TerrainFeature::Side::kBoth;
-      else if (side == "left") tf.side = TerrainFeature::Side::kLeft;
-      else if (side == "right") tf.side = TerrainFeature::Side::kRight;
-      else f.fail("side", "expected both, left or right");
+      if (side == "both")
+        tf.side = TerrainFeature::Side::kBoth;
+      else if (side == "left")
+        tf.side = TerrainFeature::Side::kLeft;
+      else if (side == "right")
+        tf.side = TerrainFeature::Side::kRight;
+      else
+        f.fail("side", "expected both, left or right");
     } else {
       f.fail("type", "expected slope, bump or pothole");
     }
@@ -258,10 +263,14 @@ void readGnss(const YamlMap& g, GnssConfig& gnss) {
   gnss.single = readGnssState(st.getMap("single"), gnss.single);
   st.finish();
   const std::string rep = g.getString("reported_sigma", "honest");
-  if (rep == "honest") gnss.reported = GnssConfig::Reported::kHonest;
-  else if (rep == "optimistic") gnss.reported = GnssConfig::Reported::kOptimistic;
-  else if (rep == "pessimistic") gnss.reported = GnssConfig::Reported::kPessimistic;
-  else g.fail("reported_sigma", "expected honest, optimistic or pessimistic");
+  if (rep == "honest")
+    gnss.reported = GnssConfig::Reported::kHonest;
+  else if (rep == "optimistic")
+    gnss.reported = GnssConfig::Reported::kOptimistic;
+  else if (rep == "pessimistic")
+    gnss.reported = GnssConfig::Reported::kPessimistic;
+  else
+    g.fail("reported_sigma", "expected honest, optimistic or pessimistic");
   gnss.reported_factor = g.getDouble("reported_sigma_factor", gnss.reported_factor);
   g.checkRange("reported_sigma_factor", gnss.reported_factor, 1.0, 100.0);
   gnss.outages = readWindows(g, "outages");

@@ -38,9 +38,9 @@ struct TruthTrajectory::Model {
   detail::SegmentPlan plan;
   detail::Terrain terrain{TerrainConfig{}};
   detail::Polyline path;
-  double path_end = 0.0;          // driver: arc parameter where it must stop
+  double path_end = 0.0;                        // driver: arc parameter where it must stop
   std::vector<double> rec_t, rec_sigma, rec_v;  // replay schedule (s since start, m, m/s)
-  size_t hint = 0;                // polyline search hint, updated between CVODE outputs only
+  size_t hint = 0;                              // polyline search hint, updated between CVODE outputs only
   double lat0 = 0, lon0 = 0, h0 = 0, m0 = 1, n0c = 1;
   double vib_phase[3] = {0, 0, 0};
 

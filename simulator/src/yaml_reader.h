@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "gvins/common/error.h"
 
@@ -22,8 +22,8 @@ class YamlMap {
   const std::string& file() const { return file_; }
   bool has(const std::string& key) const;
 
-  double getDouble(const std::string& key) const;                       // required
-  double getDouble(const std::string& key, double fallback) const;      // optional
+  double getDouble(const std::string& key) const;                   // required
+  double getDouble(const std::string& key, double fallback) const;  // optional
   int getInt(const std::string& key) const;
   int getInt(const std::string& key, int fallback) const;
   bool getBool(const std::string& key, bool fallback) const;

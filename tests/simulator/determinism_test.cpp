@@ -17,7 +17,8 @@ bool sameBits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::
 bool sameImu(const SimulatedData& a, const SimulatedData& b) {
   if (a.imu.size() != b.imu.size()) return false;
   for (size_t k = 0; k < a.imu.size(); ++k) {
-    if (a.imu[k].t != b.imu[k].t || !sameBits(a.imu[k].dtheta, b.imu[k].dtheta) || !sameBits(a.imu[k].dvel, b.imu[k].dvel)) {
+    if (a.imu[k].t != b.imu[k].t || !sameBits(a.imu[k].dtheta, b.imu[k].dtheta) ||
+        !sameBits(a.imu[k].dvel, b.imu[k].dvel)) {
       return false;
     }
   }
@@ -38,7 +39,8 @@ bool sameGnss(const SimulatedData& a, const SimulatedData& b) {
 bool sameOdometer(const SimulatedData& a, const SimulatedData& b) {
   if (a.odometer.size() != b.odometer.size()) return false;
   for (size_t k = 0; k < a.odometer.size(); ++k) {
-    if (a.odometer[k].t != b.odometer[k].t || std::memcmp(&a.odometer[k].speed, &b.odometer[k].speed, 8) != 0) return false;
+    if (a.odometer[k].t != b.odometer[k].t || std::memcmp(&a.odometer[k].speed, &b.odometer[k].speed, 8) != 0)
+      return false;
   }
   return true;
 }

@@ -35,8 +35,8 @@ void refStep(const LocalFrame& frame, const ImuSample& prev, const ImuSample& cu
   const double h = cur.dt;
   const Eigen::Vector3d& w_ie = frame.earthRateW();
   const Eigen::Vector3d phi = cur.dtheta + prev.dtheta.cross(cur.dtheta) / 12.0;
-  const Eigen::Vector3d dv_b = cur.dvel + 0.5 * cur.dtheta.cross(cur.dvel) +
-                               (prev.dtheta.cross(cur.dvel) + prev.dvel.cross(cur.dtheta)) / 12.0;
+  const Eigen::Vector3d dv_b =
+      cur.dvel + 0.5 * cur.dtheta.cross(cur.dvel) + (prev.dtheta.cross(cur.dvel) + prev.dvel.cross(cur.dtheta)) / 12.0;
   const Eigen::Vector3d zeta = w_ie * h;
   const Eigen::Vector3d dv_sf = s->R * dv_b - 0.5 * zeta.cross(s->R * dv_b);
   // Predict the midpoint for gravity and Coriolis.
@@ -64,8 +64,8 @@ TEST(ImuExactness, QuadratureConverged) {
       max_th = std::max(max_th, (th1 - th8).norm());
       max_dv = std::max(max_dv, (dv1 - dv8).norm());
     }
-    std::printf("quadrature (%s): |dtheta| %.2e rad, |dvel| %.2e m/s\n", vibration ? "ci_bumps, vibration" : "roundtrip",
-                max_th, max_dv);
+    std::printf("quadrature (%s): |dtheta| %.2e rad, |dvel| %.2e m/s\n",
+                vibration ? "ci_bumps, vibration" : "roundtrip", max_th, max_dv);
     EXPECT_LT(max_th, 1e-13);
     EXPECT_LT(max_dv, 1e-12);
   }
@@ -78,7 +78,8 @@ TEST(ImuExactness, StaticReadsEarthRateAndGravity) {
   exactImuIncrement(truth, 5.0, 5.005, &th, &dv);
   const TruthState s = truth.at(5.0);
   const Eigen::Vector3d w_expect = s.R_n_b.transpose() * earthRateNed(sc.origin.lat);
-  const Eigen::Vector3d f_expect = s.R_n_b.transpose() * Eigen::Vector3d(0, 0, -normalGravity(sc.origin.lat, sc.origin.h));
+  const Eigen::Vector3d f_expect =
+      s.R_n_b.transpose() * Eigen::Vector3d(0, 0, -normalGravity(sc.origin.lat, sc.origin.h));
   EXPECT_LT((th / 0.005 - w_expect).norm(), 1e-15);
   EXPECT_LT((dv / 0.005 - f_expect).norm(), 1e-12);
 }
@@ -98,8 +99,8 @@ TEST(ImuExactness, AngularRateMatchesAttitude) {
       exactImuIncrement(truth, t0 + k * (t1 - t0) / n, t0 + (k + 1) * (t1 - t0) / n, &th, &dv);
       R = R * so3Exp(th);  // 0.5 ms steps: coning error ~1e-13 rad
     }
-    const Eigen::Matrix3d expect = truth.at(t0).R_w_b.transpose() * so3Exp(f.earthRateW() * (t1 - t0)) *
-                                   truth.at(t1).R_w_b;
+    const Eigen::Matrix3d expect =
+        truth.at(t0).R_w_b.transpose() * so3Exp(f.earthRateW() * (t1 - t0)) * truth.at(t1).R_w_b;
     EXPECT_LT(so3Log(R.transpose() * expect).norm(), 1e-10) << "t0 = " << t0;
   }
 }
@@ -147,7 +148,7 @@ void roundTrip(const Eigen::Vector2d& start_ne, double* worst_p, double* worst_v
   const TruthTrajectory& truth = sim.truth();
   const auto& imu = sim.data().imu;
   ASSERT_GT(truth.duration(), 580.0);
-  *worst_p = *worst_v = 0.0;  // (also set before any early return)
+  *worst_p = *worst_v = 0.0;    // (also set before any early return)
   const size_t window = 12000;  // 60 s
   for (size_t k0 = 1; k0 + window < imu.size(); k0 += window) {
     const TruthState s0 = truth.atTime(imu[k0 - 1].t);
@@ -169,8 +170,10 @@ TEST(ImuExactness, RoundTripNearOrigin) {
   double p, v, a, d;
   roundTrip(Eigen::Vector2d::Zero(), &p, &v, &a, &d);
   RecordProperty("worst_60s_position_m", std::to_string(p));
-  std::printf("round trip at origin: worst 60 s window |dp| %.3e m |dv| %.3e m/s; 10 min attitude %.3e deg, "
-              "position drift %.3e m\n", p, v, a * kRadToDeg, d);
+  std::printf(
+      "round trip at origin: worst 60 s window |dp| %.3e m |dv| %.3e m/s; 10 min attitude %.3e deg, "
+      "position drift %.3e m\n",
+      p, v, a * kRadToDeg, d);
   EXPECT_LT(p, 1e-3);
   EXPECT_LT(v, 1e-4);
   EXPECT_LT(a * kRadToDeg, 1e-4);
@@ -179,8 +182,10 @@ TEST(ImuExactness, RoundTripNearOrigin) {
 TEST(ImuExactness, RoundTrip2kmFromOrigin) {
   double p, v, a, d;
   roundTrip(Eigen::Vector2d(1500.0, -1300.0), &p, &v, &a, &d);
-  std::printf("round trip 2 km out: worst 60 s window |dp| %.3e m |dv| %.3e m/s; 10 min attitude %.3e deg, "
-              "position drift %.3e m\n", p, v, a * kRadToDeg, d);
+  std::printf(
+      "round trip 2 km out: worst 60 s window |dp| %.3e m |dv| %.3e m/s; 10 min attitude %.3e deg, "
+      "position drift %.3e m\n",
+      p, v, a * kRadToDeg, d);
   EXPECT_LT(p, 1e-3);
   EXPECT_LT(v, 1e-4);
   EXPECT_LT(a * kRadToDeg, 1e-4);

@@ -113,7 +113,8 @@ TEST(NoiseStatistics, GnssErrorStdPerFixState) {
   for (GnssFixState state : {GnssFixState::kFixed, GnssFixState::kFloat, GnssFixState::kSingle}) {
     GnssConfig g;
     if (state != GnssFixState::kFixed) g.degraded.push_back({0.0, 1e9, state});
-    const GnssStateError& e = state == GnssFixState::kFixed ? g.fixed : (state == GnssFixState::kFloat ? g.floating : g.single);
+    const GnssStateError& e =
+        state == GnssFixState::kFixed ? g.fixed : (state == GnssFixState::kFloat ? g.floating : g.single);
     GnssErrorModel model(g, 5);
     const int n = 200000;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero(), rep = Eigen::Vector3d::Zero();
@@ -125,7 +126,8 @@ TEST(NoiseStatistics, GnssErrorStdPerFixState) {
     }
     const Eigen::Vector3d mean = sum / n;
     const Eigen::Vector3d sd = (sum2 / n - mean.cwiseAbs2()).cwiseSqrt();
-    const Eigen::Vector3d expect(std::hypot(e.white_h, e.gm_h), std::hypot(e.white_h, e.gm_h), std::hypot(e.white_v, e.gm_v));
+    const Eigen::Vector3d expect(std::hypot(e.white_h, e.gm_h), std::hypot(e.white_h, e.gm_h),
+                                 std::hypot(e.white_v, e.gm_v));
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(sd[i] / expect[i], 1.0, 0.10) << "state " << static_cast<int>(state) << " axis " << i;
       EXPECT_DOUBLE_EQ(rep[i], expect[i]);  // honest reporting

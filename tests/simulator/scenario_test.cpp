@@ -147,8 +147,9 @@ TEST(Scenario, CameraAndSceneAreExtensionPoints) {
 }
 
 TEST(Scenario, ReplayMissingFileIsANamedError) {
-  const std::string text = replace(kMinimal, "  type: segments\n  segments:\n    - {type: straight, length_m: 20, speed_mps: 1.5}\n",
-                                   "  type: replay\n  file: /nonexistent/track.pos\n");
+  const std::string text =
+      replace(kMinimal, "  type: segments\n  segments:\n    - {type: straight, length_m: 20, speed_mps: 1.5}\n",
+              "  type: replay\n  file: /nonexistent/track.pos\n");
   const Scenario sc = parseScenario(text, "replay.yaml");
   try {
     const TruthTrajectory truth(sc);

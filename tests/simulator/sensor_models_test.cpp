@@ -62,8 +62,8 @@ TEST(ImuErrorTerms, QuantizationCarriesTheResidual) {
 
 TEST(ImuErrorTerms, Saturation) {
   ImuErrorProfile p;
-  p.gyro_saturation = 1.0;   // rad/s
-  p.accel_saturation = 20.0; // m/s^2
+  p.gyro_saturation = 1.0;    // rad/s
+  p.accel_saturation = 20.0;  // m/s^2
   ImuErrorModel m(p, 0.005, 1);
   Eigen::Vector3d th, dv;
   m.apply(Eigen::Vector3d(0.01, -0.002, 0.0), Eigen::Vector3d(0.2, 0.0, -0.049), &th, &dv);
@@ -114,9 +114,9 @@ TEST(OdometerModel, ScaleErrorHasItsSize) {
 }
 
 std::string wuhanFile() {
-  for (const std::string& c : {std::string(GVINS_SOURCE_DIR) + "/../shared/data/wuhan_rtk_1616s.pos",
-                               std::string(std::getenv("GVINS_DATA_DIR") ? std::getenv("GVINS_DATA_DIR") : "") +
-                                   "/wuhan_rtk_1616s.pos"}) {
+  for (const std::string& c :
+       {std::string(GVINS_SOURCE_DIR) + "/../shared/data/wuhan_rtk_1616s.pos",
+        std::string(std::getenv("GVINS_DATA_DIR") ? std::getenv("GVINS_DATA_DIR") : "") + "/wuhan_rtk_1616s.pos"}) {
     if (std::filesystem::exists(c)) return c;
   }
   return "";
@@ -150,8 +150,8 @@ TEST(WuhanReplay, FollowsTheRecordedTrack) {
     ++n;
   }
   ASSERT_GT(n, 300);
-  std::printf("Wuhan replay (first 380 s): mean %.2f m, worst %.2f m from the recording; max speed %.1f m/s\n",
-              sum / n, worst, vmax);
+  std::printf("Wuhan replay (first 380 s): mean %.2f m, worst %.2f m from the recording; max speed %.1f m/s\n", sum / n,
+              worst, vmax);
   EXPECT_LT(sum / n, 1.0);
   EXPECT_LT(worst, 5.0);
   EXPECT_GT(vmax, 10.0);

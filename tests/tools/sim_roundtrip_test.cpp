@@ -58,9 +58,10 @@ RoundTripFigures roundTrip(const Eigen::Vector2d& start_ne) {
 }
 
 void check(const RoundTripFigures& f, const char* where) {
-  std::printf("sim->ins round trip %s (%.0f s): worst 60 s window |dp| %.3e m, |dv| %.3e m/s; whole-run attitude "
-              "%.3e deg, position drift %.3e m\n",
-              where, f.duration, f.worst_p, f.worst_v, f.attitude * kRadToDeg, f.drift);
+  std::printf(
+      "sim->ins round trip %s (%.0f s): worst 60 s window |dp| %.3e m, |dv| %.3e m/s; whole-run attitude "
+      "%.3e deg, position drift %.3e m\n",
+      where, f.duration, f.worst_p, f.worst_v, f.attitude * kRadToDeg, f.drift);
   EXPECT_GT(f.duration, 590.0);
   EXPECT_LT(f.worst_p, 1e-3);
   EXPECT_LT(f.worst_v, 1e-4);

@@ -24,8 +24,8 @@ TEST(SimulateCommand, WritesTheDatasetFolder) {
 TEST(SimulateCommand, BadInputAndUsageExitWith2) {
   EXPECT_EQ(runGvins({"simulate"}), kExitUsage);
   EXPECT_EQ(runGvins({"simulate", "/nonexistent.yaml", "--out", "/tmp/x"}), kExitUsage);
-  EXPECT_EQ(runGvins({"simulate", std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml", "--seed", "-3",
-                      "--out", "/tmp/x"}),
+  EXPECT_EQ(runGvins({"simulate", std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml", "--seed", "-3", "--out",
+                      "/tmp/x"}),
             kExitUsage);
   EXPECT_EQ(runGvins({"simulate", std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml", "--bogus"}), kExitUsage);
   EXPECT_EQ(runGvins({"simulate", "--help"}), kExitOk);

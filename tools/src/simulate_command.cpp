@@ -31,8 +31,8 @@ void progressBar(double fraction, const char* phase) {
   last = pct;
   const int width = 40;
   const int filled = pct * width / 100;
-  std::fprintf(stderr, "\r[%.*s%*s] %3d%% %-8s", filled, "########################################", width - filled,
-               "", pct, phase);
+  std::fprintf(stderr, "\r[%.*s%*s] %3d%% %-8s", filled, "########################################", width - filled, "",
+               pct, phase);
   if (pct >= 100) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }

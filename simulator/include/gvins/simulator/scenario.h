@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "gvins/common/earth.h"
 #include "gvins/common/gps_time.h"
@@ -21,39 +21,39 @@ namespace gvins::sim {
 struct RouteSegment {
   enum class Kind { kStraight, kArc, kStop };
   Kind kind = Kind::kStraight;
-  double length = 0.0;     ///< straight: length (m)
-  double radius = 0.0;     ///< arc: radius (m)
-  double angle = 0.0;      ///< arc: heading change (rad), positive = right turn (clockwise seen from above, NED)
-  double speed = 0.0;      ///< straight/arc: target forward speed (m/s)
-  double duration = 0.0;   ///< stop: time standing still after braking (s)
+  double length = 0.0;    ///< straight: length (m)
+  double radius = 0.0;    ///< arc: radius (m)
+  double angle = 0.0;     ///< arc: heading change (rad), positive = right turn (clockwise seen from above, NED)
+  double speed = 0.0;     ///< straight/arc: target forward speed (m/s)
+  double duration = 0.0;  ///< stop: time standing still after braking (s)
 };
 
 /// Limits applied by the route planner and the driver.
 struct RouteLimits {
-  double max_accel = 0.5;        ///< m/s^2, longitudinal
-  double max_jerk = 0.5;         ///< m/s^3
-  double max_yaw_rate = 0.5;     ///< rad/s (arc speed is reduced to respect it)
-  double max_yaw_accel = 0.3;    ///< rad/s^2 (sets the curvature transition length)
-  double max_lateral_accel = 2.0;///< m/s^2 (driver: slows down in curves)
+  double max_accel = 0.5;          ///< m/s^2, longitudinal
+  double max_jerk = 0.5;           ///< m/s^3
+  double max_yaw_rate = 0.5;       ///< rad/s (arc speed is reduced to respect it)
+  double max_yaw_accel = 0.3;      ///< rad/s^2 (sets the curvature transition length)
+  double max_lateral_accel = 2.0;  ///< m/s^2 (driver: slows down in curves)
 };
 
 /// The route: segments, waypoints with a pure-pursuit driver, or replay of a recorded position track.
 struct RouteConfig {
   enum class Kind { kSegments, kWaypoints, kReplay };
   Kind kind = Kind::kSegments;
-  double static_start = 20.0;                  ///< s standing still at the start (>= 10)
-  double static_end = 5.0;                     ///< s standing still at the end
-  double initial_heading = 0.0;                ///< rad from north (segments, waypoints)
+  double static_start = 20.0;                          ///< s standing still at the start (>= 10)
+  double static_end = 5.0;                             ///< s standing still at the end
+  double initial_heading = 0.0;                        ///< rad from north (segments, waypoints)
   Eigen::Vector2d start_ne = Eigen::Vector2d::Zero();  ///< segments: start north/east of the origin (m)
   RouteLimits limits;
-  std::vector<RouteSegment> segments;          ///< kSegments
-  std::vector<Eigen::Vector2d> waypoints_ne;   ///< kWaypoints: north/east (m) from the origin
-  double cruise_speed = 1.5;                   ///< kWaypoints: m/s
-  double lookahead_min = 3.0;                  ///< driver lookahead distance floor (m)
-  double lookahead_time = 1.0;                 ///< driver lookahead = max(min, speed * time) (s)
-  std::string replay_file;                     ///< kReplay: i2Nav .pos file, absolute or relative to the repo
-  double replay_max_duration = 0.0;            ///< kReplay: s of the recording to use (0 = all)
-  double replay_min_spacing = 2.0;             ///< kReplay: waypoint decimation distance (m)
+  std::vector<RouteSegment> segments;         ///< kSegments
+  std::vector<Eigen::Vector2d> waypoints_ne;  ///< kWaypoints: north/east (m) from the origin
+  double cruise_speed = 1.5;                  ///< kWaypoints: m/s
+  double lookahead_min = 3.0;                 ///< driver lookahead distance floor (m)
+  double lookahead_time = 1.0;                ///< driver lookahead = max(min, speed * time) (s)
+  std::string replay_file;                    ///< kReplay: i2Nav .pos file, absolute or relative to the repo
+  double replay_max_duration = 0.0;           ///< kReplay: s of the recording to use (0 = all)
+  double replay_min_spacing = 2.0;            ///< kReplay: waypoint decimation distance (m)
 };
 
 /// One terrain feature along the path (a function of travelled distance s), on one or both sides.
@@ -62,11 +62,11 @@ struct TerrainFeature {
   enum class Side { kBoth, kLeft, kRight };
   Kind kind = Kind::kBump;
   Side side = Side::kBoth;
-  double at = 0.0;           ///< m of travelled distance where it starts
-  double length = 0.5;       ///< m (bump/pothole length; slope: grade transition length)
-  double height = 0.05;      ///< m (bump height or pothole depth, both positive)
-  double grade = 0.0;        ///< slope: grade change (rise/run), e.g. 0.05 = 5 %
-  double hold = 0.0;         ///< slope: m at the new grade before easing back to 0 (0 = keep the grade)
+  double at = 0.0;       ///< m of travelled distance where it starts
+  double length = 0.5;   ///< m (bump/pothole length; slope: grade transition length)
+  double height = 0.05;  ///< m (bump height or pothole depth, both positive)
+  double grade = 0.0;    ///< slope: grade change (rise/run), e.g. 0.05 = 5 %
+  double hold = 0.0;     ///< slope: m at the new grade before easing back to 0 (0 = keep the grade)
 };
 
 /// Terrain and optional vibration.
@@ -78,28 +78,28 @@ struct TerrainConfig {
 
 /// Vehicle geometry and sensor mounting. Lever arms are in the body (IMU) frame FRD, m.
 struct VehicleConfig {
-  double wheelbase = 0.6;                                               ///< m (pitch from front/rear contacts)
-  double track = 0.5;                                                   ///< m (roll from left/right contacts)
-  Eigen::Vector3d antenna_lever_b = Eigen::Vector3d(0.0, 0.0, -0.5);    ///< GNSS antenna phase centre (m)
-  Eigen::Vector3d odometer_lever_b = Eigen::Vector3d(-0.3, 0.0, 0.2);   ///< odometer reference point (m)
+  double wheelbase = 0.6;                                              ///< m (pitch from front/rear contacts)
+  double track = 0.5;                                                  ///< m (roll from left/right contacts)
+  Eigen::Vector3d antenna_lever_b = Eigen::Vector3d(0.0, 0.0, -0.5);   ///< GNSS antenna phase centre (m)
+  Eigen::Vector3d odometer_lever_b = Eigen::Vector3d(-0.3, 0.0, 0.2);  ///< odometer reference point (m)
 };
 
 /// IMU error model, per axis, SI units (the scenario keys carry their non-SI units).
 struct ImuErrorProfile {
   std::string name = "ideal";
-  double gyro_white = 0.0;          ///< rad/s/√Hz (ARW)
-  double accel_white = 0.0;         ///< m/s^2/√Hz (VRW)
-  double gyro_bias_gm_std = 0.0;    ///< rad/s, stationary σ of the Gauss-Markov bias instability
-  double gyro_bias_gm_tau = 100.0;  ///< s
-  double accel_bias_gm_std = 0.0;   ///< m/s^2
-  double accel_bias_gm_tau = 100.0; ///< s
-  double gyro_bias_rw = 0.0;        ///< rad/s/√s (rate random walk density)
-  double accel_bias_rw = 0.0;       ///< m/s^2/√s
-  double gyro_turn_on = 0.0;        ///< rad/s, σ of the constant turn-on bias
-  double accel_turn_on = 0.0;       ///< m/s^2
-  double gyro_scale = 0.0;          ///< σ of the scale factor error (unitless, 1e-6 = 1 ppm)
+  double gyro_white = 0.0;           ///< rad/s/√Hz (ARW)
+  double accel_white = 0.0;          ///< m/s^2/√Hz (VRW)
+  double gyro_bias_gm_std = 0.0;     ///< rad/s, stationary σ of the Gauss-Markov bias instability
+  double gyro_bias_gm_tau = 100.0;   ///< s
+  double accel_bias_gm_std = 0.0;    ///< m/s^2
+  double accel_bias_gm_tau = 100.0;  ///< s
+  double gyro_bias_rw = 0.0;         ///< rad/s/√s (rate random walk density)
+  double accel_bias_rw = 0.0;        ///< m/s^2/√s
+  double gyro_turn_on = 0.0;         ///< rad/s, σ of the constant turn-on bias
+  double accel_turn_on = 0.0;        ///< m/s^2
+  double gyro_scale = 0.0;           ///< σ of the scale factor error (unitless, 1e-6 = 1 ppm)
   double accel_scale = 0.0;
-  double gyro_misalignment = 0.0;   ///< rad, σ of each off-diagonal axis misalignment
+  double gyro_misalignment = 0.0;  ///< rad, σ of each off-diagonal axis misalignment
   double accel_misalignment = 0.0;
   double gyro_quantum = 0.0;        ///< rad per count of dθ (0 = none)
   double accel_quantum = 0.0;       ///< m/s per count of dv
@@ -113,19 +113,19 @@ struct ImuErrorProfile {
 ImuErrorProfile imuProfile(const std::string& name);
 
 struct ImuConfig {
-  double rate = 200.0;                 ///< Hz
-  ImuErrorProfile truth;               ///< what the simulated sensor does
-  ImuErrorProfile assumed;             ///< what sensors.yaml tells the estimator
-  bool earth_rotation = true;          ///< false only for diagnostic runs
+  double rate = 200.0;         ///< Hz
+  ImuErrorProfile truth;       ///< what the simulated sensor does
+  ImuErrorProfile assumed;     ///< what sensors.yaml tells the estimator
+  bool earth_rotation = true;  ///< false only for diagnostic runs
 };
 
 /// GNSS error size for one fix state (NED, m).
 struct GnssStateError {
-  double white_h = 0.0;    ///< σ horizontal white, per axis (m)
-  double white_v = 0.0;    ///< σ vertical white (m)
-  double gm_h = 0.0;       ///< σ horizontal Gauss-Markov (m)
-  double gm_v = 0.0;       ///< σ vertical Gauss-Markov (m)
-  double gm_tau = 60.0;    ///< s
+  double white_h = 0.0;  ///< σ horizontal white, per axis (m)
+  double white_v = 0.0;  ///< σ vertical white (m)
+  double gm_h = 0.0;     ///< σ horizontal Gauss-Markov (m)
+  double gm_v = 0.0;     ///< σ vertical Gauss-Markov (m)
+  double gm_tau = 60.0;  ///< s
 };
 
 /// A time window relative to the scenario start.
@@ -135,61 +135,61 @@ struct TimeWindow {
 };
 
 struct GnssJump {
-  double start = 0.0, length = 1.0;                           ///< s
-  Eigen::Vector3d offset_ned = Eigen::Vector3d::Zero();       ///< m, added to the true position
-  double reported_std = 0.02;                                 ///< m, the (wrong, small) σ reported
+  double start = 0.0, length = 1.0;                      ///< s
+  Eigen::Vector3d offset_ned = Eigen::Vector3d::Zero();  ///< m, added to the true position
+  double reported_std = 0.02;                            ///< m, the (wrong, small) σ reported
 };
 
 struct GnssDegraded {
-  double start = 0.0, length = 0.0;                  ///< s
+  double start = 0.0, length = 0.0;  ///< s
   GnssFixState state = GnssFixState::kFloat;
 };
 
 struct GnssConfig {
   bool enabled = true;
-  double rate = 1.0;                                  ///< Hz (1 Hz at integer GPS seconds)
+  double rate = 1.0;  ///< Hz (1 Hz at integer GPS seconds)
   GnssStateError fixed{0.005, 0.01, 0.005, 0.01, 60.0};
   GnssStateError floating{0.05, 0.1, 0.15, 0.3, 60.0};
   GnssStateError single{0.5, 1.0, 1.0, 2.0, 120.0};
   enum class Reported { kHonest, kOptimistic, kPessimistic };
   Reported reported = Reported::kHonest;
-  double reported_factor = 3.0;                       ///< optimistic divides, pessimistic multiplies
-  std::vector<TimeWindow> outages;                    ///< expanded from explicit windows and schedules
-  double no_gnss_after = -1.0;                        ///< s (< 0 = never)
+  double reported_factor = 3.0;     ///< optimistic divides, pessimistic multiplies
+  std::vector<TimeWindow> outages;  ///< expanded from explicit windows and schedules
+  double no_gnss_after = -1.0;      ///< s (< 0 = never)
   std::vector<GnssJump> jumps;
   std::vector<GnssDegraded> degraded;
 };
 
 struct OdometerConfig {
   bool enabled = true;
-  bool in_imu = false;                 ///< true: column 8 of imu.txt, false: odometer.txt
-  double rate = 50.0;                  ///< Hz (when not in imu.txt)
-  double scale_std = 0.01;             ///< σ of the constant scale error (unitless)
-  double scale_drift_std = 0.002;      ///< σ of the Gauss-Markov scale drift
-  double scale_drift_tau = 600.0;      ///< s
-  double white = 0.02;                 ///< m/s
-  double quantum = 0.001;              ///< m/s (0 = none)
-  std::vector<TimeWindow> slips;       ///< windows of wheel slip
-  double slip_factor = 0.2;            ///< measured = true * (1 + factor) inside a slip window
+  bool in_imu = false;             ///< true: column 8 of imu.txt, false: odometer.txt
+  double rate = 50.0;              ///< Hz (when not in imu.txt)
+  double scale_std = 0.01;         ///< σ of the constant scale error (unitless)
+  double scale_drift_std = 0.002;  ///< σ of the Gauss-Markov scale drift
+  double scale_drift_tau = 600.0;  ///< s
+  double white = 0.02;             ///< m/s
+  double quantum = 0.001;          ///< m/s (0 = none)
+  std::vector<TimeWindow> slips;   ///< windows of wheel slip
+  double slip_factor = 0.2;        ///< measured = true * (1 + factor) inside a slip window
 };
 
 /// The expected accuracy (for the scenario harness; the simulator only carries it).
 struct ExpectConfig {
-  double ate_position = -1.0;    ///< m, < 0 = not checked
-  double ate_attitude = -1.0;    ///< rad
-  double max_outage_drift = -1.0;///< m
-  double rte_percent = -1.0;     ///< % of distance
+  double ate_position = -1.0;      ///< m, < 0 = not checked
+  double ate_attitude = -1.0;      ///< rad
+  double max_outage_drift = -1.0;  ///< m
+  double rte_percent = -1.0;       ///< % of distance
 };
 
 /// A complete scenario.
 struct Scenario {
-  std::string file;                ///< where it was loaded from
+  std::string file;  ///< where it was loaded from
   std::string name;
   std::string description;
-  Geodetic origin;                 ///< rad, rad, m; the start position of the IMU
-  int start_week = 2200;           ///< GPS week
-  double start_sow = 0.0;          ///< s, integer recommended
-  TimeNs start_time = 0;           ///< derived
+  Geodetic origin;         ///< rad, rad, m; the start position of the IMU
+  int start_week = 2200;   ///< GPS week
+  double start_sow = 0.0;  ///< s, integer recommended
+  TimeNs start_time = 0;   ///< derived
   uint64_t seed = 1;
   RouteConfig route;
   TerrainConfig terrain;

@@ -16,11 +16,11 @@ namespace gvins::sim {
 
 /// Everything the simulator generates (time-ordered within each vector).
 struct SimulatedData {
-  std::vector<ImuSample> imu;                 ///< 200 Hz increments, FRD, noise as the truth profile says
-  std::vector<GnssFix> gnss;                  ///< valid fixes (state none omitted)
-  std::vector<OdometerSample> odometer;       ///< empty when the odometer rides in ImuSample::odometer_speed
-  std::vector<ImuErrorTruth> imu_error;       ///< true IMU errors, one per IMU sample
-  std::vector<GnssEpochTruth> gnss_truth;     ///< one per epoch, including outages
+  std::vector<ImuSample> imu;              ///< 200 Hz increments, FRD, noise as the truth profile says
+  std::vector<GnssFix> gnss;               ///< valid fixes (state none omitted)
+  std::vector<OdometerSample> odometer;    ///< empty when the odometer rides in ImuSample::odometer_speed
+  std::vector<ImuErrorTruth> imu_error;    ///< true IMU errors, one per IMU sample
+  std::vector<GnssEpochTruth> gnss_truth;  ///< one per epoch, including outages
 };
 
 /// Progress report: fraction done in [0, 1] and a phase name.

@@ -20,27 +20,27 @@ namespace gvins::sim {
 /// The full kinematic state at one instant. b = body (IMU) FRD; n = local NED at the body; e = ECEF;
 /// w = local NED at the scenario origin (Earth-fixed).
 struct TruthState {
-  TimeNs t = 0;                         ///< GPS time
-  double time = 0.0;                    ///< s since the scenario start
-  Geodetic geo;                         ///< rad, rad, m
-  Eigen::Vector3d r_e = Eigen::Vector3d::Zero();      ///< ECEF position of the IMU (m)
-  Eigen::Vector3d p_w = Eigen::Vector3d::Zero();      ///< position in w (m)
-  Eigen::Vector3d v_n = Eigen::Vector3d::Zero();      ///< velocity w.r.t. Earth in n (m/s)
-  Eigen::Vector3d v_w = Eigen::Vector3d::Zero();      ///< velocity w.r.t. Earth in w (m/s)
-  Eigen::Vector3d v_b = Eigen::Vector3d::Zero();      ///< velocity w.r.t. Earth in b (m/s); y, z = NHC violation
+  TimeNs t = 0;                                   ///< GPS time
+  double time = 0.0;                              ///< s since the scenario start
+  Geodetic geo;                                   ///< rad, rad, m
+  Eigen::Vector3d r_e = Eigen::Vector3d::Zero();  ///< ECEF position of the IMU (m)
+  Eigen::Vector3d p_w = Eigen::Vector3d::Zero();  ///< position in w (m)
+  Eigen::Vector3d v_n = Eigen::Vector3d::Zero();  ///< velocity w.r.t. Earth in n (m/s)
+  Eigen::Vector3d v_w = Eigen::Vector3d::Zero();  ///< velocity w.r.t. Earth in w (m/s)
+  Eigen::Vector3d v_b = Eigen::Vector3d::Zero();  ///< velocity w.r.t. Earth in b (m/s); y, z = NHC violation
   Eigen::Matrix3d R_n_b = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d R_w_b = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();      ///< roll, pitch, yaw (rad) of R_n_b
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();         ///< roll, pitch, yaw (rad) of R_n_b
   Eigen::Vector3d omega_eb_b = Eigen::Vector3d::Zero();  ///< body rate w.r.t. Earth (rad/s), b
   Eigen::Vector3d omega_ib_b = Eigen::Vector3d::Zero();  ///< body rate w.r.t. inertial (rad/s), b
-  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();      ///< specific force (m/s^2), b (only with derivatives)
-  Eigen::Vector3d a_w = Eigen::Vector3d::Zero();      ///< acceleration w.r.t. Earth in w (m/s^2) (derivatives)
-  Eigen::Vector3d alpha_b = Eigen::Vector3d::Zero();  ///< angular acceleration dω_eb^b/dt (rad/s^2) (derivatives)
+  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();         ///< specific force (m/s^2), b (only with derivatives)
+  Eigen::Vector3d a_w = Eigen::Vector3d::Zero();         ///< acceleration w.r.t. Earth in w (m/s^2) (derivatives)
+  Eigen::Vector3d alpha_b = Eigen::Vector3d::Zero();     ///< angular acceleration dω_eb^b/dt (rad/s^2) (derivatives)
   /// Integrand of the velocity increment: ω_eb^b × v^b + R_b_n (2 ω_ie^n × v^n − g^n) (m/s^2); the specific force
   /// is d(v^b)/dt plus this, so ∫ f_b dt = [v^b] + ∫ this dt needs no acceleration.
   Eigen::Vector3d dvel_integrand = Eigen::Vector3d::Zero();
-  double s = 0.0;                       ///< horizontal distance travelled (m)
-  double speed = 0.0;                   ///< horizontal speed (m/s)
+  double s = 0.0;      ///< horizontal distance travelled (m)
+  double speed = 0.0;  ///< horizontal speed (m/s)
   Eigen::Quaterniond q_w_b() const { return Eigen::Quaterniond(R_w_b); }
 };
 
@@ -62,7 +62,8 @@ class TruthTrajectory {
   const LocalFrame& frame() const { return frame_; }
 
   /// State at a time (s since start, clamped to [0, duration]). `derivatives` adds a_w, alpha_b and f_b by
-  /// central differences of the dense output (5e-6 s step: truncation ~1e-9 relative at speed bumps, round-off ~1e-10 m/s^2).
+  /// central differences of the dense output (5e-6 s step: truncation ~1e-9 relative at speed bumps, round-off ~1e-10
+  /// m/s^2).
   TruthState at(double time, bool derivatives = false) const;
   TruthState atTime(TimeNs t, bool derivatives = false) const;
 
@@ -82,7 +83,7 @@ class TruthTrajectory {
   TimeNs start_time_ = 0;
   double duration_ = 0.0;
   double grid_dt_ = 0.005;
-  std::vector<double> grid_y_;    // kStates per sample
+  std::vector<double> grid_y_;  // kStates per sample
   std::vector<double> grid_dy_;
   long cvode_steps_ = 0;
 };
