@@ -202,6 +202,18 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
     e << YAML::Key << "gnss" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "epochs" << YAML::Value << d.gnss_truth.size();
     e << YAML::Key << "valid_fixes" << YAML::Value << d.gnss.size();
+    const char* names[3] = {"fixed", "float", "single"};
+    const GnssStateError* errs[3] = {&sc.gnss.fixed, &sc.gnss.floating, &sc.gnss.single};
+    for (int k = 0; k < 3; ++k) {
+      e << YAML::Key << names[k] << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "white_h_m"
+        << YAML::Value << errs[k]->white_h << YAML::Key << "white_v_m" << YAML::Value << errs[k]->white_v << YAML::Key
+        << "gm_h_m" << YAML::Value << errs[k]->gm_h << YAML::Key << "gm_v_m" << YAML::Value << errs[k]->gm_v
+        << YAML::Key << "gm_tau_s" << YAML::Value << errs[k]->gm_tau << YAML::EndMap;
+    }
+    e << YAML::Key << "reported_sigma" << YAML::Value
+      << (sc.gnss.reported == GnssConfig::Reported::kHonest
+              ? "honest"
+              : (sc.gnss.reported == GnssConfig::Reported::kOptimistic ? "optimistic" : "pessimistic"));
     e << YAML::Key << "outages" << YAML::Value << YAML::BeginSeq;
     for (const TimeWindow& w : sc.gnss.outages) {
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "start_s" << YAML::Value << w.start << YAML::Key << "length_s"
@@ -221,7 +233,9 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       << "sensors.yaml"
       << "truth.nav"
       << "truth.txt"
-      << "truth_imu_err.txt" << YAML::EndSeq;
+      << "truth_imu_err.txt";
+    if (!d.odometer.empty()) e << "odometer.txt";
+    e << YAML::EndSeq;
     e << YAML::EndMap;
     writeText(dir / "manifest.yaml", e.c_str());
   }
