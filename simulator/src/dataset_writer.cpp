@@ -216,6 +216,7 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
               : (sc.gnss.reported == GnssConfig::Reported::kOptimistic ? "optimistic" : "pessimistic"));
     e << YAML::Key << "outages" << YAML::Value << YAML::BeginSeq;
     for (const TimeWindow& w : sc.gnss.outages) {
+      if (w.start > truth.duration()) continue;  // schedules are expanded beyond the run
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "start_s" << YAML::Value << w.start << YAML::Key << "length_s"
         << YAML::Value << w.length << YAML::EndMap;
     }

@@ -88,17 +88,20 @@ std::vector<TimeWindow> readWindows(const YamlMap& parent, const std::string& ke
     w.checkNonNegative("start_s", base.start);
     w.checkPositive("length_s", base.length);
     const double period = w.getDouble("period_s", 0.0);
-    const int count = w.getInt("count", period > 0 ? 1000000 : 1);
-    const double until = w.getDouble("until_s", 1e12);
+    w.checkNonNegative("period_s", period);
     if (period > 0 && period <= base.length) w.fail("period_s", "must exceed length_s");
+    const int count = w.getInt("count", period > 0 ? 1000000 : 1);
     if (count < 1) w.fail("count", "must be >= 1");
+    if (period <= 0 && count != 1) w.fail("count", "needs period_s");
+    // A schedule without count/until is expanded over one day (longer than any scenario), so the list stays
+    // short and every window is explicit for the evaluation of outages.
+    const double until = w.getDouble("until_s", 86400.0);
     w.finish();
     for (int i = 0; i < count; ++i) {
-      TimeWindow t{base.start + i * period, base.length};
-      if (t.start >= until || (period <= 0 && i > 0)) break;
+      const TimeWindow t{base.start + i * period, base.length};
+      if (i > 0 && t.start >= until) break;
       out.push_back(t);
       if (period <= 0) break;
-      if (t.start > 1e7) break;  // guards an unbounded schedule
     }
   }
   return out;
