@@ -155,6 +155,26 @@ TEST(NoiseStatistics, ReportedSigmaModesAndJumps) {
   }
 }
 
+TEST(NoiseStatistics, DegradedPeriodsAndNoGnssAfter) {
+  GnssConfig g;
+  g.degraded.push_back({10.0, 5.0, GnssFixState::kFloat});
+  g.degraded.push_back({20.0, 3.0, GnssFixState::kSingle});
+  g.no_gnss_after = 30.0;
+  GnssErrorModel model(g, 9);
+  Eigen::Vector3d rep;
+  for (int k = 0; k < 40; ++k) {
+    const GnssEpochTruth et = model.next(k, &rep);
+    GnssFixState expect = GnssFixState::kFixed;
+    if (k >= 10 && k < 15) expect = GnssFixState::kFloat;
+    if (k >= 20 && k < 23) expect = GnssFixState::kSingle;
+    if (k >= 30) expect = GnssFixState::kNone;
+    EXPECT_EQ(et.state, expect) << k;
+    if (expect == GnssFixState::kFloat) {
+      EXPECT_DOUBLE_EQ(rep.z(), std::hypot(g.floating.white_v, g.floating.gm_v));
+    }
+  }
+}
+
 TEST(NoiseStatistics, OutagesExactlyWhereScheduled) {
   const Scenario sc = loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_outage.yaml");
   ASSERT_FALSE(sc.gnss.outages.empty());
