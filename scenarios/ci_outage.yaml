@@ -6,7 +6,7 @@ seeds: {scenario: 1}
 route:
   type: segments
   static_start_s: 20
-  static_end_s: 5
+  static_end_s: 3
   limits: {max_accel_mps2: 0.5, max_jerk_mps3: 0.5, max_yaw_rate_dps: 30, max_yaw_accel_dps2: 20}
   segments:
     - {type: straight, length_m: 30, speed_mps: 1.5}
@@ -15,7 +15,7 @@ route:
     - {type: arc, radius_m: 6, angle_deg: 90, speed_mps: 1.5}
     - {type: straight, length_m: 30, speed_mps: 1.5}
     - {type: arc, radius_m: 6, angle_deg: 90, speed_mps: 1.5}
-    - {type: straight, length_m: 20, speed_mps: 1.5}
+    - {type: straight, length_m: 14, speed_mps: 1.5}
 terrain:
   features:
     - {type: bump, at_m: 20, length_m: 0.5, height_m: 0.04}

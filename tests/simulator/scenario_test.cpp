@@ -72,7 +72,7 @@ TEST(Scenario, CiScenariosAreShortStartStaticAndMove) {
     const Scenario sc = loadScenario(entry.path().string());
     const TruthTrajectory truth(sc);
     EXPECT_GE(truth.duration(), 60.0);
-    EXPECT_LE(truth.duration(), 130.0);
+    EXPECT_LE(truth.duration(), 120.0);
     // Static start: exactly zero speed for static_start seconds, then faster than 0.5 m/s.
     for (double t = 0.0; t < sc.route.static_start; t += 0.5) EXPECT_EQ(truth.at(t).speed, 0.0);
     double vmax = 0.0;
