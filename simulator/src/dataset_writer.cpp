@@ -1,0 +1,246 @@
+// Dataset folder writer (DESIGN §4): the shared writers of common/io (imu.txt, gnss.pos, odometer.txt,
+// sensors.yaml, truth.nav, truth_imu_err.txt), the TUM writer (truth.txt), plus the simulator's own
+// gnss_truth.txt and manifest.yaml.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <sundials/sundials_config.h>
+#include <yaml-cpp/yaml.h>
+
+#include "gvins/common/error.h"
+#include "gvins/common/io/dataset_writer.h"
+#include "gvins/common/io/tum_trajectory.h"
+#include "gvins/common/rotation.h"
+#include "gvins/simulator/simulator.h"
+
+namespace gvins::sim {
+
+namespace {
+constexpr double kDegPerHr = kDegToRad / 3600.0;
+constexpr double kMGal = 1e-5;
+
+struct FileCloser {
+  void operator()(FILE* f) const {
+    if (f) std::fclose(f);
+  }
+};
+using File = std::unique_ptr<FILE, FileCloser>;
+
+File openFile(const std::filesystem::path& p) {
+  File f(std::fopen(p.string().c_str(), "w"));
+  if (!f) throw InputError(p.string(), 0, "", "cannot open for writing");
+  return f;
+}
+
+double sowOf(TimeNs t) { return toWeekSow(t).sow; }
+
+// One error term: its continuous value with units and the per-sample value at the IMU interval dt.
+void emitTerm(YAML::Emitter& e, const char* name, double continuous, const char* unit, double per_sample,
+              const char* sample_unit) {
+  e << YAML::Key << name << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "continuous" << YAML::Value << continuous << YAML::Key << "unit" << YAML::Value << unit;
+  e << YAML::Key << "per_sample" << YAML::Value << per_sample << YAML::Key << "per_sample_unit" << YAML::Value
+    << sample_unit;
+  e << YAML::EndMap;
+}
+
+void emitProfile(YAML::Emitter& e, const ImuErrorProfile& p, double dt) {
+  const double sq = std::sqrt(dt);
+  e << YAML::BeginMap;
+  e << YAML::Key << "profile" << YAML::Value << p.name;
+  emitTerm(e, "gyro_white", p.gyro_white / (kDegToRad / 60.0), "deg/sqrt(h)", p.gyro_white * sq,
+           "rad per increment (sigma of dtheta)");
+  emitTerm(e, "accel_white", p.accel_white * 60.0, "m/s/sqrt(h)", p.accel_white * sq,
+           "m/s per increment (sigma of dvel)");
+  emitTerm(e, "gyro_bias_gm_std", p.gyro_bias_gm_std / kDegPerHr, "deg/h (stationary sigma)",
+           p.gyro_bias_gm_std * std::sqrt(1.0 - std::exp(-2.0 * dt / p.gyro_bias_gm_tau)),
+           "rad/s driving sigma per sample");
+  e << YAML::Key << "gyro_bias_gm_tau_s" << YAML::Value << p.gyro_bias_gm_tau;
+  emitTerm(e, "accel_bias_gm_std", p.accel_bias_gm_std / kMGal, "mGal (stationary sigma)",
+           p.accel_bias_gm_std * std::sqrt(1.0 - std::exp(-2.0 * dt / p.accel_bias_gm_tau)),
+           "m/s^2 driving sigma per sample");
+  e << YAML::Key << "accel_bias_gm_tau_s" << YAML::Value << p.accel_bias_gm_tau;
+  emitTerm(e, "gyro_bias_rw", p.gyro_bias_rw / (kDegPerHr / 60.0), "deg/h/sqrt(h)", p.gyro_bias_rw * sq,
+           "rad/s per sample");
+  emitTerm(e, "accel_bias_rw", p.accel_bias_rw / (kMGal / 60.0), "mGal/sqrt(h)", p.accel_bias_rw * sq,
+           "m/s^2 per sample");
+  emitTerm(e, "gyro_turn_on", p.gyro_turn_on / kDegPerHr, "deg/h (sigma)", p.gyro_turn_on, "rad/s");
+  emitTerm(e, "accel_turn_on", p.accel_turn_on / kMGal, "mGal (sigma)", p.accel_turn_on, "m/s^2");
+  emitTerm(e, "gyro_scale", p.gyro_scale * 1e6, "ppm (sigma)", p.gyro_scale, "unitless");
+  emitTerm(e, "accel_scale", p.accel_scale * 1e6, "ppm (sigma)", p.accel_scale, "unitless");
+  emitTerm(e, "gyro_misalignment", p.gyro_misalignment * kRadToDeg, "deg (sigma)", p.gyro_misalignment, "rad");
+  emitTerm(e, "accel_misalignment", p.accel_misalignment * kRadToDeg, "deg (sigma)", p.accel_misalignment, "rad");
+  emitTerm(e, "gyro_quantum", p.gyro_quantum, "rad per count", p.gyro_quantum, "rad");
+  emitTerm(e, "accel_quantum", p.accel_quantum, "m/s per count", p.accel_quantum, "m/s");
+  emitTerm(e, "gyro_g_sensitivity", p.gyro_g_sensitivity / (kDegPerHr / 9.80665), "deg/h/g (sigma)",
+           p.gyro_g_sensitivity, "rad/s per m/s^2");
+  emitTerm(e, "gyro_saturation", p.gyro_saturation * kRadToDeg, "deg/s", p.gyro_saturation * dt, "rad per increment");
+  emitTerm(e, "accel_saturation", p.accel_saturation / 9.80665, "g", p.accel_saturation * dt, "m/s per increment");
+  e << YAML::EndMap;
+}
+
+// What the estimator is told: the assumed IMU profile, the rates and the mounting (doc/sensors_yaml.md).
+SensorsConfig sensorsConfigOf(const Scenario& sc) {
+  SensorsConfig c;
+  c.imu.rate_hz = sc.imu.rate;
+  const ImuErrorProfile& a = sc.imu.assumed;
+  c.imu.noise.arw = a.gyro_white;
+  c.imu.noise.vrw = a.accel_white;
+  c.imu.noise.gyro_bias_std = a.gyro_bias_gm_std;
+  c.imu.noise.accel_bias_std = a.accel_bias_gm_std;
+  c.imu.noise.corr_time = a.bias_corr_time;
+  c.gps_week = sc.start_week;
+  gvins::GnssConfig g;
+  g.lever_arm_b = sc.vehicle.antenna_lever_b;
+  c.gnss = g;
+  if (sc.odometer.enabled) {
+    gvins::OdometerConfig o;
+    o.lever_arm_b = sc.vehicle.odometer_lever_b;
+    c.odometer = o;
+  }
+  return c;
+}
+
+void writeText(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p);
+  if (!out) throw InputError(p.string(), 0, "", "cannot open for writing");
+  out << text << "\n";
+}
+}  // namespace
+
+void writeDataset(const Simulator& sim, const std::string& dir_name, const ProgressCallback& progress) {
+  namespace fs = std::filesystem;
+  const fs::path dir(dir_name);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir_name, 0, "", "cannot create directory: " + ec.message());
+  const Scenario& sc = sim.scenario();
+  const SimulatedData& d = sim.data();
+  const TruthTrajectory& truth = sim.truth();
+
+  const double dt = 1.0 / sc.imu.rate;
+  DatasetContents contents;
+  contents.sensors = sensorsConfigOf(sc);
+  contents.imu = d.imu;
+  contents.gnss = d.gnss;
+  contents.odometer = d.odometer;
+  std::vector<StampedPose> poses;
+  const size_t n = d.imu.size();
+  contents.truth.reserve(n + 1);
+  poses.reserve(n + 1);
+  contents.truth_imu_errors.reserve(n);
+  // Truth at the start and at every IMU timestamp.
+  for (size_t k = 0; k <= n; ++k) {
+    const TimeNs t = k == 0 ? truth.startTime() : d.imu[k - 1].t;
+    const TruthState s = truth.atTime(t);
+    NavRecord r;
+    r.t = t;
+    r.position = s.geo;
+    r.v_ned = s.v_n;
+    r.roll_pitch_yaw = s.rpy;
+    contents.truth.push_back(r);
+    StampedPose p;
+    p.t = t;
+    p.p = s.p_w;
+    p.q = s.q_w_b().normalized();
+    poses.push_back(p);
+    // The biases move slowly: truth_imu_err.txt holds them at 10 Hz (every 0.1 s of GPS time), which keeps a
+    // 30-minute dataset ~75 MB smaller; the in-process data keep every sample.
+    if (k > 0 && t % (kNsPerSecond / 10) == 0) {
+      const ImuErrorTruth& e = d.imu_error[k - 1];
+      ImuErrorRecord er;
+      er.t = e.t;
+      er.bias.gyro = e.gyro_bias;
+      er.bias.accel = e.accel_bias;
+      er.gyro_scale = e.gyro_scale;
+      er.accel_scale = e.accel_scale;
+      contents.truth_imu_errors.push_back(er);
+    }
+  }
+  if (progress) progress(0.3, "truth");
+  gvins::writeDataset(dir.string(), contents);
+  if (progress) progress(0.8, "files");
+  writeTumTrajectory((dir / "truth.txt").string(), poses,
+                     "SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)");
+  {
+    File f = openFile(dir / "gnss_truth.txt");
+    std::fprintf(f.get(), "# SOW state(0 none,1 single,2 float,3 fixed) error_N error_E error_D (m) jump(0/1)\n");
+    for (const GnssEpochTruth& g : d.gnss_truth) {
+      std::fprintf(f.get(), "%.3f %d %.6f %.6f %.6f %d\n", sowOf(g.t), static_cast<int>(g.state), g.error_ned.x(),
+                   g.error_ned.y(), g.error_ned.z(), g.jump ? 1 : 0);
+    }
+  }
+  {
+    YAML::Emitter e;
+    e << YAML::BeginMap;
+    e << YAML::Key << "scenario" << YAML::Value << sc.name;
+    e << YAML::Key << "scenario_file" << YAML::Value << sc.file;
+    e << YAML::Key << "seed" << YAML::Value << sc.seed;
+    e << YAML::Key << "streams" << YAML::Value << YAML::Flow << YAML::BeginSeq << "route"
+      << "imu.constants"
+      << "imu.noise"
+      << "gnss"
+      << "odometer" << YAML::EndSeq;
+    e << YAML::Key << "versions" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "sundials" << YAML::Value << SUNDIALS_VERSION;
+    e << YAML::Key << "eigen" << YAML::Value
+      << (std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+          std::to_string(EIGEN_MINOR_VERSION));
+    e << YAML::Key << "yaml_cpp" << YAML::Value << "0.7";
+    e << YAML::EndMap;
+    e << YAML::Key << "start" << YAML::Value << YAML::BeginMap << YAML::Key << "gps_week" << YAML::Value
+      << sc.start_week << YAML::Key << "sow_s" << YAML::Value << sc.start_sow << YAML::EndMap;
+    e << YAML::Key << "duration_s" << YAML::Value << truth.duration();
+    e << YAML::Key << "distance_m" << YAML::Value << truth.totalDistance();
+    e << YAML::Key << "imu_rate_hz" << YAML::Value << sc.imu.rate;
+    e << YAML::Key << "imu_truth" << YAML::Value;
+    emitProfile(e, sc.imu.truth, dt);
+    e << YAML::Key << "imu_assumed" << YAML::Value;
+    emitProfile(e, sc.imu.assumed, dt);
+    e << YAML::Key << "gnss" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "epochs" << YAML::Value << d.gnss_truth.size();
+    e << YAML::Key << "valid_fixes" << YAML::Value << d.gnss.size();
+    const char* names[3] = {"fixed", "float", "single"};
+    const GnssStateError* errs[3] = {&sc.gnss.fixed, &sc.gnss.floating, &sc.gnss.single};
+    for (int k = 0; k < 3; ++k) {
+      e << YAML::Key << names[k] << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "white_h_m"
+        << YAML::Value << errs[k]->white_h << YAML::Key << "white_v_m" << YAML::Value << errs[k]->white_v << YAML::Key
+        << "gm_h_m" << YAML::Value << errs[k]->gm_h << YAML::Key << "gm_v_m" << YAML::Value << errs[k]->gm_v
+        << YAML::Key << "gm_tau_s" << YAML::Value << errs[k]->gm_tau << YAML::EndMap;
+    }
+    e << YAML::Key << "reported_sigma" << YAML::Value
+      << (sc.gnss.reported == GnssConfig::Reported::kHonest
+              ? "honest"
+              : (sc.gnss.reported == GnssConfig::Reported::kOptimistic ? "optimistic" : "pessimistic"));
+    e << YAML::Key << "outages" << YAML::Value << YAML::BeginSeq;
+    for (const TimeWindow& w : sc.gnss.outages) {
+      if (w.start > truth.duration()) continue;  // schedules are expanded beyond the run
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "start_s" << YAML::Value << w.start << YAML::Key << "length_s"
+        << YAML::Value << w.length << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+    e << YAML::EndMap;
+    e << YAML::Key << "odometer" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "enabled" << YAML::Value << sc.odometer.enabled << YAML::Key << "in_imu_txt" << YAML::Value
+      << sc.odometer.in_imu << YAML::Key << "white_mps" << YAML::Value << sc.odometer.white << YAML::Key << "scale_std"
+      << YAML::Value << sc.odometer.scale_std << YAML::Key << "scale_drift_std" << YAML::Value
+      << sc.odometer.scale_drift_std << YAML::Key << "quantum_mps" << YAML::Value << sc.odometer.quantum;
+    e << YAML::EndMap;
+    e << YAML::Key << "files" << YAML::Value << YAML::Flow << YAML::BeginSeq << "imu.txt"
+      << "gnss.pos"
+      << "gnss_truth.txt"
+      << "sensors.yaml"
+      << "truth.nav"
+      << "truth.txt"
+      << "truth_imu_err.txt";
+    if (!d.odometer.empty()) e << "odometer.txt";
+    e << YAML::EndSeq;
+    e << YAML::EndMap;
+    writeText(dir / "manifest.yaml", e.c_str());
+  }
+  if (progress) progress(1.0, "written");
+}
+
+}  // namespace gvins::sim
