@@ -1,0 +1,80 @@
+#pragma once
+/// Configuration of the INS-aided visual front-end (IC-GVINS paper §III.C; parameter values from the public
+/// IC-GVINS implementation's tracking constants: 200 px grid, 21x21 LK window over 3 pyramid levels, 0.5 px
+/// backward check, 20 px keyframe parallax, 10 px triangulation parallax).
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+namespace gvins {
+
+/// Corner detection on a grid (Shi-Tomasi, per cell, with minimum separation).
+struct DetectorConfig {
+  int max_features = 200;          ///< target number of features in the image (split evenly over the cells)
+  int grid_cell_px = 200;          ///< nominal cell size (px); cells = round(width / size) x round(height / size)
+  double min_distance_px = 0.0;    ///< minimum corner separation (px); 0 = round(cell / sqrt(1.5 * quota))
+  double quality_level = 0.01;     ///< Shi-Tomasi quality relative to the best corner of the cell
+  int subpix_half_window_px = 2;   ///< cornerSubPix half window (px): 2 -> 5x5 window
+  int subpix_max_iterations = 20;  ///< cornerSubPix iterations
+  double subpix_epsilon_px = 0.01; ///< cornerSubPix convergence (px)
+  int border_px = 5;               ///< no corners closer than this to the image edge (px)
+  int num_threads = 1;             ///< worker threads over the cells; results never depend on it
+
+  /// Throws InputError naming `where` and the field when a value is out of range.
+  void validate(const std::string& where = "detector") const;
+};
+
+/// Pyramidal Lucas-Kanade tracking with prediction, backward check and fundamental-matrix RANSAC.
+struct TrackerConfig {
+  int window_px = 21;                 ///< LK window side (px)
+  int max_pyramid_level = 3;          ///< LK pyramid levels above the base image (OpenCV maxLevel)
+  int max_iterations = 30;            ///< LK iterations per level
+  double epsilon_px = 0.01;           ///< LK convergence (px)
+  double backward_check_px = 0.5;     ///< maximum |backward(forward(x)) - x| (px)
+  int border_px = 5;                  ///< tracks closer than this to the image edge are dropped (px)
+  double ransac_threshold_px = 1.5;   ///< fundamental-matrix RANSAC threshold (px, in undistorted pixels)
+  double ransac_confidence = 0.99;    ///< RANSAC confidence
+  int ransac_min_points = 15;         ///< below this many depth-less tracks RANSAC is skipped
+  bool use_ins_prediction = true;     ///< predict initial flow from the INS (false: ablation, flow guess = 0)
+  bool check_histogram = false;       ///< skip frames whose mean intensity changes by more than the ratio below
+  double histogram_change_ratio = 0.1;///< relative change of mean intensity that makes a frame "drastic"
+  bool use_clahe = true;              ///< contrast-limited histogram equalization before tracking
+  double clahe_clip_limit = 3.0;      ///< CLAHE clip limit
+  int clahe_tile_px = 21;             ///< CLAHE tile grid (tiles per side)
+
+  void validate(const std::string& where = "tracker") const;
+};
+
+/// Keyframe selection and triangulation.
+struct KeyframeConfig {
+  double min_parallax_px = 20.0;          ///< rotation-compensated mean parallax that makes a keyframe (px)
+  double max_interval_s = 0.5;            ///< after this long without a keyframe an observation frame (s; x0.95)
+  double min_interval_s = 0.08;           ///< no keyframe sooner than this after the last one (s)
+  double triangulation_parallax_px = 10.0;///< per-feature parallax needed before triangulation (px)
+  double min_depth_m = 1.0;               ///< triangulated depth range in the anchor keyframe (m)
+  double max_depth_m = 100.0;             ///< (m)
+  double max_reprojection_px = 1.5;       ///< reprojection error allowed in every keyframe view (px)
+  int max_keyframe_history = 20;          ///< keyframe poses kept for multi-view checks
+
+  void validate(const std::string& where = "keyframe") const;
+};
+
+/// The whole front-end.
+struct FrontendConfig {
+  DetectorConfig detector;
+  TrackerConfig tracker;
+  KeyframeConfig keyframe;
+
+  void validate(const std::string& where = "frontend") const;
+};
+
+/// Fills a FrontendConfig from a YAML map with optional sub-maps `detector`, `tracker`, `keyframe` (keys as the
+/// field names above); absent keys keep their defaults, unknown keys and wrong types throw InputError naming
+/// `file` and the key path. The result is validated.
+FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& file);
+
+/// Writes every field (for the `config.yaml` written beside the results).
+YAML::Node toYaml(const FrontendConfig& config);
+
+}  // namespace gvins

@@ -1,0 +1,173 @@
+#include "gvins/estimator/frontend/frontend_config.h"
+
+#include <functional>
+#include <set>
+#include <variant>
+#include <vector>
+
+#include "gvins/common/error.h"
+
+namespace gvins {
+
+namespace {
+
+void require(bool ok, const std::string& where, const std::string& field, const std::string& what) {
+  if (!ok) throw InputError(where, 0, field, what);
+}
+
+/// One configurable field: its key and a pointer to the value.
+struct Field {
+  std::string key;
+  std::variant<int*, double*, bool*> value;
+};
+
+void loadFields(const YAML::Node& node, const std::string& file, const std::string& path,
+                const std::vector<Field>& fields) {
+  if (!node) return;
+  if (!node.IsMap()) throw InputError(file, node.Mark().line + 1, path, "expected a map");
+  std::set<std::string> known;
+  for (const Field& f : fields) known.insert(f.key);
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (!known.count(key)) throw InputError(file, kv.first.Mark().line + 1, path + "." + key, "unknown key");
+  }
+  for (const Field& f : fields) {
+    const YAML::Node v = node[f.key];
+    if (!v) continue;
+    const std::string key_path = path + "." + f.key;
+    try {
+      if (std::holds_alternative<int*>(f.value)) *std::get<int*>(f.value) = v.as<int>();
+      if (std::holds_alternative<double*>(f.value)) *std::get<double*>(f.value) = v.as<double>();
+      if (std::holds_alternative<bool*>(f.value)) *std::get<bool*>(f.value) = v.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw InputError(file, v.Mark().line + 1, key_path, "wrong type");
+    }
+  }
+}
+
+std::vector<Field> fieldsOf(DetectorConfig& c) {
+  return {{"max_features", &c.max_features},
+          {"grid_cell_px", &c.grid_cell_px},
+          {"min_distance_px", &c.min_distance_px},
+          {"quality_level", &c.quality_level},
+          {"subpix_half_window_px", &c.subpix_half_window_px},
+          {"subpix_max_iterations", &c.subpix_max_iterations},
+          {"subpix_epsilon_px", &c.subpix_epsilon_px},
+          {"border_px", &c.border_px},
+          {"num_threads", &c.num_threads}};
+}
+
+std::vector<Field> fieldsOf(TrackerConfig& c) {
+  return {{"window_px", &c.window_px},
+          {"max_pyramid_level", &c.max_pyramid_level},
+          {"max_iterations", &c.max_iterations},
+          {"epsilon_px", &c.epsilon_px},
+          {"backward_check_px", &c.backward_check_px},
+          {"border_px", &c.border_px},
+          {"ransac_threshold_px", &c.ransac_threshold_px},
+          {"ransac_confidence", &c.ransac_confidence},
+          {"ransac_min_points", &c.ransac_min_points},
+          {"use_ins_prediction", &c.use_ins_prediction},
+          {"check_histogram", &c.check_histogram},
+          {"histogram_change_ratio", &c.histogram_change_ratio},
+          {"use_clahe", &c.use_clahe},
+          {"clahe_clip_limit", &c.clahe_clip_limit},
+          {"clahe_tile_px", &c.clahe_tile_px}};
+}
+
+std::vector<Field> fieldsOf(KeyframeConfig& c) {
+  return {{"min_parallax_px", &c.min_parallax_px},
+          {"max_interval_s", &c.max_interval_s},
+          {"min_interval_s", &c.min_interval_s},
+          {"triangulation_parallax_px", &c.triangulation_parallax_px},
+          {"min_depth_m", &c.min_depth_m},
+          {"max_depth_m", &c.max_depth_m},
+          {"max_reprojection_px", &c.max_reprojection_px},
+          {"max_keyframe_history", &c.max_keyframe_history}};
+}
+
+void writeFields(YAML::Node& out, const std::vector<Field>& fields) {
+  for (const Field& f : fields) {
+    if (std::holds_alternative<int*>(f.value)) out[f.key] = *std::get<int*>(f.value);
+    if (std::holds_alternative<double*>(f.value)) out[f.key] = *std::get<double*>(f.value);
+    if (std::holds_alternative<bool*>(f.value)) out[f.key] = *std::get<bool*>(f.value);
+  }
+}
+
+}  // namespace
+
+void DetectorConfig::validate(const std::string& where) const {
+  require(max_features > 0, where, "max_features", "must be > 0");
+  require(grid_cell_px >= 16, where, "grid_cell_px", "must be >= 16");
+  require(min_distance_px >= 0.0, where, "min_distance_px", "must be >= 0");
+  require(quality_level > 0.0 && quality_level < 1.0, where, "quality_level", "must be in (0, 1)");
+  require(subpix_half_window_px >= 1, where, "subpix_half_window_px", "must be >= 1");
+  require(subpix_max_iterations >= 1, where, "subpix_max_iterations", "must be >= 1");
+  require(subpix_epsilon_px > 0.0, where, "subpix_epsilon_px", "must be > 0");
+  require(border_px >= 0, where, "border_px", "must be >= 0");
+  require(num_threads >= 1, where, "num_threads", "must be >= 1");
+}
+
+void TrackerConfig::validate(const std::string& where) const {
+  require(window_px >= 5 && window_px % 2 == 1, where, "window_px", "must be odd and >= 5");
+  require(max_pyramid_level >= 0 && max_pyramid_level <= 6, where, "max_pyramid_level", "must be in [0, 6]");
+  require(max_iterations >= 1, where, "max_iterations", "must be >= 1");
+  require(epsilon_px > 0.0, where, "epsilon_px", "must be > 0");
+  require(backward_check_px > 0.0, where, "backward_check_px", "must be > 0");
+  require(border_px >= 0, where, "border_px", "must be >= 0");
+  require(ransac_threshold_px > 0.0, where, "ransac_threshold_px", "must be > 0");
+  require(ransac_confidence > 0.0 && ransac_confidence < 1.0, where, "ransac_confidence", "must be in (0, 1)");
+  require(ransac_min_points >= 8, where, "ransac_min_points", "must be >= 8 (eight-point minimum)");
+  require(histogram_change_ratio > 0.0, where, "histogram_change_ratio", "must be > 0");
+  require(clahe_clip_limit > 0.0, where, "clahe_clip_limit", "must be > 0");
+  require(clahe_tile_px >= 1, where, "clahe_tile_px", "must be >= 1");
+}
+
+void KeyframeConfig::validate(const std::string& where) const {
+  require(min_parallax_px > 0.0, where, "min_parallax_px", "must be > 0");
+  require(max_interval_s > 0.0, where, "max_interval_s", "must be > 0");
+  require(min_interval_s >= 0.0 && min_interval_s < max_interval_s, where, "min_interval_s",
+          "must be in [0, max_interval_s)");
+  require(triangulation_parallax_px > 0.0, where, "triangulation_parallax_px", "must be > 0");
+  require(min_depth_m > 0.0, where, "min_depth_m", "must be > 0");
+  require(max_depth_m > min_depth_m, where, "max_depth_m", "must be > min_depth_m");
+  require(max_reprojection_px > 0.0, where, "max_reprojection_px", "must be > 0");
+  require(max_keyframe_history >= 2, where, "max_keyframe_history", "must be >= 2");
+}
+
+void FrontendConfig::validate(const std::string& where) const {
+  detector.validate(where + ".detector");
+  tracker.validate(where + ".tracker");
+  keyframe.validate(where + ".keyframe");
+}
+
+FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& file) {
+  FrontendConfig c;
+  if (!node) return c;
+  if (!node.IsMap()) throw InputError(file, node.Mark().line + 1, "frontend", "expected a map");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "detector" && key != "tracker" && key != "keyframe")
+      throw InputError(file, kv.first.Mark().line + 1, "frontend." + key, "unknown key");
+  }
+  loadFields(node["detector"], file, "frontend.detector", fieldsOf(c.detector));
+  loadFields(node["tracker"], file, "frontend.tracker", fieldsOf(c.tracker));
+  loadFields(node["keyframe"], file, "frontend.keyframe", fieldsOf(c.keyframe));
+  c.validate(file + ": frontend");
+  return c;
+}
+
+YAML::Node toYaml(const FrontendConfig& config) {
+  FrontendConfig c = config;  // fieldsOf() needs mutable pointers; writing only reads through them
+  YAML::Node out;
+  YAML::Node d, t, k;
+  writeFields(d, fieldsOf(c.detector));
+  writeFields(t, fieldsOf(c.tracker));
+  writeFields(k, fieldsOf(c.keyframe));
+  out["detector"] = d;
+  out["tracker"] = t;
+  out["keyframe"] = k;
+  return out;
+}
+
+}  // namespace gvins
