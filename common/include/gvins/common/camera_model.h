@@ -69,7 +69,7 @@ class CameraModel {
   /// Ideal pinhole pixel -> distorted pixel (inverse of undistortPixel).
   Eigen::Vector2d distortPixel(const Eigen::Vector2d& uv_ideal) const;
 
-XX
+  /// True if uv lies inside the image area [-0.5, width-0.5] x [-0.5, height-0.5] shrunk by `border` pixels.
   bool inImage(const Eigen::Vector2d& uv, double border = 0.0) const;
 
  private:

@@ -1,0 +1,467 @@
+#include "gvins/simulator/render/scene_renderer.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "gl_functions.h"
+#include "gvins/common/error.h"
+
+namespace gvins::sim::render {
+
+namespace {
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in float a_shade;
+uniform mat4 u_world_from_model;
+uniform mat4 u_clip_from_world;
+uniform vec4 u_cam_z_row;  // third row of T_c_w: camera-frame z of a world point
+out vec3 v_world;
+out vec3 v_normal;
+out vec2 v_uv;
+out float v_shade;
+out float v_depth;
+void main() {
+  vec4 world = u_world_from_model * vec4(a_position, 1.0);
+  v_world = world.xyz;
+  v_normal = mat3(u_world_from_model) * a_normal;
+  v_uv = a_uv;
+  v_shade = a_shade;
+  v_depth = dot(u_cam_z_row, world);
+  gl_Position = u_clip_from_world * world;
+}
+)";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 v_world;
+in vec3 v_normal;
+in vec2 v_uv;
+in float v_shade;
+in float v_depth;
+uniform sampler2D u_texture;
+uniform sampler2D u_clouds;
+uniform int u_textured;
+uniform vec3 u_sun;  // direction the light travels, world
+uniform float u_ambient;
+uniform float u_diffuse;
+uniform float u_global;
+uniform float u_cloud_shadow;
+uniform float u_cloud_inv_scale;
+uniform vec2 u_cloud_offset;
+uniform int u_zone_count;
+uniform vec4 u_zone_min[8];  // xyz min, w factor
+uniform vec4 u_zone_max[8];  // xyz max, w soft edge (m)
+uniform float u_inv_range;
+uniform uint u_instance;
+layout(location = 0) out float o_radiance;
+layout(location = 1) out float o_depth;
+layout(location = 2) out uint o_instance;
+void main() {
+  float albedo = v_shade;
+  if (u_textured != 0) albedo *= texture(u_texture, v_uv).r;
+  // Two-sided Lambert: meshes from the wild have inconsistent winding.
+  float light = u_ambient + u_diffuse * abs(dot(normalize(v_normal), u_sun));
+  for (int i = 0; i < u_zone_count; ++i) {
+    vec3 inside = min(v_world - u_zone_min[i].xyz, u_zone_max[i].xyz - v_world) / u_zone_max[i].w;
+    float w = clamp(min(inside.x, min(inside.y, inside.z)), 0.0, 1.0);
+    light *= mix(1.0, u_zone_min[i].w, w);
+  }
+  if (u_cloud_shadow > 0.0) {
+    float c = texture(u_clouds, (v_world.xy + u_cloud_offset) * u_cloud_inv_scale).r;
+    light *= 1.0 - u_cloud_shadow * smoothstep(0.45, 0.6, c);
+  }
+  o_radiance = albedo * light * u_global * u_inv_range;
+  o_depth = v_depth;
+  o_instance = u_instance;
+}
+)";
+
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float uv[2];
+  float shade;
+};
+
+struct GpuMesh {
+  GLuint vao = 0;
+  GLuint vbo = 0;
+  GLuint ibo = 0;
+  GLsizei index_count = 0;
+  GLuint texture = 0;  // 0: untextured
+};
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+  std::unique_ptr<GlContext> context;
+  const GlFunctions* gl = nullptr;
+  GLuint program = 0;
+  GLuint fbo = 0;
+  GLuint color_rb = 0, depth_attachment_rb = 0, instance_rb = 0, zbuffer_rb = 0;
+  int fb_width = 0, fb_height = 0;
+  GLuint cloud_texture = 0;
+  std::map<const TextureImage*, GLuint> textures;
+  std::vector<GpuMesh> static_meshes;
+  std::map<const Model*, std::vector<GpuMesh>> object_meshes;
+  std::map<std::string, GLint> uniforms;
+  TextureFilter filter = TextureFilter::kTrilinear;
+
+  GLint uniform(const char* name) {
+    auto it = uniforms.find(name);
+    if (it == uniforms.end()) it = uniforms.emplace(name, gl->GetUniformLocation(program, name)).first;
+    return it->second;
+  }
+
+  GLuint compile(GLenum type, const char* source) {
+    const GLuint shader = gl->CreateShader(type);
+    gl->ShaderSource(shader, 1, &source, nullptr);
+    gl->CompileShader(shader);
+    GLint ok = 0;
+    gl->GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      std::array<char, 4096> log{};
+      gl->GetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+      throw InputError(std::string(glBackendName(context->backend())) + ": shader compilation failed: " + log.data());
+    }
+    return shader;
+  }
+
+  void buildProgram() {
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+    program = gl->CreateProgram();
+    gl->AttachShader(program, vs);
+    gl->AttachShader(program, fs);
+    gl->LinkProgram(program);
+    gl->DeleteShader(vs);
+    gl->DeleteShader(fs);
+    GLint ok = 0;
+    gl->GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      std::array<char, 4096> log{};
+      gl->GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+      throw InputError(std::string(glBackendName(context->backend())) + ": shader link failed: " + log.data());
+    }
+    gl->UseProgram(program);
+    gl->Uniform1i(uniform("u_texture"), 0);
+    gl->Uniform1i(uniform("u_clouds"), 1);
+  }
+
+  GLuint uploadTexture(const uint8_t* pixels, int width, int height, bool repeat) {
+    GLuint tex = 0;
+    gl->GenTextures(1, &tex);
+    gl->BindTexture(GL_TEXTURE_2D, tex);
+    gl->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl->TexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, height, 0, GL_RED, GL_UNSIGNED_BYTE, pixels);
+    gl->GenerateMipmap(GL_TEXTURE_2D);
+    const GLint wrap = repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                      filter == TextureFilter::kTrilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
+    return tex;
+  }
+
+  GLuint textureFor(const std::shared_ptr<const TextureImage>& image) {
+    if (!image) return 0;
+    auto it = textures.find(image.get());
+    if (it == textures.end()) {
+      it = textures.emplace(image.get(), uploadTexture(image->pixels.data(), image->width, image->height, true)).first;
+    }
+    return it->second;
+  }
+
+  GpuMesh upload(const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices, GLuint texture) {
+    GpuMesh m;
+    m.texture = texture;
+    m.index_count = static_cast<GLsizei>(indices.size());
+    gl->GenVertexArrays(1, &m.vao);
+    gl->BindVertexArray(m.vao);
+    gl->GenBuffers(1, &m.vbo);
+    gl->BindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
+                   GL_STATIC_DRAW);
+    gl->GenBuffers(1, &m.ibo);
+    gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ibo);
+    gl->BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
+                   GL_STATIC_DRAW);
+    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
+    gl->VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, normal)));
+    gl->VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv)));
+    gl->VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, shade)));
+    for (GLuint a = 0; a < 4; ++a) gl->EnableVertexAttribArray(a);
+    gl->BindVertexArray(0);
+    return m;
+  }
+
+  // Appends a mesh, transformed by T (mesh -> target frame), to a vertex/index batch.
+  static void append(const MeshGeometry& mesh, const Material& material, const Eigen::Affine3d& T,
+                     std::vector<Vertex>* vertices, std::vector<uint32_t>* indices) {
+    const Eigen::Matrix3f A = T.linear().cast<float>();
+    const Eigen::Matrix3f N = T.linear().inverse().transpose().cast<float>();
+    const Eigen::Vector3f t = T.translation().cast<float>();
+    const auto base = static_cast<uint32_t>(vertices->size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+      const Eigen::Vector3f p = A * mesh.positions[i] + t;
+      const Eigen::Vector3f n = (N * mesh.normals[i]).normalized();
+      vertices->push_back({{p.x(), p.y(), p.z()},
+                           {n.x(), n.y(), n.z()},
+                           {mesh.uvs[i].x(), mesh.uvs[i].y()},
+                           mesh.shade[i] * material.base_albedo});
+    }
+    for (uint32_t index : mesh.indices) indices->push_back(base + index);
+  }
+
+  void uploadScene(const Scene& scene) {
+    // Static world: one batch per texture, in world coordinates.
+    std::map<const TextureImage*, std::pair<std::vector<Vertex>, std::vector<uint32_t>>> batches;
+    std::map<const TextureImage*, std::shared_ptr<const TextureImage>> owners;
+    for (const StaticInstance& instance : scene.statics) {
+      for (const MeshGeometry& mesh : instance.model->meshes) {
+        const Material& material = instance.model->materials.at(static_cast<size_t>(mesh.material));
+        auto& batch = batches[material.texture.get()];
+        owners[material.texture.get()] = material.texture;
+        append(mesh, material, instance.T_w_m, &batch.first, &batch.second);
+      }
+    }
+    for (auto& [key, batch] : batches) static_meshes.push_back(upload(batch.first, batch.second, textureFor(owners[key])));
+    for (const MovingObject& object : scene.moving) {
+      if (object_meshes.count(object.model.get()) != 0) continue;
+      std::vector<GpuMesh>& meshes = object_meshes[object.model.get()];
+      for (const MeshGeometry& mesh : object.model->meshes) {
+        const Material& material = object.model->materials.at(static_cast<size_t>(mesh.material));
+        std::vector<Vertex> vertices;
+        std::vector<uint32_t> indices;
+        append(mesh, material, Eigen::Affine3d::Identity(), &vertices, &indices);
+        meshes.push_back(upload(vertices, indices, textureFor(material.texture)));
+      }
+    }
+    // Cloud pattern: smooth value noise, 256² tiling, from a fixed integer hash (deterministic, seed-free).
+    constexpr int kN = 256;
+    std::vector<uint8_t> clouds(kN * kN);
+    auto hash = [](int x, int y) {
+      uint32_t h = static_cast<uint32_t>(x) * 374761393u + static_cast<uint32_t>(y) * 668265263u;
+      h = (h ^ (h >> 13)) * 1274126177u;
+      return static_cast<double>((h ^ (h >> 16)) & 0xffff) / 65535.0;
+    };
+    for (int y = 0; y < kN; ++y) {
+      for (int x = 0; x < kN; ++x) {
+        double v = 0.0;
+        double amplitude = 0.5;
+        for (int octave = 0; octave < 3; ++octave) {
+          const int cells = 4 << octave;  // cells across the tile, so the pattern tiles seamlessly
+          const double fx = static_cast<double>(x) * cells / kN;
+          const double fy = static_cast<double>(y) * cells / kN;
+          const int ix = static_cast<int>(fx);
+          const int iy = static_cast<int>(fy);
+          const double sx = (fx - ix) * (fx - ix) * (3 - 2 * (fx - ix));
+          const double sy = (fy - iy) * (fy - iy) * (3 - 2 * (fy - iy));
+          auto h = [&](int a, int b) { return hash((a % cells) + 97 * octave, (b % cells) + 131 * octave); };
+          const double top = h(ix, iy) * (1 - sx) + h(ix + 1, iy) * sx;
+          const double bottom = h(ix, iy + 1) * (1 - sx) + h(ix + 1, iy + 1) * sx;
+          v += amplitude * (top * (1 - sy) + bottom * sy);
+          amplitude *= 0.5;
+        }
+        clouds[static_cast<size_t>(y) * kN + x] = static_cast<uint8_t>(std::lround(255.0 * v / 0.875));
+      }
+    }
+    cloud_texture = uploadTexture(clouds.data(), kN, kN, true);
+  }
+
+  void ensureFramebuffer(int width, int height) {
+    if (width == fb_width && height == fb_height) return;
+    if (fbo != 0) {
+      gl->DeleteFramebuffers(1, &fbo);
+      const GLuint rbs[] = {color_rb, depth_attachment_rb, instance_rb, zbuffer_rb};
+      gl->DeleteRenderbuffers(4, rbs);
+    }
+    gl->GenFramebuffers(1, &fbo);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    auto renderbuffer = [&](GLenum format, GLenum attachment) {
+      GLuint rb = 0;
+      gl->GenRenderbuffers(1, &rb);
+      gl->BindRenderbuffer(GL_RENDERBUFFER, rb);
+      gl->RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+      gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
+      return rb;
+    };
+    color_rb = renderbuffer(GL_R16, GL_COLOR_ATTACHMENT0);
+    depth_attachment_rb = renderbuffer(GL_R32F, GL_COLOR_ATTACHMENT1);
+    instance_rb = renderbuffer(GL_R16UI, GL_COLOR_ATTACHMENT2);
+    zbuffer_rb = renderbuffer(GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
+    const GLenum status = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      throw InputError(std::string(glBackendName(context->backend())) + ": framebuffer incomplete (status " +
+                       std::to_string(status) + ") at " + std::to_string(width) + "x" + std::to_string(height));
+    }
+    fb_width = width;
+    fb_height = height;
+  }
+
+  void drawMesh(const GpuMesh& m) {
+    gl->Uniform1i(uniform("u_textured"), m.texture != 0 ? 1 : 0);
+    if (m.texture != 0) {
+      gl->ActiveTexture(GL_TEXTURE0);
+      gl->BindTexture(GL_TEXTURE_2D, m.texture);
+    }
+    gl->BindVertexArray(m.vao);
+    gl->DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+};
+
+SceneRenderer::SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRendererOptions& options)
+    : scene_(std::move(scene)), impl_(std::make_unique<Impl>()) {
+  GVINS_ASSERT(scene_ != nullptr, "null scene");
+  impl_->filter = options.texture_filter;
+  impl_->context = createGlContext(options.context);
+  impl_->gl = &impl_->context->gl();
+  impl_->buildProgram();
+  impl_->uploadScene(*scene_);
+}
+
+SceneRenderer::~SceneRenderer() = default;  // the context (and with it every GL object) dies with impl_
+
+std::string SceneRenderer::description() const { return impl_->context->description(); }
+
+void SceneRenderer::draw(const PinholeView& view) {
+  GVINS_ASSERT(view.width > 0 && view.height > 0, "view size must be positive");
+  Impl& m = *impl_;
+  const GlFunctions& gl = *m.gl;
+  m.context->makeCurrent();
+  m.ensureFramebuffer(view.width, view.height);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  gl.UseProgram(m.program);
+  gl.Viewport(0, 0, view.width, view.height);
+  const int row_begin = std::max(0, view.row_begin);
+  const int row_end = view.row_end > 0 ? std::min(view.row_end, view.height) : view.height;
+  const bool band = row_begin > 0 || row_end < view.height;
+  if (band) {
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(0, row_begin, view.width, row_end - row_begin);  // window y = row (rows are not flipped)
+  } else {
+    gl.Disable(GL_SCISSOR_TEST);
+  }
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, view.depth ? GLenum{GL_COLOR_ATTACHMENT1} : GLenum{GL_NONE},
+                            view.instance_mask ? GLenum{GL_COLOR_ATTACHMENT2} : GLenum{GL_NONE}};
+  gl.DrawBuffers(3, buffers);
+  if (view.clear) {
+    const GLfloat sky[] = {static_cast<GLfloat>(scene_->sky_radiance * view.illumination.global /
+                                                RawFrame::kRadianceRange),
+                           0, 0, 0};
+    const GLfloat zero[] = {0, 0, 0, 0};
+    const GLuint zero_id[] = {0, 0, 0, 0};
+    gl.ClearBufferfv(GL_COLOR, 0, sky);
+    if (view.depth) gl.ClearBufferfv(GL_COLOR, 1, zero);
+    if (view.instance_mask) gl.ClearBufferuiv(GL_COLOR, 2, zero_id);
+    gl.ClearDepth(1.0);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+  }
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.Disable(GL_CULL_FACE);
+
+  // Clip from camera, built from the intrinsics: x_ndc = 2 (u + 0.5) / W - 1 with u = fx X/Z + cx, likewise y
+  // with v (window y = v + 0.5, so the read-back rows are in image order); z maps [near, far] to [-1, 1].
+  const double W = view.width;
+  const double H = view.height;
+  const double n = view.near;
+  const double f = view.far;
+  Eigen::Matrix4d clip_from_cam = Eigen::Matrix4d::Zero();
+  clip_from_cam(0, 0) = 2.0 * view.fx / W;
+  clip_from_cam(0, 2) = 2.0 * (view.cx + 0.5) / W - 1.0;
+  clip_from_cam(1, 1) = 2.0 * view.fy / H;
+  clip_from_cam(1, 2) = 2.0 * (view.cy + 0.5) / H - 1.0;
+  clip_from_cam(2, 2) = (f + n) / (f - n);
+  clip_from_cam(2, 3) = -2.0 * f * n / (f - n);
+  clip_from_cam(3, 2) = 1.0;
+  const Eigen::Matrix4d cam_from_world = view.T_w_c.inverse().matrix();
+  const Eigen::Matrix4f clip_from_world = (clip_from_cam * cam_from_world).cast<float>();
+  const Eigen::Vector4f cam_z_row = cam_from_world.row(2).transpose().cast<float>();
+  gl.UniformMatrix4fv(m.uniform("u_clip_from_world"), 1, GL_FALSE, clip_from_world.data());
+  gl.Uniform4fv(m.uniform("u_cam_z_row"), 1, cam_z_row.data());
+  const Eigen::Vector3f sun = scene_->sun_direction_w.cast<float>();
+  gl.Uniform3f(m.uniform("u_sun"), sun.x(), sun.y(), sun.z());
+  gl.Uniform1f(m.uniform("u_ambient"), static_cast<float>(scene_->ambient));
+  gl.Uniform1f(m.uniform("u_diffuse"), static_cast<float>(scene_->diffuse));
+  gl.Uniform1f(m.uniform("u_global"), static_cast<float>(view.illumination.global));
+  gl.Uniform1f(m.uniform("u_inv_range"), static_cast<float>(1.0 / RawFrame::kRadianceRange));
+  gl.Uniform1f(m.uniform("u_cloud_shadow"), static_cast<float>(view.illumination.cloud_shadow));
+  gl.Uniform1f(m.uniform("u_cloud_inv_scale"), static_cast<float>(1.0 / view.illumination.cloud_scale));
+  gl.Uniform2f(m.uniform("u_cloud_offset"), static_cast<float>(view.illumination.cloud_offset_w.x()),
+              static_cast<float>(view.illumination.cloud_offset_w.y()));
+  const int zones = static_cast<int>(scene_->light_zones.size());
+  gl.Uniform1i(m.uniform("u_zone_count"), zones);
+  std::vector<float> zmin(32, 0.0f);
+  std::vector<float> zmax(32, 1.0f);
+  for (int i = 0; i < zones; ++i) {
+    const LightZone& z = scene_->light_zones[static_cast<size_t>(i)];
+    for (int k = 0; k < 3; ++k) {
+      zmin[static_cast<size_t>(4 * i + k)] = static_cast<float>(z.min_w(k));
+      zmax[static_cast<size_t>(4 * i + k)] = static_cast<float>(z.max_w(k));
+    }
+    zmin[static_cast<size_t>(4 * i + 3)] = static_cast<float>(z.factor);
+    zmax[static_cast<size_t>(4 * i + 3)] = static_cast<float>(z.soft_edge);
+  }
+  gl.Uniform4fv(m.uniform("u_zone_min"), 8, zmin.data());
+  gl.Uniform4fv(m.uniform("u_zone_max"), 8, zmax.data());
+  gl.ActiveTexture(GL_TEXTURE1);
+  gl.BindTexture(GL_TEXTURE_2D, m.cloud_texture);
+
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  gl.UniformMatrix4fv(m.uniform("u_world_from_model"), 1, GL_FALSE, identity.data());
+  gl.Uniform1ui(m.uniform("u_instance"), 0u);
+  for (const GpuMesh& mesh : m.static_meshes) m.drawMesh(mesh);
+  for (const MovingObject& object : scene_->moving) {
+    if (static_cast<int>(object.level) > static_cast<int>(view.dynamic_level)) continue;
+    const Eigen::Matrix4f world_from_model = object.path.poseAt(view.scene_time).matrix().cast<float>();
+    gl.UniformMatrix4fv(m.uniform("u_world_from_model"), 1, GL_FALSE, world_from_model.data());
+    gl.Uniform1ui(m.uniform("u_instance"), object.instance_id);
+    for (const GpuMesh& mesh : m.object_meshes.at(object.model.get())) m.drawMesh(mesh);
+  }
+  gl.BindVertexArray(0);
+}
+
+void SceneRenderer::readBack(const PinholeView& view, RawFrame* out) {
+  Impl& m = *impl_;
+  const GlFunctions& gl = *m.gl;
+  out->width = view.width;
+  out->height = view.height;
+  const size_t count = static_cast<size_t>(view.width) * view.height;
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  out->radiance.resize(count);
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.ReadPixels(0, 0, view.width, view.height, GL_RED, GL_UNSIGNED_SHORT, out->radiance.data());
+  if (view.depth) {
+    out->depth.resize(count);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    gl.ReadPixels(0, 0, view.width, view.height, GL_RED, GL_FLOAT, out->depth.data());
+  } else {
+    out->depth.clear();
+  }
+  if (view.instance_mask) {
+    out->instance.resize(count);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT2);
+    gl.ReadPixels(0, 0, view.width, view.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out->instance.data());
+  } else {
+    out->instance.clear();
+  }
+  const GLenum error = gl.GetError();
+  if (error != GL_NO_ERROR) {
+    throw InputError(std::string(glBackendName(m.context->backend())) + ": GL error " + std::to_string(error) +
+                     " while rendering");
+  }
+}
+
+void SceneRenderer::render(const PinholeView& view, RawFrame* out) {
+  draw(view);
+  readBack(view, out);
+}
+
+}  // namespace gvins::sim::render
