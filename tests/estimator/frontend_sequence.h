@@ -16,12 +16,17 @@ namespace gvins::test {
 struct SequenceStats {
   int frames = 0, keyframes = 0, observation_frames = 0, resets = 0;
   int tracked_observations = 0;     // static-scene observations after their birth frame
-  double rms_error_px = 0.0;        // of those with error <= 2 px
+  double rms_error_px = 0.0;        // accumulated error vs the birth point, of those with error <= 2 px
+  int step_observations = 0;        // static-scene frame-to-frame steps
+  double rms_step_error_px = 0.0;   // frame-to-frame error: tracked pixel vs true image of the previous pixel
+  int wrong_steps = 0;              // steps with error > 1 px (a wrong match, not drift)
   int wrong_tracks = 0;             // error > 2 px (any scene part)
   int checked_tracks = 0;           // all observations after birth
   int landmarks_created = 0;
   double rms_inverse_depth_rel = 0.0;  // relative inverse-depth error of triangulated static landmarks
   double max_depth_rel = 0.0;
+  double median_depth_rel = 0.0;
+  double p90_depth_rel = 0.0;
   int moving_detected = 0, moving_triangulated = 0;
   int min_features = 1 << 30;
   double mean_features = 0.0;
@@ -46,9 +51,13 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
   VisualFrontend frontend(config, camera, T_b_c, 0);
   const FunctionPoses ins(fn, ins_attitude_error);
   std::map<uint64_t, Truth> truth;
+  std::map<uint64_t, Eigen::Vector2d> prev_pixel;
+  Eigen::Isometry3d prev_T_w_c = Eigen::Isometry3d::Identity();
+  double prev_t = 0.0, sum2_step = 0.0;
   SequenceStats s;
   double sum2 = 0.0, sum2_depth = 0.0;
   int n_depth = 0;
+  std::vector<double> depth_rel;
   double sum_features = 0.0;
   for (int k = 0; k < n_frames; ++k) {
     const double t = 1.0 + k / frame_hz;
@@ -85,19 +94,31 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
       }
       const Truth& tr = it->second;
       if (tr.id < 0) continue;
+      if (auto pp = prev_pixel.find(o.id); pp != prev_pixel.end()) {
+        // Frame-to-frame: where the point seen at the previous pixel truly is now.
+        const auto hit = scene.pointAt(camera, prev_T_w_c, pp->second, prev_t);
+        Eigen::Vector2d uv_step;
+        if (hit && hit->second == tr.id) {
+          Eigen::Vector3d p_now = hit->first;
+          if (tr.rect >= 0)
+            p_now += scene.rects[static_cast<size_t>(tr.rect)].centreAt(t) -
+                     scene.rects[static_cast<size_t>(tr.rect)].centreAt(prev_t);
+          if (camera.project(T_w_c.inverse() * p_now, &uv_step)) {
+            const double e = (uv_step - o.pixel).norm();
+            if (e > 1.0) {
+              ++s.wrong_steps;
+            } else if (tr.id == 0) {
+              sum2_step += e * e;
+              ++s.step_observations;
+            }
+          }
+        }
+      }
       const Eigen::Vector3d p_w =
           tr.rect >= 0 ? Eigen::Vector3d(scene.rects[static_cast<size_t>(tr.rect)].centreAt(t) + tr.p) : tr.p;
       Eigen::Vector2d uv;
       if (!camera.project(T_w_c.inverse() * p_w, &uv)) continue;
       const double e = (uv - o.pixel).norm();
-      if (std::getenv("AGEDBG")) {
-        static std::map<int, std::pair<double, int>> by_age;
-        auto& a = by_age[static_cast<int>(std::lround((t - tr.birth) * frame_hz))];
-        a.first += e * e;
-        a.second++;
-        if (k == n_frames - 1 && &o == &r.observations.back())
-          for (auto& [age, v] : by_age) std::printf("age %d rms %.3f n %d\n", age, std::sqrt(v.first / v.second), v.second);
-      }
       ++s.checked_tracks;
       if (e > 2.0) {
         ++s.wrong_tracks;
@@ -117,13 +138,24 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
       const double true_inv = 1.0 / (T_w_anchor.inverse() * tr.p).z();
       const double rel = std::abs(l.inverse_depth - true_inv) / true_inv;
       sum2_depth += rel * rel;
+      depth_rel.push_back(rel);
       s.max_depth_rel = std::max(s.max_depth_rel, rel);
       ++n_depth;
     }
+    prev_pixel.clear();
+    for (const FeatureObservation& o : r.observations) prev_pixel[o.id] = o.pixel;
+    prev_T_w_c = T_w_c;
+    prev_t = t;
     if (keep_results) s.results.push_back(std::move(r));
   }
+  s.rms_step_error_px = s.step_observations ? std::sqrt(sum2_step / s.step_observations) : 0.0;
   s.rms_error_px = s.tracked_observations ? std::sqrt(sum2 / s.tracked_observations) : 0.0;
   s.rms_inverse_depth_rel = n_depth ? std::sqrt(sum2_depth / n_depth) : 0.0;
+  std::sort(depth_rel.begin(), depth_rel.end());
+  if (!depth_rel.empty()) {
+    s.median_depth_rel = depth_rel[depth_rel.size() / 2];
+    s.p90_depth_rel = depth_rel[depth_rel.size() * 9 / 10];
+  }
   s.mean_features = sum_features / std::max(1, s.frames);
   return s;
 }

@@ -39,7 +39,9 @@ struct TrackerConfig {
   bool use_ins_prediction = true;     ///< predict initial flow from the INS (false: ablation, flow guess = 0)
   bool check_histogram = false;       ///< skip frames whose mean intensity changes by more than the ratio below
   double histogram_change_ratio = 0.1;///< relative change of mean intensity that makes a frame "drastic"
-  bool use_clahe = true;              ///< contrast-limited histogram equalization before tracking
+  /// Contrast-limited histogram equalization before tracking (the public IC-GVINS does it). Off by default:
+  /// its tile-wise mapping moves with the content and measurably biases LK on rendered frames.
+  bool use_clahe = false;
   double clahe_clip_limit = 3.0;      ///< CLAHE clip limit
   int clahe_tile_px = 21;             ///< CLAHE tile grid (tiles per side)
 
