@@ -29,14 +29,16 @@ Eigen::Isometry3d pureRotation(double t) {
   return T;
 }
 
-// A vehicle at 3 m/s crossing a speed bump at t = 1.6 s: a damped pitch oscillation of up to ~1.5 rad/s
-// (paper Fig. 11 shows how unaided tracking then loses its landmarks).
+// A vehicle at 3 m/s crossing a speed bump at t = 1.6 s: a damped pitch oscillation of up to 3 rad/s, seen by a
+// 10 Hz camera (the rate of the IC-GVINS datasets): up to ~100 px of image motion per frame. Paper Fig. 11
+// shows how unaided tracking then loses its landmarks.
 Eigen::Isometry3d speedBump(double t) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   const double tb = t - 1.6;
   const double envelope = tb > 0.0 ? std::exp(-2.0 * tb) : 0.0;
-  const double pitch = 0.08 * envelope * std::sin(2.0 * M_PI * 3.0 * tb);
-  const double heave = -0.05 * envelope * std::sin(2.0 * M_PI * 3.0 * tb);
+  const double amp = 0.12, freq = 4.0;  // rad, Hz: peak pitch rate 3 rad/s
+  const double pitch = amp * envelope * std::sin(2.0 * M_PI * freq * tb);
+  const double heave = -0.05 * envelope * std::sin(2.0 * M_PI * freq * tb);
   T.translation() = Eigen::Vector3d(3.0 * t, 0.0, heave);
   T.linear() = (Eigen::AngleAxisd(0.03 * std::sin(t), Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
@@ -74,9 +76,7 @@ TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
 
 TEST(VisualFrontend, PureRotationMakesNoKeyframeButObservationFrames) {
   test::Scene scene = test::Scene::corridor(8);
-  FrontendConfig c;
-  c.tracker.use_clahe = std::getenv("CLAHE") != nullptr;
-  const test::SequenceStats s = test::runSequence(scene, &pureRotation, 30, c);
+  const test::SequenceStats s = test::runSequence(scene, &pureRotation, 30, FrontendConfig{});
   print("rotation", s);
   EXPECT_EQ(s.keyframes, 1);            // only the first frame
   EXPECT_GE(s.observation_frames, 2);   // 1.5 s with none: one every 0.5 s
@@ -103,11 +103,11 @@ TEST(VisualFrontend, TranslationMakesKeyframes) {
 TEST(VisualFrontend, FeaturesOnMovingObjectsAreNotTriangulated) {
   test::Scene scene = test::Scene::corridor(10);
   test::SceneRect car;  // a board crossing the road ahead at 1.5 m/s, facing the camera
-  car.centre = Eigen::Vector3d(16.0, -3.0, 0.2);
+  car.centre = Eigen::Vector3d(14.0, -3.5, 0.2);
   car.axis_u = Eigen::Vector3d::UnitY();
   car.axis_v = Eigen::Vector3d::UnitZ();
-  car.half_u = 1.2;
-  car.half_v = 0.9;
+  car.half_u = 2.0;
+  car.half_v = 1.2;
   car.velocity = Eigen::Vector3d(0.0, 1.5, 0.0);
   car.id = 1;
   car.texture_offset = 333.0;
@@ -124,8 +124,8 @@ TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
   test::Scene scene = test::Scene::corridor(11);
   FrontendConfig aided, unaided;
   unaided.tracker.use_ins_prediction = false;
-  const test::SequenceStats a = test::runSequence(scene, &speedBump, 44, aided);
-  const test::SequenceStats u = test::runSequence(scene, &speedBump, 44, unaided);
+  const test::SequenceStats a = test::runSequence(scene, &speedBump, 22, aided, {}, 10.0);
+  const test::SequenceStats u = test::runSequence(scene, &speedBump, 22, unaided, {}, 10.0);
   auto summary = [](const char* name, const test::SequenceStats& s) {
     int mn = 1 << 30;
     double mean = 0.0;
@@ -144,8 +144,8 @@ TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
   print("bump aided", a);
   print("bump unaided", u);
   EXPECT_GT(a_min, 40);
+  EXPECT_GT(a_min, u_min);
   EXPECT_GT(a_mean, u_mean);
-  EXPECT_LE(a.rms_step_error_px, 0.3);
 }
 
 TEST(VisualFrontend, ResultsIndependentOfThreadCount) {

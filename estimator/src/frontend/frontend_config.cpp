@@ -83,7 +83,9 @@ std::vector<Field> fieldsOf(KeyframeConfig& c) {
           {"min_depth_m", &c.min_depth_m},
           {"max_depth_m", &c.max_depth_m},
           {"max_reprojection_px", &c.max_reprojection_px},
-          {"max_keyframe_history", &c.max_keyframe_history}};
+          {"max_keyframe_history", &c.max_keyframe_history},
+          {"use_all_frames", &c.use_all_frames},
+          {"min_triangulation_keyframes", &c.min_triangulation_keyframes}};
 }
 
 void writeFields(YAML::Node& out, const std::vector<Field>& fields) {
@@ -133,6 +135,8 @@ void KeyframeConfig::validate(const std::string& where) const {
   require(max_depth_m > min_depth_m, where, "max_depth_m", "must be > min_depth_m");
   require(max_reprojection_px > 0.0, where, "max_reprojection_px", "must be > 0");
   require(max_keyframe_history >= 2, where, "max_keyframe_history", "must be >= 2");
+  require(min_triangulation_keyframes >= 2 && min_triangulation_keyframes <= max_keyframe_history, where,
+          "min_triangulation_keyframes", "must be in [2, max_keyframe_history]");
 }
 
 void FrontendConfig::validate(const std::string& where) const {

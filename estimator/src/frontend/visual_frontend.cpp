@@ -100,15 +100,19 @@ FrameResult VisualFrontend::processImage(TimeNs t, const cv::Mat& gray, const Po
     // the first keyframe of a new track set.
     result.reset = true;
     keyframes_.clear();
+    frames_.clear();
     selector_.reset();
   }
 
   if (T_w_c) {
+    frames_.push_back({result.frame_id, t, *T_w_c});
+    for (Track& tr : tracks_) tr.frame_obs.push_back({result.frame_id, tr.bearing});
     if (keyframes_.empty()) {
       // First keyframe (start, or after a reset): only if corners can be found at all.
       insertKeyframe(result.frame_id, t, *T_w_c, image, result);
       if (tracks_.empty()) {
         keyframes_.clear();
+        frames_.clear();
       } else {
         result.type = selector_.decide(t, 0.0);
         GVINS_ASSERT(result.type == FrameType::kKeyframe, "first decision after a reset is a keyframe");
@@ -243,6 +247,13 @@ double VisualFrontend::meanParallax(const Eigen::Isometry3d& T_w_c) const {
   return n > 0 ? sum / n : std::numeric_limits<double>::infinity();
 }
 
+const VisualFrontend::KeyframeRecord* VisualFrontend::findFrame(uint64_t frame_id) const {
+  // frames_ is sorted by id: binary search.
+  const auto it = std::lower_bound(frames_.begin(), frames_.end(), frame_id,
+                                   [](const KeyframeRecord& r, uint64_t id) { return r.frame_id < id; });
+  return it != frames_.end() && it->frame_id == frame_id ? &*it : nullptr;
+}
+
 const VisualFrontend::KeyframeRecord* VisualFrontend::findKeyframe(uint64_t frame_id) const {
   for (const KeyframeRecord& k : keyframes_)
     if (k.frame_id == frame_id) return &k;
@@ -254,6 +265,7 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
   keyframes_.push_back({frame_id, t, T_w_c});
   while (static_cast<int>(keyframes_.size()) > config_.keyframe.max_keyframe_history) keyframes_.pop_front();
   const uint64_t oldest = keyframes_.front().frame_id;
+  while (!frames_.empty() && frames_.front().frame_id < oldest) frames_.pop_front();
 
   // Record this keyframe's observation of every track, forget keyframes that left the history; a feature
   // without a landmark whose anchor left can no longer be triangulated from its anchor and is dropped.
@@ -264,10 +276,17 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
     tr.keyframe_obs.push_back({frame_id, tr.bearing});
     if (!tr.has_landmark && tr.keyframe_obs.front().frame_id < oldest) continue;
     std::erase_if(tr.keyframe_obs, [oldest](const KeyframeObservation& o) { return o.frame_id < oldest; });
-    if (!tr.has_landmark && tr.keyframe_obs.size() >= 2) {
+    if (tr.has_landmark) {
+      tr.frame_obs.clear();  // only needed until triangulation
+    } else if (static_cast<int>(tr.keyframe_obs.size()) >= config_.keyframe.min_triangulation_keyframes) {
       std::vector<TriangulationView> views;
-      views.reserve(tr.keyframe_obs.size());
-      for (const KeyframeObservation& o : tr.keyframe_obs) views.push_back({findKeyframe(o.frame_id)->T_w_c, o.bearing});
+      const std::vector<KeyframeObservation>& obs = config_.keyframe.use_all_frames ? tr.frame_obs : tr.keyframe_obs;
+      views.reserve(obs.size());
+      for (const KeyframeObservation& o : obs) {
+        const KeyframeRecord* rec = findFrame(o.frame_id);
+        GVINS_ASSERT(rec != nullptr, "every observation of an untriangulated feature has its frame pose");
+        views.push_back({rec->T_w_c, o.bearing});
+      }
       const Triangulation tri = triangulator_.triangulate(views);
       if (tri.status == TriangulationStatus::kOk) {
         tr.has_landmark = true;
@@ -303,6 +322,7 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
     tr.pixel = c;
     if (!setBearing(tr)) continue;
     tr.keyframe_obs.push_back({frame_id, tr.bearing});
+    tr.frame_obs.push_back({frame_id, tr.bearing});
     tracks_.push_back(std::move(tr));
     ++result.new_features;
   }

@@ -56,8 +56,16 @@ struct KeyframeConfig {
   double triangulation_parallax_px = 10.0;///< per-feature parallax needed before triangulation (px)
   double min_depth_m = 1.0;               ///< triangulated depth range in the anchor keyframe (m)
   double max_depth_m = 100.0;             ///< (m)
-  double max_reprojection_px = 1.5;       ///< reprojection error allowed in every keyframe view (px)
+  /// Reprojection error allowed in every view (px). IC-GVINS uses 1.5 px over two views; checked over every
+  /// frame since the anchor (use_all_frames), 1.0 px rejects far more moving-object points for ~9 % fewer
+  /// landmarks (measured on the ray-cast corridor, see tests/estimator/frontend_visual_test.cpp).
+  double max_reprojection_px = 1.0;
   int max_keyframe_history = 20;          ///< keyframe poses kept for multi-view checks
+  /// Triangulate from, and check the reprojection in, every frame that tracked the feature since its anchor
+  /// keyframe (not only the keyframes): a point moving along its epipolar lines (a vehicle crossing ahead of a
+  /// forward-moving camera) fits two views but not many.
+  bool use_all_frames = true;
+  int min_triangulation_keyframes = 2;    ///< keyframes (anchor included) that must see a feature first
 
   void validate(const std::string& where = "keyframe") const;
 };

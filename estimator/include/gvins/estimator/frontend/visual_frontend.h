@@ -119,6 +119,7 @@ class VisualFrontend {
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
     Eigen::Vector2d pixel_velocity = Eigen::Vector2d::Zero();
     std::vector<KeyframeObservation> keyframe_obs;  ///< front() is the anchor keyframe
+    std::vector<KeyframeObservation> frame_obs;     ///< every posed frame since the anchor (for the checks)
     bool has_landmark = false;
     Eigen::Vector3d p_w = Eigen::Vector3d::Zero();
   };
@@ -137,6 +138,7 @@ class VisualFrontend {
   void insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Isometry3d& T_w_c, const cv::Mat& image,
                       FrameResult& result);
   const KeyframeRecord* findKeyframe(uint64_t frame_id) const;
+  const KeyframeRecord* findFrame(uint64_t frame_id) const;
 
   FrontendConfig config_;
   CameraModel camera_;
@@ -151,6 +153,7 @@ class VisualFrontend {
 
   std::vector<Track> tracks_;                 ///< ids ascending
   std::deque<KeyframeRecord> keyframes_;      ///< recent keyframes, oldest first
+  std::deque<KeyframeRecord> frames_;         ///< posed frames since the oldest keyframe, oldest first
   ImagePyramid prev_pyramid_;
   std::optional<Eigen::Isometry3d> prev_T_w_c_;
   TimeNs prev_t_ = 0;
