@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "frontend_scene.h"
@@ -63,8 +64,17 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
     const double t = 1.0 + k / frame_hz;
     const Eigen::Isometry3d T_w_c = fn(t) * T_b_c;
     const bool black = std::find(black_frames.begin(), black_frames.end(), k) != black_frames.end();
-    const cv::Mat image = black ? cv::Mat(camera.height(), camera.width(), CV_8UC1, cv::Scalar(0))
-                                : scene.render(camera, T_w_c, t);
+    // Rendering dominates the test time: frames of the same scene and trajectory are rendered once per process.
+    static std::map<std::tuple<const Scene*, FunctionPoses::Fn, int64_t>, cv::Mat> cache;
+    cv::Mat image;
+    if (black) {
+      image = cv::Mat(camera.height(), camera.width(), CV_8UC1, cv::Scalar(0));
+    } else {
+      const auto key = std::make_tuple(&scene, fn, secondsToNs(t));
+      auto it = cache.find(key);
+      if (it == cache.end()) it = cache.emplace(key, scene.render(camera, T_w_c, t)).first;
+      image = it->second;
+    }
     FrameResult r = frontend.processImage(secondsToNs(t), image, ins);
     ++s.frames;
     s.keyframes += r.type == FrameType::kKeyframe;

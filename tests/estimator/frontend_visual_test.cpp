@@ -47,6 +47,12 @@ Eigen::Isometry3d speedBump(double t) {
   return T;
 }
 
+// One scene object shared by the tests on the plain corridor, so the frame cache of runSequence() is reused.
+test::Scene& corridor() {
+  static test::Scene scene = test::Scene::corridor(7);
+  return scene;
+}
+
 void print(const char* name, const test::SequenceStats& s) {
   std::printf("[%s] frames %d kf %d obs %d resets %d | step rms %.3f px over %d, wrong steps %d | "
               "accumulated rms %.3f px over %d | >2px %d / %d | landmarks %d "
@@ -58,7 +64,7 @@ void print(const char* name, const test::SequenceStats& s) {
 }
 
 TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
-  test::Scene scene = test::Scene::corridor(7);
+  test::Scene& scene = corridor();
   const test::SequenceStats s = test::runSequence(scene, &forwardMotion, 40, FrontendConfig{});
   print("forward", s);
   EXPECT_EQ(s.resets, 0);
@@ -84,7 +90,7 @@ TEST(VisualFrontend, PureRotationMakesNoKeyframeButObservationFrames) {
 }
 
 TEST(VisualFrontend, TranslationMakesKeyframes) {
-  test::Scene scene = test::Scene::corridor(9);
+  test::Scene& scene = corridor();
   const test::SequenceStats s = test::runSequence(scene, &forwardMotion, 20, FrontendConfig{}, {}, 20.0,
                                                   Eigen::Matrix3d::Identity(), true);
   int keyframes = 0;
@@ -121,7 +127,7 @@ TEST(VisualFrontend, FeaturesOnMovingObjectsAreNotTriangulated) {
 }
 
 TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
-  test::Scene scene = test::Scene::corridor(11);
+  test::Scene& scene = corridor();
   FrontendConfig aided, unaided;
   unaided.tracker.use_ins_prediction = false;
   const test::SequenceStats a = test::runSequence(scene, &speedBump, 22, aided, {}, 10.0);
@@ -149,7 +155,7 @@ TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
 }
 
 TEST(VisualFrontend, ResultsIndependentOfThreadCount) {
-  test::Scene scene = test::Scene::corridor(12);
+  test::Scene& scene = corridor();
   FrontendConfig one, two;
   one.detector.num_threads = 1;
   two.detector.num_threads = 3;
@@ -176,7 +182,7 @@ TEST(VisualFrontend, ResultsIndependentOfThreadCount) {
 }
 
 TEST(VisualFrontend, BlackFramesResetTrackingCleanly) {
-  test::Scene scene = test::Scene::corridor(13);
+  test::Scene& scene = corridor();
   const test::SequenceStats s = test::runSequence(scene, &forwardMotion, 20, FrontendConfig{}, {0, 8, 9}, 20.0,
                                                   Eigen::Matrix3d::Identity(), true);
   // Frame 0 black: nothing to track, no keyframe; frame 1 starts.
