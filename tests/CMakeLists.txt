@@ -21,3 +21,11 @@ gvins_add_unit_tests(estimator gvins_estimator)
 gvins_add_unit_tests(simulator gvins_simulator)
 # Cross-module tests (simulator feeding the estimator, CLI tools) live here.
 gvins_add_unit_tests(tools gvins_tools)
+
+# Front-end speed (fe): median ms per frame at 1280x1024, split by stage.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(gvins_bench_frontend bench/bench_frontend.cpp)
+  target_link_libraries(gvins_bench_frontend PRIVATE gvins_estimator benchmark::benchmark)
+  gvins_target_defaults(gvins_bench_frontend)
+endif()

@@ -40,7 +40,7 @@ std::vector<TrackStatus> FeatureTracker::track(const ImagePyramid& prev, const I
   // Backward: from the tracked position to the previous image, starting at the original point.
   std::vector<cv::Point2f> back_px = prev_px;
   cv::calcOpticalFlowPyrLK(cur.levels, prev.levels, cur_px, back_px, backward_ok, error, window,
-                           config_.max_pyramid_level, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+                           config_.backward_max_pyramid_level, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
 
   const float b = static_cast<float>(config_.border_px);
   const float max_x = static_cast<float>(cur.size.width - 1) - b;

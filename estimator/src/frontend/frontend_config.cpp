@@ -63,6 +63,7 @@ std::vector<Field> fieldsOf(TrackerConfig& c) {
           {"max_iterations", &c.max_iterations},
           {"epsilon_px", &c.epsilon_px},
           {"backward_check_px", &c.backward_check_px},
+          {"backward_max_pyramid_level", &c.backward_max_pyramid_level},
           {"border_px", &c.border_px},
           {"ransac_threshold_px", &c.ransac_threshold_px},
           {"ransac_confidence", &c.ransac_confidence},
@@ -116,6 +117,8 @@ void TrackerConfig::validate(const std::string& where) const {
   require(max_iterations >= 1, where, "max_iterations", "must be >= 1");
   require(epsilon_px > 0.0, where, "epsilon_px", "must be > 0");
   require(backward_check_px > 0.0, where, "backward_check_px", "must be > 0");
+  require(backward_max_pyramid_level >= 0 && backward_max_pyramid_level <= max_pyramid_level, where,
+          "backward_max_pyramid_level", "must be in [0, max_pyramid_level]");
   require(border_px >= 0, where, "border_px", "must be >= 0");
   require(ransac_threshold_px > 0.0, where, "ransac_threshold_px", "must be > 0");
   require(ransac_confidence > 0.0 && ransac_confidence < 1.0, where, "ransac_confidence", "must be in (0, 1)");

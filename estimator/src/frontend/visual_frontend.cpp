@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
@@ -11,11 +12,18 @@ namespace gvins {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+/// CPU time of the calling thread: the per-stage figures stay meaningful on a loaded machine (wall time is
+/// reported separately in total_wall_ms).
+struct Clock {
+  using time_point = double;  // ms
+  static double now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+  }
+};
 
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+double msSince(Clock::time_point start) { return Clock::now() - start; }
 
 }  // namespace
 
@@ -71,6 +79,7 @@ FrameResult VisualFrontend::processImage(TimeNs t, const cv::Mat& gray, const Po
     throw InputError("image", 0, "size", "image size differs from the camera resolution");
   if (has_prev_ && t <= prev_t_) throw InputError("image", 0, "t", "image times must increase");
   const Clock::time_point start = Clock::now();
+  const std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
   FrameResult result;
   result.frame_id = next_frame_id_++;
   result.t = t;
@@ -143,6 +152,8 @@ FrameResult VisualFrontend::processImage(TimeNs t, const cv::Mat& gray, const Po
   prev_t_ = t;
   has_prev_ = true;
   result.timing.total_ms = msSince(start);
+  result.timing.total_wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

@@ -32,6 +32,10 @@ struct TrackerConfig {
   int max_iterations = 30;            ///< LK iterations per level
   double epsilon_px = 0.01;           ///< LK convergence (px)
   double backward_check_px = 0.5;     ///< maximum |backward(forward(x)) - x| (px)
+  /// Pyramid levels of the backward pass (it starts at the original point). Fewer levels save ~2 ms per frame
+  /// at 1280x1024 but let some wrong tracks pass (FeatureTracker.BackwardCheckRejectsOccludedFeatures fails
+  /// with 1), so the default searches as deep as the forward pass.
+  int backward_max_pyramid_level = 3;
   int border_px = 5;                  ///< tracks closer than this to the image edge are dropped (px)
   double ransac_threshold_px = 1.5;   ///< fundamental-matrix RANSAC threshold (px, in undistorted pixels)
   double ransac_confidence = 0.99;    ///< RANSAC confidence

@@ -53,7 +53,8 @@ struct LandmarkInit {
   Eigen::Vector3d p_w = Eigen::Vector3d::Zero();            ///< landmark in w (m), from the INS poses
 };
 
-/// Wall-clock time spent per stage (ms); for the log and the benchmark, never used for decisions.
+/// Time spent per stage (ms), as CPU time of the calling thread (detector worker threads, when configured, are
+/// not included); total_wall_ms is wall-clock. For the log and the benchmark, never used for decisions.
 struct FrontendTiming {
   double preprocess_ms = 0.0;     ///< histogram check and CLAHE
   double pyramid_ms = 0.0;
@@ -61,7 +62,8 @@ struct FrontendTiming {
   double ransac_ms = 0.0;
   double detection_ms = 0.0;
   double triangulation_ms = 0.0;
-  double total_ms = 0.0;
+  double total_ms = 0.0;           ///< CPU time of the whole frame
+  double total_wall_ms = 0.0;      ///< wall-clock time of the whole frame
 };
 
 /// Everything the front-end says about one frame.
