@@ -45,8 +45,12 @@ class Scene {
   double brightness = 1.0;
   mutable std::vector<Eigen::Vector3d> bearings_;  // per-pixel bearing cache (one camera per scene)
 
-  explicit Scene(uint32_t seed) {
-    cv::Mat t8 = randomTexture(1024, 1024, seed);
+  double brightness_change_time = std::numeric_limits<double>::infinity();  // s: a tunnel entry
+  double brightness_after = 1.0;
+
+  explicit Scene(uint32_t seed) : Scene(randomTexture(1024, 1024, seed)) {}
+  /// With a given 8-bit texture (wrapped around).
+  explicit Scene(const cv::Mat& t8) {
     t8.convertTo(texture, CV_32FC1);
     mips.push_back(texture);
     for (double sigma : {1.0, 2.0, 4.0, 8.0, 16.0}) {
@@ -62,6 +66,21 @@ class Scene {
   /// A corridor: ground 1.5 m below the camera (z down), walls at y = +-4 m, a far wall at x = 60 m.
   static Scene corridor(uint32_t seed) {
     Scene s(seed);
+    addCorridor(s);
+    return s;
+  }
+
+  /// The corridor with a periodic texture (a 32 px random tile repeated): the aperture problem in the large.
+  static Scene repetitiveCorridor(uint32_t seed) {
+    const cv::Mat tile = randomTexture(32, 32, seed);
+    cv::Mat t8;
+    cv::repeat(tile, 32, 32, t8);
+    Scene s(t8);
+    addCorridor(s);
+    return s;
+  }
+
+  static void addCorridor(Scene& s) {
     auto add = [&s](Eigen::Vector3d c, Eigen::Vector3d u, Eigen::Vector3d v, double hu, double hv, double offset) {
       SceneRect r;
       r.centre = c;
@@ -78,7 +97,6 @@ class Scene {
     add({30, 4, -1}, x, z, 40, 3, 427);       // right wall
     add({60, 0, -1}, y, z, 4, 3, 613);        // far wall
     add({14, -1.5, 0}, y, z, 1.2, 1.0, 801);  // static pillar face
-    return s;
   }
 
   RayHit cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t) const {
@@ -143,7 +161,7 @@ class Scene {
           const SceneRect& sr = rects[static_cast<size_t>(h.rect)];
           const double cos_incidence = std::abs(sr.axis_u.cross(sr.axis_v).dot(dir)) / dir.norm();
           const double footprint = texture_px_per_m * h.range / (camera.intrinsics().fx * std::max(cos_incidence, 0.05));
-          value = brightness * sampleFiltered(h.u * texture_px_per_m + sr.texture_offset, h.v * texture_px_per_m, footprint);
+          value = (t >= brightness_change_time ? brightness_after : brightness) * sampleFiltered(h.u * texture_px_per_m + sr.texture_offset, h.v * texture_px_per_m, footprint);
           if (ids) ids->at<int>(r, c) = sr.id;
         }
         img.at<uint8_t>(r, c) = static_cast<uint8_t>(std::clamp(value, 0.0, 255.0));
