@@ -45,6 +45,23 @@ inline void objQuadX(std::string* obj, int* vertex_count, const Eigen::Vector3d&
   *vertex_count += 4;
 }
 
+/// Same for a quad in the plane y = const (normal along y), half sizes `hx`, `hz`.
+inline void objQuadY(std::string* obj, int* vertex_count, const Eigen::Vector3d& c, double hx, double hz,
+                     const std::string& material) {
+  char line[256];
+  const double xs[4] = {-hx, hx, hx, -hx};
+  const double zs[4] = {-hz, -hz, hz, hz};
+  obj->append("usemtl " + material + "\n");
+  for (int i = 0; i < 4; ++i) {
+    std::snprintf(line, sizeof(line), "v %.6f %.6f %.6f\n", c.x() + xs[i], c.y(), c.z() + zs[i]);
+    obj->append(line);
+  }
+  const int b = *vertex_count;
+  std::snprintf(line, sizeof(line), "f %d %d %d\nf %d %d %d\n", b + 1, b + 2, b + 3, b + 1, b + 3, b + 4);
+  obj->append(line);
+  *vertex_count += 4;
+}
+
 /// Same for a horizontal quad (plane z = const), for ground planes.
 inline void objQuadZ(std::string* obj, int* vertex_count, const Eigen::Vector3d& c, double hx, double hy,
                      const std::string& material, double uv_max = 1.0) {
@@ -72,8 +89,9 @@ inline void writeText(const std::filesystem::path& file, const std::string& text
 }
 
 /// MTL with a dark "wall" and a white "marker" (untextured) material, and optionally a textured one.
-inline std::string markerMtl(const std::string& texture_file = "") {
-  std::string mtl = "newmtl wall\nKd 0.1 0.1 0.1\nnewmtl marker\nKd 1 1 1\nmap_Kd blob.png\n";
+inline std::string markerMtl(const std::string& texture_file = "", double wall_albedo = 0.1) {
+  const std::string w = std::to_string(wall_albedo);
+  std::string mtl = "newmtl wall\nKd " + w + " " + w + " " + w + "\nnewmtl marker\nKd 1 1 1\nmap_Kd blob.png\n";
   if (!texture_file.empty()) mtl += "newmtl textured\nKd 1 1 1\nmap_Kd " + texture_file + "\n";
   return mtl;
 }
@@ -107,7 +125,7 @@ inline void writeBlobTexture(const std::filesystem::path& file, int size = 64) {
 /// Writes markers.obj/.mtl (wall at x = 20 m, textured blob markers 10 cm in front of it; markers = false: the wall
 /// only) and scene.yaml (NED mesh axes, uniform light: ambient 1). Returns the scene file.
 inline std::filesystem::path writeMarkerScene(const std::filesystem::path& dir, double marker_half_size = 0.6,
-                                              bool markers = true) {
+                                              bool markers = true, double wall_albedo = 0.1) {
   writeBlobTexture(dir / "blob.png");
   std::string obj = "mtllib markers.mtl\n";
   int n = 0;
@@ -116,7 +134,7 @@ inline std::filesystem::path writeMarkerScene(const std::filesystem::path& dir, 
     for (const Eigen::Vector3d& c : markerCentres()) objQuadX(&obj, &n, c, marker_half_size, marker_half_size, "marker");
   }
   writeText(dir / "markers.obj", obj);
-  writeText(dir / "markers.mtl", markerMtl());
+  writeText(dir / "markers.mtl", markerMtl("", wall_albedo));
   writeText(dir / "scene.yaml",
             "name: markers\nmesh_frame: ned\nsky_radiance: 0.0\nsun: {direction_ned: [1, 0, 0], ambient: 1.0, "
             "diffuse: 0.0}\nstatic:\n  - mesh: markers.obj\n");

@@ -1,0 +1,82 @@
+#pragma once
+/// The rendered camera: given the body pose as a function of time, produces the 8-bit frames the camera would
+/// deliver, with ground truth (pose, depth, instance mask).
+///
+/// Pipeline per frame: for each motion-blur sub-frame (and rolling-shutter band) the ideal pinhole image is rendered
+/// over the distorted image's field of view plus a margin (SceneRenderer); the sub-frames are averaged; the average
+/// is warped by cv::remap through the camera model's undistortion (each output pixel samples the ideal image where
+/// its ray lands), so the frame obeys the radtan model exactly; then exposure x gain x vignetting, shot and read
+/// noise, 8-bit quantization; auto-exposure updates for the next frame; scheduled faults drop or black out frames.
+///
+/// Timing (DESIGN §3): a frame stamped t_cam is exposed at IMU time t_cam + td. That instant is the centre of the
+/// exposure (of row 0 with rolling shutter; row r is r x line_time later). Moving objects and illumination use scene
+/// time = (IMU time - time_origin) in seconds.
+///
+/// Determinism: the noise of a frame is drawn from the seeded "camera" RandomStream keyed by the frame's stamp, so it
+/// does not depend on which other frames were rendered. Rendering itself is deterministic on OSMesa.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "gvins/common/camera_model.h"
+#include "gvins/common/gps_time.h"
+#include "gvins/common/measurements.h"
+#include "gvins/simulator/render/camera_config.h"
+#include "gvins/simulator/render/scene.h"
+
+namespace gvins::sim::render {
+
+/// Body pose T_w_b at an IMU time (ns) — e.g. the truth's dense output.
+using PoseFunction = std::function<Eigen::Isometry3d(TimeNs t_imu)>;
+
+/// One simulated frame with its ground truth.
+struct CameraFrame {
+  TimeNs t = 0;                           ///< camera stamp
+  std::shared_ptr<const GrayImage> image; ///< 8-bit, width x height of the intrinsics
+  Eigen::Isometry3d T_w_c = Eigen::Isometry3d::Identity();  ///< camera pose at the exposure centre (row 0)
+  double exposure_ms = 0.0;               ///< exposure actually used
+  double gain = 1.0;                      ///< gain actually used
+  bool black = false;                     ///< a scheduled black frame
+  std::vector<float> depth;               ///< camera z (m) per pixel, 0 = sky; empty unless output_depth
+  std::vector<uint16_t> mask;             ///< moving-object instance id per pixel, 0 = static; empty unless output_mask
+
+  /// The frame as the measurement stream carries it.
+  ImageFrame toImageFrame() const { return ImageFrame{t, image, ""}; }
+};
+
+/// Renders frames of one camera. Owns a GL context (not thread-safe; use from one thread). Frames with
+/// auto-exposure must be requested in time order (the controller carries state from frame to frame).
+class CameraSimulator {
+ public:
+  /// Creates the renderer (throws InputError if the GL context cannot be created or the config is invalid).
+  /// `scenario_seed` seeds the "camera" random stream; `time_origin` is the IMU time of scene time 0.
+  CameraSimulator(std::shared_ptr<const Scene> scene, const CameraSimConfig& config, uint64_t scenario_seed,
+                  TimeNs time_origin);
+  ~CameraSimulator();
+  CameraSimulator(const CameraSimulator&) = delete;
+  CameraSimulator& operator=(const CameraSimulator&) = delete;
+
+  /// Camera stamps in [t_begin, t_end]: the integer multiples of the frame period (1 / rate_hz).
+  std::vector<TimeNs> frameTimes(TimeNs t_begin, TimeNs t_end) const;
+
+  /// Renders the frame stamped t_cam from the body pose function; std::nullopt if a scheduled drop removes it.
+  std::optional<CameraFrame> render(TimeNs t_cam, const PoseFunction& T_w_b);
+
+  /// Same, with the camera pose directly: T_w_c(t_imu).
+  std::optional<CameraFrame> renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c);
+
+  const CameraModel& camera() const;
+  const CameraSimConfig& config() const;
+  /// Size of the ideal pinhole render (distorted field of view plus margin), pixels.
+  Eigen::Vector2i renderSize() const;
+  /// GL renderer and version strings.
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gvins::sim::render

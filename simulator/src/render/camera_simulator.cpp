@@ -1,0 +1,339 @@
+#include "gvins/simulator/render/camera_simulator.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "gvins/common/error.h"
+#include "gvins/simulator/random_stream.h"
+#include "gvins/simulator/render/scene_renderer.h"
+
+namespace gvins::sim::render {
+
+namespace {
+
+uint64_t splitMix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Standard-normal quantiles at (i + 0.5) / 65536: a sensor-noise sample is one table entry picked by 16 bits of a
+// counter-based hash. A full-resolution frame needs a million normal draws; Box-Muller costs ~20 ns each, the table
+// ~1 ns, and its tails (|x| <= 4.3) are more than a camera's noise model resolves.
+const std::array<float, 65536>& normalQuantiles() {
+  static const std::array<float, 65536> table = [] {
+    std::array<float, 65536> t{};
+    for (size_t i = 0; i < t.size(); ++i) {
+      const double p = (static_cast<double>(i) + 0.5) / 65536.0;
+      double lo = -9.0;
+      double hi = 9.0;
+      for (int k = 0; k < 60; ++k) {  // bisection on Φ(x) = erfc(-x/√2)/2
+        const double mid = 0.5 * (lo + hi);
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+      }
+      t[i] = static_cast<float>(0.5 * (lo + hi));
+    }
+    return t;
+  }();
+  return table;
+}
+
+bool inAny(const std::vector<TimeInterval>& intervals, double t) {
+  for (const TimeInterval& i : intervals) {
+    if (t >= i.start && t <= i.end) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+struct CameraSimulator::Impl {
+  std::shared_ptr<const Scene> scene;
+  CameraSimConfig config;
+  CameraModel camera;
+  std::unique_ptr<SceneRenderer> renderer;
+  TimeNs time_origin = 0;
+  uint64_t noise_key = 0;
+  // Ideal render: origin (u0, v0) in ideal pixel coordinates of the output camera, size render_w x render_h.
+  int u0 = 0, v0 = 0, render_w = 0, render_h = 0;
+  bool identity_warp = false;
+  cv::Mat map_x, map_y;          // CV_32FC1: output pixel -> render pixel
+  cv::Mat map_fixed1, map_fixed2;  // fixed-point form of the same maps for the bilinear warp
+  cv::Mat exposure_scale;        // CV_32FC1: vignetting per output pixel
+  double exposure_ms = 8.0;
+  double gain = 1.0;
+  RawFrame raw;
+  cv::Mat accumulator;
+
+  void setUpWarp() {
+    const CameraIntrinsics& k = camera.intrinsics();
+    const int W = k.width;
+    const int H = k.height;
+    map_x.create(H, W, CV_32FC1);
+    map_y.create(H, W, CV_32FC1);
+    double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+    for (int v = 0; v < H; ++v) {
+      float* mx = map_x.ptr<float>(v);
+      float* my = map_y.ptr<float>(v);
+      for (int u = 0; u < W; ++u) {
+        const Eigen::Vector2d ideal = camera.undistortPixel(Eigen::Vector2d(u, v));
+        mx[u] = static_cast<float>(ideal.x());
+        my[u] = static_cast<float>(ideal.y());
+        // Bilinear sampling reads the neighbours: the box of the sample points plus one pixel is what must exist.
+        umin = std::min(umin, ideal.x());
+        umax = std::max(umax, ideal.x());
+        vmin = std::min(vmin, ideal.y());
+        vmax = std::max(vmax, ideal.y());
+      }
+    }
+    // The render covers the rays of all output pixels plus a 2-pixel margin; capped at 3x the image for lenses
+    // whose undistortion runs away at the corners (those pixels then sample black).
+    u0 = std::max(static_cast<int>(std::floor(umin)) - 2, -W);
+    v0 = std::max(static_cast<int>(std::floor(vmin)) - 2, -H);
+    render_w = std::min(static_cast<int>(std::ceil(umax)) + 2, 2 * W) - u0 + 1;
+    render_h = std::min(static_cast<int>(std::ceil(vmax)) + 2, 2 * H) - v0 + 1;
+    identity_warp = k.isPinhole();
+    if (identity_warp) {
+      u0 = 0;
+      v0 = 0;
+      render_w = W;
+      render_h = H;
+    }
+    map_x -= static_cast<float>(u0);
+    map_y -= static_cast<float>(v0);
+    cv::convertMaps(map_x, map_y, map_fixed1, map_fixed2, CV_16SC2);
+
+    exposure_scale.create(H, W, CV_32FC1);
+    const double r_corner2 = std::max({k.cx * k.cx + k.cy * k.cy, (W - 1 - k.cx) * (W - 1 - k.cx) + k.cy * k.cy,
+                                       k.cx * k.cx + (H - 1 - k.cy) * (H - 1 - k.cy),
+                                       (W - 1 - k.cx) * (W - 1 - k.cx) + (H - 1 - k.cy) * (H - 1 - k.cy)});
+    for (int v = 0; v < H; ++v) {
+      float* e = exposure_scale.ptr<float>(v);
+      for (int u = 0; u < W; ++u) {
+        const double r2 = ((u - k.cx) * (u - k.cx) + (v - k.cy) * (v - k.cy)) / r_corner2;
+        e[u] = static_cast<float>(1.0 - config.photometric.vignetting * r2);
+      }
+    }
+  }
+
+  PinholeView baseView() const {
+    const CameraIntrinsics& k = camera.intrinsics();
+    PinholeView view;
+    view.width = render_w;
+    view.height = render_h;
+    view.fx = k.fx;
+    view.fy = k.fy;
+    view.cx = k.cx - u0;
+    view.cy = k.cy - v0;
+    view.dynamic_level = config.dynamic_level;
+    return view;
+  }
+
+  double sceneTime(TimeNs t_imu) const { return static_cast<double>(t_imu - time_origin) * 1e-9; }
+
+  void setTimeDependent(PinholeView* view, TimeNs t_imu) const {
+    const double ts = sceneTime(t_imu);
+    view->scene_time = ts;
+    view->illumination.global = illuminationFactor(config.illumination_events, ts);
+    view->illumination.cloud_shadow = config.clouds.strength;
+    view->illumination.cloud_scale = config.clouds.scale_m;
+    view->illumination.cloud_offset_w = -config.clouds.wind_ne * ts;  // the pattern drifts with the wind
+  }
+
+  // Renders one sub-frame (all rolling-shutter bands) into `raw`.
+  void renderSubframe(TimeNs t_center, const PoseFunction& T_w_c, bool ground_truth) {
+    PinholeView view = baseView();
+    view.depth = ground_truth && config.output_depth;
+    view.instance_mask = ground_truth && config.output_mask;
+    if (!config.rolling_shutter.enabled) {
+      setTimeDependent(&view, t_center);
+      view.T_w_c = T_w_c(t_center);
+      renderer->render(view, &raw);
+      return;
+    }
+    const int bands = config.rolling_shutter.bands;
+    const double line_time_ns = config.rolling_shutter.line_time_us * 1e3;
+    for (int b = 0; b < bands; ++b) {
+      view.row_begin = b * render_h / bands;
+      view.row_end = (b + 1) * render_h / bands;
+      view.clear = b == 0;
+      // Output row of the band centre (render rows are offset by v0; rows above/below the image clamp).
+      const double row = std::clamp(0.5 * (view.row_begin + view.row_end) + v0, 0.0,
+                                    static_cast<double>(camera.height() - 1));
+      const TimeNs t = t_center + static_cast<TimeNs>(std::llround(row * line_time_ns));
+      setTimeDependent(&view, t);
+      view.T_w_c = T_w_c(t);
+      renderer->draw(view);
+    }
+    renderer->readBack(view, &raw);
+  }
+
+  std::optional<CameraFrame> frame(TimeNs t_cam, const PoseFunction& T_w_c) {
+    const TimeNs t_mid = t_cam + static_cast<TimeNs>(std::llround(config.td * 1e9));
+    const double ts = sceneTime(t_mid);
+    if (inAny(config.faults.drops, ts)) return std::nullopt;
+    const CameraIntrinsics& k = camera.intrinsics();
+    CameraFrame out;
+    out.t = t_cam;
+    out.T_w_c = T_w_c(t_mid);
+    out.exposure_ms = exposure_ms;
+    out.gain = gain;
+    auto image = std::make_shared<GrayImage>();
+    image->width = k.width;
+    image->height = k.height;
+    image->pixels.assign(static_cast<size_t>(k.width) * k.height, 0);
+    if (inAny(config.faults.black, ts)) {
+      out.black = true;
+      if (config.output_depth) out.depth.assign(image->pixels.size(), 0.0f);
+      if (config.output_mask) out.mask.assign(image->pixels.size(), 0);
+      out.image = std::move(image);
+      return out;
+    }
+
+    // Motion blur: sub-frames at the centres of N equal slices of the exposure, averaged.
+    const int n = config.blur.subframes;
+    const double radiance_scale = RawFrame::kRadianceRange / 65535.0;
+    std::vector<float> depth_render;
+    std::vector<uint16_t> mask_render;
+    for (int i = 0; i < n; ++i) {
+      const double offset_ms = ((i + 0.5) / n - 0.5) * exposure_ms;
+      const TimeNs t = t_mid + static_cast<TimeNs>(std::llround(offset_ms * 1e6));
+      const bool ground_truth = i == n / 2;
+      renderSubframe(t, T_w_c, ground_truth);
+      const cv::Mat radiance(render_h, render_w, CV_16UC1, raw.radiance.data());
+      if (i == 0) {
+        radiance.convertTo(accumulator, CV_32F, radiance_scale / n);
+      } else {
+        cv::Mat scaled;
+        radiance.convertTo(scaled, CV_32F, radiance_scale / n);
+        accumulator += scaled;
+      }
+      if (ground_truth) {
+        depth_render.swap(raw.depth);
+        mask_render.swap(raw.instance);
+      }
+    }
+
+    // Lens: each output pixel samples the ideal render where its ray lands.
+    cv::Mat radiance_out;
+    if (identity_warp) {
+      radiance_out = accumulator;
+    } else {
+      cv::remap(accumulator, radiance_out, map_fixed1, map_fixed2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    }
+    if (config.output_depth) {
+      out.depth.resize(image->pixels.size());
+      cv::Mat src(render_h, render_w, CV_32FC1, depth_render.data());
+      cv::Mat dst(k.height, k.width, CV_32FC1, out.depth.data());
+      if (identity_warp) {
+        src.copyTo(dst);
+      } else {
+        cv::remap(src, dst, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+      }
+    }
+    if (config.output_mask) {
+      out.mask.resize(image->pixels.size());
+      cv::Mat src(render_h, render_w, CV_16UC1, mask_render.data());
+      cv::Mat dst(k.height, k.width, CV_16UC1, out.mask.data());
+      if (identity_warp) {
+        src.copyTo(dst);
+      } else {
+        cv::remap(src, dst, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+      }
+    }
+
+    // Sensor: electrons, noise, gain, quantization.
+    const PhotometricConfig& p = config.photometric;
+    const double e_per_dn = p.full_well / 255.0;
+    const auto electrons_per_radiance = static_cast<float>(exposure_ms * p.responsivity * e_per_dn);
+    const auto dn_per_electron = static_cast<float>(gain / e_per_dn);
+    const auto read_var = static_cast<float>(p.read_noise * p.read_noise);
+    const std::array<float, 65536>& quantiles = normalQuantiles();
+    const uint64_t frame_key = splitMix64(noise_key ^ static_cast<uint64_t>(t_cam));
+    uint64_t bits = 0;
+    size_t index = 0;
+    double sum = 0.0;
+    for (int v = 0; v < k.height; ++v) {
+      const float* L = radiance_out.ptr<float>(v);
+      const float* vignette = exposure_scale.ptr<float>(v);
+      uint8_t* dst = image->pixels.data() + static_cast<size_t>(v) * k.width;
+      for (int u = 0; u < k.width; ++u, ++index) {
+        float s = L[u] * vignette[u] * electrons_per_radiance;
+        if (p.noise) {
+          if ((index & 3) == 0) bits = splitMix64(frame_key + index);
+          const float z = quantiles[bits & 0xffff];
+          bits >>= 16;
+          s += std::sqrt(std::max(s, 0.0f) + read_var) * z;
+        }
+        const float dn = std::clamp(s * dn_per_electron + 0.5f, 0.0f, 255.0f);
+        dst[u] = static_cast<uint8_t>(dn);
+        sum += dst[u];
+      }
+    }
+    if (p.auto_exposure) updateExposure(sum / static_cast<double>(image->pixels.size()));
+    out.image = std::move(image);
+    return out;
+  }
+
+  // Auto-exposure: move exposure x gain a fraction of the way (in log) towards the set point; exposure first, then
+  // gain above max_exposure (as camera firmware does, to keep noise low).
+  void updateExposure(double mean) {
+    const PhotometricConfig& p = config.photometric;
+    const double ratio = p.target_mean / std::max(mean, 0.5);
+    const double total = exposure_ms * gain * std::pow(ratio, p.ae_rate);
+    exposure_ms = std::clamp(total, p.min_exposure_ms, p.max_exposure_ms);
+    gain = std::clamp(total / exposure_ms, 1.0, p.max_gain);
+  }
+};
+
+CameraSimulator::CameraSimulator(std::shared_ptr<const Scene> scene, const CameraSimConfig& config,
+                                 uint64_t scenario_seed, TimeNs time_origin)
+    : impl_(std::make_unique<Impl>()) {
+  config.validate("camera");
+  impl_->scene = std::move(scene);
+  impl_->config = config;
+  impl_->camera = CameraModel(config.intrinsics);
+  impl_->time_origin = time_origin;
+  RandomStream stream(scenario_seed, "camera");
+  impl_->noise_key = static_cast<uint64_t>(stream.uniform() * 0x1.0p53);
+  impl_->exposure_ms = config.photometric.exposure_ms;
+  impl_->gain = config.photometric.gain;
+  SceneRendererOptions options;
+  options.context.backend = config.backend;
+  options.texture_filter = config.texture_filter;
+  impl_->renderer = std::make_unique<SceneRenderer>(impl_->scene, options);
+  impl_->setUpWarp();
+}
+
+CameraSimulator::~CameraSimulator() = default;
+
+std::vector<TimeNs> CameraSimulator::frameTimes(TimeNs t_begin, TimeNs t_end) const {
+  const double period_ns = 1e9 / impl_->config.rate_hz;
+  std::vector<TimeNs> times;
+  for (auto i = static_cast<int64_t>(std::ceil(static_cast<double>(t_begin) / period_ns - 1e-9));; ++i) {
+    const auto t = static_cast<TimeNs>(std::llround(static_cast<double>(i) * period_ns));
+    if (t > t_end) break;
+    if (t >= t_begin) times.push_back(t);
+  }
+  return times;
+}
+
+std::optional<CameraFrame> CameraSimulator::render(TimeNs t_cam, const PoseFunction& T_w_b) {
+  const Eigen::Isometry3d T_b_c = impl_->config.T_b_c;
+  return impl_->frame(t_cam, [&](TimeNs t) { return T_w_b(t) * T_b_c; });
+}
+
+std::optional<CameraFrame> CameraSimulator::renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c) {
+  return impl_->frame(t_cam, T_w_c);
+}
+
+const CameraModel& CameraSimulator::camera() const { return impl_->camera; }
+const CameraSimConfig& CameraSimulator::config() const { return impl_->config; }
+Eigen::Vector2i CameraSimulator::renderSize() const { return {impl_->render_w, impl_->render_h}; }
+std::string CameraSimulator::description() const { return impl_->renderer->description(); }
+
+}  // namespace gvins::sim::render
