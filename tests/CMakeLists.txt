@@ -21,3 +21,12 @@ gvins_add_unit_tests(estimator gvins_estimator)
 gvins_add_unit_tests(simulator gvins_simulator)
 # Cross-module tests (simulator feeding the estimator, CLI tools) live here.
 gvins_add_unit_tests(tools gvins_tools)
+
+# Rendering benchmark (sim2); needs the shipped scenes in scenes/.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(gvins_bench_render bench/bench_render.cpp)
+  target_link_libraries(gvins_bench_render PRIVATE gvins_simulator benchmark::benchmark)
+  target_compile_definitions(gvins_bench_render PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gvins_target_defaults(gvins_bench_render)
+endif()

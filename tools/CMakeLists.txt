@@ -6,3 +6,8 @@ target_link_libraries(gvins_tools PUBLIC gvins_common gvins_estimator gvins_simu
 add_executable(gvins src/main.cpp)
 target_link_libraries(gvins PRIVATE gvins_tools)
 gvins_target_defaults(gvins)
+
+# gvins_scene_gen: the deterministic generator of the shipped scenes (scenes/).
+add_executable(gvins_scene_gen apps/scene_gen_main.cpp)
+target_link_libraries(gvins_scene_gen PRIVATE gvins_tools)
+gvins_target_defaults(gvins_scene_gen)

@@ -1,5 +1,6 @@
 #include "gvins/simulator/render/scene_renderer.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -12,71 +13,87 @@ namespace gvins::sim::render {
 
 namespace {
 
-constexpr const char* kVertexShader = R"(#version 330 core
+// One source, specialised with #defines: GROUND_TRUTH (depth + instance outputs), CLOUDS, ZONES (the scene's light
+// zones). The plain variant is what matters for speed on llvmpipe: per-vertex Lambert (exact for flat faces), one
+// texture fetch and one multiply per fragment, one 16-bit output.
+constexpr const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in float a_shade;
 uniform mat4 u_world_from_model;
 uniform mat4 u_clip_from_world;
-uniform vec4 u_cam_z_row;  // third row of T_c_w: camera-frame z of a world point
-out vec3 v_world;
-out vec3 v_normal;
+uniform vec3 u_sun;  // direction the light travels, world
+uniform float u_ambient;
+uniform float u_diffuse;
+uniform float u_scale;  // global illumination / radiance range
 out vec2 v_uv;
-out float v_shade;
+out float v_light;
+#if defined(GROUND_TRUTH)
+uniform vec4 u_cam_z_row;  // third row of T_c_w: camera-frame z of a world point
 out float v_depth;
+#endif
+#if defined(CLOUDS) || defined(ZONES)
+out vec3 v_world;
+#endif
 void main() {
   vec4 world = u_world_from_model * vec4(a_position, 1.0);
-  v_world = world.xyz;
-  v_normal = mat3(u_world_from_model) * a_normal;
+  vec3 n = normalize(mat3(u_world_from_model) * a_normal);
+  // Two-sided Lambert: meshes from the wild have inconsistent winding.
+  v_light = a_shade * (u_ambient + u_diffuse * abs(dot(n, u_sun))) * u_scale;
   v_uv = a_uv;
-  v_shade = a_shade;
+#if defined(GROUND_TRUTH)
   v_depth = dot(u_cam_z_row, world);
+#endif
+#if defined(CLOUDS) || defined(ZONES)
+  v_world = world.xyz;
+#endif
   gl_Position = u_clip_from_world * world;
 }
 )";
 
-constexpr const char* kFragmentShader = R"(#version 330 core
-in vec3 v_world;
-in vec3 v_normal;
+constexpr const char* kFragmentShader = R"(
 in vec2 v_uv;
-in float v_shade;
-in float v_depth;
+in float v_light;
 uniform sampler2D u_texture;
+layout(location = 0) out float o_radiance;
+#if defined(GROUND_TRUTH)
+in float v_depth;
+uniform uint u_instance;
+layout(location = 1) out float o_depth;
+layout(location = 2) out uint o_instance;
+#endif
+#if defined(CLOUDS) || defined(ZONES)
+in vec3 v_world;
+#endif
+#if defined(CLOUDS)
 uniform sampler2D u_clouds;
-uniform int u_textured;
-uniform vec3 u_sun;  // direction the light travels, world
-uniform float u_ambient;
-uniform float u_diffuse;
-uniform float u_global;
 uniform float u_cloud_shadow;
 uniform float u_cloud_inv_scale;
 uniform vec2 u_cloud_offset;
-uniform int u_zone_count;
-uniform vec4 u_zone_min[8];  // xyz min, w factor
-uniform vec4 u_zone_max[8];  // xyz max, w soft edge (m)
-uniform float u_inv_range;
-uniform uint u_instance;
-layout(location = 0) out float o_radiance;
-layout(location = 1) out float o_depth;
-layout(location = 2) out uint o_instance;
+#endif
+#if defined(ZONES)
+uniform vec4 u_zone_min[ZONES];  // xyz min, w factor
+uniform vec4 u_zone_max[ZONES];  // xyz max, w soft edge (m)
+#endif
 void main() {
-  float albedo = v_shade;
-  if (u_textured != 0) albedo *= texture(u_texture, v_uv).r;
-  // Two-sided Lambert: meshes from the wild have inconsistent winding.
-  float light = u_ambient + u_diffuse * abs(dot(normalize(v_normal), u_sun));
-  for (int i = 0; i < u_zone_count; ++i) {
+  float light = v_light;
+#if defined(ZONES)
+  for (int i = 0; i < ZONES; ++i) {
     vec3 inside = min(v_world - u_zone_min[i].xyz, u_zone_max[i].xyz - v_world) / u_zone_max[i].w;
     float w = clamp(min(inside.x, min(inside.y, inside.z)), 0.0, 1.0);
     light *= mix(1.0, u_zone_min[i].w, w);
   }
-  if (u_cloud_shadow > 0.0) {
-    float c = texture(u_clouds, (v_world.xy + u_cloud_offset) * u_cloud_inv_scale).r;
-    light *= 1.0 - u_cloud_shadow * smoothstep(0.45, 0.6, c);
-  }
-  o_radiance = albedo * light * u_global * u_inv_range;
+#endif
+#if defined(CLOUDS)
+  float c = texture(u_clouds, (v_world.xy + u_cloud_offset) * u_cloud_inv_scale).r;
+  light *= 1.0 - u_cloud_shadow * smoothstep(0.45, 0.6, c);
+#endif
+  o_radiance = texture(u_texture, v_uv).r * light;
+#if defined(GROUND_TRUTH)
   o_depth = v_depth;
   o_instance = u_instance;
+#endif
 }
 )";
 
@@ -92,7 +109,8 @@ struct GpuMesh {
   GLuint vbo = 0;
   GLuint ibo = 0;
   GLsizei index_count = 0;
-  GLuint texture = 0;  // 0: untextured
+  GLuint texture = 0;
+  float height = 0.0f;  // vertical extent (m) of the batch, for the draw order
 };
 
 }  // namespace
@@ -100,7 +118,10 @@ struct GpuMesh {
 struct SceneRenderer::Impl {
   std::unique_ptr<GlContext> context;
   const GlFunctions* gl = nullptr;
-  GLuint program = 0;
+  GLuint programs[4] = {0, 0, 0, 0};  // index: 1 = clouds, 2 = ground truth
+  GLuint program = 0;                 // the one in use
+  GLuint white_texture = 0;           // bound for untextured materials
+  int zone_count = 0;
   GLuint fbo = 0;
   GLuint color_rb = 0, depth_attachment_rb = 0, instance_rb = 0, zbuffer_rb = 0;
   int fb_width = 0, fb_height = 0;
@@ -108,12 +129,13 @@ struct SceneRenderer::Impl {
   std::map<const TextureImage*, GLuint> textures;
   std::vector<GpuMesh> static_meshes;
   std::map<const Model*, std::vector<GpuMesh>> object_meshes;
-  std::map<std::string, GLint> uniforms;
+  std::map<std::pair<GLuint, std::string>, GLint> uniforms;
   TextureFilter filter = TextureFilter::kTrilinear;
 
   GLint uniform(const char* name) {
-    auto it = uniforms.find(name);
-    if (it == uniforms.end()) it = uniforms.emplace(name, gl->GetUniformLocation(program, name)).first;
+    const auto key = std::make_pair(program, std::string(name));
+    auto it = uniforms.find(key);
+    if (it == uniforms.end()) it = uniforms.emplace(key, gl->GetUniformLocation(program, name)).first;
     return it->second;
   }
 
@@ -131,25 +153,33 @@ struct SceneRenderer::Impl {
     return shader;
   }
 
-  void buildProgram() {
-    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-    program = gl->CreateProgram();
-    gl->AttachShader(program, vs);
-    gl->AttachShader(program, fs);
-    gl->LinkProgram(program);
+  GLuint buildProgram(int variant) {
+    std::string defines = "#version 330 core\n";
+    if (variant & 1) defines += "#define CLOUDS\n";
+    if (variant & 2) defines += "#define GROUND_TRUTH\n";
+    if (zone_count > 0) defines += "#define ZONES " + std::to_string(zone_count) + "\n";
+    const std::string vs_source = defines + kVertexShader;
+    const std::string fs_source = defines + kFragmentShader;
+    const GLuint vs = compile(GL_VERTEX_SHADER, vs_source.c_str());
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fs_source.c_str());
+    const GLuint p = gl->CreateProgram();
+    gl->AttachShader(p, vs);
+    gl->AttachShader(p, fs);
+    gl->LinkProgram(p);
     gl->DeleteShader(vs);
     gl->DeleteShader(fs);
     GLint ok = 0;
-    gl->GetProgramiv(program, GL_LINK_STATUS, &ok);
+    gl->GetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
       std::array<char, 4096> log{};
-      gl->GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+      gl->GetProgramInfoLog(p, static_cast<GLsizei>(log.size()), nullptr, log.data());
       throw InputError(std::string(glBackendName(context->backend())) + ": shader link failed: " + log.data());
     }
-    gl->UseProgram(program);
+    program = p;
+    gl->UseProgram(p);
     gl->Uniform1i(uniform("u_texture"), 0);
-    gl->Uniform1i(uniform("u_clouds"), 1);
+    if (variant & 1) gl->Uniform1i(uniform("u_clouds"), 1);
+    return p;
   }
 
   GLuint uploadTexture(const uint8_t* pixels, int width, int height, bool repeat) {
@@ -169,7 +199,7 @@ struct SceneRenderer::Impl {
   }
 
   GLuint textureFor(const std::shared_ptr<const TextureImage>& image) {
-    if (!image) return 0;
+    if (!image) return white_texture;
     auto it = textures.find(image.get());
     if (it == textures.end()) {
       it = textures.emplace(image.get(), uploadTexture(image->pixels.data(), image->width, image->height, true)).first;
@@ -231,7 +261,18 @@ struct SceneRenderer::Impl {
         append(mesh, material, instance.T_w_m, &batch.first, &batch.second);
       }
     }
-    for (auto& [key, batch] : batches) static_meshes.push_back(upload(batch.first, batch.second, textureFor(owners[key])));
+    for (auto& [key, batch] : batches) {
+      GpuMesh mesh = upload(batch.first, batch.second, textureFor(owners[key]));
+      float zmin = 1e30f, zmax = -1e30f;
+      for (const Vertex& v : batch.first) {
+        zmin = std::min(zmin, v.position[2]);
+        zmax = std::max(zmax, v.position[2]);
+      }
+      mesh.height = zmax - zmin;
+      static_meshes.push_back(mesh);
+    }
+    std::stable_sort(static_meshes.begin(), static_meshes.end(),
+                     [](const GpuMesh& a, const GpuMesh& b) { return a.height > b.height; });
     for (const MovingObject& object : scene.moving) {
       if (object_meshes.count(object.model.get()) != 0) continue;
       std::vector<GpuMesh>& meshes = object_meshes[object.model.get()];
@@ -306,11 +347,8 @@ struct SceneRenderer::Impl {
   }
 
   void drawMesh(const GpuMesh& m) {
-    gl->Uniform1i(uniform("u_textured"), m.texture != 0 ? 1 : 0);
-    if (m.texture != 0) {
-      gl->ActiveTexture(GL_TEXTURE0);
-      gl->BindTexture(GL_TEXTURE_2D, m.texture);
-    }
+    gl->ActiveTexture(GL_TEXTURE0);
+    gl->BindTexture(GL_TEXTURE_2D, m.texture);
     gl->BindVertexArray(m.vao);
     gl->DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -322,7 +360,10 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRend
   impl_->filter = options.texture_filter;
   impl_->context = createGlContext(options.context);
   impl_->gl = &impl_->context->gl();
-  impl_->buildProgram();
+  impl_->zone_count = static_cast<int>(scene_->light_zones.size());
+  for (int variant = 0; variant < 4; ++variant) impl_->programs[variant] = impl_->buildProgram(variant);
+  const uint8_t white = 255;
+  impl_->white_texture = impl_->uploadTexture(&white, 1, 1, true);
   impl_->uploadScene(*scene_);
 }
 
@@ -337,6 +378,9 @@ void SceneRenderer::draw(const PinholeView& view) {
   m.context->makeCurrent();
   m.ensureFramebuffer(view.width, view.height);
   gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  const bool clouds = view.illumination.cloud_shadow > 0.0;
+  const bool ground_truth = view.depth || view.instance_mask;
+  m.program = m.programs[(clouds ? 1 : 0) | (ground_truth ? 2 : 0)];
   gl.UseProgram(m.program);
   gl.Viewport(0, 0, view.width, view.height);
   const int row_begin = std::max(0, view.row_begin);
@@ -385,46 +429,46 @@ void SceneRenderer::draw(const PinholeView& view) {
   const Eigen::Matrix4f clip_from_world = (clip_from_cam * cam_from_world).cast<float>();
   const Eigen::Vector4f cam_z_row = cam_from_world.row(2).transpose().cast<float>();
   gl.UniformMatrix4fv(m.uniform("u_clip_from_world"), 1, GL_FALSE, clip_from_world.data());
-  gl.Uniform4fv(m.uniform("u_cam_z_row"), 1, cam_z_row.data());
   const Eigen::Vector3f sun = scene_->sun_direction_w.cast<float>();
   gl.Uniform3f(m.uniform("u_sun"), sun.x(), sun.y(), sun.z());
   gl.Uniform1f(m.uniform("u_ambient"), static_cast<float>(scene_->ambient));
   gl.Uniform1f(m.uniform("u_diffuse"), static_cast<float>(scene_->diffuse));
-  gl.Uniform1f(m.uniform("u_global"), static_cast<float>(view.illumination.global));
-  gl.Uniform1f(m.uniform("u_inv_range"), static_cast<float>(1.0 / RawFrame::kRadianceRange));
-  gl.Uniform1f(m.uniform("u_cloud_shadow"), static_cast<float>(view.illumination.cloud_shadow));
-  gl.Uniform1f(m.uniform("u_cloud_inv_scale"), static_cast<float>(1.0 / view.illumination.cloud_scale));
-  gl.Uniform2f(m.uniform("u_cloud_offset"), static_cast<float>(view.illumination.cloud_offset_w.x()),
-              static_cast<float>(view.illumination.cloud_offset_w.y()));
-  const int zones = static_cast<int>(scene_->light_zones.size());
-  gl.Uniform1i(m.uniform("u_zone_count"), zones);
-  std::vector<float> zmin(32, 0.0f);
-  std::vector<float> zmax(32, 1.0f);
-  for (int i = 0; i < zones; ++i) {
-    const LightZone& z = scene_->light_zones[static_cast<size_t>(i)];
-    for (int k = 0; k < 3; ++k) {
-      zmin[static_cast<size_t>(4 * i + k)] = static_cast<float>(z.min_w(k));
-      zmax[static_cast<size_t>(4 * i + k)] = static_cast<float>(z.max_w(k));
-    }
-    zmin[static_cast<size_t>(4 * i + 3)] = static_cast<float>(z.factor);
-    zmax[static_cast<size_t>(4 * i + 3)] = static_cast<float>(z.soft_edge);
+  gl.Uniform1f(m.uniform("u_scale"), static_cast<float>(view.illumination.global / RawFrame::kRadianceRange));
+  if (ground_truth) gl.Uniform4fv(m.uniform("u_cam_z_row"), 1, cam_z_row.data());
+  if (clouds) {
+    gl.Uniform1f(m.uniform("u_cloud_shadow"), static_cast<float>(view.illumination.cloud_shadow));
+    gl.Uniform1f(m.uniform("u_cloud_inv_scale"), static_cast<float>(1.0 / view.illumination.cloud_scale));
+    gl.Uniform2f(m.uniform("u_cloud_offset"), static_cast<float>(view.illumination.cloud_offset_w.x()),
+                static_cast<float>(view.illumination.cloud_offset_w.y()));
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, m.cloud_texture);
   }
-  gl.Uniform4fv(m.uniform("u_zone_min"), 8, zmin.data());
-  gl.Uniform4fv(m.uniform("u_zone_max"), 8, zmax.data());
-  gl.ActiveTexture(GL_TEXTURE1);
-  gl.BindTexture(GL_TEXTURE_2D, m.cloud_texture);
+  if (m.zone_count > 0) {
+    std::vector<float> zmin;
+    std::vector<float> zmax;
+    for (const LightZone& z : scene_->light_zones) {
+      zmin.insert(zmin.end(), {static_cast<float>(z.min_w.x()), static_cast<float>(z.min_w.y()),
+                               static_cast<float>(z.min_w.z()), static_cast<float>(z.factor)});
+      zmax.insert(zmax.end(), {static_cast<float>(z.max_w.x()), static_cast<float>(z.max_w.y()),
+                               static_cast<float>(z.max_w.z()), static_cast<float>(z.soft_edge)});
+    }
+    gl.Uniform4fv(m.uniform("u_zone_min"), m.zone_count, zmin.data());
+    gl.Uniform4fv(m.uniform("u_zone_max"), m.zone_count, zmax.data());
+  }
 
-  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
-  gl.UniformMatrix4fv(m.uniform("u_world_from_model"), 1, GL_FALSE, identity.data());
-  gl.Uniform1ui(m.uniform("u_instance"), 0u);
-  for (const GpuMesh& mesh : m.static_meshes) m.drawMesh(mesh);
+  // Moving objects first, then the static batches tallest first and ground last: llvmpipe's early depth test then
+  // skips the shading of most hidden fragments (overdraw is what costs on a CPU rasterizer).
   for (const MovingObject& object : scene_->moving) {
     if (static_cast<int>(object.level) > static_cast<int>(view.dynamic_level)) continue;
     const Eigen::Matrix4f world_from_model = object.path.poseAt(view.scene_time).matrix().cast<float>();
     gl.UniformMatrix4fv(m.uniform("u_world_from_model"), 1, GL_FALSE, world_from_model.data());
-    gl.Uniform1ui(m.uniform("u_instance"), object.instance_id);
+    if (ground_truth) gl.Uniform1ui(m.uniform("u_instance"), object.instance_id);
     for (const GpuMesh& mesh : m.object_meshes.at(object.model.get())) m.drawMesh(mesh);
   }
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  gl.UniformMatrix4fv(m.uniform("u_world_from_model"), 1, GL_FALSE, identity.data());
+  if (ground_truth) gl.Uniform1ui(m.uniform("u_instance"), 0u);
+  for (const GpuMesh& mesh : m.static_meshes) m.drawMesh(mesh);
   gl.BindVertexArray(0);
 }
 

@@ -26,7 +26,7 @@ namespace gvins::sim::render {
 struct PhotometricConfig {
   double exposure_ms = 8.0;              ///< exposure time (ms) when auto-exposure is off; start value when on
   double gain = 1.0;                     ///< analogue gain (x), >= 1 when auto-exposure is on
-  double responsivity = 20.0;            ///< DN per ms for radiance 1 at gain 1
+  double responsivity = 28.0;            ///< DN per ms for radiance 1 at gain 1 (8 ms: radiance 1 -> 224 DN)
   bool auto_exposure = false;            ///< adapt exposure (then gain) to reach target_mean
   double target_mean = 110.0;            ///< DN, auto-exposure set point for the frame mean
   double ae_rate = 0.5;                  ///< fraction of the log-brightness error corrected per frame (0..1]
