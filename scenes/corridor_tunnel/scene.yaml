@@ -5,7 +5,7 @@ mesh_frame: y_up
 sky_radiance: 0.95
 sun: {direction_ned: [0.5, 0.2, 0.84], ambient: 0.45, diffuse: 0.55}
 light_zones:
-  - {min: [150, -5, -7], max: [260, 5, 1], factor: 0.06, soft_edge: 6.0}
+  - {min: [150, -12, -14], max: [260, 12, 8], factor: 0.06, soft_edge: 6.0}
 static:
   - mesh: corridor_tunnel.gltf
 moving:

@@ -282,7 +282,7 @@ std::string corridorTunnel(const std::filesystem::path& root, uint64_t seed) {
       "# side corridor x = 100..106 to the east, tunnel x = 150..260 (|y| <= 4, 5 m high, dark), open ground to x = 400.\n";
   writeSceneFile(b.dir() / "scene.yaml", header, "corridor_tunnel.gltf",
                  "sky_radiance: 0.95\nsun: {direction_ned: [0.5, 0.2, 0.84], ambient: 0.45, diffuse: 0.55}\n"
-                 "light_zones:\n  - {min: [150, -5, -7], max: [260, 5, 1], factor: 0.06, soft_edge: 6.0}\n",
+                 "light_zones:\n  - {min: [150, -12, -14], max: [260, 12, 8], factor: 0.06, soft_edge: 6.0}\n",
                  moving);
   return (b.dir() / "scene.yaml").string();
 }

@@ -118,7 +118,9 @@ struct StaticInstance {
   Eigen::Affine3d T_w_m = Eigen::Affine3d::Identity();  ///< mesh (NED-converted) to world, may scale
 };
 
-/// An axis-aligned box in w whose surfaces get `factor` x the light, blended over `soft_edge` m at its faces.
+/// An axis-aligned box in w whose surfaces get `factor` x the light, blended over `soft_edge` m inside its faces
+/// (a surface closer than soft_edge to a face gets only part of the darkening: make the box reach at least soft_edge
+/// beyond the surfaces that should be fully dark, e.g. a tunnel's walls, floor and ceiling).
 struct LightZone {
   Eigen::Vector3d min_w = Eigen::Vector3d::Zero();
   Eigen::Vector3d max_w = Eigen::Vector3d::Zero();
