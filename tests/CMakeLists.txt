@@ -22,9 +22,15 @@ gvins_add_unit_tests(simulator gvins_simulator)
 # Cross-module tests (simulator feeding the estimator, CLI tools) live here.
 gvins_add_unit_tests(tools gvins_tools)
 
-# Front-end speed (fe): median ms per frame at 1280x1024, split by stage.
+# Benchmarks (Google Benchmark).
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
+  # Rendering benchmark (sim2); needs the shipped scenes in scenes/.
+  add_executable(gvins_bench_render bench/bench_render.cpp)
+  target_link_libraries(gvins_bench_render PRIVATE gvins_simulator benchmark::benchmark)
+  target_compile_definitions(gvins_bench_render PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gvins_target_defaults(gvins_bench_render)
+  # Front-end speed (fe): median ms per frame at 1280x1024, split by stage.
   add_executable(gvins_bench_frontend bench/bench_frontend.cpp)
   target_link_libraries(gvins_bench_frontend PRIVATE gvins_estimator benchmark::benchmark)
   gvins_target_defaults(gvins_bench_frontend)
