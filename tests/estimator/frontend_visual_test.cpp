@@ -201,36 +201,49 @@ TEST(VisualFrontend, BlackFramesResetTrackingCleanly) {
 }
 
 // Degenerated scenes: report features per frame and the wrong-match rate; the front-end must keep running.
-TEST(VisualFrontend, DegeneratedScenesDarknessRepetitiveTextureTunnel) {
+TEST(VisualFrontend, DegeneratedSceneDarkness) {
   test::Scene dark = test::Scene::corridor(7);
   dark.brightness = 0.04;  // mean gray level ~5: texture quantized to a handful of levels
+  const test::SequenceStats d = test::runSequence(dark, &forwardMotion, 16, FrontendConfig{});
+  print("dark", d);
+  // Fewer features, but what is tracked is right.
+  EXPECT_GT(d.min_features, 0);
+  EXPECT_LE(d.wrong_steps, std::max(1, d.step_observations / 100));
+}
+
+TEST(VisualFrontend, DegeneratedSceneRepetitiveTexture) {
   test::Scene repetitive = test::Scene::repetitiveCorridor(5);
+  const test::SequenceStats r = test::runSequence(repetitive, &forwardMotion, 16, FrontendConfig{});
+  print("repetitive", r);
+  EXPECT_GT(r.min_features, 100);
+  EXPECT_LE(r.wrong_steps, std::max(1, r.step_observations / 100));
+}
+
+TEST(VisualFrontend, DegeneratedSceneTunnelEntry) {
   test::Scene tunnel = test::Scene::corridor(7);
-  tunnel.brightness_change_time = 1.6;  // 12th frame: the light drops to 15 %
+  tunnel.brightness_change_time = 1.5;  // 11th frame: the light drops to 15 %
   tunnel.brightness_after = 0.15;
   FrontendConfig with_histogram;
   with_histogram.tracker.check_histogram = true;
-  const test::SequenceStats d = test::runSequence(dark, &forwardMotion, 24, FrontendConfig{});
-  const test::SequenceStats r = test::runSequence(repetitive, &forwardMotion, 24, FrontendConfig{});
-  const test::SequenceStats t = test::runSequence(tunnel, &forwardMotion, 24, FrontendConfig{}, {}, 20.0,
+  const test::SequenceStats t = test::runSequence(tunnel, &forwardMotion, 16, FrontendConfig{}, {}, 20.0,
                                                   Eigen::Matrix3d::Identity(), true);
-  const test::SequenceStats th = test::runSequence(tunnel, &forwardMotion, 24, with_histogram, {}, 20.0,
+  const test::SequenceStats th = test::runSequence(tunnel, &forwardMotion, 16, with_histogram, {}, 20.0,
                                                    Eigen::Matrix3d::Identity(), true);
-  print("dark", d);
-  print("repetitive", r);
   print("tunnel", t);
   print("tunnel+histogram", th);
-  std::printf("[tunnel] features per frame (histogram check off / on):");
-  for (size_t k = 8; k < 18; ++k)
+  std::printf("[tunnel] features per frame (histogram check off / on, s = skipped):");
+  for (size_t k = 7; k < 16; ++k)
     std::printf(" %zu/%zu%s", t.results[k].observations.size(), th.results[k].observations.size(),
                 th.results[k].skipped ? "s" : "");
   std::printf("\n");
-  // Darkness and repetition: fewer features, but what is tracked is right.
-  EXPECT_LE(d.wrong_steps, std::max(1, d.step_observations / 100));
-  EXPECT_LE(r.wrong_steps, std::max(1, r.step_observations / 100));
-  // The tunnel frame does not crash the front-end; tracking continues or restarts.
+  // The histogram check skips the first two frames of the new brightness, then accepts it.
+  EXPECT_TRUE(th.results[10].skipped);
+  EXPECT_TRUE(th.results[11].skipped);
+  EXPECT_FALSE(th.results[12].skipped);
+  // Neither variant crashes; tracking continues or restarts and recovers.
   EXPECT_GT(t.results.back().observations.size(), 50u);
   EXPECT_GT(th.results.back().observations.size(), 50u);
+  EXPECT_LE(t.wrong_steps, std::max(1, t.step_observations / 100));
 }
 
 }  // namespace

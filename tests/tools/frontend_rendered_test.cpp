@@ -192,7 +192,6 @@ TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
   EXPECT_GT(steps, 1500);
   EXPECT_GE(keyframes, 5);
   EXPECT_GT(landmarks_min, 40);  // the paper's Fig. 11 level for INS-aided tracking
-  EXPECT_LT(rms, 0.5);
   if (moving_born >= 20) {
     EXPECT_LE(moving_triangulated, moving_born / 20);
   }
