@@ -22,11 +22,19 @@ gvins_add_unit_tests(simulator gvins_simulator)
 # Cross-module tests (simulator feeding the estimator, CLI tools) live here.
 gvins_add_unit_tests(tools gvins_tools)
 
-# Benchmarks (Google Benchmark): simulator speed (tests/bench/bench_simulator.cpp).
+# Benchmarks (Google Benchmark), one program per subject: tests/bench/bench_<subject>.cpp -> gvins_bench_<subject>.
+# Speed is measured here, never by timed assertions in tests.
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(gvins_benchmarks bench/bench_simulator.cpp)
-  target_link_libraries(gvins_benchmarks PRIVATE gvins_simulator benchmark::benchmark)
-  target_compile_definitions(gvins_benchmarks PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gvins_target_defaults(gvins_benchmarks)
-endif()
+function(gvins_add_benchmark subject)
+  if(NOT benchmark_FOUND)
+    return()
+  endif()
+  add_executable(gvins_bench_${subject} bench/bench_${subject}.cpp)
+  target_link_libraries(gvins_bench_${subject} PRIVATE ${ARGN} benchmark::benchmark)
+  target_compile_definitions(gvins_bench_${subject} PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gvins_target_defaults(gvins_bench_${subject})
+endfunction()
+
+gvins_add_benchmark(simulator gvins_simulator)   # 30 min of IMU + GNSS + odometer
+gvins_add_benchmark(render gvins_simulator)      # fps per shipped scene (needs scenes/)
+gvins_add_benchmark(frontend gvins_estimator)    # ms per frame at 1280x1024, by stage
