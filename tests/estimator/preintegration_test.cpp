@@ -1,0 +1,108 @@
+// Preintegration against exact Earth-aware truth (tests/estimator/exact_imu.h): residual ~0 with the true
+// Earth rate, clearly non-zero with Earth rotation off or evaluated at latitude 0 (the public IC-GVINS defect).
+#include "gvins/estimator/preintegration.h"
+
+#include <gtest/gtest.h>
+
+#include "exact_imu.h"
+#include "gvins/common/earth.h"
+#include "gvins/common/rotation.h"
+
+namespace gvins {
+namespace {
+
+ImuNoise adis() { return ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0); }
+
+struct ResidualNorms {
+  double p, v, th, s;
+};
+
+ResidualNorms runInterval(const test::ExactRun& run, const PreintegrationParams& params, int first, int count) {
+  Preintegration pre(params, run.states[first], ImuBias{}, 0.0, first > 0 ? &run.samples[first - 1] : nullptr);
+  for (int k = first; k < first + count; ++k) pre.integrate(run.samples[k], run.odo_speeds[k]);
+  const Preintegration::Residual r =
+      pre.residual(run.states[first], ImuBias{}, run.states[first + count], ImuBias{}, 0.0);
+  return {r.segment<3>(0).norm(), r.segment<3>(3).norm(), r.segment<3>(6).norm(), r.segment<3>(15).norm()};
+}
+
+class PreintegrationVsTruth : public ::testing::TestWithParam<double> {};
+
+TEST_P(PreintegrationVsTruth, ResidualNearZeroWithTrueEarthRateAndLargeWithout) {
+  const double lat = GetParam() * kDegToRad;
+  const LocalFrame frame(Geodetic{lat, 114.0 * kDegToRad, 20.0});
+  test::MotionParams m;
+  m.omega_ie_w = frame.earthRateW();
+  m.gravity_w = frame.gravityW(Eigen::Vector3d::Zero());
+  const test::ExactRun run = test::generateExactRun(m, 10.5);
+
+  PreintegrationParams params;
+  params.noise = adis();
+  params.gravity_w = m.gravity_w;
+  params.earth_rate_w = frame.earthRateW();
+  params.use_odometer = true;
+  params.odometer.lever_b = m.lever_b;
+  for (int seconds : {1, 5, 10}) {
+    const ResidualNorms ok = runInterval(run, params, 40, seconds * 200);
+    // Limits: discretization of the 200 Hz increments plus the neglected O(ω²) terms (< 1e-6 m at 10 s).
+    EXPECT_LT(ok.p, 2e-5 * seconds) << seconds << " s";
+    EXPECT_LT(ok.v, 5e-6 * seconds) << seconds << " s";
+    EXPECT_LT(ok.th, 1e-8 * seconds) << seconds << " s";
+    EXPECT_LT(ok.s, 2e-5 * seconds) << seconds << " s";
+
+    PreintegrationParams off = params;
+    off.earth_rate_w.setZero();
+    const ResidualNorms bad = runInterval(run, off, 40, seconds * 200);
+    // Earth rotation ignored: attitude error ≈ |ω| Δt (7.3e-5 rad/s), Coriolis 2|ω×v| Δt on velocity.
+    EXPECT_GT(bad.th, 0.5 * wgs84::kOmegaIe * seconds) << seconds << " s";
+    EXPECT_GT(bad.v, 100.0 * ok.v + 1e-4 * seconds) << seconds << " s";
+
+    // The public implementation's defect: Earth rate evaluated at latitude 0 instead of the origin.
+    PreintegrationParams equator = params;
+    equator.earth_rate_w = LocalFrame(Geodetic{0.0, 114.0 * kDegToRad, 0.0}).earthRateW();
+    const ResidualNorms eq = runInterval(run, equator, 40, seconds * 200);
+    const double d_omega = (equator.earth_rate_w - params.earth_rate_w).norm();
+    EXPECT_GT(eq.th, 0.5 * d_omega * seconds) << seconds << " s";
+    EXPECT_GT(eq.th, 1000.0 * ok.th) << seconds << " s";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Latitudes, PreintegrationVsTruth, ::testing::Values(30.0, 60.0));
+
+TEST(Preintegration, PredictMatchesTruthAndReintegrationMatchesFreshIntegration) {
+  const LocalFrame frame(Geodetic{45.0 * kDegToRad, 0.0, 0.0});
+  test::MotionParams m;
+  m.omega_ie_w = frame.earthRateW();
+  const test::ExactRun run = test::generateExactRun(m, 2.1);
+  PreintegrationParams params;
+  params.noise = adis();
+  params.gravity_w = m.gravity_w;
+  params.earth_rate_w = m.omega_ie_w;
+  ImuBias b0;
+  b0.gyro = Eigen::Vector3d(1e-3, -2e-3, 5e-4);
+  b0.accel = Eigen::Vector3d(0.05, -0.02, 0.03);
+  // Biased samples: the truth increments plus the constant bias.
+  std::vector<ImuSample> biased = run.samples;
+  for (ImuSample& s : biased) {
+    s.dtheta += b0.gyro * s.dt;
+    s.dvel += b0.accel * s.dt;
+  }
+  Preintegration pre(params, run.states[0], ImuBias{});
+  for (int k = 0; k < 400; ++k) pre.integrate(biased[k]);
+  // First-order bias correction: prediction with the true bias lands near truth (second-order remainder).
+  const NavState pred = pre.predict(run.states[0], b0);
+  EXPECT_LT((pred.p_w_b - run.states[400].p_w_b).norm(), 2e-3);
+  EXPECT_LT(rotationAngleBetween(pred.q_w_b, run.states[400].q_w_b), 1e-5);
+  // After re-integration at the true bias the prediction is exact.
+  pre.reintegrate(b0, 0.0, run.states[0].q_w_b);
+  const NavState pred2 = pre.predict(run.states[0], b0);
+  EXPECT_LT((pred2.p_w_b - run.states[400].p_w_b).norm(), 5e-5);
+  EXPECT_LT((pred2.v_w_b - run.states[400].v_w_b).norm(), 1e-5);
+  EXPECT_LT(rotationAngleBetween(pred2.q_w_b, run.states[400].q_w_b), 1e-8);
+  Preintegration fresh(params, run.states[0], b0);
+  for (int k = 0; k < 400; ++k) fresh.integrate(biased[k]);
+  EXPECT_LT((fresh.deltaP() - pre.deltaP()).norm(), 1e-12);
+  EXPECT_LT((fresh.covariance() - pre.covariance()).norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace gvins
