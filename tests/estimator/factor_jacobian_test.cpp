@@ -1,0 +1,147 @@
+// Analytic Jacobians of the factors vs central differences through the manifold Plus, at non-trivial states
+// (rotation far from identity, biases and lever arms non-zero, states off the measurement). Step 1e-6 in the
+// tangent, tolerance 1e-6 relative to the Jacobian's largest entry (plus 1e-7 absolute).
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ceres/cost_function.h>
+
+#include "exact_imu.h"
+#include "gvins/common/earth.h"
+#include "gvins/estimator/factors.h"
+#include "gvins/estimator/pose_manifold.h"
+
+namespace gvins {
+namespace {
+
+// Checks every parameter block of `f` at `blocks`; pose blocks are those with size 7.
+void checkJacobians(const ceres::CostFunction& f, std::vector<std::vector<double>> blocks) {
+  const int nr = f.num_residuals();
+  const std::vector<int32_t>& sizes = f.parameter_block_sizes();
+  PoseManifold manifold;
+  std::vector<const double*> ptrs;
+  for (auto& b : blocks) ptrs.push_back(b.data());
+  std::vector<std::vector<double>> jac(blocks.size());
+  std::vector<double*> jptrs;
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    jac[i].resize(nr * sizes[i]);
+    jptrs.push_back(jac[i].data());
+  }
+  std::vector<double> r0(nr);
+  ASSERT_TRUE(f.Evaluate(ptrs.data(), r0.data(), jptrs.data()));
+  constexpr double kStep = 1e-6;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const bool pose = sizes[b] == 7;
+    const int tangent = pose ? 6 : sizes[b];
+    Eigen::MatrixXd analytic(nr, tangent);
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> ja(
+        jac[b].data(), nr, sizes[b]);
+    if (pose) {
+      Eigen::Matrix<double, 7, 6, Eigen::RowMajor> plus;
+      manifold.PlusJacobian(blocks[b].data(), plus.data());
+      analytic = ja * plus;
+    } else {
+      analytic = ja;
+    }
+    Eigen::MatrixXd numeric(nr, tangent);
+    for (int i = 0; i < tangent; ++i) {
+      std::vector<double> rp(nr), rm(nr);
+      for (int sign : {1, -1}) {
+        std::vector<std::vector<double>> moved = blocks;
+        if (pose) {
+          Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
+          d[i] = sign * kStep;
+          manifold.Plus(blocks[b].data(), d.data(), moved[b].data());
+        } else {
+          moved[b][i] += sign * kStep;
+        }
+        std::vector<const double*> mp;
+        for (auto& m : moved) mp.push_back(m.data());
+        ASSERT_TRUE(f.Evaluate(mp.data(), sign > 0 ? rp.data() : rm.data(), nullptr));
+      }
+      for (int r = 0; r < nr; ++r) numeric(r, i) = (rp[r] - rm[r]) / (2 * kStep);
+    }
+    const double scale = std::max(1.0, analytic.cwiseAbs().maxCoeff());
+    EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-6 * scale + 1e-7)
+        << "block " << b << "\nanalytic\n" << analytic << "\nnumeric\n" << numeric;
+  }
+}
+
+std::vector<double> poseBlock(const NavState& s) {
+  return {s.p_w_b.x(), s.p_w_b.y(), s.p_w_b.z(), s.q_w_b.x(), s.q_w_b.y(), s.q_w_b.z(), s.q_w_b.w()};
+}
+std::vector<double> sbBlock(const NavState& s, const ImuBias& b) {
+  return {s.v_w_b.x(), s.v_w_b.y(), s.v_w_b.z(), b.gyro.x(), b.gyro.y(), b.gyro.z(),
+          b.accel.x(), b.accel.y(), b.accel.z()};
+}
+
+class PreintegrationFactorJacobians : public ::testing::TestWithParam<bool> {};
+
+TEST_P(PreintegrationFactorJacobians, MatchCentralDifferences) {
+  const bool odometer = GetParam();
+  const LocalFrame frame(Geodetic{30.5 * kDegToRad, 114.0 * kDegToRad, 20.0});
+  test::MotionParams m;
+  m.omega_ie_w = frame.earthRateW();
+  const test::ExactRun run = test::generateExactRun(m, 1.05);
+  PreintegrationParams params;
+  params.noise = ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
+  params.gravity_w = m.gravity_w;
+  params.earth_rate_w = m.omega_ie_w;
+  params.use_odometer = odometer;
+  params.odometer.lever_b = m.lever_b;
+  params.odometer.R_b_v = quaternionFromEuler(Eigen::Vector3d(0.0, -0.005, 0.02)).toRotationMatrix();
+  ImuBias b_lin;
+  b_lin.gyro = Eigen::Vector3d(2e-4, -1e-4, 3e-4);
+  b_lin.accel = Eigen::Vector3d(0.02, 0.01, -0.03);
+  auto pre = std::make_shared<Preintegration>(params, run.states[0], b_lin, 0.01);
+  for (int k = 0; k < 200; ++k) pre->integrate(run.samples[k], run.odo_speeds[k]);
+  const PreintegrationFactor factor(pre);
+
+  // States off the truth and biases off the linearization point.
+  Eigen::Matrix<double, 9, 1> di, dj;
+  di << 0.1, -0.2, 0.05, 0.02, -0.01, 0.03, 0.01, -0.02, 0.015;
+  dj << -0.05, 0.1, 0.2, -0.03, 0.02, 0.01, -0.01, 0.02, 0.03;
+  const NavState si = run.states[0].boxplus(di);
+  const NavState sj = run.states[200].boxplus(dj);
+  ImuBias bi = b_lin, bj = b_lin;
+  bi.gyro += Eigen::Vector3d(3e-4, -2e-4, 1e-4);
+  bi.accel += Eigen::Vector3d(0.01, -0.02, 0.005);
+  bj.gyro += Eigen::Vector3d(-1e-4, 2e-4, 1e-4);
+  bj.accel += Eigen::Vector3d(-0.01, 0.03, 0.01);
+  std::vector<std::vector<double>> blocks = {poseBlock(si), sbBlock(si, bi), poseBlock(sj), sbBlock(sj, bj)};
+  if (odometer) blocks.push_back({0.015});
+  checkJacobians(factor, blocks);
+}
+
+INSTANTIATE_TEST_SUITE_P(WithAndWithoutOdometer, PreintegrationFactorJacobians, ::testing::Bool());
+
+TEST(FactorJacobians, GnssAndPriorsMatchCentralDifferences) {
+  const NavState s = [] {
+    NavState n;
+    n.p_w_b = Eigen::Vector3d(100.0, -20.0, 3.0);
+    n.q_w_b = quaternionFromEuler(Eigen::Vector3d(0.1, -0.2, 2.5));
+    return n;
+  }();
+  std::unique_ptr<ceres::CostFunction> gnss(makeGnssFactor(Eigen::Vector3d(100.3, -20.1, 2.0),
+                                                            Eigen::Vector3d(0.01, 0.015, 0.03),
+                                                            Eigen::Vector3d(-0.37, 0.008, 0.353)));
+  checkJacobians(*gnss, {poseBlock(s)});
+  std::unique_ptr<ceres::CostFunction> prior(
+      makePosePriorFactor(Eigen::Vector3d(99.0, -21.0, 3.5), quaternionFromEuler(Eigen::Vector3d(0.12, -0.25, 2.4)),
+                          Eigen::Vector3d(0.1, 0.1, 0.2), Eigen::Vector3d(0.01, 0.01, 0.03)));
+  checkJacobians(*prior, {poseBlock(s)});
+}
+
+TEST(Factors, ReturnFalseOnNonFiniteInput) {
+  std::unique_ptr<ceres::CostFunction> gnss(
+      makeGnssFactor(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.02), Eigen::Vector3d::Zero()));
+  std::vector<double> pose = {std::nan(""), 0, 0, 0, 0, 0, 1};
+  const double* p[] = {pose.data()};
+  double r[3];
+  EXPECT_FALSE(gnss->Evaluate(p, r, nullptr));
+}
+
+}  // namespace
+}  // namespace gvins
