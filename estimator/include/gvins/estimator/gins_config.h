@@ -1,0 +1,69 @@
+#pragma once
+/// Configuration of the GNSS/INS estimator (`gvins run --mode gins`): one plain struct with in-class defaults
+/// (IC-GVINS / OB_GINS values where they exist, see doc/gins_estimator.md), loaded from YAML in datasheet units,
+/// validated. Unknown keys and wrong types are errors naming the file and key path.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "gvins/estimator/imu_noise.h"
+#include "gvins/estimator/preintegration.h"
+
+namespace gvins {
+
+/// Estimator configuration (SI inside; the YAML keys carry their units).
+struct GinsConfig {
+  // IMU
+  ImuNoise imu_noise = ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);  ///< assumed noise (IC-GVINS default)
+  bool imu_noise_from_config = false;  ///< true when the YAML gave imu_noise (else sensors.yaml's is used)
+  double imu_rate_hz = 200.0;          ///< nominal IMU rate (Hz), for gap detection
+  bool earth_rotation = true;          ///< Earth rotation in INS and preintegration
+
+  // Window and solver
+  int window_size = 30;                ///< time nodes (1 s each) kept in the window (OB_GINS: 30)
+  int first_pass_iterations = 5;       ///< LM iterations before the chi-square test (OB_GINS: 20/4)
+  int second_pass_iterations = 15;     ///< LM iterations after it
+  bool chi2_enabled = true;            ///< GNSS chi-square test between the two passes
+  double chi2_threshold = 7.815;       ///< 3 DoF, 95 %
+  double huber_delta = 1.0;            ///< Huber loss on GNSS in the first pass (whitened units)
+  double reintegration_sigmas = 6.0;   ///< re-integrate when a bias moved > this many GM σ from its linearization
+
+  // GNSS
+  Eigen::Vector3d gnss_lever_b = Eigen::Vector3d::Zero();  ///< antenna in body FRD (m)
+  double gnss_max_std_m = 20.0;        ///< reject fixes with any σ above this (m); σ = 0 and NaN always rejected
+  double gnss_snap_s = 0.025;          ///< fixes within this of an integer second attach to that node
+  double node_latency_s = 0.2;         ///< a node without GNSS is created this long after its second
+
+  // Odometer
+  bool odometer_enabled = false;       ///< use the odometer term of the preintegration
+  OdometerParams odometer;             ///< lever arm, mounting, noise
+  double odometer_scale_prior_std = 0.01;  ///< prior σ of the scale factor (ratio)
+  double odometer_max_age_s = 0.1;     ///< an odometer speed older than this is not used
+
+  // Initialization
+  double init_min_speed_m_per_s = 0.5; ///< GNSS displacement per second needed for heading
+  double init_min_static_s = 0.0;      ///< static time required before initialization (0: moving start allowed)
+  double zero_velocity_gyro_std = 0.002;   ///< rad/s
+  double zero_velocity_accel_std = 0.1;    ///< m/s^2
+  double init_heading_std_deg = 3.0;       ///< prior σ of the GNSS-derived heading (deg)
+
+  // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node
+  double bias_bound_gyro_deg_per_hr = 7200.0;
+  double bias_bound_accel_mgal = 20000.0;
+
+  // Output
+  int output_decimation = 10;          ///< write every N-th IMU-rate INS state (10: 20 Hz at 200 Hz)
+
+  /// Throws InputError naming `source` and the key for values out of range.
+  void validate(const std::string& source = "config") const;
+};
+
+/// Loads an estimator YAML file over the defaults in `base`. Throws InputError (file, line, key path).
+GinsConfig loadGinsConfig(const std::string& path, const GinsConfig& base = {});
+/// Parses YAML text; `source` names it in errors.
+GinsConfig parseGinsConfig(const std::string& yaml_text, const std::string& source, const GinsConfig& base = {});
+/// YAML text of a configuration in the loader's units (round trip through parseGinsConfig).
+std::string ginsConfigToYaml(const GinsConfig& config);
+
+}  // namespace gvins

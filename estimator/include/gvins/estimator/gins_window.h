@@ -1,0 +1,105 @@
+#pragma once
+/// The sliding window of the GNSS/INS factor graph (paper eq. 3 without the visual term): time nodes at
+/// integer GNSS seconds, preintegration factors between consecutive nodes, GNSS position factors (eq. 7),
+/// a weak bias bound on the newest node, initial priors, and the marginalization prior. Two-step
+/// optimization with a chi-square test on GNSS in between; marginalization of the oldest node when full.
+
+#include <array>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ceres/problem.h>
+
+#include "gvins/common/nav_state.h"
+#include "gvins/estimator/gins_config.h"
+#include "gvins/estimator/marginalization.h"
+#include "gvins/estimator/pose_manifold.h"
+#include "gvins/estimator/preintegration.h"
+
+namespace gvins {
+
+/// A GNSS position attached to a node: antenna position and σ in w (m).
+struct NodeGnss {
+  Eigen::Vector3d p_ant_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d std_w = Eigen::Vector3d::Ones();
+  bool downweighted = false;   ///< σ inflated by the chi-square test
+};
+
+/// One time node: parameter blocks in Ceres layout and its optional GNSS.
+struct WindowNode {
+  TimeNs t = 0;
+  std::array<double, 7> pose{};   ///< p_w_b (m), q_w_b (x, y, z, w)
+  std::array<double, 9> sb{};     ///< v_w_b (m/s), b_g (rad/s), b_a (m/s^2)
+  std::optional<NodeGnss> gnss;
+
+  NavState nav() const;
+  ImuBias bias() const;
+  void set(const NavState& s, const ImuBias& b);
+};
+
+/// Priors on the first node (σ per component, SI: m, rad, m/s, rad/s, m/s^2).
+struct InitialPrior {
+  Eigen::Vector3d pos_std = Eigen::Vector3d::Constant(0.5);
+  Eigen::Vector3d att_std = Eigen::Vector3d::Constant(0.01);
+  Eigen::Vector3d vel_std = Eigen::Vector3d::Constant(0.3);
+  Eigen::Vector3d gyro_bias_std = Eigen::Vector3d::Constant(1e-3);
+  Eigen::Vector3d accel_bias_std = Eigen::Vector3d::Constant(0.2);
+};
+
+/// What one optimization did (one line of statistics.txt).
+struct OptimizationStats {
+  TimeNs t = 0;                 ///< newest node time
+  int nodes = 0;
+  int gnss_factors = 0;
+  int gnss_downweighted = 0;    ///< fixes whose σ the chi-square test inflated in this optimization
+  int iterations_first = 0;
+  int iterations_second = 0;
+  double ms_first = 0.0;
+  double ms_second = 0.0;
+  double ms_marginalization = 0.0;
+  double final_cost = 0.0;
+  int reintegrations = 0;
+  bool converged = true;
+};
+
+/// The window. Nodes are heap-allocated so that parameter-block pointers stay valid while nodes are added
+/// and removed.
+class GinsWindow {
+ public:
+  GinsWindow(const GinsConfig& config, double odo_scale = 0.0);
+
+  /// Starts the window with its first node and the priors on it.
+  void start(TimeNs t, const NavState& state, const ImuBias& bias, const InitialPrior& prior,
+             std::optional<NodeGnss> gnss);
+  /// Appends a node reached by `pre` from the newest node; its initial value is pre's prediction.
+  void addNode(std::shared_ptr<Preintegration> pre, std::optional<NodeGnss> gnss);
+  /// Two-step optimization, re-integration of preintegrations whose bias moved, then marginalization of the
+  /// oldest node while the window holds more than window_size nodes.
+  OptimizationStats optimize();
+
+  size_t size() const { return nodes_.size(); }
+  bool empty() const { return nodes_.empty(); }
+  const WindowNode& newest() const { return *nodes_.back(); }
+  const WindowNode& node(size_t i) const { return *nodes_[i]; }
+  double odoScale() const { return (*odo_scale_)[0]; }
+
+ private:
+  void buildProblem(ceres::Problem* problem, bool first_pass,
+                    std::vector<std::pair<WindowNode*, ceres::ResidualBlockId>>* gnss_blocks);
+  void marginalizeOldest();
+
+  GinsConfig config_;
+  PoseManifold manifold_;
+  std::deque<std::unique_ptr<WindowNode>> nodes_;
+  std::deque<std::shared_ptr<Preintegration>> pre_;   ///< pre_[i]: node i → node i + 1
+  std::unique_ptr<std::array<double, 1>> odo_scale_;  ///< stable address
+  std::optional<InitialPrior> initial_prior_;         ///< on nodes_[0] until the first marginalization
+  NavState prior_state_;
+  ImuBias prior_bias_;
+  MarginalizationPrior marg_;
+};
+
+}  // namespace gvins

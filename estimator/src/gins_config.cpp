@@ -1,0 +1,264 @@
+#include "gvins/estimator/gins_config.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "gvins/common/error.h"
+#include "gvins/common/rotation.h"
+
+namespace gvins {
+
+namespace {
+
+/// A YAML map where every key is optional but every present key must be known (strict loading).
+class StrictMap {
+ public:
+  StrictMap(const YAML::Node& node, std::string path, const std::string& source)
+      : node_(node), path_(std::move(path)), source_(source) {
+    if (node_ && !node_.IsMap()) fail(node_, "", "must be a map");
+  }
+  ~StrictMap() = default;
+
+  bool has(const char* key) {
+    seen_.insert(key);
+    return node_ && node_[key];
+  }
+  void number(const char* key, double* v) {
+    if (!has(key)) return;
+    const YAML::Node n = node_[key];
+    double x = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, x) || !std::isfinite(x)) fail(n, key, "must be a finite number");
+    *v = x;
+  }
+  void integer(const char* key, int* v) {
+    if (!has(key)) return;
+    const YAML::Node n = node_[key];
+    int x = 0;
+    if (!n.IsScalar() || !YAML::convert<int>::decode(n, x)) fail(n, key, "must be an integer");
+    *v = x;
+  }
+  void boolean(const char* key, bool* v) {
+    if (!has(key)) return;
+    const YAML::Node n = node_[key];
+    bool x = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, x)) fail(n, key, "must be true or false");
+    *v = x;
+  }
+  void vector3(const char* key, Eigen::Vector3d* v) {
+    if (!has(key)) return;
+    const YAML::Node n = node_[key];
+    if (!n.IsSequence() || n.size() != 3) fail(n, key, "must be a list of 3 numbers");
+    for (int i = 0; i < 3; ++i) {
+      double x = 0.0;
+      if (!YAML::convert<double>::decode(n[i], x) || !std::isfinite(x)) fail(n, key, "must be a list of 3 numbers");
+      (*v)[i] = x;
+    }
+  }
+  StrictMap sub(const char* key) {
+    seen_.insert(key);
+    return StrictMap(node_ ? node_[key] : YAML::Node(), path_ + key + ".", source_);
+  }
+  /// Rejects keys nobody asked for.
+  void finish() const {
+    if (!node_) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!seen_.count(k)) fail(kv.first, k, "unknown key");
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& message) const {
+    const int line = n.Mark().is_null() ? 0 : n.Mark().line + 1;
+    throw InputError(source_, line, path_ + key, message);
+  }
+  YAML::Node node_;
+  std::string path_;
+  std::string source_;
+  std::set<std::string> seen_;
+};
+
+GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, const GinsConfig& base) {
+  GinsConfig c = base;
+  StrictMap root(root_node, "", source);
+  {
+    StrictMap m = root.sub("imu_noise");
+    const ImuNoise& n0 = c.imu_noise;
+    double arw = n0.gyro_arw / kDegToRad * 60.0, vrw = n0.accel_vrw * 60.0;
+    double bg = n0.gyro_bias_std / kDegToRad * 3600.0, ba = n0.accel_bias_std / 1e-5, tc = n0.corr_time / 3600.0;
+    const bool any = root.has("imu_noise");
+    m.number("arw_deg_per_sqrt_hr", &arw);
+    m.number("vrw_m_per_s_per_sqrt_hr", &vrw);
+    m.number("gyro_bias_std_deg_per_hr", &bg);
+    m.number("accel_bias_std_mgal", &ba);
+    m.number("corr_time_hr", &tc);
+    m.finish();
+    if (any) {
+      c.imu_noise = ImuNoise::fromDatasheet(arw, vrw, bg, ba, tc);
+      c.imu_noise_from_config = true;
+    }
+  }
+  root.number("imu_rate_hz", &c.imu_rate_hz);
+  root.boolean("earth_rotation", &c.earth_rotation);
+  {
+    StrictMap m = root.sub("window");
+    m.integer("size", &c.window_size);
+    m.integer("first_pass_iterations", &c.first_pass_iterations);
+    m.integer("second_pass_iterations", &c.second_pass_iterations);
+    m.number("reintegration_sigmas", &c.reintegration_sigmas);
+    m.finish();
+  }
+  {
+    StrictMap m = root.sub("chi2");
+    m.boolean("enabled", &c.chi2_enabled);
+    m.number("threshold", &c.chi2_threshold);
+    m.number("huber_delta", &c.huber_delta);
+    m.finish();
+  }
+  {
+    StrictMap m = root.sub("gnss");
+    m.vector3("lever_arm_m", &c.gnss_lever_b);
+    m.number("max_std_m", &c.gnss_max_std_m);
+    m.number("snap_s", &c.gnss_snap_s);
+    m.number("node_latency_s", &c.node_latency_s);
+    m.finish();
+  }
+  {
+    StrictMap m = root.sub("odometer");
+    m.boolean("enabled", &c.odometer_enabled);
+    m.vector3("lever_arm_m", &c.odometer.lever_b);
+    Eigen::Vector3d rpy = eulerFromRotation(c.odometer.R_b_v.transpose()) * kRadToDeg;
+    if (m.has("mounting_rpy_deg")) {
+      m.vector3("mounting_rpy_deg", &rpy);
+      c.odometer.R_b_v = rotationFromEuler(rpy * kDegToRad).transpose();
+    }
+    m.vector3("velocity_noise_m_per_s_sqrt_hz", &c.odometer.velocity_noise);
+    m.number("scale_prior_std", &c.odometer_scale_prior_std);
+    m.number("max_age_s", &c.odometer_max_age_s);
+    m.finish();
+  }
+  {
+    StrictMap m = root.sub("init");
+    m.number("min_speed_m_per_s", &c.init_min_speed_m_per_s);
+    m.number("min_static_s", &c.init_min_static_s);
+    m.number("zero_velocity_gyro_std_rad_per_s", &c.zero_velocity_gyro_std);
+    m.number("zero_velocity_accel_std_m_per_s2", &c.zero_velocity_accel_std);
+    m.number("heading_std_deg", &c.init_heading_std_deg);
+    m.finish();
+  }
+  {
+    StrictMap m = root.sub("bias_bound");
+    m.number("gyro_deg_per_hr", &c.bias_bound_gyro_deg_per_hr);
+    m.number("accel_mgal", &c.bias_bound_accel_mgal);
+    m.finish();
+  }
+  {
+    StrictMap m = root.sub("output");
+    m.integer("decimation", &c.output_decimation);
+    m.finish();
+  }
+  root.finish();
+  c.validate(source);
+  return c;
+}
+
+}  // namespace
+
+void GinsConfig::validate(const std::string& source) const {
+  auto positive = [&](double v, const char* key) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw InputError(source, 0, key, "must be > 0");
+  };
+  positive(imu_noise.gyro_arw, "imu_noise.arw_deg_per_sqrt_hr");
+  positive(imu_noise.accel_vrw, "imu_noise.vrw_m_per_s_per_sqrt_hr");
+  positive(imu_noise.gyro_bias_std, "imu_noise.gyro_bias_std_deg_per_hr");
+  positive(imu_noise.accel_bias_std, "imu_noise.accel_bias_std_mgal");
+  positive(imu_noise.corr_time, "imu_noise.corr_time_hr");
+  positive(imu_rate_hz, "imu_rate_hz");
+  if (window_size < 2) throw InputError(source, 0, "window.size", "must be >= 2");
+  if (first_pass_iterations < 1) throw InputError(source, 0, "window.first_pass_iterations", "must be >= 1");
+  if (second_pass_iterations < 0) throw InputError(source, 0, "window.second_pass_iterations", "must be >= 0");
+  positive(reintegration_sigmas, "window.reintegration_sigmas");
+  positive(chi2_threshold, "chi2.threshold");
+  positive(huber_delta, "chi2.huber_delta");
+  positive(gnss_max_std_m, "gnss.max_std_m");
+  if (!(gnss_snap_s >= 0.0 && gnss_snap_s < 0.5)) throw InputError(source, 0, "gnss.snap_s", "must be in [0, 0.5)");
+  if (!(node_latency_s >= 0.0 && node_latency_s < 1.0))
+    throw InputError(source, 0, "gnss.node_latency_s", "must be in [0, 1)");
+  for (int i = 0; i < 3; ++i) positive(odometer.velocity_noise[i], "odometer.velocity_noise_m_per_s_sqrt_hz");
+  positive(odometer_scale_prior_std, "odometer.scale_prior_std");
+  positive(odometer_max_age_s, "odometer.max_age_s");
+  positive(init_min_speed_m_per_s, "init.min_speed_m_per_s");
+  if (!(init_min_static_s >= 0.0)) throw InputError(source, 0, "init.min_static_s", "must be >= 0");
+  positive(zero_velocity_gyro_std, "init.zero_velocity_gyro_std_rad_per_s");
+  positive(zero_velocity_accel_std, "init.zero_velocity_accel_std_m_per_s2");
+  positive(init_heading_std_deg, "init.heading_std_deg");
+  positive(bias_bound_gyro_deg_per_hr, "bias_bound.gyro_deg_per_hr");
+  positive(bias_bound_accel_mgal, "bias_bound.accel_mgal");
+  if (output_decimation < 1) throw InputError(source, 0, "output.decimation", "must be >= 1");
+}
+
+GinsConfig parseGinsConfig(const std::string& yaml_text, const std::string& source, const GinsConfig& base) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  return parseRoot(root, source, base);
+}
+
+GinsConfig loadGinsConfig(const std::string& path, const GinsConfig& base) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open the configuration file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseGinsConfig(ss.str(), path, base);
+}
+
+std::string ginsConfigToYaml(const GinsConfig& c) {
+  std::ostringstream o;
+  o.precision(17);
+  auto v3 = [&](const Eigen::Vector3d& v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+    return s.str();
+  };
+  const ImuNoise& n = c.imu_noise;
+  o << "# gvins estimator configuration (GNSS/INS), as used\n";
+  o << "imu_noise:\n";
+  o << "  arw_deg_per_sqrt_hr: " << n.gyro_arw / kDegToRad * 60.0 << "\n";
+  o << "  vrw_m_per_s_per_sqrt_hr: " << n.accel_vrw * 60.0 << "\n";
+  o << "  gyro_bias_std_deg_per_hr: " << n.gyro_bias_std / kDegToRad * 3600.0 << "\n";
+  o << "  accel_bias_std_mgal: " << n.accel_bias_std / 1e-5 << "\n";
+  o << "  corr_time_hr: " << n.corr_time / 3600.0 << "\n";
+  o << "imu_rate_hz: " << c.imu_rate_hz << "\n";
+  o << "earth_rotation: " << (c.earth_rotation ? "true" : "false") << "\n";
+  o << "window:\n  size: " << c.window_size << "\n  first_pass_iterations: " << c.first_pass_iterations
+    << "\n  second_pass_iterations: " << c.second_pass_iterations
+    << "\n  reintegration_sigmas: " << c.reintegration_sigmas << "\n";
+  o << "chi2:\n  enabled: " << (c.chi2_enabled ? "true" : "false") << "\n  threshold: " << c.chi2_threshold
+    << "\n  huber_delta: " << c.huber_delta << "\n";
+  o << "gnss:\n  lever_arm_m: " << v3(c.gnss_lever_b) << "\n  max_std_m: " << c.gnss_max_std_m
+    << "\n  snap_s: " << c.gnss_snap_s << "\n  node_latency_s: " << c.node_latency_s << "\n";
+  o << "odometer:\n  enabled: " << (c.odometer_enabled ? "true" : "false")
+    << "\n  lever_arm_m: " << v3(c.odometer.lever_b)
+    << "\n  mounting_rpy_deg: " << v3(eulerFromRotation(c.odometer.R_b_v.transpose()) * kRadToDeg)
+    << "\n  velocity_noise_m_per_s_sqrt_hz: " << v3(c.odometer.velocity_noise)
+    << "\n  scale_prior_std: " << c.odometer_scale_prior_std << "\n  max_age_s: " << c.odometer_max_age_s << "\n";
+  o << "init:\n  min_speed_m_per_s: " << c.init_min_speed_m_per_s << "\n  min_static_s: " << c.init_min_static_s
+    << "\n  zero_velocity_gyro_std_rad_per_s: " << c.zero_velocity_gyro_std
+    << "\n  zero_velocity_accel_std_m_per_s2: " << c.zero_velocity_accel_std
+    << "\n  heading_std_deg: " << c.init_heading_std_deg << "\n";
+  o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_deg_per_hr
+    << "\n  accel_mgal: " << c.bias_bound_accel_mgal << "\n";
+  o << "output:\n  decimation: " << c.output_decimation << "\n";
+  return o.str();
+}
+
+}  // namespace gvins

@@ -1,0 +1,255 @@
+#include "gvins/estimator/gins_window.h"
+
+#include <chrono>
+
+#include <ceres/loss_function.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include "gvins/common/error.h"
+#include "gvins/common/rotation.h"
+#include "gvins/estimator/factors.h"
+
+namespace gvins {
+
+NavState WindowNode::nav() const {
+  NavState s;
+  s.t = t;
+  s.p_w_b = Eigen::Vector3d(pose[0], pose[1], pose[2]);
+  s.q_w_b = Eigen::Quaterniond(pose[6], pose[3], pose[4], pose[5]).normalized();
+  s.v_w_b = Eigen::Vector3d(sb[0], sb[1], sb[2]);
+  return s;
+}
+
+ImuBias WindowNode::bias() const {
+  ImuBias b;
+  b.gyro = Eigen::Vector3d(sb[3], sb[4], sb[5]);
+  b.accel = Eigen::Vector3d(sb[6], sb[7], sb[8]);
+  return b;
+}
+
+void WindowNode::set(const NavState& s, const ImuBias& b) {
+  t = s.t;
+  for (int i = 0; i < 3; ++i) {
+    pose[i] = s.p_w_b[i];
+    sb[i] = s.v_w_b[i];
+    sb[3 + i] = b.gyro[i];
+    sb[6 + i] = b.accel[i];
+  }
+  const Eigen::Quaterniond q = s.q_w_b.normalized();
+  pose[3] = q.x();
+  pose[4] = q.y();
+  pose[5] = q.z();
+  pose[6] = q.w();
+}
+
+GinsWindow::GinsWindow(const GinsConfig& config, double odo_scale)
+    : config_(config), odo_scale_(std::make_unique<std::array<double, 1>>()) {
+  (*odo_scale_)[0] = odo_scale;
+}
+
+void GinsWindow::start(TimeNs t, const NavState& state, const ImuBias& bias, const InitialPrior& prior,
+                       std::optional<NodeGnss> gnss) {
+  nodes_.clear();
+  pre_.clear();
+  marg_ = MarginalizationPrior();
+  auto n = std::make_unique<WindowNode>();
+  NavState s = state;
+  s.t = t;
+  n->set(s, bias);
+  n->gnss = gnss;
+  nodes_.push_back(std::move(n));
+  initial_prior_ = prior;
+  prior_state_ = s;
+  prior_bias_ = bias;
+}
+
+void GinsWindow::addNode(std::shared_ptr<Preintegration> pre, std::optional<NodeGnss> gnss) {
+  GVINS_ASSERT(!nodes_.empty(), "addNode before start");
+  GVINS_ASSERT(pre->startTime() == nodes_.back()->t, "preintegration does not start at the newest node");
+  auto n = std::make_unique<WindowNode>();
+  n->set(pre->predict(nodes_.back()->nav(), nodes_.back()->bias(), odoScale()), nodes_.back()->bias());
+  n->t = pre->endTime();
+  n->gnss = gnss;
+  nodes_.push_back(std::move(n));
+  pre_.push_back(std::move(pre));
+}
+
+void GinsWindow::buildProblem(ceres::Problem* problem, bool first_pass,
+                              std::vector<std::pair<WindowNode*, ceres::ResidualBlockId>>* gnss_blocks) {
+  const bool any_odo = [&] {
+    for (const auto& p : pre_)
+      if (p->params().use_odometer) return true;
+    return false;
+  }();
+  for (auto& n : nodes_) {
+    problem->AddParameterBlock(n->pose.data(), 7, &manifold_);
+    problem->AddParameterBlock(n->sb.data(), 9);
+  }
+  problem->AddParameterBlock(odo_scale_->data(), 1);
+  bool scale_used = false;
+  // Marginalization prior.
+  if (!marg_.empty()) {
+    problem->AddResidualBlock(marg_.makeCostFunction(), nullptr, marg_.keptBlocks());
+    for (double* b : marg_.keptBlocks())
+      if (b == odo_scale_->data()) scale_used = true;
+  }
+  // Initial priors.
+  if (initial_prior_) {
+    WindowNode& n0 = *nodes_.front();
+    problem->AddResidualBlock(makePosePriorFactor(prior_state_.p_w_b, prior_state_.q_w_b, initial_prior_->pos_std,
+                                                  initial_prior_->att_std),
+                              nullptr, n0.pose.data());
+    Eigen::Matrix<double, 9, 1> x0, sd;
+    x0 << prior_state_.v_w_b, prior_bias_.gyro, prior_bias_.accel;
+    sd << initial_prior_->vel_std, initial_prior_->gyro_bias_std, initial_prior_->accel_bias_std;
+    problem->AddResidualBlock(makeSpeedBiasPriorFactor(x0, sd), nullptr, n0.sb.data());
+    if (any_odo) {
+      problem->AddResidualBlock(makeScalarPriorFactor(0.0, config_.odometer_scale_prior_std), nullptr,
+                                odo_scale_->data());
+      scale_used = true;
+    }
+  }
+  // Preintegration factors.
+  for (size_t i = 0; i < pre_.size(); ++i) {
+    std::vector<double*> blocks = {nodes_[i]->pose.data(), nodes_[i]->sb.data(), nodes_[i + 1]->pose.data(),
+                                   nodes_[i + 1]->sb.data()};
+    if (pre_[i]->params().use_odometer) {
+      blocks.push_back(odo_scale_->data());
+      scale_used = true;
+    }
+    problem->AddResidualBlock(new PreintegrationFactor(pre_[i]), nullptr, blocks);
+  }
+  if (!scale_used) problem->SetParameterBlockConstant(odo_scale_->data());
+  // GNSS factors.
+  for (auto& n : nodes_) {
+    if (!n->gnss) continue;
+    ceres::LossFunction* loss = first_pass ? new ceres::HuberLoss(config_.huber_delta) : nullptr;
+    ceres::ResidualBlockId id = problem->AddResidualBlock(
+        makeGnssFactor(n->gnss->p_ant_w, n->gnss->std_w, config_.gnss_lever_b), loss, n->pose.data());
+    if (gnss_blocks != nullptr) gnss_blocks->emplace_back(n.get(), id);
+  }
+  // Weak absolute bias bound on the newest node.
+  problem->AddResidualBlock(makeBiasErrorFactor(config_.bias_bound_gyro_deg_per_hr * kDegToRad / 3600.0,
+                                                config_.bias_bound_accel_mgal * 1e-5),
+                            nullptr, nodes_.back()->sb.data());
+}
+
+namespace {
+ceres::Solver::Options solverOptions(int iterations) {
+  ceres::Solver::Options o;
+  o.minimizer_type = ceres::TRUST_REGION;
+  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  o.linear_solver_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
+                             ? ceres::SPARSE_NORMAL_CHOLESKY
+                             : ceres::DENSE_NORMAL_CHOLESKY;
+  o.max_num_iterations = iterations;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  o.minimizer_progress_to_stdout = false;
+  return o;
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+OptimizationStats GinsWindow::optimize() {
+  OptimizationStats st;
+  st.t = nodes_.back()->t;
+  st.nodes = static_cast<int>(nodes_.size());
+  ceres::Problem::Options po;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    ceres::Problem problem(po);
+    std::vector<std::pair<WindowNode*, ceres::ResidualBlockId>> gnss_blocks;
+    buildProblem(&problem, true, &gnss_blocks);
+    ceres::Solver::Summary summary;
+    ceres::Solve(solverOptions(config_.first_pass_iterations), &problem, &summary);
+    st.iterations_first = static_cast<int>(summary.iterations.size()) - 1;
+    st.gnss_factors = static_cast<int>(gnss_blocks.size());
+    // Chi-square test on the (un-robustified) whitened GNSS residuals: down-weight inconsistent fixes.
+    if (config_.chi2_enabled) {
+      for (auto& [node, id] : gnss_blocks) {
+        double cost = 0.0;
+        Eigen::Vector3d r;
+        if (!problem.EvaluateResidualBlockAssumingParametersUnchanged(id, false, &cost, r.data(), nullptr)) continue;
+        const double chi2 = r.squaredNorm();
+        if (chi2 > config_.chi2_threshold) {
+          node->gnss->std_w *= std::sqrt(chi2 / config_.chi2_threshold);
+          node->gnss->downweighted = true;
+          ++st.gnss_downweighted;
+        }
+      }
+    }
+    st.ms_first = msSince(t0);
+  }
+  if (config_.second_pass_iterations > 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ceres::Problem problem(po);
+    buildProblem(&problem, false, nullptr);
+    ceres::Solver::Summary summary;
+    ceres::Solve(solverOptions(config_.second_pass_iterations), &problem, &summary);
+    st.iterations_second = static_cast<int>(summary.iterations.size()) - 1;
+    st.final_cost = summary.final_cost;
+    st.converged = summary.termination_type == ceres::CONVERGENCE;
+    st.ms_second = msSince(t0);
+  }
+  // Re-integrate where a bias estimate moved far from its linearization point.
+  const double thr_g = config_.reintegration_sigmas * config_.imu_noise.gyro_bias_std;
+  const double thr_a = config_.reintegration_sigmas * config_.imu_noise.accel_bias_std;
+  for (size_t i = 0; i < pre_.size(); ++i) {
+    const ImuBias b = nodes_[i]->bias();
+    const ImuBias& lin = pre_[i]->linearizationBias();
+    if ((b.gyro - lin.gyro).cwiseAbs().maxCoeff() > thr_g || (b.accel - lin.accel).cwiseAbs().maxCoeff() > thr_a) {
+      auto copy = std::make_shared<Preintegration>(*pre_[i]);
+      copy->reintegrate(b, odoScale(), nodes_[i]->nav().q_w_b);
+      pre_[i] = std::move(copy);
+      ++st.reintegrations;
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (nodes_.size() > static_cast<size_t>(config_.window_size)) marginalizeOldest();
+  st.ms_marginalization = msSince(t0);
+  return st;
+}
+
+void GinsWindow::marginalizeOldest() {
+  GVINS_ASSERT(nodes_.size() >= 2 && !pre_.empty(), "marginalization needs two nodes");
+  WindowNode& n0 = *nodes_[0];
+  WindowNode& n1 = *nodes_[1];
+  std::vector<MarginalizationResidual> res;
+  if (!marg_.empty()) res.push_back({std::shared_ptr<ceres::CostFunction>(marg_.makeCostFunction()), marg_.keptBlocks()});
+  if (initial_prior_) {
+    res.push_back({std::shared_ptr<ceres::CostFunction>(makePosePriorFactor(
+                       prior_state_.p_w_b, prior_state_.q_w_b, initial_prior_->pos_std, initial_prior_->att_std)),
+                   {n0.pose.data()}});
+    Eigen::Matrix<double, 9, 1> x0, sd;
+    x0 << prior_state_.v_w_b, prior_bias_.gyro, prior_bias_.accel;
+    sd << initial_prior_->vel_std, initial_prior_->gyro_bias_std, initial_prior_->accel_bias_std;
+    res.push_back({std::shared_ptr<ceres::CostFunction>(makeSpeedBiasPriorFactor(x0, sd)), {n0.sb.data()}});
+    if (pre_[0]->params().use_odometer)
+      res.push_back({std::shared_ptr<ceres::CostFunction>(makeScalarPriorFactor(0.0, config_.odometer_scale_prior_std)),
+                     {odo_scale_->data()}});
+  }
+  if (n0.gnss)
+    res.push_back({std::shared_ptr<ceres::CostFunction>(makeGnssFactor(n0.gnss->p_ant_w, n0.gnss->std_w,
+                                                                       config_.gnss_lever_b)),
+                   {n0.pose.data()}});
+  std::vector<double*> blocks = {n0.pose.data(), n0.sb.data(), n1.pose.data(), n1.sb.data()};
+  if (pre_[0]->params().use_odometer) blocks.push_back(odo_scale_->data());
+  res.push_back({std::make_shared<PreintegrationFactor>(pre_[0]), blocks});
+  std::vector<double*> poses;
+  for (auto& n : nodes_) poses.push_back(n->pose.data());
+  MarginalizationPrior next;
+  const bool ok = next.compute(res, {n0.pose.data(), n0.sb.data()}, poses);
+  GVINS_ASSERT(ok, "marginalization failed to evaluate a residual");
+  marg_ = std::move(next);
+  initial_prior_.reset();
+  nodes_.pop_front();
+  pre_.pop_front();
+}
+
+}  // namespace gvins
