@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "gvins/common/earth.h"
 #include "gvins/common/measurements.h"
 #include "gvins/common/nav_state.h"
 #include "gvins/common/rotation.h"
@@ -27,6 +28,8 @@ struct MotionParams {
   Eigen::Vector3d lever_b = Eigen::Vector3d(0.3, -0.2, 0.5);
   Eigen::Quaterniond q0 = quaternionFromEuler(Eigen::Vector3d(0.02, -0.03, 1.2));
   double rate_hz = 200.0;
+  const LocalFrame* frame = nullptr;  // when set: position-dependent gravity frame->gravityW(p)
+  double speed_offset = 8.0;          // m/s, mean forward speed
 };
 
 inline Eigen::Vector3d omegaWb(double t) {
@@ -35,7 +38,7 @@ inline Eigen::Vector3d omegaWb(double t) {
 inline Eigen::Vector3d omegaWbDot(double t) {
   return {0.035 * std::cos(0.7 * t), -0.02 * std::sin(0.5 * t), 0.045 * std::cos(0.3 * t)};
 }
-inline double speed(double t) { return 8.0 + 2.0 * std::sin(0.3 * t); }
+inline double speedVar(double t) { return 2.0 * std::sin(0.3 * t); }
 inline double speedDot(double t) { return 0.6 * std::cos(0.3 * t); }
 
 struct OdeState {
@@ -46,7 +49,7 @@ struct OdeState {
 
 inline OdeState derivative(const MotionParams& m, double t, const OdeState& y) {
   const Eigen::Vector3d w = omegaWb(t);
-  const Eigen::Vector3d u = speed(t) * Eigen::Vector3d::UnitX() - w.cross(m.lever_b);
+  const Eigen::Vector3d u = (m.speed_offset + speedVar(t)) * Eigen::Vector3d::UnitX() - w.cross(m.lever_b);
   const Eigen::Vector3d u_dot = speedDot(t) * Eigen::Vector3d::UnitX() - omegaWbDot(t).cross(m.lever_b);
   const Eigen::Vector3d a_b = w.cross(u) + u_dot;  // R^T dv/dt
   OdeState d;
@@ -54,8 +57,9 @@ inline OdeState derivative(const MotionParams& m, double t, const OdeState& y) {
   d.v = y.R * a_b;
   d.R = y.R * skew(w);
   d.ith = y.R.transpose() * m.omega_ie_w + w;
-  d.iv = a_b + y.R.transpose() * (-m.gravity_w + 2.0 * m.omega_ie_w.cross(y.v));
-  d.is = speed(t);
+  const Eigen::Vector3d g = m.frame != nullptr ? m.frame->gravityW(y.p) : m.gravity_w;
+  d.iv = a_b + y.R.transpose() * (-g + 2.0 * m.omega_ie_w.cross(y.v));
+  d.is = m.speed_offset + speedVar(t);
   return d;
 }
 
@@ -70,12 +74,13 @@ inline OdeState axpy(const OdeState& y, double h, const OdeState& d) {
   return r;
 }
 
-inline ExactRun generateExactRun(const MotionParams& m, double duration_s, double t0 = 3.0) {
+inline ExactRun generateExactRun(const MotionParams& m, double duration_s, double t0 = 3.0,
+                                 Eigen::Vector3d p0 = Eigen::Vector3d(10.0, -5.0, 2.0)) {
   ExactRun run;
   OdeState y;
   y.R = m.q0.toRotationMatrix();
-  y.p = Eigen::Vector3d(10.0, -5.0, 2.0);
-  y.v = y.R * (speed(t0) * Eigen::Vector3d::UnitX() - omegaWb(t0).cross(m.lever_b));
+  y.p = p0;
+  y.v = y.R * ((m.speed_offset + speedVar(t0)) * Eigen::Vector3d::UnitX() - omegaWb(t0).cross(m.lever_b));
   y.ith.setZero();
   y.iv.setZero();
   const int n = static_cast<int>(duration_s * m.rate_hz + 0.5);

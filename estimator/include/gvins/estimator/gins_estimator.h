@@ -1,0 +1,98 @@
+#pragma once
+/// The INS-centric GNSS/INS estimator (IC-GVINS without vision). Synchronous and deterministic: feed
+/// measurements in time order with addImu / addGnss / addOdometer; the INS mechanization at IMU rate is the
+/// output (returned by addImu) and never waits for the optimizer. A time node is created at every integer
+/// GNSS second (with or without a valid fix); each node triggers one window optimization, after which the
+/// newest node state is fed back and the INS re-mechanizes to the newest IMU sample.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "gvins/common/earth.h"
+#include "gvins/common/measurements.h"
+#include "gvins/estimator/gins_config.h"
+#include "gvins/estimator/gins_initializer.h"
+#include "gvins/estimator/gins_window.h"
+#include "gvins/estimator/imu_interpolation.h"
+#include "gvins/estimator/ins_mechanization.h"
+
+namespace gvins {
+
+/// The real-time output at one IMU sample.
+struct GinsOutput {
+  NavState nav;    ///< INS state at the IMU time (IMU centre, w frame)
+  ImuBias bias;    ///< bias used by the INS (from the newest optimized node)
+};
+
+/// Counts of what happened to the input (statistics.txt footer, and tests).
+struct GinsCounters {
+  int gnss_received = 0;
+  int gnss_used = 0;
+  int gnss_rejected_sigma_zero = 0;
+  int gnss_rejected_not_finite = 0;
+  int gnss_rejected_std = 0;         ///< σ above gnss.max_std_m
+  int gnss_rejected_off_grid = 0;    ///< not within gnss.snap_s of an integer second
+  int gnss_rejected_late = 0;        ///< arrived after its node was created
+  int gnss_downweighted = 0;         ///< chi-square test inflations
+  int nodes = 0;
+  int nodes_without_gnss = 0;
+  int optimizations = 0;
+  int imu_gaps = 0;
+  int odometer_received = 0;
+};
+
+/// The estimator.
+class GinsEstimator {
+ public:
+  /// `frame_origin`: the w-frame origin; absent: the first accepted GNSS fix (DESIGN §3).
+  explicit GinsEstimator(const GinsConfig& config, std::optional<Geodetic> frame_origin = std::nullopt);
+
+  /// One IMU sample. Returns the INS output at s.t once initialized. Throws InputError when time goes backwards.
+  std::optional<GinsOutput> addImu(const ImuSample& s);
+  /// One GNSS fix (may create a node and run an optimization). Throws InputError when time goes backwards.
+  void addGnss(const GnssFix& fix);
+  /// One odometer sample (its speed is attached to following IMU samples).
+  void addOdometer(const OdometerSample& s);
+
+  GinsStatus status() const { return initializer_.status(); }
+  const GinsCounters& counters() const { return counters_; }
+  const LocalFrame* frame() const { return frame_ ? &*frame_ : nullptr; }
+  const GinsWindow& window() const { return window_; }
+  const GinsConfig& config() const { return config_; }
+  const std::vector<ImuGap>& imuGaps() const { return imu_.gaps(); }
+
+  /// Called after every optimization with its statistics and the newest node.
+  std::function<void(const OptimizationStats&, const WindowNode&)> on_optimization;
+
+ private:
+  void initializeIfPossible(TimeNs t);
+  void createDueNodes();
+  void createNode(TimeNs t);
+  void remechanizeFrom(const NavState& s, const ImuBias& b);
+  PreintegrationParams preintegrationParams(const Eigen::Vector3d& p_start, bool odometer) const;
+
+  GinsConfig config_;
+  std::optional<Geodetic> fixed_origin_;
+  std::optional<LocalFrame> frame_;
+  std::unique_ptr<InsMechanization> ins_mech_;
+  GinsInitializer initializer_;
+  GinsWindow window_;
+  ImuBuffer imu_;
+  GinsCounters counters_;
+
+  bool initialized_ = false;
+  NavState ins_;
+  ImuBias ins_bias_;
+  ImuSample ins_prev_;                  ///< sample before the INS time (coning/sculling), dt = 0 if none
+  TimeNs next_node_t_ = 0;
+  std::map<TimeNs, NodeGnss> pending_gnss_;              ///< accepted fixes by node time
+  std::map<TimeNs, std::optional<Eigen::Vector3d>> pending_vel_;  ///< GNSS velocity in w, for initialization
+  std::optional<TimeNs> last_imu_t_, last_gnss_t_, last_odo_t_;
+  std::optional<OdometerSample> last_odo_;
+  size_t gaps_seen_ = 0;
+};
+
+}  // namespace gvins

@@ -1,0 +1,215 @@
+#include "gvins/estimator/gins_estimator.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "gvins/common/error.h"
+#include "gvins/common/rotation.h"
+
+namespace gvins {
+
+namespace {
+std::string sow(TimeNs t) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(6) << toWeekSow(t).sow;
+  return o.str();
+}
+constexpr TimeNs kSecond = kNsPerSecond;
+TimeNs roundToSecond(TimeNs t) { return ((t + kSecond / 2) / kSecond) * kSecond - (t + kSecond / 2 < 0 ? kSecond : 0); }
+}  // namespace
+
+GinsEstimator::GinsEstimator(const GinsConfig& config, std::optional<Geodetic> frame_origin)
+    : config_(config), fixed_origin_(frame_origin), initializer_(config), window_(config),
+      imu_(1.0 / config.imu_rate_hz) {
+  config_.validate();
+  ins_prev_.dt = 0.0;
+  if (fixed_origin_) {
+    frame_.emplace(*fixed_origin_);
+    InsOptions o;
+    o.earth_rotation = config_.earth_rotation;
+    ins_mech_ = std::make_unique<InsMechanization>(*frame_, o);
+  }
+}
+
+PreintegrationParams GinsEstimator::preintegrationParams(const Eigen::Vector3d& p_start, bool odometer) const {
+  PreintegrationParams p;
+  p.noise = config_.imu_noise;
+  p.gravity_w = frame_->gravityW(p_start);
+  p.earth_rate_w = config_.earth_rotation ? frame_->earthRateW() : Eigen::Vector3d::Zero();
+  p.use_odometer = odometer;
+  p.odometer = config_.odometer;
+  return p;
+}
+
+std::optional<GinsOutput> GinsEstimator::addImu(const ImuSample& s_in) {
+  if (last_imu_t_ && s_in.t <= *last_imu_t_)
+    throw InputError("IMU record at SOW " + sow(s_in.t) + ": time does not increase (previous " +
+                     sow(*last_imu_t_) + ")");
+  if (!std::isfinite(s_in.dt) || !s_in.dtheta.allFinite() || !s_in.dvel.allFinite())
+    throw InputError("IMU record at SOW " + sow(s_in.t) + ": non-finite value");
+  last_imu_t_ = s_in.t;
+  ImuSample s = s_in;
+  if (!s.odometer_speed && last_odo_ && nsToSeconds(s.t - last_odo_->t) <= config_.odometer_max_age_s)
+    s.odometer_speed = last_odo_->speed;
+  imu_.push(s);
+  if (imu_.gaps().size() != gaps_seen_) {
+    counters_.imu_gaps += static_cast<int>(imu_.gaps().size() - gaps_seen_);
+    gaps_seen_ = imu_.gaps().size();
+  }
+  if (!initialized_) {
+    // Keep a bounded history before initialization (the initializer needs one epoch interval).
+    if (imu_.endTime() - imu_.startTime() > 5 * kSecond) imu_.discardBefore(imu_.endTime() - 3 * kSecond);
+    return std::nullopt;
+  }
+  // Mechanize every buffered sample after the INS time (a bridged gap adds several).
+  const std::optional<ImuInterval> iv = imu_.extract(ins_.t, imu_.endTime());
+  if (iv) {
+    ImuSample prev = ins_prev_;
+    for (const ImuSample& x : iv->samples) {
+      ins_ = ins_mech_->propagate(ins_, prev, x, ins_bias_);
+      prev = x;
+    }
+    ins_prev_ = prev;
+  }
+  createDueNodes();
+  GinsOutput out;
+  out.nav = ins_;
+  out.bias = ins_bias_;
+  return out;
+}
+
+void GinsEstimator::addOdometer(const OdometerSample& s) {
+  if (last_odo_t_ && s.t <= *last_odo_t_)
+    throw InputError("odometer record at SOW " + sow(s.t) + ": time does not increase");
+  last_odo_t_ = s.t;
+  ++counters_.odometer_received;
+  if (std::isfinite(s.speed)) last_odo_ = s;
+}
+
+void GinsEstimator::addGnss(const GnssFix& fix) {
+  if (last_gnss_t_ && fix.t <= *last_gnss_t_)
+    throw InputError("GNSS record at SOW " + sow(fix.t) + ": time does not increase (previous " +
+                     sow(*last_gnss_t_) + ")");
+  last_gnss_t_ = fix.t;
+  ++counters_.gnss_received;
+  const bool finite = std::isfinite(fix.position.lat) && std::isfinite(fix.position.lon) &&
+                      std::isfinite(fix.position.h) && fix.std_ned.allFinite();
+  if (!finite) {
+    ++counters_.gnss_rejected_not_finite;
+    return;
+  }
+  if ((fix.std_ned.array() == 0.0).any() || (fix.std_ned.array() < 0.0).any()) {
+    ++counters_.gnss_rejected_sigma_zero;
+    return;
+  }
+  if ((fix.std_ned.array() > config_.gnss_max_std_m).any()) {
+    ++counters_.gnss_rejected_std;
+    return;
+  }
+  const TimeNs t_node = roundToSecond(fix.t);
+  const double offset = nsToSeconds(t_node - fix.t);
+  if (std::abs(offset) > config_.gnss_snap_s) {
+    ++counters_.gnss_rejected_off_grid;
+    return;
+  }
+  if (!frame_) {
+    frame_.emplace(fix.position);
+    InsOptions o;
+    o.earth_rotation = config_.earth_rotation;
+    ins_mech_ = std::make_unique<InsMechanization>(*frame_, o);
+  }
+  NodeGnss g;
+  g.p_ant_w = frame_->toLocal(fix.position);
+  g.std_w = fix.std_ned;
+  std::optional<Eigen::Vector3d> v_w;
+  if (fix.velocity_ned) v_w = frame_->rotationWFromNed(g.p_ant_w) * *fix.velocity_ned;
+  if (offset != 0.0) {
+    // Snapped to the integer second: move along the current velocity and inflate σ (as IC-GVINS does).
+    const Eigen::Vector3d v = initialized_ ? ins_.v_w_b : v_w.value_or(Eigen::Vector3d::Zero());
+    g.p_ant_w += v * offset;
+    g.std_w *= 1.2;
+  }
+  if (!initialized_) {
+    const std::optional<GinsInitialState> init = initializer_.addEpoch(t_node, g.p_ant_w, v_w, *frame_, imu_);
+    if (!init) return;
+    window_.start(t_node, init->state, init->bias, init->prior, g);
+    initialized_ = true;
+    ++counters_.gnss_used;
+    ++counters_.nodes;
+    next_node_t_ = t_node + kSecond;
+    ins_prev_.dt = 0.0;
+    remechanizeFrom(init->state, init->bias);
+    imu_.discardBefore(t_node);
+    return;
+  }
+  if (t_node < next_node_t_) {
+    ++counters_.gnss_rejected_late;
+    return;
+  }
+  pending_gnss_[t_node] = g;
+  createDueNodes();
+}
+
+void GinsEstimator::createDueNodes() {
+  while (initialized_ && !imu_.empty() && imu_.endTime() >= next_node_t_) {
+    const bool has_gnss = pending_gnss_.count(next_node_t_) > 0;
+    const TimeNs latency = secondsToNs(config_.node_latency_s);
+    if (!has_gnss && imu_.endTime() < next_node_t_ + latency) break;
+    createNode(next_node_t_);
+    next_node_t_ += kSecond;
+  }
+}
+
+void GinsEstimator::createNode(TimeNs t) {
+  const WindowNode& last = window_.newest();
+  const std::optional<ImuInterval> iv = imu_.extract(last.t, t);
+  GVINS_ASSERT(iv.has_value(), "IMU buffer does not cover the node interval");
+  bool odo = config_.odometer_enabled;
+  for (const ImuSample& s : iv->samples)
+    if (!s.odometer_speed) odo = false;  // without speed over the whole interval the term is left out
+  auto pre = std::make_shared<Preintegration>(preintegrationParams(last.nav().p_w_b, odo), last.nav(), last.bias(),
+                                              window_.odoScale(), iv->previous.dt > 0.0 ? &iv->previous : nullptr);
+  for (const ImuSample& s : iv->samples) pre->integrate(s, s.odometer_speed);
+  std::optional<NodeGnss> g;
+  if (auto it = pending_gnss_.find(t); it != pending_gnss_.end()) {
+    g = it->second;
+    ++counters_.gnss_used;
+  } else {
+    ++counters_.nodes_without_gnss;
+  }
+  pending_gnss_.erase(pending_gnss_.begin(), pending_gnss_.upper_bound(t));
+  window_.addNode(pre, g);
+  ++counters_.nodes;
+  OptimizationStats st = window_.optimize();
+  ++counters_.optimizations;
+  counters_.gnss_downweighted += st.gnss_downweighted;
+  const WindowNode& newest = window_.newest();
+  if (on_optimization) on_optimization(st, newest);
+  // Feedback: the newest node state into the INS, re-mechanized to the newest IMU sample.
+  remechanizeFrom(newest.nav(), newest.bias());
+  imu_.discardBefore(t);
+}
+
+void GinsEstimator::remechanizeFrom(const NavState& s, const ImuBias& b) {
+  ins_ = s;
+  ins_bias_ = b;
+  const std::optional<ImuInterval> iv = imu_.empty() || imu_.endTime() <= s.t
+                                            ? std::nullopt
+                                            : imu_.extract(s.t, imu_.endTime());
+  ImuSample prev;
+  prev.dt = 0.0;
+  if (iv) {
+    prev = iv->previous;
+    for (const ImuSample& x : iv->samples) {
+      ins_ = ins_mech_->propagate(ins_, prev, x, ins_bias_);
+      prev = x;
+    }
+  } else if (!imu_.empty()) {
+    // Node at the newest IMU time: the sample ending there is the coning reference.
+    prev = imu_.samples().back();
+  }
+  ins_prev_ = prev;
+}
+
+}  // namespace gvins

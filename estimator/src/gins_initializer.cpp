@@ -1,0 +1,101 @@
+#include "gvins/estimator/gins_initializer.h"
+
+#include <cmath>
+
+#include "gvins/common/rotation.h"
+#include "gvins/estimator/zero_velocity_detector.h"
+
+namespace gvins {
+
+std::string toString(GinsStatus s) {
+  switch (s) {
+    case GinsStatus::kWaitingForGnss: return "waiting: no GNSS";
+    case GinsStatus::kWaitingForStatic: return "waiting: not static long enough";
+    case GinsStatus::kWaitingForMotion: return "waiting: not moving";
+    case GinsStatus::kRunning: return "running";
+  }
+  return "unknown";
+}
+
+std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen::Vector3d& p_ant_w,
+                                                          const std::optional<Eigen::Vector3d>& v_ant_w,
+                                                          const LocalFrame& frame, const ImuBuffer& imu) {
+  if (!last_ || t <= last_->first) {
+    last_ = {t, p_ant_w};
+    status_ = GinsStatus::kWaitingForGnss;
+    return std::nullopt;
+  }
+  const TimeNs t_prev = last_->first;
+  const Eigen::Vector3d p_prev = last_->second;
+  last_ = {t, p_ant_w};
+  const std::optional<ImuInterval> interval = imu.extract(t_prev, t);
+  if (!interval) {
+    status_ = GinsStatus::kWaitingForGnss;  // the IMU does not cover the epoch interval yet
+    return std::nullopt;
+  }
+  const double dt = nsToSeconds(t - t_prev);
+  ZeroVelocityOptions zopt;
+  zopt.gyro_std_threshold = config_.zero_velocity_gyro_std;
+  zopt.accel_std_threshold = config_.zero_velocity_accel_std;
+  const double lat = frame.origin().lat;
+  const ZeroVelocityResult zv = detectZeroVelocity(interval->samples, zopt, lat);
+  if (zv.is_static) {
+    static_time_ += dt;
+    had_static_ = true;
+    roll_ = zv.roll;
+    pitch_ = zv.pitch;
+    static_mean_gyro_ = zv.mean_gyro;
+    status_ = static_time_ >= config_.init_min_static_s ? GinsStatus::kWaitingForMotion : GinsStatus::kWaitingForStatic;
+    return std::nullopt;
+  }
+  if (static_time_ < config_.init_min_static_s) {
+    static_time_ = 0.0;  // the static period must be contiguous
+    status_ = GinsStatus::kWaitingForStatic;
+    return std::nullopt;
+  }
+  const Eigen::Vector3d dp = p_ant_w - p_prev;
+  const double horizontal = dp.head<2>().norm();
+  if (horizontal / dt < config_.init_min_speed_m_per_s) {
+    status_ = GinsStatus::kWaitingForMotion;
+    return std::nullopt;
+  }
+  // Heading of the displacement: valid at mid-interval. Roll and pitch from the static period; without one,
+  // level roll and the slope of the displacement as pitch.
+  const double yaw_mid = std::atan2(dp.y(), dp.x());
+  const double roll = had_static_ ? roll_ : 0.0;
+  const double pitch = had_static_ ? pitch_ : std::atan2(-dp.z(), horizontal);
+  const Eigen::Matrix3d R_mid = rotationFromEuler(Eigen::Vector3d(roll, pitch, yaw_mid));
+  // Carry the attitude and velocity from mid-interval to t with the IMU of the second half (bias-free guess).
+  Eigen::Matrix3d R = R_mid;
+  Eigen::Vector3d v = dp / dt;
+  const TimeNs t_mid = t_prev + (t - t_prev) / 2;
+  const Eigen::Vector3d g = frame.gravityW(p_ant_w);
+  Eigen::Vector3d bias_g = Eigen::Vector3d::Zero();
+  if (had_static_) bias_g = static_mean_gyro_ - earthRateInBody(lat, roll, pitch, yaw_mid);
+  for (const ImuSample& s : interval->samples) {
+    if (s.t <= t_mid) continue;
+    v += R * s.dvel + g * s.dt;
+    R = R * so3Exp(s.dtheta - bias_g * s.dt);
+  }
+  if (v_ant_w) v = *v_ant_w;  // a GNSS velocity, when the receiver gives one, is better than the difference
+
+  GinsInitialState init;
+  init.had_static = had_static_;
+  init.state.t = t;
+  init.state.q_w_b = Eigen::Quaterniond(R).normalized();
+  init.state.p_w_b = p_ant_w - R * config_.gnss_lever_b;
+  init.state.v_w_b = v;
+  init.bias.gyro = bias_g;
+  const double gbstd = config_.imu_noise.gyro_bias_std;
+  const double att_level = (had_static_ ? 0.5 : 2.0) * kDegToRad;
+  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_deg * kDegToRad);
+  init.prior.pos_std = Eigen::Vector3d::Constant(0.5);
+  init.prior.vel_std = Eigen::Vector3d::Constant(v_ant_w ? 0.1 : 0.5);
+  init.prior.gyro_bias_std = Eigen::Vector3d::Constant(
+      had_static_ ? 3.0 * gbstd : config_.bias_bound_gyro_deg_per_hr * kDegToRad / 3600.0);
+  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.bias_bound_accel_mgal * 1e-5);
+  status_ = GinsStatus::kRunning;
+  return init;
+}
+
+}  // namespace gvins
