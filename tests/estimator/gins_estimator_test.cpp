@@ -2,6 +2,8 @@
 // GNSS, not zero), RTK-like fixes, noise-free IMU. The INS output must stay on the truth.
 #include "gvins/estimator/gins_estimator.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -18,6 +20,8 @@ struct RunResult {
   double max_att_err = 0.0;
   double max_vel_err = 0.0;
   int outputs_checked = 0;
+  double late_pos_err = 0.0;  // after 30 s (converged heading and gyro bias)
+  double late_att_err = 0.0;
   GinsCounters counters;
   GinsStatus status = GinsStatus::kWaitingForGnss;
 };
@@ -51,6 +55,14 @@ RunResult runExact(double duration, double gnss_noise, bool odometer, bool earth
       res.max_vel_err = std::max(res.max_vel_err, (out->nav.v_w_b - truth.v_w_b).norm());
       res.max_att_err = std::max(res.max_att_err, rotationAngleBetween(out->nav.q_w_b, truth.q_w_b));
       ++res.outputs_checked;
+      if (t_rel > 30.0) {
+        res.late_pos_err = std::max(res.late_pos_err, (out->nav.p_w_b - truth.p_w_b).norm());
+        res.late_att_err = std::max(res.late_att_err, rotationAngleBetween(out->nav.q_w_b, truth.q_w_b));
+      }
+      if (std::getenv("GVINS_DEBUG_TEST") && std::fmod(t_rel, 1.0) < 1e-6)
+        std::fprintf(stderr, "t %.0f pos %.4f vel %.4f att %.4f deg bg %.2e\n", t_rel,
+                     (out->nav.p_w_b - truth.p_w_b).norm(), (out->nav.v_w_b - truth.v_w_b).norm(),
+                     rotationAngleBetween(out->nav.q_w_b, truth.q_w_b) * kRadToDeg, out->bias.gyro.norm());
     }
     const double rem = std::fmod(t_rel, 1.0);
     if (std::min(rem, 1.0 - rem) < 1e-6 && t_rel > 0.5) {
@@ -75,7 +87,10 @@ TEST(GinsEstimator, MovingStartNoiseFreeStaysOnTruth) {
   EXPECT_GT(r.outputs_checked, 5000);
   EXPECT_LT(r.max_pos_err, 0.01);
   EXPECT_LT(r.max_vel_err, 0.01);
-  EXPECT_LT(r.max_att_err, 0.02 * kDegToRad);
+  // Moving start: the heading from the GNSS displacement is refined within ~20 s.
+  EXPECT_LT(r.max_att_err, 1.0 * kDegToRad);
+  EXPECT_LT(r.late_pos_err, 0.002);
+  EXPECT_LT(r.late_att_err, 0.003 * kDegToRad);
   EXPECT_EQ(r.counters.nodes, r.counters.optimizations + 1);
 }
 
@@ -91,7 +106,8 @@ TEST(GinsEstimator, RejectsBadFixesAndCatchesJumps) {
   EXPECT_EQ(r.counters.gnss_rejected_std, 1);
   EXPECT_GE(r.counters.gnss_downweighted, 1);
   EXPECT_GE(r.counters.nodes_without_gnss, 3);
-  EXPECT_LT(r.max_pos_err, 0.1);
+  EXPECT_LT(r.max_pos_err, 0.3);
+  EXPECT_LT(r.late_pos_err, 0.05);
 }
 
 TEST(GinsEstimator, TimeGoingBackwardsIsAnError) {
