@@ -102,6 +102,17 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
       c.imu_noise_from_config = true;
     }
   }
+  if (root.has("origin")) {
+    StrictMap m = root.sub("origin");
+    double lat = std::nan(""), lon = std::nan(""), h = std::nan("");
+    m.number("lat_deg", &lat);
+    m.number("lon_deg", &lon);
+    m.number("h_m", &h);
+    m.finish();
+    if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(h))
+      throw InputError(source, 0, "origin", "needs lat_deg, lon_deg and h_m");
+    c.origin = Geodetic{lat * kDegToRad, lon * kDegToRad, h};
+  }
   root.number("imu_rate_hz", &c.imu_rate_hz);
   root.boolean("earth_rotation", &c.earth_rotation);
   {
@@ -237,6 +248,9 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
   o << "  gyro_bias_std_deg_per_hr: " << n.gyro_bias_std / kDegToRad * 3600.0 << "\n";
   o << "  accel_bias_std_mgal: " << n.accel_bias_std / 1e-5 << "\n";
   o << "  corr_time_hr: " << n.corr_time / 3600.0 << "\n";
+  if (c.origin)
+    o << "origin: {lat_deg: " << c.origin->lat * kRadToDeg << ", lon_deg: " << c.origin->lon * kRadToDeg
+      << ", h_m: " << c.origin->h << "}\n";
   o << "imu_rate_hz: " << c.imu_rate_hz << "\n";
   o << "earth_rotation: " << (c.earth_rotation ? "true" : "false") << "\n";
   o << "window:\n  size: " << c.window_size << "\n  first_pass_iterations: " << c.first_pass_iterations

@@ -20,7 +20,7 @@ TimeNs roundToSecond(TimeNs t) { return ((t + kSecond / 2) / kSecond) * kSecond 
 }  // namespace
 
 GinsEstimator::GinsEstimator(const GinsConfig& config, std::optional<Geodetic> frame_origin)
-    : config_(config), fixed_origin_(frame_origin), initializer_(config), window_(config),
+    : config_(config), fixed_origin_(frame_origin ? frame_origin : config.origin), initializer_(config), window_(config),
       imu_(1.0 / config.imu_rate_hz) {
   config_.validate();
   ins_prev_.dt = 0.0;

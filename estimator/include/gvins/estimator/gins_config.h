@@ -3,10 +3,12 @@
 /// (IC-GVINS / OB_GINS values where they exist, see doc/gins_estimator.md), loaded from YAML in datasheet units,
 /// validated. Unknown keys and wrong types are errors naming the file and key path.
 
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "gvins/common/earth.h"
 #include "gvins/estimator/imu_noise.h"
 #include "gvins/estimator/preintegration.h"
 
@@ -14,6 +16,9 @@ namespace gvins {
 
 /// Estimator configuration (SI inside; the YAML keys carry their units).
 struct GinsConfig {
+  /// w-frame origin; absent: the first accepted GNSS fix (DESIGN §3). YAML: origin {lat_deg, lon_deg, h_m}.
+  std::optional<Geodetic> origin;
+
   // IMU
   ImuNoise imu_noise = ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);  ///< assumed noise (IC-GVINS default)
   bool imu_noise_from_config = false;  ///< true when the YAML gave imu_noise (else sensors.yaml's is used)
