@@ -21,3 +21,9 @@ gvins_add_unit_tests(estimator gvins_estimator)
 gvins_add_unit_tests(simulator gvins_simulator)
 # Cross-module tests (simulator feeding the estimator, CLI tools) live here.
 gvins_add_unit_tests(tools gvins_tools)
+
+# GNSS/INS figures and benchmarks (est1): accuracy over simulator seeds, optimization timing.
+add_executable(gvins_gins_figures bench/gins_figures.cpp)
+target_link_libraries(gvins_gins_figures PRIVATE gvins_tools)
+target_compile_definitions(gvins_gins_figures PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gvins_target_defaults(gvins_gins_figures)
