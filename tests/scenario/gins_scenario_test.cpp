@@ -1,0 +1,52 @@
+// CI scenario test (label "scenario"): scenarios/ci_gins.yaml (96 s, static start, RTK fixed, ADIS16465-class
+// IMU) through the GNSS/INS estimator in-process. Bounds come from the distribution over seeds 1..10 measured
+// with tests/bench/gins_figures.cpp (see doc/gins_estimator.md): each bound is the worst seed × 1.5.
+#include <gtest/gtest.h>
+
+#include "gvins/simulator/scenario.h"
+#include "gvins/tools/gins_scenario.h"
+
+namespace gvins {
+namespace {
+
+// Seeds 1..10 (commit of this test): horizontal RMS 0.0098..0.0151 m, roll/pitch RMS 0.025..0.058 deg,
+// yaw RMS 0.165..0.496 deg (median 0.31). Bounds = worst × 1.5.
+constexpr double kHorizBound = 0.023;      // m
+constexpr double kRollPitchBound = 0.087;  // deg
+constexpr double kYawBound = 0.75;         // deg
+
+sim::Scenario ciScenario(uint64_t seed) {
+  sim::Scenario sc = sim::loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml", GVINS_SOURCE_DIR);
+  sc.seed = seed;
+  return sc;
+}
+
+class GinsCiScenario : public ::testing::TestWithParam<int> {};
+
+TEST_P(GinsCiScenario, MeetsBoundsFromSeedDistribution) {
+  const sim::Scenario sc = ciScenario(static_cast<uint64_t>(GetParam()));
+  const tools::GinsSeedFigures f = tools::runGinsScenario(sc, tools::ginsConfigForScenario(sc));
+  EXPECT_EQ(f.run.final_status, "running");
+  EXPECT_GT(f.run.trajectory.size(), 1000u);
+  EXPECT_LT(f.horiz_rms_m, kHorizBound);
+  EXPECT_LT(f.roll_rms_deg, kRollPitchBound);
+  EXPECT_LT(f.pitch_rms_deg, kRollPitchBound);
+  EXPECT_LT(f.yaw_rms_deg, kYawBound);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, GinsCiScenario, ::testing::Values(11, 12, 13));
+
+TEST(GinsCiScenarioDeterminism, SameSeedGivesBitIdenticalOutput) {
+  const sim::Scenario sc = ciScenario(21);
+  const tools::GinsSeedFigures a = tools::runGinsScenario(sc, tools::ginsConfigForScenario(sc));
+  const tools::GinsSeedFigures b = tools::runGinsScenario(sc, tools::ginsConfigForScenario(sc));
+  ASSERT_EQ(a.run.trajectory.size(), b.run.trajectory.size());
+  for (size_t i = 0; i < a.run.trajectory.size(); ++i) {
+    ASSERT_EQ(a.run.trajectory[i].t, b.run.trajectory[i].t);
+    ASSERT_EQ(a.run.trajectory[i].p, b.run.trajectory[i].p) << i;
+    ASSERT_EQ(a.run.trajectory[i].q.coeffs(), b.run.trajectory[i].q.coeffs()) << i;
+  }
+}
+
+}  // namespace
+}  // namespace gvins
