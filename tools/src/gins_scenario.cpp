@@ -38,13 +38,18 @@ GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfig& cfg, 
   f.run = runGins(*stream, cfg);
   const LocalFrame frame(sc.origin);
   std::vector<double> eh, er, ep, ey;
-  std::vector<double> drift_max(sc.gnss.outages.size(), 0.0);
+  // Outage schedules are expanded far beyond the data: keep the windows inside the run.
+  const double duration = nsToSeconds(sim.truth().endTime() - sc.start_time);
+  std::vector<sim::TimeWindow> outages;
+  for (const sim::TimeWindow& w : sc.gnss.outages)
+    if (w.start < duration) outages.push_back(w);
+  std::vector<double> drift_max(outages.size(), 0.0);
   for (const StampedPose& p : f.run.trajectory) {
     const sim::TruthState tr = sim.truth().atTime(p.t);
     const double horiz = (p.p - tr.p_w).head<2>().norm();
     bool in_outage = false;
-    for (size_t k = 0; k < sc.gnss.outages.size(); ++k) {
-      const sim::TimeWindow& w = sc.gnss.outages[k];
+    for (size_t k = 0; k < outages.size(); ++k) {
+      const sim::TimeWindow& w = outages[k];
       if (tr.time >= w.start && tr.time <= w.start + w.length) {
         in_outage = true;
         drift_max[k] = std::max(drift_max[k], horiz);
