@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include <ceres/covariance.h>
 #include <ceres/loss_function.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -196,6 +197,18 @@ OptimizationStats GinsWindow::optimize() {
     st.final_cost = summary.final_cost;
     st.converged = summary.termination_type == ceres::CONVERGENCE;
     st.ms_second = msSince(t0);
+    if (config_.compute_covariance) {
+      ceres::Covariance::Options co;
+      co.algorithm_type = ceres::DENSE_SVD;
+      co.null_space_rank = -1;
+      ceres::Covariance cov(co);
+      double* pose = nodes_.back()->pose.data();
+      const std::vector<std::pair<const double*, const double*>> blocks = {{pose, pose}};
+      if (cov.Compute(blocks, &problem)) {
+        Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
+        if (cov.GetCovarianceBlockInTangentSpace(pose, pose, c.data())) st.newest_pose_covariance = c;
+      }
+    }
   }
   // Re-integrate where a bias estimate moved far from its linearization point.
   const double thr_g = config_.reintegration_sigmas * config_.imu_noise.gyro_bias_std;

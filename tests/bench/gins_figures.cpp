@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   int seed_a = 1, seed_b = 10;
   bool odometer = false, earth = true;
   double out_start = -1, out_len = 0, out_period = 0, skip = 0.0;
+  bool nees = false;
+  std::vector<std::vector<double>> nees_p, nees_a;  // per seed, per node
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--seeds") std::sscanf(v.c_str(), "%d:%d", &seed_a, &seed_b);
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     else if (a == "--earth") earth = v == "1";
     else if (a == "--outages") std::sscanf(v.c_str(), "%lf:%lf:%lf", &out_start, &out_len, &out_period);
     else if (a == "--skip") skip = std::atof(v.c_str());
+    else if (a == "--nees") nees = v == "1";
   }
   std::vector<double> m_h, m_roll, m_pitch, m_yaw, m_drift, m_rtf;
   std::printf("seed horiz_rms_m roll_rms_deg pitch_rms_deg yaw_rms_deg outage_drift_rms_m n_outages rtf\n");
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
       GinsConfig cfg = tools::ginsConfigForScenario(sc);
       cfg.odometer_enabled = odometer;
       cfg.earth_rotation = earth;
+      cfg.compute_covariance = nees;
       const tools::GinsSeedFigures f = tools::runGinsScenario(sc, cfg, skip);
       const double drift = f.outage_drift_rms_m;
       const double rtf = f.real_time_factor;
@@ -73,6 +77,10 @@ int main(int argc, char** argv) {
       m_yaw.push_back(f.yaw_rms_deg);
       if (!drifts.empty()) m_drift.push_back(drift);
       m_rtf.push_back(rtf);
+      if (nees) {
+        nees_p.push_back(f.nees_pos);
+        nees_a.push_back(f.nees_att);
+      }
     } catch (const InputError& e) {
       std::fprintf(stderr, "seed %d: %s\n", seed, e.what());
       return 2;
@@ -80,5 +88,30 @@ int main(int argc, char** argv) {
   }
   std::printf("median %.4f %.4f %.4f %.4f %.3f - %.1f\n", median(m_h), median(m_roll), median(m_pitch),
               median(m_yaw), m_drift.empty() ? 0.0 : median(m_drift), median(m_rtf));
+  if (nees && !nees_p.empty()) {
+    // Average NEES over seeds per node index vs the two-sided 95 % bounds of χ²(3N)/N (Wilson-Hilferty).
+    size_t len = nees_p[0].size();
+    for (const auto& v : nees_p) len = std::min(len, v.size());
+    const double N = static_cast<double>(nees_p.size());
+    const double k = 3.0 * N;
+    auto chi2 = [&](double z) { const double a = 2.0 / (9.0 * k); return k * std::pow(1.0 - a + z * std::sqrt(a), 3); };
+    const double lo = chi2(-1.959964) / N, hi = chi2(1.959964) / N;
+    for (int which = 0; which < 2; ++which) {
+      const auto& all = which == 0 ? nees_p : nees_a;
+      int inside = 0, below = 0, above = 0;
+      double mean_all = 0.0;
+      for (size_t i = 0; i < len; ++i) {
+        double m = 0.0;
+        for (const auto& v : all) m += v[i];
+        m /= N;
+        mean_all += m;
+        if (m < lo) ++below; else if (m > hi) ++above; else ++inside;
+      }
+      std::printf("NEES %s: %zu nodes x %.0f seeds, mean %.2f (ideal 3), bounds [%.2f, %.2f]: %.1f%% inside, "
+                  "%.1f%% below, %.1f%% above\n",
+                  which == 0 ? "position" : "attitude", len, N, mean_all / len, lo, hi, 100.0 * inside / len,
+                  100.0 * below / len, 100.0 * above / len);
+    }
+  }
   return 0;
 }

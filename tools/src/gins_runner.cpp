@@ -48,6 +48,7 @@ GinsRunResult runGins(MeasurementStream& stream, const GinsConfig& config) {
   GinsEstimator est(config);
   est.on_optimization = [&](const OptimizationStats& st, const WindowNode& node) {
     res.stats.push_back(st);
+    res.node_states.push_back(node.nav());
     ImuErrorRecord e;
     e.t = node.t;
     e.bias = node.bias();

@@ -72,6 +72,17 @@ GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfig& cfg, 
   f.yaw_rms_deg = rms(ey);
   f.outage_drift_rms_m = rms(drifts);
   f.outages = static_cast<int>(drifts.size());
+  for (size_t i = 0; i < f.run.stats.size(); ++i) {
+    const auto& cov = f.run.stats[i].newest_pose_covariance;
+    if (!cov) continue;
+    const NavState& est = f.run.node_states[i];
+    const sim::TruthState tr = sim.truth().atTime(est.t);
+    const Eigen::Vector3d ep = est.p_w_b - tr.p_w;
+    const Eigen::Vector3d et = so3Log(tr.R_w_b.transpose() * est.q_w_b.toRotationMatrix());
+    f.nees_time_s.push_back(tr.time);
+    f.nees_pos.push_back(ep.dot(cov->topLeftCorner<3, 3>().ldlt().solve(ep)));
+    f.nees_att.push_back(et.dot(cov->bottomRightCorner<3, 3>().ldlt().solve(et)));
+  }
   f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
   return f;
 }

@@ -57,6 +57,10 @@ struct GinsConfig {
   double bias_bound_gyro_deg_per_hr = 7200.0;
   double bias_bound_accel_mgal = 20000.0;
 
+  /// Marginal covariance of the newest pose after each optimization (for consistency checks; costs time).
+  /// Not a YAML key: set by tools that evaluate NEES.
+  bool compute_covariance = false;
+
   // Output
   int output_decimation = 10;          ///< write every N-th IMU-rate INS state (10: 20 Hz at 200 Hz)
 

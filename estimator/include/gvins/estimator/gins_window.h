@@ -63,6 +63,8 @@ struct OptimizationStats {
   double final_cost = 0.0;
   int reintegrations = 0;
   bool converged = true;
+  /// Covariance of the newest pose in its tangent [δp, δθ] (m², rad²), when config.compute_covariance.
+  std::optional<Eigen::Matrix<double, 6, 6>> newest_pose_covariance;
 };
 
 /// The window. Nodes are heap-allocated so that parameter-block pointers stay valid while nodes are added

@@ -21,6 +21,7 @@ struct GinsRunResult {
   std::vector<StampedPose> trajectory;      ///< same states in w (TUM)
   std::vector<ImuErrorRecord> imu_errors;   ///< newest-node biases after each optimization
   std::vector<OptimizationStats> stats;     ///< per optimization
+  std::vector<NavState> node_states;        ///< newest node after each optimization (same order as stats)
   GinsCounters counters;
   std::vector<ImuGap> imu_gaps;
   std::string final_status;

@@ -16,6 +16,9 @@ struct GinsSeedFigures {
   double outage_drift_rms_m = 0.0;  ///< RMS over outages of the maximum horizontal error inside each
   int outages = 0;                  ///< outages that fell inside the estimator output
   double real_time_factor = 0.0;    ///< data seconds per processing second
+  /// NEES of the newest node after each optimization (position and attitude, 3 DoF each), when the config
+  /// asked for covariances; times in s since the scenario start. Outage nodes included.
+  std::vector<double> nees_time_s, nees_pos, nees_att;
   GinsRunResult run;
 };
 
