@@ -39,12 +39,28 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
   zopt.accel_std_threshold = config_.zero_velocity_accel_std;
   const double lat = frame.origin().lat;
   const ZeroVelocityResult zv = detectZeroVelocity(interval->samples, zopt, lat);
-  if (zv.is_static) {
+  const Eigen::Vector3d dp = p_ant_w - p_prev;
+  const double horizontal = dp.head<2>().norm();
+  // A smooth acceleration passes the IMU-only static test (low variance); the GNSS displacement vetoes it,
+  // otherwise the forward acceleration would be taken for a tilt.
+  const bool gnss_still = horizontal / dt < std::min(0.05, 0.1 * config_.init_min_speed_m_per_s);
+  if (zv.is_static && gnss_still) {
     static_time_ += dt;
-    had_static_ = true;
-    roll_ = zv.roll;
-    pitch_ = zv.pitch;
-    static_mean_gyro_ = zv.mean_gyro;
+    // The last static-looking window before motion may contain the onset of a smooth acceleration: the
+    // attitude is taken from the window before it (lagged by one), or from the only one there is.
+    if (candidate_) {
+      had_static_ = true;
+      roll_ = candidate_->roll;
+      pitch_ = candidate_->pitch;
+      static_mean_gyro_ = candidate_->mean_gyro;
+    }
+    candidate_ = zv;
+    if (!had_static_) {
+      had_static_ = true;
+      roll_ = zv.roll;
+      pitch_ = zv.pitch;
+      static_mean_gyro_ = zv.mean_gyro;
+    }
     status_ = static_time_ >= config_.init_min_static_s ? GinsStatus::kWaitingForMotion : GinsStatus::kWaitingForStatic;
     return std::nullopt;
   }
@@ -53,8 +69,6 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
     status_ = GinsStatus::kWaitingForStatic;
     return std::nullopt;
   }
-  const Eigen::Vector3d dp = p_ant_w - p_prev;
-  const double horizontal = dp.head<2>().norm();
   if (horizontal / dt < config_.init_min_speed_m_per_s) {
     status_ = GinsStatus::kWaitingForMotion;
     return std::nullopt;

@@ -15,6 +15,7 @@
 #include "gvins/estimator/gins_config.h"
 #include "gvins/estimator/gins_window.h"
 #include "gvins/estimator/imu_interpolation.h"
+#include "gvins/estimator/zero_velocity_detector.h"
 
 namespace gvins {
 
@@ -57,6 +58,7 @@ class GinsInitializer {
   bool had_static_ = false;
   double roll_ = 0.0, pitch_ = 0.0;
   Eigen::Vector3d static_mean_gyro_ = Eigen::Vector3d::Zero();
+  std::optional<ZeroVelocityResult> candidate_;  ///< the newest static window (used once a newer one exists)
 };
 
 }  // namespace gvins
