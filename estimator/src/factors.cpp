@@ -160,7 +160,21 @@ struct ScalarPriorCost {
   }
 };
 
+struct ScalarRandomWalkCost {
+  double inv_std;
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* residual) const {
+    if (!finiteJets(a, 1) || !finiteJets(b, 1)) return false;
+    residual[0] = (b[0] - a[0]) * T(inv_std);
+    return true;
+  }
+};
+
 }  // namespace
+
+ceres::CostFunction* makeScalarRandomWalkFactor(double std) {
+  return new ceres::AutoDiffCostFunction<ScalarRandomWalkCost, 1, 1, 1>(new ScalarRandomWalkCost{1.0 / std});
+}
 
 ceres::CostFunction* makeGnssFactor(const Eigen::Vector3d& p_gnss_w, const Eigen::Vector3d& std_w,
                                     const Eigen::Vector3d& lever_b) {

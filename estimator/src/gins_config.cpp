@@ -149,6 +149,7 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     }
     m.vector3("velocity_noise_m_per_s_sqrt_hz", &c.odometer.velocity_noise);
     m.number("scale_prior_std", &c.odometer_scale_prior_std);
+    m.number("scale_random_walk_per_sqrt_s", &c.odometer_scale_random_walk);
     m.number("max_age_s", &c.odometer_max_age_s);
     m.finish();
   }
@@ -201,6 +202,7 @@ void GinsConfig::validate(const std::string& source) const {
     throw InputError(source, 0, "gnss.node_latency_s", "must be in [0, 1)");
   for (int i = 0; i < 3; ++i) positive(odometer.velocity_noise[i], "odometer.velocity_noise_m_per_s_sqrt_hz");
   positive(odometer_scale_prior_std, "odometer.scale_prior_std");
+  positive(odometer_scale_random_walk, "odometer.scale_random_walk_per_sqrt_s");
   positive(odometer_max_age_s, "odometer.max_age_s");
   positive(init_min_speed_m_per_s, "init.min_speed_m_per_s");
   if (!(init_min_static_s >= 0.0)) throw InputError(source, 0, "init.min_static_s", "must be >= 0");
@@ -264,7 +266,8 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
     << "\n  lever_arm_m: " << v3(c.odometer.lever_b)
     << "\n  mounting_rpy_deg: " << v3(eulerFromRotation(c.odometer.R_b_v.transpose()) * kRadToDeg)
     << "\n  velocity_noise_m_per_s_sqrt_hz: " << v3(c.odometer.velocity_noise)
-    << "\n  scale_prior_std: " << c.odometer_scale_prior_std << "\n  max_age_s: " << c.odometer_max_age_s << "\n";
+    << "\n  scale_prior_std: " << c.odometer_scale_prior_std
+    << "\n  scale_random_walk_per_sqrt_s: " << c.odometer_scale_random_walk << "\n  max_age_s: " << c.odometer_max_age_s << "\n";
   o << "init:\n  min_speed_m_per_s: " << c.init_min_speed_m_per_s << "\n  min_static_s: " << c.init_min_static_s
     << "\n  zero_velocity_gyro_std_rad_per_s: " << c.zero_velocity_gyro_std
     << "\n  zero_velocity_accel_std_m_per_s2: " << c.zero_velocity_accel_std

@@ -1,6 +1,7 @@
 #include "gvins/estimator/gins_window.h"
 
 #include <chrono>
+#include <cmath>
 
 #include <ceres/covariance.h>
 #include <ceres/loss_function.h>
@@ -45,9 +46,7 @@ void WindowNode::set(const NavState& s, const ImuBias& b) {
 }
 
 GinsWindow::GinsWindow(const GinsConfig& config, double odo_scale)
-    : config_(config), odo_scale_(std::make_unique<std::array<double, 1>>()) {
-  (*odo_scale_)[0] = odo_scale;
-}
+    : config_(config), initial_scale_(odo_scale) {}
 
 void GinsWindow::start(TimeNs t, const NavState& state, const ImuBias& bias, const InitialPrior& prior,
                        std::optional<NodeGnss> gnss) {
@@ -58,6 +57,7 @@ void GinsWindow::start(TimeNs t, const NavState& state, const ImuBias& bias, con
   NavState s = state;
   s.t = t;
   n->set(s, bias);
+  n->scale[0] = initial_scale_;
   n->gnss = gnss;
   nodes_.push_back(std::move(n));
   initial_prior_ = prior;
@@ -71,6 +71,7 @@ void GinsWindow::addNode(std::shared_ptr<Preintegration> pre, std::optional<Node
   auto n = std::make_unique<WindowNode>();
   n->set(pre->predict(nodes_.back()->nav(), nodes_.back()->bias(), odoScale()), nodes_.back()->bias());
   n->t = pre->endTime();
+  n->scale = nodes_.back()->scale;
   n->gnss = gnss;
   nodes_.push_back(std::move(n));
   pre_.push_back(std::move(pre));
@@ -78,23 +79,15 @@ void GinsWindow::addNode(std::shared_ptr<Preintegration> pre, std::optional<Node
 
 void GinsWindow::buildProblem(ceres::Problem* problem, bool first_pass,
                               std::vector<std::pair<WindowNode*, ceres::ResidualBlockId>>* gnss_blocks) {
-  const bool any_odo = [&] {
-    for (const auto& p : pre_)
-      if (p->params().use_odometer) return true;
-    return false;
-  }();
+  const bool odo = config_.odometer_enabled;
   for (auto& n : nodes_) {
     problem->AddParameterBlock(n->pose.data(), 7, &manifold_);
     problem->AddParameterBlock(n->sb.data(), 9);
+    problem->AddParameterBlock(n->scale.data(), 1);
+    if (!odo) problem->SetParameterBlockConstant(n->scale.data());
   }
-  problem->AddParameterBlock(odo_scale_->data(), 1);
-  bool scale_used = false;
   // Marginalization prior.
-  if (!marg_.empty()) {
-    problem->AddResidualBlock(marg_.makeCostFunction(), nullptr, marg_.keptBlocks());
-    for (double* b : marg_.keptBlocks())
-      if (b == odo_scale_->data()) scale_used = true;
-  }
+  if (!marg_.empty()) problem->AddResidualBlock(marg_.makeCostFunction(), nullptr, marg_.keptBlocks());
   // Initial priors.
   if (initial_prior_) {
     WindowNode& n0 = *nodes_.front();
@@ -105,23 +98,21 @@ void GinsWindow::buildProblem(ceres::Problem* problem, bool first_pass,
     x0 << prior_state_.v_w_b, prior_bias_.gyro, prior_bias_.accel;
     sd << initial_prior_->vel_std, initial_prior_->gyro_bias_std, initial_prior_->accel_bias_std;
     problem->AddResidualBlock(makeSpeedBiasPriorFactor(x0, sd), nullptr, n0.sb.data());
-    if (any_odo) {
-      problem->AddResidualBlock(makeScalarPriorFactor(0.0, config_.odometer_scale_prior_std), nullptr,
-                                odo_scale_->data());
-      scale_used = true;
-    }
+    if (odo)
+      problem->AddResidualBlock(makeScalarPriorFactor(initial_scale_, config_.odometer_scale_prior_std), nullptr,
+                                n0.scale.data());
   }
   // Preintegration factors.
   for (size_t i = 0; i < pre_.size(); ++i) {
     std::vector<double*> blocks = {nodes_[i]->pose.data(), nodes_[i]->sb.data(), nodes_[i + 1]->pose.data(),
                                    nodes_[i + 1]->sb.data()};
-    if (pre_[i]->params().use_odometer) {
-      blocks.push_back(odo_scale_->data());
-      scale_used = true;
-    }
+    if (pre_[i]->params().use_odometer) blocks.push_back(nodes_[i]->scale.data());
     problem->AddResidualBlock(new PreintegrationFactor(pre_[i]), nullptr, blocks);
+    if (odo)
+      problem->AddResidualBlock(
+          makeScalarRandomWalkFactor(config_.odometer_scale_random_walk * std::sqrt(pre_[i]->deltaTime())), nullptr,
+          nodes_[i]->scale.data(), nodes_[i + 1]->scale.data());
   }
-  if (!scale_used) problem->SetParameterBlockConstant(odo_scale_->data());
   // GNSS factors.
   for (auto& n : nodes_) {
     if (!n->gnss) continue;
@@ -218,7 +209,7 @@ OptimizationStats GinsWindow::optimize() {
     const ImuBias& lin = pre_[i]->linearizationBias();
     if ((b.gyro - lin.gyro).cwiseAbs().maxCoeff() > thr_g || (b.accel - lin.accel).cwiseAbs().maxCoeff() > thr_a) {
       auto copy = std::make_shared<Preintegration>(*pre_[i]);
-      copy->reintegrate(b, odoScale(), nodes_[i]->nav().q_w_b);
+      copy->reintegrate(b, nodes_[i]->scale[0], nodes_[i]->nav().q_w_b);
       pre_[i] = std::move(copy);
       ++st.reintegrations;
     }
@@ -243,21 +234,29 @@ void GinsWindow::marginalizeOldest() {
     x0 << prior_state_.v_w_b, prior_bias_.gyro, prior_bias_.accel;
     sd << initial_prior_->vel_std, initial_prior_->gyro_bias_std, initial_prior_->accel_bias_std;
     res.push_back({std::shared_ptr<ceres::CostFunction>(makeSpeedBiasPriorFactor(x0, sd)), {n0.sb.data()}});
-    if (pre_[0]->params().use_odometer)
-      res.push_back({std::shared_ptr<ceres::CostFunction>(makeScalarPriorFactor(0.0, config_.odometer_scale_prior_std)),
-                     {odo_scale_->data()}});
+    if (config_.odometer_enabled)
+      res.push_back({std::shared_ptr<ceres::CostFunction>(
+                         makeScalarPriorFactor(initial_scale_, config_.odometer_scale_prior_std)),
+                     {n0.scale.data()}});
   }
   if (n0.gnss)
     res.push_back({std::shared_ptr<ceres::CostFunction>(makeGnssFactor(n0.gnss->p_ant_w, n0.gnss->std_w,
                                                                        config_.gnss_lever_b)),
                    {n0.pose.data()}});
   std::vector<double*> blocks = {n0.pose.data(), n0.sb.data(), n1.pose.data(), n1.sb.data()};
-  if (pre_[0]->params().use_odometer) blocks.push_back(odo_scale_->data());
+  if (pre_[0]->params().use_odometer) blocks.push_back(n0.scale.data());
   res.push_back({std::make_shared<PreintegrationFactor>(pre_[0]), blocks});
+  std::vector<double*> drop = {n0.pose.data(), n0.sb.data()};
+  if (config_.odometer_enabled) {
+    res.push_back({std::shared_ptr<ceres::CostFunction>(makeScalarRandomWalkFactor(
+                       config_.odometer_scale_random_walk * std::sqrt(pre_[0]->deltaTime()))),
+                   {n0.scale.data(), n1.scale.data()}});
+    drop.push_back(n0.scale.data());
+  }
   std::vector<double*> poses;
   for (auto& n : nodes_) poses.push_back(n->pose.data());
   MarginalizationPrior next;
-  const bool ok = next.compute(res, {n0.pose.data(), n0.sb.data()}, poses);
+  const bool ok = next.compute(res, drop, poses);
   GVINS_ASSERT(ok, "marginalization failed to evaluate a residual");
   marg_ = std::move(next);
   initial_prior_.reset();

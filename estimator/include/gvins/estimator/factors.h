@@ -44,6 +44,9 @@ ceres::CostFunction* makePosePriorFactor(const Eigen::Vector3d& p0, const Eigen:
 ceres::CostFunction* makeSpeedBiasPriorFactor(const Eigen::Matrix<double, 9, 1>& x0,
                                               const Eigen::Matrix<double, 9, 1>& std);
 
+/// Random walk between two scalar blocks (odometer scale of consecutive nodes): r = (s_j − s_i)/σ.
+ceres::CostFunction* makeScalarRandomWalkFactor(double std);
+
 /// Prior on a scalar block (odometer scale): r = (s − s0)/σ.
 ceres::CostFunction* makeScalarPriorFactor(double s0, double std);
 

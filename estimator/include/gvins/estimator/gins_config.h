@@ -44,6 +44,7 @@ struct GinsConfig {
   bool odometer_enabled = false;       ///< use the odometer term of the preintegration
   OdometerParams odometer;             ///< lever arm, mounting, noise
   double odometer_scale_prior_std = 0.01;  ///< prior σ of the scale factor (ratio)
+  double odometer_scale_random_walk = 1e-4;  ///< scale-factor random walk (1/√s; OB_GINS srw 100 ppm/√Hz)
   double odometer_max_age_s = 0.1;     ///< an odometer speed older than this is not used
 
   // Initialization

@@ -33,6 +33,7 @@ struct WindowNode {
   TimeNs t = 0;
   std::array<double, 7> pose{};   ///< p_w_b (m), q_w_b (x, y, z, w)
   std::array<double, 9> sb{};     ///< v_w_b (m/s), b_g (rad/s), b_a (m/s^2)
+  std::array<double, 1> scale{};  ///< odometer scale factor s (random walk between nodes)
   std::optional<NodeGnss> gnss;
 
   NavState nav() const;
@@ -86,7 +87,8 @@ class GinsWindow {
   bool empty() const { return nodes_.empty(); }
   const WindowNode& newest() const { return *nodes_.back(); }
   const WindowNode& node(size_t i) const { return *nodes_[i]; }
-  double odoScale() const { return (*odo_scale_)[0]; }
+  /// Odometer scale factor of the newest node.
+  double odoScale() const { return nodes_.empty() ? initial_scale_ : nodes_.back()->scale[0]; }
 
  private:
   void buildProblem(ceres::Problem* problem, bool first_pass,
@@ -97,7 +99,7 @@ class GinsWindow {
   PoseManifold manifold_;
   std::deque<std::unique_ptr<WindowNode>> nodes_;
   std::deque<std::shared_ptr<Preintegration>> pre_;   ///< pre_[i]: node i → node i + 1
-  std::unique_ptr<std::array<double, 1>> odo_scale_;  ///< stable address
+  double initial_scale_ = 0.0;
   std::optional<InitialPrior> initial_prior_;         ///< on nodes_[0] until the first marginalization
   NavState prior_state_;
   ImuBias prior_bias_;
