@@ -135,3 +135,20 @@ TEST(GinsEstimator, ReportsWaitingForGnssWithoutFixes) {
 
 }  // namespace
 }  // namespace gvins
+
+namespace gvins {
+namespace {
+
+TEST(GinsEstimator, OdometerTermOnExactDataAndGnssOutage) {
+  // GNSS missing from 25 s to 40 s (NaN fixes are rejected): INS + odometer keep the output on the truth.
+  const RunResult r = runExact(50.0, 0.0, true, true, 3, [](GnssFix& f, int sec) {
+    if (sec >= 25 && sec < 40) f.position.lat = std::nan("");
+  });
+  EXPECT_EQ(r.counters.gnss_rejected_not_finite, 15);
+  EXPECT_GE(r.counters.nodes_without_gnss, 15);
+  EXPECT_LT(r.max_pos_err, 0.02);
+  EXPECT_LT(r.late_att_err, 0.01 * kDegToRad);
+}
+
+}  // namespace
+}  // namespace gvins
