@@ -142,6 +142,11 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     StrictMap m = root.sub("odometer");
     m.boolean("enabled", &c.odometer_enabled);
     m.vector3("lever_arm_m", &c.odometer.lever_b);
+    if (m.has("nhc_lever_arm_m")) {
+      Eigen::Vector3d l = c.odometer.nhc_lever_b.value_or(c.odometer.lever_b);
+      m.vector3("nhc_lever_arm_m", &l);
+      c.odometer.nhc_lever_b = l;
+    }
     Eigen::Vector3d rpy = eulerFromRotation(c.odometer.R_b_v.transpose()) * kRadToDeg;
     if (m.has("mounting_rpy_deg")) {
       m.vector3("mounting_rpy_deg", &rpy);
@@ -264,6 +269,7 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
     << "\n  snap_s: " << c.gnss_snap_s << "\n  node_latency_s: " << c.node_latency_s << "\n";
   o << "odometer:\n  enabled: " << (c.odometer_enabled ? "true" : "false")
     << "\n  lever_arm_m: " << v3(c.odometer.lever_b)
+    << (c.odometer.nhc_lever_b ? "\n  nhc_lever_arm_m: " + v3(*c.odometer.nhc_lever_b) : std::string())
     << "\n  mounting_rpy_deg: " << v3(eulerFromRotation(c.odometer.R_b_v.transpose()) * kRadToDeg)
     << "\n  velocity_noise_m_per_s_sqrt_hz: " << v3(c.odometer.velocity_noise)
     << "\n  scale_prior_std: " << c.odometer_scale_prior_std

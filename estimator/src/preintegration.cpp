@@ -85,11 +85,17 @@ void Preintegration::propagate(const ImuSample& sample, double odometer_speed) {
   // Odometer displacement over the step in body: R_b_v [(1 + s) v dt, 0, 0] − φ × l (rigid lever arm).
   Eigen::Vector3d odo_v = Eigen::Vector3d::Zero();
   Eigen::Vector3d u_s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d M_lever = Eigen::Matrix3d::Zero();  // ∂u_s/∂φ
   if (params_.use_odometer) {
-    odo_v = params_.odometer.R_b_v * Eigen::Vector3d(odometer_speed * dt, 0.0, 0.0);
+    const Eigen::Vector3d fwd = params_.odometer.R_b_v.col(0);
+    const Eigen::Vector3d l_nhc = params_.odometer.nhc_lever_b.value_or(params_.odometer.lever_b);
+    const Eigen::Vector3d d = params_.odometer.lever_b - l_nhc;
+    odo_v = fwd * (odometer_speed * dt);
     // The lever-arm velocity uses the rotation relative to the Earth: remove ω_ie seen in b (ΔRᵀ ω_b).
     const Eigen::Vector3d phi_eb = phi - dR_prev.transpose() * omega_b_ * dt;
-    u_s = (1.0 + odo_scale_lin_) * odo_v - phi_eb.cross(params_.odometer.lever_b);
+    // Measured forward speed at the odometer point → forward speed of the NHC point → IMU displacement.
+    u_s = (1.0 + odo_scale_lin_) * odo_v - fwd * fwd.dot(phi_eb.cross(d)) - phi_eb.cross(l_nhc);
+    M_lever = fwd * fwd.transpose() * skew(d) + skew(l_nhc);
     // Rotation of the body within the step (the odometer analogue of the ½ φ × Δv term).
     u_s += 0.5 * phi.cross(u_s);
   }
@@ -112,7 +118,7 @@ void Preintegration::propagate(const ImuSample& sample, double odometer_speed) {
   B.block<3, 3>(kBg, 6).setIdentity();
   B.block<3, 3>(kBa, 9).setIdentity();
   if (params_.use_odometer) {
-    const Eigen::Matrix3d C_lx = C * skew(params_.odometer.lever_b);
+    const Eigen::Matrix3d C_lx = C * M_lever;
     A.block<3, 3>(kS, kTh) = -C * skew(u_s);
     A.block<3, 3>(kS, kBg) = -dt * C_lx;
     A.block<3, 1>(kS, kSc) = C * odo_v;

@@ -106,3 +106,39 @@ TEST(Preintegration, PredictMatchesTruthAndReintegrationMatchesFreshIntegration)
 
 }  // namespace
 }  // namespace gvins
+
+namespace gvins {
+namespace {
+
+TEST(Preintegration, OdometerAtAnotherPointThanTheNonHolonomicOne) {
+  // The exact motion is non-holonomic at m.lever_b; the odometer measures the forward speed at l_odo.
+  const LocalFrame frame(Geodetic{30.0 * kDegToRad, 0.0, 0.0});
+  test::MotionParams m;
+  m.omega_ie_w = frame.earthRateW();
+  const test::ExactRun run = test::generateExactRun(m, 5.1);
+  const Eigen::Vector3d l_odo(-1.3, 0.4, 0.3);
+  PreintegrationParams params;
+  params.noise = ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
+  params.gravity_w = m.gravity_w;
+  params.earth_rate_w = m.omega_ie_w;
+  params.use_odometer = true;
+  params.odometer.lever_b = l_odo;
+  params.odometer.nhc_lever_b = m.lever_b;
+  Preintegration pre(params, run.states[0], ImuBias{});
+  PreintegrationParams same_point = params;  // the odometer point taken as non-holonomic: wrong here
+  same_point.odometer.nhc_lever_b.reset();
+  Preintegration wrong(same_point, run.states[0], ImuBias{});
+  for (int k = 0; k < 1000; ++k) {
+    const double t_mid = 3.0 + (k + 0.5) * 0.005;
+    const double speed = run.odo_speeds[k] + test::omegaWb(t_mid).cross(l_odo - m.lever_b).x();
+    pre.integrate(run.samples[k], speed);
+    wrong.integrate(run.samples[k], speed);
+  }
+  const double ok = pre.residual(run.states[0], ImuBias{}, run.states[1000], ImuBias{}, 0.0).segment<3>(15).norm();
+  const double bad = wrong.residual(run.states[0], ImuBias{}, run.states[1000], ImuBias{}, 0.0).segment<3>(15).norm();
+  EXPECT_LT(ok, 1e-4);
+  EXPECT_GT(bad, 100.0 * ok);
+}
+
+}  // namespace
+}  // namespace gvins

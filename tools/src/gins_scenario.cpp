@@ -28,6 +28,9 @@ GinsConfig ginsConfigForScenario(const sim::Scenario& sc) {
   cfg.imu_rate_hz = sc.imu.rate;
   cfg.gnss_lever_b = sc.vehicle.antenna_lever_b;
   cfg.odometer.lever_b = sc.vehicle.odometer_lever_b;
+  // The simulator's vehicle path is that of the IMU centre (zero sideslip there, truth_trajectory.cpp), so the
+  // non-holonomic point is the IMU, not the odometer point.
+  cfg.odometer.nhc_lever_b = Eigen::Vector3d::Zero();
   return cfg;
 }
 

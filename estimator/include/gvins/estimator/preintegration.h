@@ -10,8 +10,9 @@
 /// Hence exactly R_j = Exp(−ω Δt) R_i ΔR, and v_j − v_i = R_i Δv + g Δt − 2 ω×(p_j − p_i), and to first order
 /// in ω: p_j − p_i = v_i Δt + ½ g Δt² + R_i Δp − 2 ω×(v_i Δt²/2 + g Δt³/6 + R_i ΔP), where Δv, Δp are the body
 /// increments rotated by Exp(−ω_b Δτ) ΔR(τ), ω_b = R_iᵀ ω at the linearization attitude, and ΔP = ∫Δp dτ.
-/// Odometer: p_j − p_i = R_i Δs with Δs = ∫ Exp(−ω_b τ) ΔR (R_b_v [(1 + s) v_odo, 0, 0] − ω_ib × l_odo) dτ;
-/// lateral and vertical vehicle velocity are zero (non-holonomic constraint) up to the odometer noise.
+/// Odometer: p_j − p_i = R_i Δs with Δs = ∫ Exp(−ω_b τ) ΔR (f ((1 + s) v_odo − fᵀ(ω × d)) − ω × l_nhc) dτ,
+/// f = R_b_v e_x the vehicle forward axis, l_nhc the point with zero lateral/vertical velocity (non-holonomic
+/// constraint, up to the odometer noise), d = l_odo − l_nhc (zero when both are the same point).
 ///
 /// Error state of the preintegration (19): [δΔp, δΔv, δΔθ, δb_g, δb_a, δΔs, δs_odo]; residual rows (15 or 18):
 /// [r_p, r_v, r_θ, r_bg, r_ba, (r_s)].
@@ -30,7 +31,10 @@ namespace gvins {
 
 /// Wheel-odometer calibration and noise.
 struct OdometerParams {
-  Eigen::Vector3d lever_b = Eigen::Vector3d::Zero();       ///< odometer (wheel contact) point in body FRD (m)
+  Eigen::Vector3d lever_b = Eigen::Vector3d::Zero();       ///< point whose forward speed is measured, body FRD (m)
+  /// Point with zero lateral and vertical velocity (non-holonomic constraint), body FRD (m). On a real vehicle
+  /// the odometer wheels' axle, i.e. lever_b; absent: lever_b.
+  std::optional<Eigen::Vector3d> nhc_lever_b;
   Eigen::Matrix3d R_b_v = Eigen::Matrix3d::Identity();     ///< vehicle frame (forward-right-down) to body
   /// White-noise density of the vehicle-frame velocity [forward, lateral, vertical] (m/s/√Hz, i.e. the
   /// displacement σ in m after 1 s). Lateral and vertical encode the non-holonomic constraint.
