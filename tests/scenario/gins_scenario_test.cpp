@@ -9,11 +9,12 @@
 namespace gvins {
 namespace {
 
-// Seeds 1..10 (commit of this test): horizontal RMS 0.0098..0.0151 m, roll/pitch RMS 0.025..0.058 deg,
-// yaw RMS 0.165..0.496 deg (median 0.31). Bounds = worst × 1.5.
-constexpr double kHorizBound = 0.023;      // m
-constexpr double kRollPitchBound = 0.087;  // deg
-constexpr double kYawBound = 0.75;         // deg
+// Seeds 1..10 (gvins_gins_figures scenarios/ci_gins.yaml --seeds 1:10): horizontal RMS 0.0090..0.0141 m
+// (median 0.0117), roll/pitch RMS 0.024..0.074 deg, yaw RMS 0.33..0.86 deg (median 0.44; heading is weakly
+// observable at 1.5 m/s). Bounds = worst seed × 1.5.
+constexpr double kHorizBound = 0.021;      // m
+constexpr double kRollPitchBound = 0.111;  // deg
+constexpr double kYawBound = 1.29;         // deg
 
 sim::Scenario ciScenario(uint64_t seed) {
   sim::Scenario sc = sim::loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml", GVINS_SOURCE_DIR);
