@@ -171,6 +171,14 @@ void GinsEstimator::createNode(TimeNs t) {
   auto pre = std::make_shared<Preintegration>(preintegrationParams(last.nav().p_w_b, odo), last.nav(), last.bias(),
                                               window_.odoScale(), iv->previous.dt > 0.0 ? &iv->previous : nullptr);
   for (const ImuSample& s : iv->samples) pre->integrate(s, s.odometer_speed);
+  // An interval across a bridged IMU gap: its increments are interpolated, so the preintegration gets the
+  // uncertainty of a whole gravity's worth of specific force over the gap (GNSS then decides).
+  for (const ImuGap& gap : imu_.gaps()) {
+    if (gap.t_end <= last.t || gap.t_begin >= t) continue;
+    const double T = nsToSeconds(gap.t_end - gap.t_begin);
+    const double sv = 9.8 * T, sth = 0.1 * T;  // m/s, rad
+    pre->addUncertainty(sv * sv * T * T, sv * sv, sth * sth);
+  }
   std::optional<NodeGnss> g;
   if (auto it = pending_gnss_.find(t); it != pending_gnss_.end()) {
     g = it->second;

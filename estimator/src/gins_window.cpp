@@ -163,17 +163,20 @@ OptimizationStats GinsWindow::optimize() {
     st.iterations_first = static_cast<int>(summary.iterations.size()) - 1;
     st.gnss_factors = static_cast<int>(gnss_blocks.size());
     // Chi-square test on the (un-robustified) whitened GNSS residuals: down-weight inconsistent fixes.
+    // The test uses the reported σ every time and the inflation is recomputed, not compounded: a fix that
+    // becomes consistent again (after the state recovered from a jump or a gap) regains its full weight.
     if (config_.chi2_enabled) {
       for (auto& [node, id] : gnss_blocks) {
         double cost = 0.0;
         Eigen::Vector3d r;
         if (!problem.EvaluateResidualBlockAssumingParametersUnchanged(id, false, &cost, r.data(), nullptr)) continue;
-        const double chi2 = r.squaredNorm();
-        if (chi2 > config_.chi2_threshold) {
-          node->gnss->std_w *= std::sqrt(chi2 / config_.chi2_threshold);
-          node->gnss->downweighted = true;
-          ++st.gnss_downweighted;
-        }
+        NodeGnss& g = *node->gnss;
+        if (!g.std_reported) g.std_reported = g.std_w;
+        const Eigen::Vector3d r_reported = r.cwiseProduct(g.std_w).cwiseQuotient(*g.std_reported);
+        const double chi2 = r_reported.squaredNorm();
+        g.downweighted = chi2 > config_.chi2_threshold;
+        g.std_w = *g.std_reported * (g.downweighted ? std::sqrt(chi2 / config_.chi2_threshold) : 1.0);
+        if (g.downweighted) ++st.gnss_downweighted;
       }
     }
     st.ms_first = msSince(t0);

@@ -60,12 +60,24 @@ void Preintegration::integrate(const ImuSample& sample, std::optional<double> od
   propagate(sample, speed);
 }
 
+void Preintegration::addUncertainty(double var_p, double var_v, double var_theta) {
+  extra_variance_ += Eigen::Vector3d(var_p, var_v, var_theta);
+  for (int i = 0; i < 3; ++i) {
+    covariance_(kP + i, kP + i) += var_p;
+    covariance_(kV + i, kV + i) += var_v;
+    covariance_(kTh + i, kTh + i) += var_theta;
+  }
+}
+
 void Preintegration::reintegrate(const ImuBias& bias, double odo_scale, const Eigen::Quaterniond& q_w_b_start) {
   bias_lin_ = bias;
   odo_scale_lin_ = odo_scale;
   start_.q_w_b = q_w_b_start;
   resetIncrements();
   for (size_t k = 0; k < samples_.size(); ++k) propagate(samples_[k], odometer_speeds_[k]);
+  const Eigen::Vector3d extra = extra_variance_;
+  extra_variance_.setZero();
+  addUncertainty(extra[0], extra[1], extra[2]);
 }
 
 void Preintegration::propagate(const ImuSample& sample, double odometer_speed) {

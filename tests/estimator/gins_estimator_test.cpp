@@ -27,7 +27,8 @@ struct RunResult {
 };
 
 RunResult runExact(double duration, double gnss_noise, bool odometer, bool earth_rotation, unsigned seed,
-                   const std::function<void(GnssFix&, int)>& corrupt = nullptr) {
+                   const std::function<void(GnssFix&, int)>& corrupt = nullptr,
+                   const std::function<bool(size_t)>& drop_imu = nullptr) {
   const Geodetic origin{30.5 * kDegToRad, 114.3 * kDegToRad, 20.0};
   const LocalFrame frame(origin);
   test::MotionParams m;
@@ -47,6 +48,7 @@ RunResult runExact(double duration, double gnss_noise, bool odometer, bool earth
   for (size_t k = 0; k < run.samples.size(); ++k) {
     ImuSample s = run.samples[k];
     if (odometer) s.odometer_speed = run.odo_speeds[k];
+    if (drop_imu && drop_imu(k)) continue;
     const std::optional<GinsOutput> out = est.addImu(s);
     const NavState& truth = run.states[k + 1];
     const double t_rel = nsToSeconds(s.t) - t0;
@@ -138,6 +140,15 @@ TEST(GinsEstimator, ReportsWaitingForGnssWithoutFixes) {
 
 namespace gvins {
 namespace {
+
+TEST(GinsEstimator, RecoversFromAnImuGapWithLostIncrements) {
+  // 0.3 s of IMU samples lost at 30.2 s: the sample after the gap covers only its own 5 ms, the buffer bridges
+  // the hole, the preintegration across it is de-weighted and GNSS pulls the state back.
+  const RunResult r = runExact(50.0, 0.0, false, true, 4, nullptr, [](size_t k) { return k >= 6040 && k < 6100; });
+  EXPECT_EQ(r.counters.imu_gaps, 1);
+  EXPECT_EQ(r.status, GinsStatus::kRunning);
+  EXPECT_LT(r.max_pos_err, 0.01);
+}
 
 TEST(GinsEstimator, OdometerTermOnExactDataAndGnssOutage) {
   // GNSS missing from 25 s to 40 s (NaN fixes are rejected): INS + odometer keep the output on the truth.

@@ -24,8 +24,9 @@ namespace gvins {
 /// A GNSS position attached to a node: antenna position and σ in w (m).
 struct NodeGnss {
   Eigen::Vector3d p_ant_w = Eigen::Vector3d::Zero();
-  Eigen::Vector3d std_w = Eigen::Vector3d::Ones();
-  bool downweighted = false;   ///< σ inflated by the chi-square test
+  Eigen::Vector3d std_w = Eigen::Vector3d::Ones();   ///< σ used in the factor (inflated by the chi-square test)
+  std::optional<Eigen::Vector3d> std_reported;       ///< σ as received (set on the first test)
+  bool downweighted = false;   ///< σ inflated by the latest chi-square test
 };
 
 /// One time node: parameter blocks in Ceres layout and its optional GNSS.

@@ -79,6 +79,11 @@ class Preintegration {
   /// `odometer_speed` is the forward wheel speed (m/s) over the sample; required when use_odometer.
   void integrate(const ImuSample& sample, std::optional<double> odometer_speed = std::nullopt);
 
+  /// Adds independent variance to the error state (e.g. for an interval bridged over an IMU gap whose
+  /// increments are uncertain): variance of [δΔp, δΔv, δΔθ] per axis (m², (m/s)², rad²). Kept through
+  /// re-integration.
+  void addUncertainty(double var_p, double var_v, double var_theta);
+
   /// Re-integrates all stored samples with new linearization biases, scale and start attitude.
   void reintegrate(const ImuBias& bias, double odo_scale, const Eigen::Quaterniond& q_w_b_start);
 
@@ -141,6 +146,7 @@ class Preintegration {
   Eigen::Quaterniond dq_;
   Eigen::Vector3d prev_phi_, prev_u_;                   ///< bias-corrected increments of the previous sample
   ErrorMatrix covariance_;
+  Eigen::Vector3d extra_variance_ = Eigen::Vector3d::Zero();  ///< addUncertainty(): p, v, θ
   Eigen::Matrix<double, kErrorSize, 7> jac_;            ///< d(error state)/d[b_g, b_a, s_odo]
 };
 
