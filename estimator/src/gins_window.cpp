@@ -1,6 +1,7 @@
 #include "gvins/estimator/gins_window.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 
 #include <ceres/covariance.h>
@@ -142,12 +143,19 @@ ceres::Solver::Options solverOptions(int iterations) {
   return o;
 }
 
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 }  // namespace
 
 OptimizationStats GinsWindow::optimize() {
+  const double cpu0 = threadCpuMs();
   OptimizationStats st;
   st.t = nodes_.back()->t;
   st.nodes = static_cast<int>(nodes_.size());
@@ -220,6 +228,7 @@ OptimizationStats GinsWindow::optimize() {
   const auto t0 = std::chrono::steady_clock::now();
   while (nodes_.size() > static_cast<size_t>(config_.window_size)) marginalizeOldest();
   st.ms_marginalization = msSince(t0);
+  st.cpu_ms_total = threadCpuMs() - cpu0;
   return st;
 }
 

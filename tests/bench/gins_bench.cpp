@@ -34,11 +34,11 @@ void BM_GinsPipeline(benchmark::State& state) {
     const gvins::tools::GinsRunResult r = gvins::tools::runGins(*stream, cfg);
     data_s = r.data_seconds;
     for (const gvins::OptimizationStats& s : r.stats)
-      if (s.nodes >= cfg.window_size) opt_ms.push_back(s.ms_first + s.ms_second + s.ms_marginalization);
+      if (s.nodes >= cfg.window_size) opt_ms.push_back(s.cpu_ms_total);
     benchmark::DoNotOptimize(r.trajectory.data());
   }
   std::sort(opt_ms.begin(), opt_ms.end());
-  state.counters["median_ms_per_optimization_30_nodes"] = opt_ms.empty() ? 0.0 : opt_ms[opt_ms.size() / 2];
+  state.counters["median_cpu_ms_per_optimization_30_nodes"] = opt_ms.empty() ? 0.0 : opt_ms[opt_ms.size() / 2];
   state.counters["data_s_per_iteration"] = data_s;
   state.counters["real_time_factor"] =
       benchmark::Counter(data_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

@@ -98,11 +98,12 @@ void writeGinsOutputs(const std::string& dir, const GinsRunResult& r, const Gins
   if (!f) throw InputError(dir + "/statistics.txt", 0, "", "cannot write");
   std::fprintf(f.get(),
                "# per optimization: SOW nodes gnss_factors gnss_downweighted iterations_1 iterations_2 ms_1 ms_2 "
-               "ms_marginalization final_cost reintegrations converged\n");
+               "ms_marginalization final_cost reintegrations converged cpu_ms\n");
   for (const OptimizationStats& s : r.stats)
-    std::fprintf(f.get(), "%.3f %d %d %d %d %d %.3f %.3f %.3f %.6e %d %d\n", toWeekSow(s.t).sow, s.nodes,
+    std::fprintf(f.get(), "%.3f %d %d %d %d %d %.3f %.3f %.3f %.6e %d %d %.3f\n", toWeekSow(s.t).sow, s.nodes,
                  s.gnss_factors, s.gnss_downweighted, s.iterations_first, s.iterations_second, s.ms_first,
-                 s.ms_second, s.ms_marginalization, s.final_cost, s.reintegrations, s.converged ? 1 : 0);
+                 s.ms_second, s.ms_marginalization, s.final_cost, s.reintegrations, s.converged ? 1 : 0,
+                 s.cpu_ms_total);
   const GinsCounters& c = r.counters;
   std::fprintf(f.get(), "# status: %s\n", r.final_status.c_str());
   std::fprintf(f.get(),

@@ -62,6 +62,7 @@ struct OptimizationStats {
   double ms_first = 0.0;
   double ms_second = 0.0;
   double ms_marginalization = 0.0;
+  double cpu_ms_total = 0.0;    ///< thread CPU time of the whole optimize() (ms), robust to a loaded machine
   double final_cost = 0.0;
   int reintegrations = 0;
   bool converged = true;
