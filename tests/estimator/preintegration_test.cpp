@@ -142,3 +142,50 @@ TEST(Preintegration, OdometerAtAnotherPointThanTheNonHolonomicOne) {
 
 }  // namespace
 }  // namespace gvins
+
+#include "gvins/estimator/ins_mechanization.h"
+
+namespace gvins {
+namespace {
+
+TEST(Preintegration, AgreesWithInsMechanizationOverTenSeconds) {
+  // Noise-free exact increments through both the INS (InsMechanization, constant origin gravity) and the
+  // preintegration: the predicted end states agree; with Earth rotation wrongly off they do not.
+  for (double lat_deg : {30.0, 60.0}) {
+    const LocalFrame frame(Geodetic{lat_deg * kDegToRad, 114.0 * kDegToRad, 20.0});
+    test::MotionParams m;
+    m.omega_ie_w = frame.earthRateW();
+    m.gravity_w = frame.gravityW(Eigen::Vector3d::Zero());
+    const test::ExactRun run = test::generateExactRun(m, 10.0);
+    InsOptions o;
+    o.gravity_at_position = false;
+    const InsMechanization ins(frame, o);
+    PreintegrationParams params;
+    params.noise = ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
+    params.gravity_w = m.gravity_w;
+    params.earth_rate_w = frame.earthRateW();
+    PreintegrationParams off = params;
+    off.earth_rate_w.setZero();
+    Preintegration pre(params, run.states[0], ImuBias{});
+    Preintegration pre_off(off, run.states[0], ImuBias{});
+    NavState s = run.states[0];
+    ImuSample prev;
+    prev.dt = 0.0;
+    for (const ImuSample& x : run.samples) {
+      s = ins.propagate(s, prev, x, ImuBias{});
+      prev = x;
+      pre.integrate(x);
+      pre_off.integrate(x);
+    }
+    const NavState p = pre.predict(run.states[0], ImuBias{});
+    const NavState q = pre_off.predict(run.states[0], ImuBias{});
+    EXPECT_LT((p.p_w_b - s.p_w_b).norm(), 2e-3) << lat_deg;
+    EXPECT_LT((p.v_w_b - s.v_w_b).norm(), 2e-4) << lat_deg;
+    EXPECT_LT(rotationAngleBetween(p.q_w_b, s.q_w_b), 1e-7) << lat_deg;
+    EXPECT_GT(rotationAngleBetween(q.q_w_b, s.q_w_b), 5e-4) << lat_deg;
+    EXPECT_GT((q.v_w_b - s.v_w_b).norm(), 5e-3) << lat_deg;
+  }
+}
+
+}  // namespace
+}  // namespace gvins
