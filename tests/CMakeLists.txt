@@ -38,3 +38,17 @@ endfunction()
 gvins_add_benchmark(simulator gvins_simulator)   # 30 min of IMU + GNSS + odometer
 gvins_add_benchmark(render gvins_simulator)      # fps per shipped scene (needs scenes/)
 gvins_add_benchmark(frontend gvins_estimator)    # ms per frame at 1280x1024, by stage
+gvins_add_benchmark(gins gvins_tools)            # ms per 30-node optimization, real-time factor of gvins run
+
+# Scenario tests (label "scenario"): simulated runs that must meet accuracy bounds derived from seed distributions.
+add_executable(gvins_gins_scenario_tests scenario/gins_scenario_test.cpp)
+target_link_libraries(gvins_gins_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(gvins_gins_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gvins_target_defaults(gvins_gins_scenario_tests)
+gtest_discover_tests(gvins_gins_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+
+# Accuracy figures over simulator seeds (a program, not a test): gvins_gins_figures SCENARIO --seeds 1:10 ...
+add_executable(gvins_gins_figures bench/gins_figures.cpp)
+target_link_libraries(gvins_gins_figures PRIVATE gvins_tools)
+target_compile_definitions(gvins_gins_figures PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gvins_target_defaults(gvins_gins_figures)

@@ -1,0 +1,117 @@
+// Accuracy figures of the GNSS/INS estimator over simulator seeds (issue 4 "Accuracy"), in-process: simulate,
+// run, compare the INS output with the truth (no alignment). Not a test: it prints per-seed values and medians.
+//
+//   gvins_gins_figures SCENARIO [--seeds FIRST:LAST] [--odometer 0|1] [--earth 0|1]
+//                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "gvins/common/error.h"
+#include "gvins/common/rotation.h"
+#include "gvins/simulator/scenario.h"
+#include "gvins/tools/gins_scenario.h"
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gvins;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SCENARIO [--seeds A:B] [--odometer 0|1] [--earth 0|1] [--outages S:L:P] [--skip S]\n",
+                 argv[0]);
+    return 2;
+  }
+  std::string scenario_file = argv[1];
+  int seed_a = 1, seed_b = 10;
+  bool odometer = false, earth = true;
+  double out_start = -1, out_len = 0, out_period = 0, skip = 0.0;
+  bool nees = false;
+  std::vector<std::vector<double>> nees_p, nees_a;  // per seed, per node
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--seeds") std::sscanf(v.c_str(), "%d:%d", &seed_a, &seed_b);
+    else if (a == "--odometer") odometer = v == "1";
+    else if (a == "--earth") earth = v == "1";
+    else if (a == "--outages") std::sscanf(v.c_str(), "%lf:%lf:%lf", &out_start, &out_len, &out_period);
+    else if (a == "--skip") skip = std::atof(v.c_str());
+    else if (a == "--nees") nees = v == "1";
+  }
+  std::vector<double> m_h, m_roll, m_pitch, m_yaw, m_drift, m_rtf;
+  std::printf("seed horiz_rms_m roll_rms_deg pitch_rms_deg yaw_rms_deg outage_drift_rms_m n_outages rtf\n");
+  for (int seed = seed_a; seed <= seed_b; ++seed) {
+    try {
+      sim::Scenario sc = sim::loadScenario(scenario_file, GVINS_SOURCE_DIR);
+      sc.seed = static_cast<uint64_t>(seed);
+      if (out_start >= 0) sc.gnss.outages.clear();
+      for (double s = out_start; out_start >= 0 && s < 1e6; s += out_period) {
+        sc.gnss.outages.push_back({s, out_len});
+        if (out_period <= 0) break;
+      }
+      GinsConfig cfg = tools::ginsConfigForScenario(sc);
+      cfg.odometer_enabled = odometer;
+      cfg.earth_rotation = earth;
+      cfg.compute_covariance = nees;
+      const tools::GinsSeedFigures f = tools::runGinsScenario(sc, cfg, skip);
+      const double drift = f.outage_drift_rms_m;
+      const double rtf = f.real_time_factor;
+      std::vector<double> drifts(f.outages, drift);
+      std::printf("%d %.4f %.4f %.4f %.4f %.3f %zu %.1f\n", seed, f.horiz_rms_m, f.roll_rms_deg, f.pitch_rms_deg,
+                  f.yaw_rms_deg,
+                  drifts.empty() ? 0.0 : drift, drifts.size(), rtf);
+      std::fflush(stdout);
+      m_h.push_back(f.horiz_rms_m);
+      m_roll.push_back(f.roll_rms_deg);
+      m_pitch.push_back(f.pitch_rms_deg);
+      m_yaw.push_back(f.yaw_rms_deg);
+      if (!drifts.empty()) m_drift.push_back(drift);
+      m_rtf.push_back(rtf);
+      if (nees) {
+        nees_p.push_back(f.nees_pos);
+        nees_a.push_back(f.nees_att);
+      }
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "seed %d: %s\n", seed, e.what());
+      return 2;
+    }
+  }
+  std::printf("median %.4f %.4f %.4f %.4f %.3f - %.1f\n", median(m_h), median(m_roll), median(m_pitch),
+              median(m_yaw), m_drift.empty() ? 0.0 : median(m_drift), median(m_rtf));
+  if (nees && !nees_p.empty()) {
+    // Average NEES over seeds per node index vs the two-sided 95 % bounds of χ²(3N)/N (Wilson-Hilferty).
+    size_t len = nees_p[0].size();
+    for (const auto& v : nees_p) len = std::min(len, v.size());
+    const double N = static_cast<double>(nees_p.size());
+    const double k = 3.0 * N;
+    auto chi2 = [&](double z) { const double a = 2.0 / (9.0 * k); return k * std::pow(1.0 - a + z * std::sqrt(a), 3); };
+    const double lo = chi2(-1.959964) / N, hi = chi2(1.959964) / N;
+    for (int which = 0; which < 2; ++which) {
+      const auto& all = which == 0 ? nees_p : nees_a;
+      int inside = 0, below = 0, above = 0;
+      double mean_all = 0.0;
+      for (size_t i = 0; i < len; ++i) {
+        double m = 0.0;
+        for (const auto& v : all) m += v[i];
+        m /= N;
+        mean_all += m;
+        if (m < lo) ++below; else if (m > hi) ++above; else ++inside;
+      }
+      std::printf("NEES %s: %zu nodes x %.0f seeds, mean %.2f (ideal 3), bounds [%.2f, %.2f]: %.1f%% inside, "
+                  "%.1f%% below, %.1f%% above\n",
+                  which == 0 ? "position" : "attitude", len, N, mean_all / len, lo, hi, 100.0 * inside / len,
+                  100.0 * below / len, 100.0 * above / len);
+    }
+  }
+  return 0;
+}
