@@ -92,12 +92,15 @@ SensorsConfig sensorsConfigOf(const Scenario& sc) {
   c.imu.noise.accel_bias_std = a.accel_bias_gm_std;
   c.imu.noise.corr_time = a.bias_corr_time;
   c.gps_week = sc.start_week;
+  c.origin = sc.origin;  // truth.txt is in NED at the scenario origin
   gvins::GnssConfig g;
   g.lever_arm_b = sc.vehicle.antenna_lever_b;
   c.gnss = g;
   if (sc.odometer.enabled) {
     gvins::OdometerConfig o;
     o.lever_arm_b = sc.vehicle.odometer_lever_b;
+    // The simulated vehicle has zero sideslip at the IMU centre (truth_trajectory.cpp), not at the odometer.
+    o.nhc_lever_arm_b = Eigen::Vector3d::Zero();
     c.odometer = o;
   }
   return c;

@@ -81,6 +81,13 @@ TEST(SensorsConfig, OptionalSectionsMayBeAbsent) {
   EXPECT_FALSE(c.odometer.has_value());
 }
 
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
 TEST(SensorsConfig, WriteLoadRoundTrip) {
   SensorsConfig c = parseSensorsConfig(kFull);
   c.camera->k3 = 1e-3;
@@ -107,13 +114,31 @@ TEST(SensorsConfig, WriteLoadRoundTrip) {
   EXPECT_EQ(d.gnss->lever_arm_b, c.gnss->lever_arm_b);
   EXPECT_EQ(d.odometer->lever_arm_b, c.odometer->lever_arm_b);
   EXPECT_NEAR((d.odometer->rpy_v_b - c.odometer->rpy_v_b).norm(), 0.0, 1e-17);
+  EXPECT_FALSE(d.origin.has_value());
+  EXPECT_FALSE(d.odometer->nhc_lever_arm_b.has_value());
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
+TEST(SensorsConfig, OriginAndNonHolonomicPointRoundTrip) {
+  SensorsConfig c = parseSensorsConfig(kFull);
+  c.origin = Geodetic{30.5276 * kDegToRad, 114.3556 * kDegToRad, 30.25};
+  c.odometer->nhc_lever_arm_b = Eigen::Vector3d(0.1, -0.2, 0.3);
+  const std::string path = test::freshDir("sensors_origin") + "/sensors.yaml";
+  writeSensorsConfig(path, c);
+  const SensorsConfig d = loadSensorsConfig(path);
+  ASSERT_TRUE(d.origin.has_value());
+  // 15 decimals of a degree: far below a micrometre.
+  EXPECT_NEAR(d.origin->lat, c.origin->lat, 1e-15);
+  EXPECT_NEAR(d.origin->lon, c.origin->lon, 1e-15);
+  EXPECT_NEAR(d.origin->h, c.origin->h, 1e-9);
+  ASSERT_TRUE(d.odometer->nhc_lever_arm_b.has_value());
+  EXPECT_EQ(*d.odometer->nhc_lever_arm_b, *c.odometer->nhc_lever_arm_b);
+
+  const std::string text = replaced(sensorsConfigToYaml(c), "lat_deg: 30.", "lat_deg: 130.");
+  const std::string msg = test::inputErrorOf([&] { parseSensorsConfig(text); });
+  EXPECT_NE(msg.find("origin.lat_deg"), std::string::npos) << msg;
+  const std::string missing = replaced(sensorsConfigToYaml(c), ", h_m: 30.250000000", "");
+  const std::string msg2 = test::inputErrorOf([&] { parseSensorsConfig(missing); });
+  EXPECT_NE(msg2.find("origin.h_m"), std::string::npos) << msg2;
 }
 
 TEST(SensorsConfig, BadInputNamesFileLineAndKey) {

@@ -23,7 +23,10 @@ GinsConfig ginsConfigForDataset(const SensorsConfig& sensors, const std::optiona
   if (sensors.odometer) {
     c.odometer.lever_b = sensors.odometer->lever_arm_b;
     c.odometer.R_b_v = rotationFromEuler(sensors.odometer->rpy_v_b).transpose();
+    if (sensors.odometer->nhc_lever_arm_b) c.odometer.nhc_lever_b = *sensors.odometer->nhc_lever_arm_b;
   }
+  // The dataset's w frame (its truth trajectories) becomes ours, unless the estimator YAML sets another one.
+  c.origin = sensors.origin;
   if (config_file) c = loadGinsConfig(*config_file, c);
   c.validate(config_file.value_or("config"));
   return c;

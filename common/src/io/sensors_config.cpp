@@ -153,6 +153,11 @@ SensorsConfig parseRoot(const YAML::Node& root_node, const std::string& source) 
     imu.finish();
   }
   if (root.has("gps_week")) c.gps_week = root.integer("gps_week");
+  if (root.has("origin")) {
+    YamlMap o = root.section("origin");
+    c.origin = Geodetic{o.number("lat_deg") * kDegToRad, o.number("lon_deg") * kDegToRad, o.number("h_m")};
+    o.finish();
+  }
   if (root.has("camera")) {
     YamlMap cam = root.section("camera");
     CameraConfig k;
@@ -191,6 +196,7 @@ SensorsConfig parseRoot(const YAML::Node& root_node, const std::string& source) 
     OdometerConfig oc;
     oc.lever_arm_b = o.vec3("lever_arm");
     oc.rpy_v_b = o.vec3("mounting_angles_deg") * kDegToRad;
+    if (o.has("nhc_lever_arm")) oc.nhc_lever_arm_b = o.vec3("nhc_lever_arm");
     o.finish();
     c.odometer = oc;
   }
@@ -240,8 +246,15 @@ void validateConfig(const SensorsConfig& c, const Checker& check) {
     }
   }
   if (gnss) check.finiteVec(gnss->lever_arm_b, 100.0, "gnss.lever_arm");
+  if (c.origin) {
+    const Geodetic& o = *c.origin;
+    if (!(std::abs(o.lat) <= kPi / 2)) check.fail("origin.lat_deg", "must be within [-90, 90]");
+    if (!(std::abs(o.lon) <= kPi)) check.fail("origin.lon_deg", "must be within [-180, 180]");
+    if (!(std::abs(o.h) <= 1e5)) check.fail("origin.h_m", "must be within ±100 km");
+  }
   if (odometer) {
     check.finiteVec(odometer->lever_arm_b, 100.0, "odometer.lever_arm");
+    if (odometer->nhc_lever_arm_b) check.finiteVec(*odometer->nhc_lever_arm_b, 100.0, "odometer.nhc_lever_arm");
     if (!odometer->rpy_v_b.allFinite() || odometer->rpy_v_b.cwiseAbs().maxCoeff() > kPi) {
       check.fail("odometer.mounting_angles_deg", "each angle must be finite and within ±180 deg");
     }
@@ -290,6 +303,10 @@ std::string sensorsConfigToYaml(const SensorsConfig& c) {
   line("    accel_bias_std_mgal: %.17g\n", c.imu.noise.accel_bias_std / kMilliGal);
   line("    corr_time_hr: %.17g\n", c.imu.noise.corr_time / kHour);
   if (c.gps_week) line("gps_week: %d\n", *c.gps_week);
+  if (c.origin) {
+    line("origin: {lat_deg: %.15f, lon_deg: %.15f, h_m: %.9f}  # w frame of the trajectories\n",
+         c.origin->lat * kRadToDeg, c.origin->lon * kRadToDeg, c.origin->h);
+  }
   if (c.camera) {
     const CameraConfig& k = *c.camera;
     s += "camera:\n";
@@ -309,6 +326,7 @@ std::string sensorsConfigToYaml(const SensorsConfig& c) {
     s += "odometer:\n";
     vec("  ", "lever_arm", c.odometer->lever_arm_b);
     vec("  ", "mounting_angles_deg", c.odometer->rpy_v_b * kRadToDeg);
+    if (c.odometer->nhc_lever_arm_b) vec("  ", "nhc_lever_arm", *c.odometer->nhc_lever_arm_b);
   }
   return s;
 }

@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "gvins/common/earth.h"
+
 namespace gvins {
 
 /// Assumed IMU noise (SI). Defaults: the OB_GINS template values (MEMS grade: 0.24 deg/√h, 0.24 m/s/√h,
@@ -61,12 +63,19 @@ struct OdometerConfig {
   /// Mounting angles (rad): roll, pitch, yaw (ZYX, rotation.h) of R_v_b, body to vehicle frame (the i2Nav
   /// "bodyangle" C_b^v); the odometer measures speed along the vehicle x axis.
   Eigen::Vector3d rpy_v_b = Eigen::Vector3d::Zero();
+  /// The point of the vehicle whose velocity has no lateral or vertical part (non-holonomic constraint), in
+  /// body FRD (m). Absent: the odometer point (a rear-axle wheel odometer on a car). YAML: `nhc_lever_arm`.
+  std::optional<Eigen::Vector3d> nhc_lever_arm_b;
 };
 
 /// The whole sensors.yaml.
 struct SensorsConfig {
   ImuConfig imu;                          ///< required
   std::optional<int> gps_week;            ///< GPS week of the data's first record; absent: unknown (0 used)
+  /// Origin of the w frame the dataset's trajectories (truth.txt) are expressed in. The estimator takes it as
+  /// its own origin, so its trajectory.txt compares with truth.txt without alignment. Absent: the estimator
+  /// uses its first accepted GNSS fix. YAML: `origin: {lat_deg, lon_deg, h_m}`.
+  std::optional<Geodetic> origin;
   std::optional<CameraConfig> camera;     ///< absent: no camera
   std::optional<GnssConfig> gnss;         ///< absent: no lever arm known (GNSS files may still exist)
   std::optional<OdometerConfig> odometer; ///< absent: no odometer calibration
