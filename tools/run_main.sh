@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
-# The README's main command: set up, build, and run the main job.
+# The README's main command: set up, build, and run the main job — the default scenario simulated, estimated
+# and evaluated in one process, printing its accuracy table. The dataset and the estimator output are kept in
+# out/default/{dataset,estimate} for a look (or for `gvins eval` with other options).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${GVINS_JOBS:-2}"
 
 tools/setup_debian.sh
-cmake --preset release -DGVINS_BUILD_TESTS=OFF >/dev/null
+cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs" --target gvins
 gvins=build/release/tools/gvins
 
-"$gvins" --help
-echo
-echo "== gvins eval on the shipped example trajectories (tests/data/eval) =="
-"$gvins" eval --truth tests/data/eval/truth.txt --est tests/data/eval/estimate.txt --align se3
+"$gvins" scenario scenarios/default.yaml --out out/default

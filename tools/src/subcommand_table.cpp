@@ -6,12 +6,15 @@ namespace gvins::tools {
 
 int runSimulate(const Args& args);  // simulate_command.cpp
 int runRunCommand(const Args& args);  // run_command.cpp
+int runScenarioCommand(const Args& args);  // scenario_command.cpp
 
 // Each subcommand lives in its own file (eval_command.cpp, ...); this table lists them for `gvins --help`.
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> kTable = {
       {"simulate", "write a simulated dataset folder from a scenario file", &runSimulate},
       {"run", "run the estimator on a dataset folder (--mode gins: GNSS/INS)", &runRunCommand},
+      {"scenario", "simulate, run and evaluate a scenario in-process; exit 1 if an accuracy bound is missed",
+       &runScenarioCommand},
       {"eval", "ATE/ARE, RTE %/RRE over travelled distance, outage drift of a TUM trajectory", runEvalCommand},
   };
   return kTable;

@@ -1,0 +1,52 @@
+// `gvins scenario`: the exit code follows the scenario's expect: bounds (0 held, 1 missed, 2 bad input).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gvins/tools/subcommands.h"
+
+namespace gvins::tools {
+namespace {
+
+const std::string kCiGins = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
+
+/// ci_gins.yaml with its expect: line replaced, written to a temporary file.
+std::string ciGinsWithExpect(const std::string& expect_line, const std::string& name) {
+  std::ifstream in(kCiGins);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::size_t pos = text.find("expect:");
+  EXPECT_NE(pos, std::string::npos);
+  text = text.substr(0, pos) + expect_line + "\n";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gvins_scenario_command_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / (name + ".yaml");
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+TEST(ScenarioCommand, ShippedCiScenarioMeetsItsBounds) { EXPECT_EQ(runGvins({"scenario", kCiGins}), kExitOk); }
+
+TEST(ScenarioCommand, MissedBoundExitsWith1) {
+  // 1 µm of position RMS cannot be reached with RTK noise of 5 mm.
+  const std::string file = ciGinsWithExpect("expect: {ate_position_m: 0.000001}", "impossible");
+  EXPECT_EQ(runGvins({"scenario", file, "--seed", "3"}), kExitAccuracy);
+  const std::string loose = ciGinsWithExpect("expect: {ate_position_m: 0.5, rte_percent: 5.0}", "loose");
+  EXPECT_EQ(runGvins({"scenario", loose, "--seed", "3"}), kExitOk);
+}
+
+TEST(ScenarioCommand, BadInputAndUsageExitWith2) {
+  EXPECT_EQ(runGvins({"scenario"}), kExitUsage);
+  EXPECT_EQ(runGvins({"scenario", "/nonexistent.yaml"}), kExitUsage);
+  EXPECT_EQ(runGvins({"scenario", kCiGins, "--seed", "x"}), kExitUsage);
+  EXPECT_EQ(runGvins({"scenario", kCiGins, "--bogus"}), kExitUsage);
+  EXPECT_EQ(runGvins({"scenario", kCiGins, "--config", "/nonexistent.yaml"}), kExitUsage);
+  EXPECT_EQ(runGvins({"scenario", "--help"}), kExitOk);
+}
+
+}  // namespace
+}  // namespace gvins::tools

@@ -1,0 +1,184 @@
+// `gvins scenario`: simulate a scenario in-process, run the estimator, evaluate against the truth and check the
+// scenario's `expect:` bounds (DESIGN §6). Exit code 0 only if every bound holds.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gvins/common/error.h"
+#include "gvins/common/io/tum_trajectory.h"
+#include "gvins/common/rotation.h"
+#include "gvins/simulator/scenario.h"
+#include "gvins/simulator/simulator.h"
+#include "gvins/tools/eval_report.h"
+#include "gvins/tools/gins_runner.h"
+#include "gvins/tools/gins_scenario.h"
+#include "gvins/tools/subcommands.h"
+#include "gvins/tools/trajectory_metrics.h"
+
+namespace gvins::tools {
+
+namespace {
+const char* const kUsage =
+    "usage: gvins scenario SCENARIO [--seed N] [--config FILE] [--out DIR] [--json]\n"
+    "\n"
+    "Simulates SCENARIO in-process (no disk), runs the estimator on it, evaluates the estimate against the\n"
+    "truth without alignment and checks the scenario's expect: bounds.\n"
+    "\n"
+    "options:\n"
+    "  --seed N        scenario seed (default: the scenario's seeds.scenario)\n"
+    "  --config FILE   estimator YAML overriding the defaults the scenario implies\n"
+    "  --out DIR       also write the dataset (DIR/dataset) and the estimator output (DIR/estimate)\n"
+    "  --json          print the evaluation as JSON instead of the table\n"
+    "  --help          this text\n"
+    "exit codes: 0 all bounds hold, 1 an accuracy bound missed, 2 bad input or usage\n";
+
+struct ScenarioArgs {
+  std::string scenario;
+  std::optional<uint64_t> seed;
+  std::optional<std::string> config;
+  std::optional<std::string> out;
+  bool json = false;
+};
+
+/// One `expect:` bound and the measured value it is checked against.
+struct BoundCheck {
+  std::string name;
+  double measured = 0.0;
+  double bound = 0.0;
+  bool ok() const { return measured <= bound; }
+};
+
+std::vector<BoundCheck> checkBounds(const sim::ExpectConfig& expect, const EvalResult& r) {
+  std::vector<BoundCheck> checks;
+  if (expect.ate_position >= 0.0) checks.push_back({"ATE position RMSE (m)", r.ate_m.rmse, expect.ate_position});
+  if (expect.ate_attitude >= 0.0) {
+    checks.push_back({"ARE RMSE (deg)", r.are_deg.rmse, expect.ate_attitude * kRadToDeg});
+  }
+  if (expect.max_outage_drift >= 0.0 && !r.outages.outages.empty()) {
+    double worst = 0.0;
+    for (const OutageDrift& d : r.outages.outages) worst = std::max(worst, d.max_horizontal_m);
+    checks.push_back({"max outage drift (m)", worst, expect.max_outage_drift});
+  }
+  if (expect.rte_percent >= 0.0) {
+    for (const RelativeErrorAtDistance& rel : r.relative) {
+      if (rel.pairs.empty()) continue;
+      char name[64];
+      std::snprintf(name, sizeof name, "RTE %.0f m mean (%%)", rel.distance_m);
+      checks.push_back({name, rel.rte_percent.mean, expect.rte_percent});
+    }
+  }
+  return checks;
+}
+
+int runScenario(const ScenarioArgs& a) {
+  sim::Scenario sc = sim::loadScenario(a.scenario);
+  if (a.seed) sc.seed = *a.seed;
+  sim::Simulator simulator(sc);
+
+  GinsConfig cfg = ginsConfigForScenario(sc);
+  cfg.odometer_enabled = sc.odometer.enabled;
+  if (a.config) cfg = loadGinsConfig(*a.config, cfg);
+  cfg.validate(a.config.value_or("scenario"));
+
+  auto stream = simulator.stream();
+  const GinsRunResult run = runGins(*stream, cfg);
+
+  std::vector<StampedPose> truth;
+  truth.reserve(run.trajectory.size());
+  for (const StampedPose& p : run.trajectory) {
+    const sim::TruthState s = simulator.truth().atTime(p.t);
+    truth.push_back({p.t, s.p_w, s.q_w_b()});
+  }
+  EvalOptions eval;
+  const TimeNs end = simulator.truth().endTime();
+  for (const sim::TimeWindow& w : sc.gnss.outages) {
+    const TimeNs start = sc.start_time + secondsToNs(w.start);
+    // Only outages that lie inside the estimator output can be evaluated.
+    if (run.trajectory.empty() || start < run.trajectory.front().t || start >= end) continue;
+    eval.outages.push_back({start, std::min(secondsToNs(w.length), end - start)});
+  }
+  const EvalResult result = evaluateTrajectories(truth, run.trajectory, eval);
+
+  if (a.out) {
+    const std::filesystem::path dir(*a.out);
+    sim::writeDataset(simulator, (dir / "dataset").string());
+    writeGinsOutputs((dir / "estimate").string(), run, cfg);
+  }
+
+  std::printf("scenario %s (seed %llu): %.1f s of data, %.1f m, processed in %.2f s (%.0fx real time)\n",
+              sc.name.c_str(), static_cast<unsigned long long>(sc.seed), run.data_seconds,
+              simulator.truth().totalDistance(), run.wall_seconds,
+              run.wall_seconds > 0.0 ? run.data_seconds / run.wall_seconds : 0.0);
+  std::printf("estimator: %s\n\n", run.final_status.c_str());
+  std::fputs(a.json ? formatEvalJson(result).c_str() : formatEvalTable(result).c_str(), stdout);
+
+  const std::vector<BoundCheck> checks = checkBounds(sc.expect, result);
+  bool all_ok = true;
+  if (!checks.empty()) std::printf("\nexpect:\n");
+  for (const BoundCheck& c : checks) {
+    std::printf("  %-28s %10.4f <= %-10.4f %s\n", c.name.c_str(), c.measured, c.bound, c.ok() ? "ok" : "MISSED");
+    all_ok = all_ok && c.ok();
+  }
+  return all_ok ? kExitOk : kExitAccuracy;
+}
+}  // namespace
+
+int runScenarioCommand(const Args& args) {
+  ScenarioArgs a;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return kExitOk;
+    }
+    if (arg == "--json") {
+      a.json = true;
+      continue;
+    }
+    if (arg == "--seed" || arg == "--config" || arg == "--out") {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "gvins scenario: %s needs a value\n%s", arg.c_str(), kUsage);
+        return kExitUsage;
+      }
+      const std::string& v = args[++i];
+      if (arg == "--seed") {
+        char* endp = nullptr;
+        const unsigned long long seed = std::strtoull(v.c_str(), &endp, 10);
+        if (v.empty() || *endp != '\0' || v[0] == '-') {
+          std::fprintf(stderr, "gvins scenario: --seed: not a non-negative integer: '%s'\n", v.c_str());
+          return kExitUsage;
+        }
+        a.seed = seed;
+      } else if (arg == "--config") {
+        a.config = v;
+      } else {
+        a.out = v;
+      }
+      continue;
+    }
+    if (!arg.empty() && arg[0] == '-') {
+      std::fprintf(stderr, "gvins scenario: unknown option '%s'\n%s", arg.c_str(), kUsage);
+      return kExitUsage;
+    }
+    if (!a.scenario.empty()) {
+      std::fprintf(stderr, "gvins scenario: more than one scenario given\n%s", kUsage);
+      return kExitUsage;
+    }
+    a.scenario = arg;
+  }
+  if (a.scenario.empty()) {
+    std::fprintf(stderr, "gvins scenario: no scenario file given\n%s", kUsage);
+    return kExitUsage;
+  }
+  try {
+    return runScenario(a);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "gvins scenario: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+}  // namespace gvins::tools
