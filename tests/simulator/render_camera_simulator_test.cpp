@@ -353,5 +353,71 @@ TEST(RenderCameraSimulator, ConfigFromYamlIsStrict) {
                InputError);
 }
 
+TEST(RenderCameraSimulator, RollingShutterShearsAsTheRowTimesSay) {
+  const auto dir = testing::freshDir("rolling_shutter");
+  auto scene = std::make_shared<Scene>(loadScene(testing::writeMarkerScene(dir).string()));
+  CameraSimConfig config = cleanConfig();
+  config.intrinsics.k1 = config.intrinsics.k2 = config.intrinsics.p1 = config.intrinsics.p2 = 0.0;  // pinhole
+  config.rolling_shutter.enabled = true;
+  config.rolling_shutter.line_time_us = 30.0;
+  config.rolling_shutter.bands = 32;
+  CameraSimulator sim(scene, config, 1, 0);
+  const double rate = 3.0;  // rad/s pan: 256 rows x 30 µs sweep 3.9 px
+  const PoseFunction pose = [rate](TimeNs t) {
+    return lookNorth({0, 0, 0}, {0.0, rate * static_cast<double>(t) * 1e-9, 0.0});
+  };
+  const GrayImage image = *sim.renderCameraPoses(0, pose)->image;
+  int sheared = 0;
+  for (const Eigen::Vector3d& c : testing::markerCentres()) {
+    if (std::abs(c.y()) > 5.0) continue;  // the central columns
+    // Row v is exposed at v x line_time: solve v = row of the projection with the pose at that time.
+    Eigen::Vector2d uv;
+    ASSERT_TRUE(sim.camera().project(pose(0).inverse() * c, &uv));
+    const Eigen::Vector2d global_shutter = uv;
+    for (int k = 0; k < 5; ++k) {
+      ASSERT_TRUE(sim.camera().project(pose(static_cast<TimeNs>(uv.y() * 30e3)).inverse() * c, &uv));
+    }
+    if (!sim.camera().inImage(uv, 8.0)) continue;
+    EXPECT_LT((centroid(image, uv, 7, 30.0) - uv).norm(), 0.5) << c.transpose();
+    if ((uv - global_shutter).norm() > 1.5) ++sheared;
+  }
+  EXPECT_GE(sheared, 3);  // the lower rows moved visibly
+}
+
+TEST(RenderCameraSimulator, CloudShadowsTakeTheConfiguredShareOfLight) {
+  const auto dir = testing::freshDir("clouds");
+  std::string obj = "mtllib g.mtl\n";
+  int n = 0;
+  testing::objQuadZ(&obj, &n, Eigen::Vector3d(0, 0, 0), 400.0, 400.0, "ground");
+  testing::writeText(dir / "ground.obj", obj);
+  testing::writeText(dir / "g.mtl", "newmtl ground\nKd 0.8 0.8 0.8\n");
+  testing::writeText(dir / "scene.yaml", "name: ground\nmesh_frame: ned\nsky_radiance: 0.5\nsun: {direction_ned: [0, 0, 1],"
+                                         " ambient: 1.0, diffuse: 0.0}\nstatic:\n  - mesh: ground.obj\n");
+  auto scene = std::make_shared<Scene>(loadScene((dir / "scene.yaml").string()));
+  CameraSimConfig config = cleanConfig();
+  config.photometric.responsivity = 28.0;  // ground: 0.8 x 8 ms x 28 = 179 DN
+  const auto pose = fixedPose(lookNorth({0, 0, -60.0}, {-1.2, 0.0, 0.0}));  // looking down at the ground
+  CameraSimulator clear(scene, config, 1, 0);
+  config.clouds.strength = 0.6;
+  config.clouds.scale_m = 80.0;
+  CameraSimulator cloudy(scene, config, 1, 0);
+  const GrayImage a = *clear.renderCameraPoses(0, pose)->image;
+  const GrayImage b = *cloudy.renderCameraPoses(0, pose)->image;
+  const GrayImage later = *cloudy.renderCameraPoses(5'000'000'000, pose)->image;  // the wind moved the shadows
+  double lo = 1.0, hi = 0.0;
+  int shadowed = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    if (a.pixels[i] < 150) continue;  // ground only
+    const double ratio = static_cast<double>(b.pixels[i]) / a.pixels[i];
+    lo = std::min(lo, ratio);
+    hi = std::max(hi, ratio);
+    shadowed += ratio < 0.7;
+  }
+  EXPECT_NEAR(lo, 0.4, 0.02);  // full shadow takes 60 %
+  EXPECT_NEAR(hi, 1.0, 0.01);  // and gaps between clouds are in full light
+  EXPECT_GT(shadowed, 1000);
+  EXPECT_NE(b.pixels, later.pixels);
+}
+
 }  // namespace
 }  // namespace gvins::sim::render

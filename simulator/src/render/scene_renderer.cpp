@@ -383,15 +383,7 @@ void SceneRenderer::draw(const PinholeView& view) {
   m.program = m.programs[(clouds ? 1 : 0) | (ground_truth ? 2 : 0)];
   gl.UseProgram(m.program);
   gl.Viewport(0, 0, view.width, view.height);
-  const int row_begin = std::max(0, view.row_begin);
-  const int row_end = view.row_end > 0 ? std::min(view.row_end, view.height) : view.height;
-  const bool band = row_begin > 0 || row_end < view.height;
-  if (band) {
-    gl.Enable(GL_SCISSOR_TEST);
-    gl.Scissor(0, row_begin, view.width, row_end - row_begin);  // window y = row (rows are not flipped)
-  } else {
-    gl.Disable(GL_SCISSOR_TEST);
-  }
+  gl.Disable(GL_SCISSOR_TEST);  // the clear below covers the whole frame, also when a band follows
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, view.depth ? GLenum{GL_COLOR_ATTACHMENT1} : GLenum{GL_NONE},
                             view.instance_mask ? GLenum{GL_COLOR_ATTACHMENT2} : GLenum{GL_NONE}};
   gl.DrawBuffers(3, buffers);
@@ -406,6 +398,12 @@ void SceneRenderer::draw(const PinholeView& view) {
     if (view.instance_mask) gl.ClearBufferuiv(GL_COLOR, 2, zero_id);
     gl.ClearDepth(1.0);
     gl.Clear(GL_DEPTH_BUFFER_BIT);
+  }
+  const int row_begin = std::max(0, view.row_begin);
+  const int row_end = view.row_end > 0 ? std::min(view.row_end, view.height) : view.height;
+  if (row_begin > 0 || row_end < view.height) {
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(0, row_begin, view.width, row_end - row_begin);  // window y = row (rows are not flipped)
   }
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
