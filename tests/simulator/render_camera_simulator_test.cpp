@@ -250,6 +250,18 @@ TEST(RenderCameraSimulator, ScheduledDropsAndBlackFrames) {
   }
   EXPECT_EQ(dropped, 3);  // 1.0, 1.1, 1.2 s
   EXPECT_EQ(black, 1);
+  // run(): the same schedule through the body pose and the extrinsic; td shifts the exposure, not the stamps.
+  config.td = 0.004;
+  config.T_b_c.translation() = Eigen::Vector3d(0.2, 0.0, -1.0);
+  CameraSimulator with_td(scene, config, 1, 0);
+  std::vector<TimeNs> stamps;
+  with_td.run(950'000'000, 2'050'000'000, [](TimeNs) { return Eigen::Isometry3d(lookNorth({0, 0, 0})); },
+              [&](CameraFrame&& frame) {
+                stamps.push_back(frame.t);
+                EXPECT_NEAR((frame.T_w_c.translation() - lookNorth({0, 0, 0}) * Eigen::Vector3d(0.2, 0.0, -1.0)).norm(),
+                            0.0, 1e-12);
+              });
+  EXPECT_EQ(stamps.size(), 8u);
 }
 
 // A 2 m x 2 m plate (instance 1) in the object's x-z plane (so it faces the camera when travelling east), driving

@@ -254,26 +254,34 @@ struct CameraSimulator::Impl {
     const auto read_var = static_cast<float>(p.read_noise * p.read_noise);
     const std::array<float, 65536>& quantiles = normalQuantiles();
     const uint64_t frame_key = splitMix64(noise_key ^ static_cast<uint64_t>(t_cam));
-    uint64_t bits = 0;
-    size_t index = 0;
-    double sum = 0.0;
-    for (int v = 0; v < k.height; ++v) {
-      const float* L = radiance_out.ptr<float>(v);
-      const float* vignette = exposure_scale.ptr<float>(v);
-      uint8_t* dst = image->pixels.data() + static_cast<size_t>(v) * k.width;
-      for (int u = 0; u < k.width; ++u, ++index) {
-        float s = L[u] * vignette[u] * electrons_per_radiance;
-        if (p.noise) {
-          if ((index & 3) == 0) bits = splitMix64(frame_key + index);
-          const float z = quantiles[bits & 0xffff];
-          bits >>= 16;
-          s += std::sqrt(std::max(s, 0.0f) + read_var) * z;
+    // Rows in parallel (OpenCV's pool): each pixel's noise depends only on its index, so the result does not depend
+    // on the thread count; the row sums are added in row order for the same reason.
+    std::vector<double> row_sums(static_cast<size_t>(k.height), 0.0);
+    cv::parallel_for_(cv::Range(0, k.height), [&](const cv::Range& rows) {
+      for (int v = rows.start; v < rows.end; ++v) {
+        const float* L = radiance_out.ptr<float>(v);
+        const float* vignette = exposure_scale.ptr<float>(v);
+        uint8_t* dst = image->pixels.data() + static_cast<size_t>(v) * k.width;
+        size_t index = static_cast<size_t>(v) * k.width;
+        uint64_t bits = splitMix64(frame_key + (index >> 2)) >> (16 * (index & 3));
+        double sum = 0.0;
+        for (int u = 0; u < k.width; ++u, ++index) {
+          float s = L[u] * vignette[u] * electrons_per_radiance;
+          if (p.noise) {
+            if ((index & 3) == 0) bits = splitMix64(frame_key + (index >> 2));  // 4 draws of 16 bits per hash
+            const float z = quantiles[bits & 0xffff];
+            bits >>= 16;
+            s += std::sqrt(std::max(s, 0.0f) + read_var) * z;
+          }
+          const float dn = std::clamp(s * dn_per_electron + 0.5f, 0.0f, 255.0f);
+          dst[u] = static_cast<uint8_t>(dn);
+          sum += dst[u];
         }
-        const float dn = std::clamp(s * dn_per_electron + 0.5f, 0.0f, 255.0f);
-        dst[u] = static_cast<uint8_t>(dn);
-        sum += dst[u];
+        row_sums[static_cast<size_t>(v)] = sum;
       }
-    }
+    });
+    double sum = 0.0;
+    for (double r : row_sums) sum += r;
     if (p.auto_exposure) updateExposure(sum / static_cast<double>(image->pixels.size()));
     out.image = std::move(image);
     return out;
@@ -325,6 +333,14 @@ std::vector<TimeNs> CameraSimulator::frameTimes(TimeNs t_begin, TimeNs t_end) co
 std::optional<CameraFrame> CameraSimulator::render(TimeNs t_cam, const PoseFunction& T_w_b) {
   const Eigen::Isometry3d T_b_c = impl_->config.T_b_c;
   return impl_->frame(t_cam, [&](TimeNs t) { return T_w_b(t) * T_b_c; });
+}
+
+void CameraSimulator::run(TimeNs t_begin, TimeNs t_end, const PoseFunction& T_w_b,
+                          const std::function<void(CameraFrame&&)>& sink) {
+  for (TimeNs t : frameTimes(t_begin, t_end)) {
+    std::optional<CameraFrame> frame = render(t, T_w_b);
+    if (frame) sink(std::move(*frame));
+  }
 }
 
 std::optional<CameraFrame> CameraSimulator::renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c) {

@@ -64,7 +64,12 @@ class CameraSimulator {
   /// Renders the frame stamped t_cam from the body pose function; std::nullopt if a scheduled drop removes it.
   std::optional<CameraFrame> render(TimeNs t_cam, const PoseFunction& T_w_b);
 
-  /// Same, with the camera pose directly: T_w_c(t_imu).
+  /// Renders every frame stamped in [t_begin, t_end] in time order and hands each delivered frame to `sink`
+  /// (dropped frames are skipped). T_w_b is queried at IMU times up to exposure/2 (+ readout with rolling shutter)
+  /// around each t_cam + td, so it must be defined slightly beyond the span.
+  void run(TimeNs t_begin, TimeNs t_end, const PoseFunction& T_w_b, const std::function<void(CameraFrame&&)>& sink);
+
+  /// Same as render(), with the camera pose directly: T_w_c(t_imu).
   std::optional<CameraFrame> renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c);
 
   const CameraModel& camera() const;
