@@ -44,8 +44,10 @@ struct MotionBlurConfig {
   int subframes = 1;  ///< 1 = no blur
 };
 
-/// Rolling shutter: row r is exposed line_time later than row r-1; rendered in `bands` horizontal bands, each
-/// with the pose at its centre row's time.
+/// Rolling shutter: row r is exposed line_time later than row r-1; rendered in `bands` horizontal bands of the ideal
+/// (undistorted) image, each with the pose at its centre row's time. Approximations: time is constant within a band
+/// (error <= half a band's readout), and the band's row is the ideal-image row, which differs from the distorted row
+/// by the lens distortion's vertical displacement. Each band re-draws the scene's geometry (cost ~ bands x vertices).
 struct RollingShutterConfig {
   bool enabled = false;
   double line_time_us = 30.0;  ///< µs per row
