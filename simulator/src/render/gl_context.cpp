@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "gvins/common/error.h"
 #include "gl_functions.h"
+#include "gvins/common/error.h"
+
+#include "lsan_exemption.h"
 
 namespace gvins::sim::render {
 
@@ -56,7 +58,10 @@ class OsMesaContext final : public GlContext {
                               OSMESA_CONTEXT_MINOR_VERSION,
                               options.minor_version,
                               0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    {
+      [[maybe_unused]] const ThirdPartyAllocations exempt;
+      context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    }
     if (context_ == nullptr) {
       throw InputError("osmesa: OSMesaCreateContextAttribs failed: cannot create a GL " +
                        std::to_string(options.major_version) + "." + std::to_string(options.minor_version) +
@@ -66,10 +71,15 @@ class OsMesaContext final : public GlContext {
     gl_.load(&osmesaProc, "osmesa");
     description_ = describe(gl_);
   }
-  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsMesaContext() override {
+    // Unbind first: OSMesa keeps the framebuffer of a context that is destroyed while current.
+    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(context_);
+  }
 
   void makeCurrent() override {
     // OSMesa needs a client buffer to make the context current; all rendering goes to an FBO, so 1x1 suffices.
+    [[maybe_unused]] const ThirdPartyAllocations exempt;
     if (!OSMesaMakeCurrent(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1)) {
       throw InputError("osmesa: OSMesaMakeCurrent failed");
     }
@@ -113,6 +123,7 @@ class EglContext final : public GlContext {
     {
       std::lock_guard<std::mutex> lock(g_egl_mutex);
       if (g_egl_users == 0) {
+        [[maybe_unused]] const ThirdPartyAllocations exempt_display;
         const char* extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         if (extensions == nullptr || std::string(extensions).find("EGL_MESA_platform_surfaceless") == std::string::npos) {
           throw InputError("egl: the EGL client does not offer EGL_MESA_platform_surfaceless (Mesa EGL needed)");
@@ -124,6 +135,7 @@ class EglContext final : public GlContext {
         if (display == EGL_NO_DISPLAY) throw InputError("egl: no surfaceless display: " + eglErrorName());
         EGLint major = 0;
         EGLint minor = 0;
+        [[maybe_unused]] const ThirdPartyAllocations exempt;
         if (!eglInitialize(display, &major, &minor)) throw InputError("egl: eglInitialize failed: " + eglErrorName());
         g_egl_display = display;
       }
@@ -144,12 +156,17 @@ class EglContext final : public GlContext {
                                    EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                    EGL_NONE};
-      context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
+      {
+        [[maybe_unused]] const ThirdPartyAllocations exempt;
+        context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
+      }
       if (context_ == EGL_NO_CONTEXT) {
         throw InputError("egl: eglCreateContext failed: cannot create a GL " + std::to_string(options.major_version) +
                          "." + std::to_string(options.minor_version) + " core-profile context: " + eglErrorName());
       }
       makeCurrent();
+      // GLVND builds dispatch stubs when entry points are first resolved (part of the Mesa/GLVND exemption).
+      [[maybe_unused]] const ThirdPartyAllocations exempt;
       gl_.load(&eglProc, "egl");
       description_ = describe(gl_);
     } catch (...) {
@@ -160,6 +177,7 @@ class EglContext final : public GlContext {
   ~EglContext() override { release(); }
 
   void makeCurrent() override {
+    [[maybe_unused]] const ThirdPartyAllocations exempt;
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       throw InputError("egl: eglMakeCurrent failed: " + eglErrorName());
     }
@@ -170,6 +188,7 @@ class EglContext final : public GlContext {
 
  private:
   void release() {
+    [[maybe_unused]] const ThirdPartyAllocations exempt;
     if (context_ != EGL_NO_CONTEXT) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display_, context_);

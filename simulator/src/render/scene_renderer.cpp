@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gl_functions.h"
+#include "lsan_exemption.h"
 #include "gvins/common/error.h"
 
 namespace gvins::sim::render {
@@ -357,6 +358,7 @@ struct SceneRenderer::Impl {
 SceneRenderer::SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRendererOptions& options)
     : scene_(std::move(scene)), impl_(std::make_unique<Impl>()) {
   GVINS_ASSERT(scene_ != nullptr, "null scene");
+  [[maybe_unused]] const ThirdPartyAllocations exempt;  // shader compilation, uploads (lsan_exemption.h)
   impl_->filter = options.texture_filter;
   impl_->context = createGlContext(options.context);
   impl_->gl = &impl_->context->gl();
@@ -373,6 +375,7 @@ std::string SceneRenderer::description() const { return impl_->context->descript
 
 void SceneRenderer::draw(const PinholeView& view) {
   GVINS_ASSERT(view.width > 0 && view.height > 0, "view size must be positive");
+  [[maybe_unused]] const ThirdPartyAllocations exempt;  // llvmpipe state built on first draws (lsan_exemption.h)
   Impl& m = *impl_;
   const GlFunctions& gl = *m.gl;
   m.context->makeCurrent();
@@ -471,6 +474,7 @@ void SceneRenderer::draw(const PinholeView& view) {
 }
 
 void SceneRenderer::readBack(const PinholeView& view, RawFrame* out) {
+  [[maybe_unused]] const ThirdPartyAllocations exempt;  // read-back paths built on first use (lsan_exemption.h)
   Impl& m = *impl_;
   const GlFunctions& gl = *m.gl;
   out->width = view.width;
