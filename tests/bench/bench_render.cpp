@@ -12,6 +12,7 @@
 
 #include <sys/resource.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -55,8 +56,10 @@ CameraSimConfig camera(int width) {
   return c;
 }
 
-// A camera 1.5 m above the ground moving north at 10 m/s along each scene's main route.
+// A camera 1.5 m above the ground moving north at 10 m/s along each scene's main route, over and over (100 m
+// stretches, so every frame looks into the scene).
 Eigen::Isometry3d cameraPose(int scene_index, double t) {
+  t = std::fmod(t, 10.0);
   const Eigen::Vector3d start[] = {{-40.0, 0.0, -1.5}, {-120.0, 3.5, -1.5}, {10.0, 0.0, -1.5}};
   Eigen::Matrix3d R_w_c0;
   R_w_c0 << 0, 0, 1, 1, 0, 0, 0, 1, 0;  // camera z north, x east, y down
