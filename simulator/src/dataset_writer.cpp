@@ -1,6 +1,7 @@
 // Dataset folder writer (DESIGN §4): the shared writers of common/io (imu.txt, gnss.pos, odometer.txt,
 // sensors.yaml, truth.nav, truth_imu_err.txt), the TUM writer (truth.txt), plus the simulator's own
-// gnss_truth.txt and manifest.yaml.
+// gnss_truth.txt and manifest.yaml; with a camera, the rendered frames (cam0/ + cam0.txt).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,10 @@
 #include "gvins/common/io/dataset_writer.h"
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/rotation.h"
+#include "gvins/simulator/render/camera_config.h"
+#include "gvins/simulator/render/camera_simulator.h"
+#include "gvins/simulator/render/image_io.h"
+#include "gvins/simulator/render/scene.h"
 #include "gvins/simulator/simulator.h"
 
 namespace gvins::sim {
@@ -106,6 +111,63 @@ SensorsConfig sensorsConfigOf(const Scenario& sc) {
   return c;
 }
 
+// The estimator's camera section: the true calibration (the scenario has no separate assumed one yet).
+CameraConfig cameraConfigOf(const render::CameraSimConfig& cam) {
+  CameraConfig c;
+  const CameraIntrinsics& in = cam.intrinsics;
+  c.width = in.width;
+  c.height = in.height;
+  c.fx = in.fx;
+  c.fy = in.fy;
+  c.cx = in.cx;
+  c.cy = in.cy;
+  c.k1 = in.k1;
+  c.k2 = in.k2;
+  c.p1 = in.p1;
+  c.p2 = in.p2;
+  c.k3 = in.k3;
+  c.q_b_c = Eigen::Quaterniond(cam.T_b_c.linear()).normalized();
+  c.t_b_c = cam.T_b_c.translation();
+  c.td = cam.td;
+  return c;
+}
+
+// Renders every frame of the scenario's camera into dir/cam0/ and returns the frame list for cam0.txt.
+// Scene frame = w (NED at the scenario origin) shifted so that the ground at the start is z = 0 in the scene:
+// p_scene = p_w + (0, 0, -imu_height). The truth's terrain (slopes, bumps) is not part of the scene.
+std::vector<ImageFrame> renderCamera(const Simulator& sim, const render::CameraSimConfig& config,
+                                     const std::filesystem::path& dir, const ProgressCallback& progress,
+                                     double p0, double p1) {
+  const Scenario& sc = sim.scenario();
+  const TruthTrajectory& truth = sim.truth();
+  auto scene = std::make_shared<const render::Scene>(render::loadScene(sc.scene));
+  render::CameraSimulator camera(scene, config, sc.seed, truth.startTime());
+  const Eigen::Vector3d scene_from_w(0.0, 0.0, -sc.vehicle.imu_height);
+  const TimeNs t0 = truth.startTime();
+  const TimeNs t1 = truth.endTime();
+  const render::PoseFunction pose = [&](TimeNs t) {
+    // The exposure reaches slightly beyond the run at its ends: hold the end poses there.
+    const TruthState s = truth.atTime(std::clamp(t, t0, t1));
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = s.R_w_b;
+    T.translation() = s.p_w + scene_from_w;
+    return T;
+  };
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "cam0", ec);
+  if (ec) throw InputError((dir / "cam0").string(), 0, "", "cannot create directory: " + ec.message());
+  const size_t total = std::max<size_t>(camera.frameTimes(t0, t1).size(), 1);
+  std::vector<ImageFrame> frames;
+  frames.reserve(total);
+  camera.run(t0, t1, pose, [&](render::CameraFrame&& f) {
+    const std::string name = imageFileName(f.t);
+    render::writeGrayPng((dir / "cam0" / name).string(), *f.image);
+    frames.push_back(ImageFrame{f.t, nullptr, name});
+    if (progress) progress(p0 + (p1 - p0) * static_cast<double>(frames.size()) / static_cast<double>(total), "camera");
+  });
+  return frames;
+}
+
 void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p);
   if (!out) throw InputError(p.string(), 0, "", "cannot open for writing");
@@ -126,6 +188,16 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
   const double dt = 1.0 / sc.imu.rate;
   DatasetContents contents;
   contents.sensors = sensorsConfigOf(sc);
+  const bool has_camera = sc.camera.IsDefined() && !sc.camera.IsNull();
+  // Without a camera the text files are the whole job; with one, rendering dominates (0.05 .. 0.9).
+  const double p_truth = has_camera ? 0.92 : 0.3;
+  const double p_files = has_camera ? 0.97 : 0.8;
+  if (has_camera) {
+    if (sc.scene.empty()) throw InputError(sc.file, 0, "scene", "sensors.camera needs a scene file");
+    const render::CameraSimConfig cam = render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+    contents.sensors.camera = cameraConfigOf(cam);
+    contents.images = renderCamera(sim, cam, dir, progress, 0.05, 0.9);
+  }
   contents.imu = d.imu;
   contents.gnss = d.gnss;
   contents.odometer = d.odometer;
@@ -162,9 +234,9 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       contents.truth_imu_errors.push_back(er);
     }
   }
-  if (progress) progress(0.3, "truth");
+  if (progress) progress(p_truth, "truth");
   gvins::writeDataset(dir.string(), contents);
-  if (progress) progress(0.8, "files");
+  if (progress) progress(p_files, "files");
   writeTumTrajectory((dir / "truth.txt").string(), poses,
                      "SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)");
   {
@@ -185,7 +257,9 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       << "imu.constants"
       << "imu.noise"
       << "gnss"
-      << "odometer" << YAML::EndSeq;
+      << "odometer";
+    if (has_camera) e << "camera";
+    e << YAML::EndSeq;
     e << YAML::Key << "versions" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "sundials" << YAML::Value << SUNDIALS_VERSION;
     e << YAML::Key << "eigen" << YAML::Value
@@ -239,6 +313,7 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       << "truth.txt"
       << "truth_imu_err.txt";
     if (!d.odometer.empty()) e << "odometer.txt";
+    if (!contents.images.empty()) e << "cam0.txt" << "cam0/";
     e << YAML::EndSeq;
     e << YAML::EndMap;
     writeText(dir / "manifest.yaml", e.c_str());

@@ -372,6 +372,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file, co
     v.checkRange("track_m", sc.vehicle.track, 0.1, 5.0);
     sc.vehicle.antenna_lever_b = v.getVector3("antenna_lever_b_m", sc.vehicle.antenna_lever_b);
     sc.vehicle.odometer_lever_b = v.getVector3("odometer_lever_b_m", sc.vehicle.odometer_lever_b);
+    sc.vehicle.imu_height = v.getDouble("imu_height_m", sc.vehicle.imu_height);
+    v.checkRange("imu_height_m", sc.vehicle.imu_height, 0.0, 10.0);
     if (sc.vehicle.antenna_lever_b.norm() > 10.0) v.fail("antenna_lever_b_m", "longer than 10 m");
     if (sc.vehicle.odometer_lever_b.norm() > 10.0) v.fail("odometer_lever_b_m", "longer than 10 m");
     v.finish();
@@ -393,6 +395,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file, co
     sensors.finish();
 
     sc.scene = top.getString("scene", "");
+    if (!sc.scene.empty()) {
+      std::filesystem::path p(sc.scene);
+      if (p.is_relative() && !repo_root.empty()) p = std::filesystem::path(repo_root) / p;
+      sc.scene = p.lexically_normal().string();
+    }
 
     const YamlMap e = top.getMap("expect");
     sc.expect.ate_position = e.getDouble("ate_position_m", -1.0);

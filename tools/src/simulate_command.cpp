@@ -17,7 +17,8 @@ void printHelp(FILE* out) {
                "usage: gvins simulate SCENARIO [--seed N] --out DIR\n\n"
                "Simulates the scenario (truth, IMU, GNSS, odometer) and writes the dataset folder DIR:\n"
                "imu.txt, gnss.pos, odometer.txt, sensors.yaml, truth.nav, truth.txt, truth_imu_err.txt,\n"
-               "gnss_truth.txt, manifest.yaml.\n\n"
+               "gnss_truth.txt, manifest.yaml; with a camera in the scenario also cam0.txt and the rendered\n"
+               "frames cam0/*.png.\n\n"
                "  --seed N   overrides the scenario's seeds.scenario\n"
                "  --out DIR  output folder (created)\n"
                "  --quiet    no progress bar\n");

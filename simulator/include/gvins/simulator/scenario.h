@@ -82,6 +82,9 @@ struct VehicleConfig {
   double track = 0.5;                                                  ///< m (roll from left/right contacts)
   Eigen::Vector3d antenna_lever_b = Eigen::Vector3d(0.0, 0.0, -0.5);   ///< GNSS antenna phase centre (m)
   Eigen::Vector3d odometer_lever_b = Eigen::Vector3d(-0.3, 0.0, 0.2);  ///< odometer reference point (m)
+  /// Height of the IMU centre above the scene's ground at the start (m). Only places the vehicle in a rendered
+  /// scene (scene point = w point + (0, 0, -imu_height)); the truth and the other sensors do not use it.
+  double imu_height = 0.0;
 };
 
 /// IMU error model, per axis, SI units (the scenario keys carry their non-SI units).
@@ -198,7 +201,8 @@ struct Scenario {
   GnssConfig gnss;
   OdometerConfig odometer;
   ExpectConfig expect;
-  /// Extension points for the camera simulator (validated by its own loader, not here).
+  /// Extension points for the camera simulator (validated by its own loader, not here). `scene` is the scene
+  /// file, resolved against the repo root like the replay file (empty: no scene).
   std::string scene;
   YAML::Node camera;
 };

@@ -36,7 +36,8 @@ class Simulator {
   const SimulatedData& data() const { return data_; }
 
   /// A stream over the generated data in DESIGN §2 order (IMU, odometer, GNSS at equal times). The stream
-  /// refers to this simulator, which must outlive it.
+  /// refers to this simulator, which must outlive it. It carries no camera frames (those are rendered only by
+  /// writeDataset).
   std::unique_ptr<MeasurementStream> stream() const;
 
  private:
@@ -47,8 +48,10 @@ class Simulator {
 
 /// Writes the dataset folder (DESIGN §4): imu.txt, gnss.pos, odometer.txt (unless in imu.txt), sensors.yaml,
 /// truth.nav, truth.txt (truth at the start and every IMU time), truth_imu_err.txt (10 Hz), gnss_truth.txt and
-/// manifest.yaml. Creates `dir`. Throws InputError
-/// on I/O failure.
+/// manifest.yaml. With a camera (Scenario::camera and Scenario::scene), also renders every frame into cam0/
+/// (PNG, named imageFileName(t)) with cam0.txt and the camera section of sensors.yaml (the true calibration);
+/// scene frame = w shifted down by vehicle.imu_height (doc/scenario_schema.md). Creates `dir`. Throws InputError
+/// on I/O failure, a bad camera section, a missing scene or no GL context.
 void writeDataset(const Simulator& sim, const std::string& dir, const ProgressCallback& progress = {});
 
 }  // namespace gvins::sim

@@ -1,0 +1,117 @@
+// `gvins simulate` with a camera: a shortened, low-resolution copy of scenarios/ci_camera.yaml (2 Hz, 320x256, 15 m at 1.5 m/s)
+// writes cam0.txt and the PNGs, the sensors.yaml camera section equals the scenario's calibration, and the dataset
+// reader reads the folder back with its images.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "gvins/common/error.h"
+#include "gvins/common/io/dataset_reader.h"
+#include "gvins/common/io/sensors_config.h"
+#include "gvins/simulator/render/camera_config.h"
+#include "gvins/simulator/render/gl_context.h"
+#include "gvins/simulator/render/image_io.h"
+#include "gvins/tools/subcommands.h"
+
+namespace gvins::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ci_camera.yaml, smaller: the test checks the wiring, not the image content.
+YAML::Node shortCameraScenario() {
+  YAML::Node n = YAML::LoadFile(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_camera.yaml");
+  n["scene"] = std::string(GVINS_SOURCE_DIR) + "/scenes/campus/scene.yaml";
+  n["route"]["segments"][0]["length_m"] = 15;
+  n["route"]["segments"][0]["speed_mps"] = 1.5;
+  YAML::Node cam = n["sensors"]["camera"];
+  cam["width"] = 320;
+  cam["height"] = 256;
+  cam["fx"] = 200;
+  cam["fy"] = 200;
+  cam["cx"] = 159.5;
+  cam["cy"] = 127.5;
+  cam["rate_hz"] = 2;
+  cam["td_ms"] = 3;
+  return n;
+}
+
+double pixelStd(const GrayImage& im) {
+  double s = 0, s2 = 0;
+  for (uint8_t p : im.pixels) {
+    s += p;
+    s2 += static_cast<double>(p) * p;
+  }
+  const double n = static_cast<double>(im.pixels.size());
+  return std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
+}
+
+TEST(SimulateCamera, WritesFramesCalibrationAndReadableDataset) {
+  try {
+    const std::unique_ptr<sim::render::GlContext> context = sim::render::createGlContext({});
+  } catch (const InputError& e) {
+    GTEST_SKIP() << "no GL context: " << e.what();
+  }
+  const fs::path out = fs::temp_directory_path() / "gvins_simulate_camera_test";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const YAML::Node scenario = shortCameraScenario();
+  const fs::path scenario_file = out / "ci_camera_short.yaml";
+  {
+    YAML::Emitter e;
+    e << scenario;
+    std::ofstream(scenario_file) << e.c_str() << "\n";
+  }
+  const fs::path data = out / "data";
+  ASSERT_EQ(runGvins({"simulate", scenario_file.string(), "--out", data.string(), "--quiet"}), kExitOk);
+
+  // As many frames as the rate implies: stamps at multiples of 0.5 s over the whole run (integer start SOW).
+  const double duration = YAML::LoadFile((data / "manifest.yaml").string())["duration_s"].as<double>();
+  const size_t expected = static_cast<size_t>(std::floor(duration * 2.0 + 1e-9)) + 1;
+  const DatasetReader reader(data.string(), DatasetReaderOptions{false, true});
+  ASSERT_EQ(reader.images().size(), expected) << "duration " << duration << " s";
+  EXPECT_GT(expected, 40u);
+
+  // Every PNG has the configured size; the scene is visible (not a uniform image), first, middle and last frame.
+  for (size_t k : {size_t{0}, expected / 2, expected - 1}) {
+    const ImageFrame& f = reader.images()[k];
+    const GrayImage im = sim::render::readGrayImage(f.path);
+    EXPECT_EQ(im.width, 320);
+    EXPECT_EQ(im.height, 256);
+    EXPECT_GT(pixelStd(im), 15.0) << f.path;
+  }
+  // Consecutive stamps 0.5 s apart.
+  for (size_t k = 1; k < reader.images().size(); ++k) {
+    EXPECT_EQ(reader.images()[k].t - reader.images()[k - 1].t, kNsPerSecond / 2);
+  }
+
+  // sensors.yaml carries the scenario's calibration.
+  const sim::render::CameraSimConfig truth =
+      sim::render::loadCameraSimConfig(scenario["sensors"]["camera"], "test", "sensors.camera");
+  ASSERT_TRUE(reader.sensors().camera.has_value());
+  const CameraConfig& c = *reader.sensors().camera;
+  EXPECT_EQ(c.width, 320);
+  EXPECT_EQ(c.height, 256);
+  EXPECT_DOUBLE_EQ(c.fx, truth.intrinsics.fx);
+  EXPECT_DOUBLE_EQ(c.fy, truth.intrinsics.fy);
+  EXPECT_DOUBLE_EQ(c.cx, truth.intrinsics.cx);
+  EXPECT_DOUBLE_EQ(c.cy, truth.intrinsics.cy);
+  EXPECT_DOUBLE_EQ(c.k1, -0.05);
+  EXPECT_DOUBLE_EQ(c.k2, 0.01);
+  EXPECT_DOUBLE_EQ(c.p1, 0.0);
+  EXPECT_DOUBLE_EQ(c.p2, 0.0);
+  EXPECT_NEAR(c.td, 0.003, 1e-12);
+  EXPECT_NEAR((c.t_b_c - Eigen::Vector3d(0.1, 0.0, -1.2)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((c.q_b_c.toRotationMatrix() - truth.T_b_c.linear()).norm(), 0.0, 1e-9);
+  // A forward camera: its optical axis (z) is the body's x axis.
+  EXPECT_NEAR((c.q_b_c * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-9);
+
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace gvins::tools
