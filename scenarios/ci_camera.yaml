@@ -1,5 +1,5 @@
 # CI: a forward camera (10 Hz, 640x512) on the centre line of the campus avenue (scenes/campus/scene.yaml), between
-# the two car lanes (y = +-3.5 m): 10 s static at x = -60 m, then 60 m north at up to 3 m/s (about 25 s), 2 s static.
+# the two car lanes (y = +-3.5 m): 10 s static at x = -60 m, then 45 m north at up to 3 m/s (about 28 s), 2 s static.
 # The IMU rides 0.3 m above the ground, the camera 1.2 m above the IMU (1.5 m above the ground), looking north.
 name: ci_camera
 description: "Campus avenue drive with a rendered forward camera, RTK fixed, ADIS16465 IMU (about 37 s)."
@@ -14,7 +14,7 @@ route:
   start_ned_m: [-60, 0, 0]
   limits: {max_accel_mps2: 0.5, max_jerk_mps3: 0.5, max_yaw_rate_dps: 30, max_yaw_accel_dps2: 20}
   segments:
-    - {type: straight, length_m: 60, speed_mps: 3.0}
+    - {type: straight, length_m: 45, speed_mps: 3.0}
 vehicle:
   wheelbase_m: 0.6
   track_m: 0.5
