@@ -1,15 +1,16 @@
 # CI: a forward camera (10 Hz, 640x512) on the centre line of the campus avenue (scenes/campus/scene.yaml), between
-# the two car lanes (y = +-3.5 m): 10 s static at x = -60 m, then 45 m north at up to 3 m/s (about 28 s), 2 s static.
+# the two car lanes (y = +-3.5 m): 20 s static at x = -60 m, then 45 m north at up to 3 m/s (about 28 s), 12 s static
+# (CI scenarios last 60..120 s, tests/simulator/scenario_test.cpp).
 # The IMU rides 0.3 m above the ground, the camera 1.2 m above the IMU (1.5 m above the ground), looking north.
 name: ci_camera
-description: "Campus avenue drive with a rendered forward camera, RTK fixed, ADIS16465 IMU (about 37 s)."
+description: "Campus avenue drive with a rendered forward camera, RTK fixed, ADIS16465 IMU (about 60 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
 route:
   type: segments
-  static_start_s: 10
-  static_end_s: 2
+  static_start_s: 20
+  static_end_s: 12
   initial_heading_deg: 0
   start_ned_m: [-60, 0, 0]
   limits: {max_accel_mps2: 0.5, max_jerk_mps3: 0.5, max_yaw_rate_dps: 30, max_yaw_accel_dps2: 20}

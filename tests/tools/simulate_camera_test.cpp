@@ -28,6 +28,8 @@ YAML::Node shortCameraScenario() {
   n["scene"] = std::string(GVINS_SOURCE_DIR) + "/scenes/campus/scene.yaml";
   n["route"]["segments"][0]["length_m"] = 15;
   n["route"]["segments"][0]["speed_mps"] = 1.5;
+  n["route"]["static_start_s"] = 10;
+  n["route"]["static_end_s"] = 2;
   YAML::Node cam = n["sensors"]["camera"];
   cam["width"] = 320;
   cam["height"] = 256;
