@@ -19,7 +19,9 @@ echo "tests: release build and tests took $(( $(date +%s) - start )) s"
 if [ "${GVINS_SKIP_ASAN:-0}" != "1" ]; then
   start=$(date +%s)
   cmake --preset asan >/dev/null
-  cmake --build --preset asan -j "$jobs"
+  # Only the unit-test programs: benchmarks and scenario tests are not run under the sanitizers.
+  cmake --build --preset asan -j "$jobs" --target \
+    gvins_common_tests gvins_estimator_tests gvins_simulator_tests gvins_tools_tests
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --preset asan -j "$jobs"
   echo "tests: ASan+UBSan build and unit tests took $(( $(date +%s) - start )) s"
