@@ -19,28 +19,11 @@
 
 #include "gvins/common/camera_model.h"
 #include "gvins/estimator/frontend/visual_frontend.h"
+#include "../estimator/frontend_test_images.h"
 
 namespace {
 
 using namespace gvins;
-
-cv::Mat texture(int width, int height, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> uni(0.0f, 1.0f);
-  cv::Mat acc(height, width, CV_32FC1, cv::Scalar(0));
-  for (double sigma : {2.0, 5.0, 12.0}) {
-    cv::Mat noise(height, width, CV_32FC1);
-    for (int r = 0; r < height; ++r)
-      for (int c = 0; c < width; ++c) noise.at<float>(r, c) = uni(rng);
-    cv::GaussianBlur(noise, noise, cv::Size(0, 0), sigma);
-    cv::normalize(noise, noise, 0.0, 1.0, cv::NORM_MINMAX);
-    acc += noise;
-  }
-  cv::Mat out;
-  cv::normalize(acc, acc, 0.0, 255.0, cv::NORM_MINMAX);
-  acc.convertTo(out, CV_8UC1);
-  return out;
-}
 
 /// A pose source that always answers identity: the benchmark measures the cost, not the INS benefit.
 class IdentityPoses : public PoseSource {
@@ -58,7 +41,7 @@ void BM_FrontendFrame(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   cv::setNumThreads(threads > 1 ? threads : 0);  // 0: OpenCV runs everything sequentially
   const int width = 1280, height = 1024, n_frames = 30;
-  const cv::Mat base = texture(width + 400, height + 400, 1);
+  const cv::Mat base = test::randomTexture(width + 400, height + 400, 1);
   std::vector<cv::Mat> frames;
   for (int k = 0; k < n_frames; ++k) {
     const double a = 0.002 * k, s = 1.0 + 0.001 * k;
