@@ -38,6 +38,7 @@ endfunction()
 gvins_add_benchmark(simulator gvins_simulator)   # 30 min of IMU + GNSS + odometer
 gvins_add_benchmark(render gvins_simulator)      # fps per shipped scene (needs scenes/)
 gvins_add_benchmark(frontend gvins_estimator)    # ms per frame at 1280x1024, by stage
+gvins_add_benchmark(refiner gvins_estimator)     # affine track refinement, ms per frame of 200 features
 gvins_add_benchmark(gins gvins_tools)            # ms per 30-node optimization, real-time factor of gvins run
 
 # Scenario tests (label "scenario"): simulated runs that must meet accuracy bounds derived from seed distributions.

@@ -23,6 +23,15 @@ struct SequenceStats {
   int wrong_steps = 0;              // steps with error > 1 px (a wrong match, not drift)
   int wrong_tracks = 0;             // error > 2 px (any scene part)
   int checked_tracks = 0;           // all observations after birth
+  // Accumulated error (what the back-end sees: one landmark = one 3-D point): every static-world observation
+  // after the birth frame vs the true projection of the point seen at the birth pixel. A point hidden in the
+  // current frame (the ray to its true image hits another point, range differing by > 2 %) should have been
+  // lost: counted as wrong.
+  int acc_observations = 0;
+  int acc_wrong = 0;          // accumulated error > 1 px, or occluded
+  int acc_wrong_2px = 0;      // > 2 px, or occluded
+  int acc_occluded = 0;
+  double acc_rms_px = 0.0;    // RMS over the non-wrong (<= 1 px)
   int landmarks_created = 0;
   double rms_inverse_depth_rel = 0.0;  // relative inverse-depth error of triangulated static landmarks
   double max_depth_rel = 0.0;
@@ -56,7 +65,7 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
   Eigen::Isometry3d prev_T_w_c = Eigen::Isometry3d::Identity();
   double prev_t = 0.0, sum2_step = 0.0;
   SequenceStats s;
-  double sum2 = 0.0, sum2_depth = 0.0;
+  double sum2 = 0.0, sum2_depth = 0.0, sum2_acc = 0.0;
   int n_depth = 0;
   std::vector<double> depth_rel;
   double sum_features = 0.0;
@@ -129,6 +138,20 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
       Eigen::Vector2d uv;
       if (!camera.project(T_w_c.inverse() * p_w, &uv)) continue;
       const double e = (uv - o.pixel).norm();
+      if (tr.id == 0) {
+        ++s.acc_observations;
+        const auto seen = scene.pointAt(camera, T_w_c, uv, t);
+        const double range = (p_w - T_w_c.translation()).norm();
+        const bool occluded =
+            !seen || seen->second != 0 || std::abs((seen->first - T_w_c.translation()).norm() - range) > 0.02 * range;
+        s.acc_occluded += occluded;
+        if (occluded || e > 1.0) {
+          ++s.acc_wrong;
+        } else {
+          sum2_acc += e * e;
+        }
+        s.acc_wrong_2px += occluded || e > 2.0;
+      }
       ++s.checked_tracks;
       if (e > 2.0) {
         ++s.wrong_tracks;
@@ -160,6 +183,7 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
   }
   s.rms_step_error_px = s.step_observations ? std::sqrt(sum2_step / s.step_observations) : 0.0;
   s.rms_error_px = s.tracked_observations ? std::sqrt(sum2 / s.tracked_observations) : 0.0;
+  s.acc_rms_px = s.acc_observations > s.acc_wrong ? std::sqrt(sum2_acc / (s.acc_observations - s.acc_wrong)) : 0.0;
   s.rms_inverse_depth_rel = n_depth ? std::sqrt(sum2_depth / n_depth) : 0.0;
   std::sort(depth_rel.begin(), depth_rel.end());
   if (!depth_rel.empty()) {

@@ -61,12 +61,24 @@ void print(const char* name, const test::SequenceStats& s) {
               s.wrong_steps, s.rms_error_px, s.tracked_observations,
               s.wrong_tracks, s.checked_tracks, s.landmarks_created, s.median_depth_rel, s.p90_depth_rel, s.rms_inverse_depth_rel, s.max_depth_rel,
               s.moving_detected, s.moving_triangulated, s.min_features, s.mean_features);
+  std::printf("[%s] accumulated (vs birth point, all static obs): rms %.3f px over %d non-wrong, wrong (>1 px or "
+              "occluded) %.2f %% of %d, >2 px %.2f %%, occluded %d\n",
+              name, s.acc_rms_px, s.acc_observations - s.acc_wrong, 100.0 * s.acc_wrong / std::max(1, s.acc_observations),
+              s.acc_observations, 100.0 * s.acc_wrong_2px / std::max(1, s.acc_observations), s.acc_occluded);
+}
+
+FrontendConfig withoutRefinement() {
+  FrontendConfig c;
+  c.refine.enabled = false;
+  return c;
 }
 
 TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
   test::Scene& scene = corridor();
   const test::SequenceStats s = test::runSequence(scene, &forwardMotion, 40, FrontendConfig{});
+  const test::SequenceStats off = test::runSequence(scene, &forwardMotion, 40, withoutRefinement());
   print("forward", s);
+  print("forward no-refine", off);
   EXPECT_EQ(s.resets, 0);
   EXPECT_GE(s.keyframes, 4);
   // Tracker accuracy: each frame-to-frame step against the true image of the previous pixel (aim 0.3 px),

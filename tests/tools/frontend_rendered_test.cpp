@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "gvins/common/error.h"
 #include "gvins/estimator/frontend/visual_frontend.h"
@@ -83,9 +85,168 @@ bool nearDepthEdge(const sim::render::CameraFrame& f, int width, int height, con
   return false;
 }
 
-TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
-  std::shared_ptr<const sim::render::Scene> scene;
-  std::unique_ptr<CameraSimulator> camera_sim;
+/// Figures of one front-end run over rendered frames, against the renderer's ground truth.
+struct RenderedStats {
+  int frames = 0, keyframes = 0, landmarks_min = 1 << 30, landmarks_sum = 0, landmark_keyframes = 0;
+  double features_sum = 0.0;
+  int moving_born = 0, moving_triangulated = 0;
+  // Frame to frame: tracked pixel vs the true image of the previous tracked pixel.
+  int steps = 0, wrong_steps = 0, interior_steps = 0, interior_wrong_steps = 0;
+  double step_sum2 = 0.0, interior_step_sum2 = 0.0;
+  // Accumulated: tracked pixel vs the true image of the 3-D point seen at the birth pixel; wrong = > 1 px or
+  // hidden in this frame (it should have been lost). "interior": born away from depth edges.
+  int acc = 0, acc_wrong = 0, acc_wrong_2px = 0, acc_occluded = 0, interior_acc = 0, interior_acc_wrong = 0;
+  double acc_sum2 = 0.0, interior_acc_sum2 = 0.0;
+  int rejected_appearance = 0;
+  double refine_ms = 0.0, tracking_ms = 0.0;
+
+  static double rms(double sum2, int n, int wrong) { return std::sqrt(sum2 / std::max(1, n - wrong)); }
+  static double pct(int wrong, int n) { return 100.0 * wrong / std::max(1, n); }
+};
+
+/// Static-world truth of a feature at its birth: a 3-D point (w, m), or a direction (sky, at infinity).
+struct BirthPoint {
+  bool moving = false;
+  bool at_infinity = false;
+  bool interior = false;
+  Eigen::Vector3d p_w = Eigen::Vector3d::Zero();  // point, or unit direction in w when at infinity
+};
+
+/// True when the rendered depth around uv (2x2 neighbours) matches camera depth z within 2 % (visible there).
+bool visibleAt(const sim::render::CameraFrame& f, int width, int height, const Eigen::Vector2d& uv, double z) {
+  const int u0 = static_cast<int>(std::floor(uv.x())), v0 = static_cast<int>(std::floor(uv.y()));
+  if (u0 < 0 || v0 < 0 || u0 >= width - 1 || v0 >= height - 1) return false;
+  for (int dv = 0; dv <= 1; ++dv)
+    for (int du = 0; du <= 1; ++du) {
+      const double d = f.depth[static_cast<size_t>((v0 + dv) * width + u0 + du)];
+      if (z <= 0.0 ? d <= 0.0 : (d > 0.0 && std::abs(d - z) <= 0.02 * z)) return true;
+    }
+  return false;
+}
+
+RenderedStats runFrontend(const std::vector<sim::render::CameraFrame>& frames, const CameraModel& camera,
+                          const FrontendConfig& fc) {
+  VisualFrontend frontend(fc, camera, extrinsic(), 0);
+  const TruthPoses ins;
+  const int w = camera.width(), h = camera.height();
+  std::map<uint64_t, BirthPoint> birth;
+  std::map<uint64_t, Eigen::Vector2d> prev_pixel;
+  const sim::render::CameraFrame* prev = nullptr;
+  RenderedStats st;
+  for (const sim::render::CameraFrame& f : frames) {
+    const FrameResult r = frontend.processFrame(f.toImageFrame(), ins);
+    ++st.frames;
+    st.features_sum += static_cast<double>(r.observations.size());
+    st.rejected_appearance += r.rejected_appearance;
+    st.refine_ms += r.timing.refine_ms;
+    st.tracking_ms += r.timing.tracking_ms;
+    if (r.type == FrameType::kKeyframe) {
+      ++st.keyframes;
+      if (st.keyframes > 3) {
+        st.landmarks_min = std::min(st.landmarks_min, r.landmarks);
+        st.landmarks_sum += r.landmarks;
+        ++st.landmark_keyframes;
+      }
+    }
+    const Eigen::Isometry3d T_c_w = f.T_w_c.inverse();
+    for (const FeatureObservation& o : r.observations) {
+      const int u = static_cast<int>(std::lround(o.pixel.x())), v = static_cast<int>(std::lround(o.pixel.y()));
+      auto bit = birth.find(o.id);
+      if (bit == birth.end()) {
+        BirthPoint b;
+        b.moving = f.mask[static_cast<size_t>(v * w + u)] != 0;
+        st.moving_born += b.moving;
+        const Eigen::Vector3d ray = camera.unproject(o.pixel);
+        // At a depth edge depthAt() has no answer: the corner belongs to the surface of its nearest pixel (a
+        // T-junction corner then drifts or gets hidden, and counts as wrong unless the front-end drops it).
+        std::optional<double> z = depthAt(f, w, h, o.pixel);
+        if (!z && f.depth[static_cast<size_t>(v * w + u)] > 0.0f) z = f.depth[static_cast<size_t>(v * w + u)];
+        if (z) {
+          b.p_w = f.T_w_c * Eigen::Vector3d(ray * (*z / ray.z()));
+        } else {
+          b.at_infinity = true;
+          b.p_w = f.T_w_c.linear() * ray.normalized();
+        }
+        b.interior = !nearDepthEdge(f, w, h, o.pixel, 10);
+        birth[o.id] = b;
+        continue;
+      }
+      const BirthPoint& b = bit->second;
+      if (b.moving) continue;
+      // Accumulated error vs the birth point.
+      const Eigen::Vector3d p_c = b.at_infinity ? Eigen::Vector3d(T_c_w.linear() * b.p_w) : Eigen::Vector3d(T_c_w * b.p_w);
+      Eigen::Vector2d uv;
+      const bool projects = camera.project(p_c, &uv);
+      const double e = projects ? (uv - o.pixel).norm() : 1e9;
+      const bool hidden = !projects || !visibleAt(f, w, h, uv, b.at_infinity ? 0.0 : p_c.z());
+      ++st.acc;
+      st.acc_occluded += hidden;
+      const bool wrong = hidden || e > 1.0;
+      st.acc_wrong += wrong;
+      st.acc_wrong_2px += hidden || e > 2.0;
+      if (!wrong) st.acc_sum2 += e * e;
+      if (b.interior) {
+        ++st.interior_acc;
+        st.interior_acc_wrong += wrong;
+        if (!wrong) st.interior_acc_sum2 += e * e;
+      }
+      // Frame to frame: the true image now of the point seen at the previous tracked pixel.
+      const auto pp = prev_pixel.find(o.id);
+      if (pp == prev_pixel.end() || prev == nullptr) continue;
+      const std::optional<double> zp = depthAt(*prev, w, h, pp->second);
+      if (!zp) continue;
+      const Eigen::Vector3d bp = camera.unproject(pp->second);
+      const Eigen::Vector3d q_w = prev->T_w_c * Eigen::Vector3d(bp * (*zp / bp.z()));
+      Eigen::Vector2d uv_step;
+      if (!camera.project(T_c_w * q_w, &uv_step)) continue;
+      const double es = (uv_step - o.pixel).norm();
+      ++st.steps;
+      if (es > 1.0) {
+        ++st.wrong_steps;
+      } else {
+        st.step_sum2 += es * es;
+      }
+      if (!nearDepthEdge(*prev, w, h, pp->second, 10)) {
+        ++st.interior_steps;
+        if (es > 1.0) {
+          ++st.interior_wrong_steps;
+        } else {
+          st.interior_step_sum2 += es * es;
+        }
+      }
+    }
+    for (const LandmarkInit& l : r.new_landmarks) st.moving_triangulated += birth.at(l.id).moving;
+    prev_pixel.clear();
+    for (const FeatureObservation& o : r.observations) prev_pixel[o.id] = o.pixel;
+    prev = &f;
+  }
+  return st;
+}
+
+void print(const char* name, const RenderedStats& s) {
+  using S = RenderedStats;
+  std::printf("[rendered %s] frames %d keyframes %d | features mean %.1f | landmarks per keyframe (after the 3rd) "
+              "min %d mean %.1f | moving born %d, triangulated %d | rejected by appearance %d | refine %.3f ms/frame, "
+              "tracking %.3f ms/frame\n",
+              name, s.frames, s.keyframes, s.features_sum / std::max(1, s.frames), s.landmarks_min,
+              s.landmarks_sum / std::max(1.0, static_cast<double>(s.landmark_keyframes)), s.moving_born,
+              s.moving_triangulated, s.rejected_appearance, s.refine_ms / s.frames, s.tracking_ms / s.frames);
+  std::printf("[rendered %s] step: rms %.3f px over %d, wrong (>1 px) %.2f %% | interior: rms %.3f px over %d, "
+              "wrong %.2f %%\n",
+              name, S::rms(s.step_sum2, s.steps, s.wrong_steps), s.steps, S::pct(s.wrong_steps, s.steps),
+              S::rms(s.interior_step_sum2, s.interior_steps, s.interior_wrong_steps), s.interior_steps,
+              S::pct(s.interior_wrong_steps, s.interior_steps));
+  std::printf("[rendered %s] accumulated: rms %.3f px over %d, wrong (>1 px or hidden) %.2f %% (>2 px %.2f %%, hidden "
+              "%d) | interior: rms %.3f px over %d, wrong %.2f %%\n",
+              name, S::rms(s.acc_sum2, s.acc, s.acc_wrong), s.acc, S::pct(s.acc_wrong, s.acc),
+              S::pct(s.acc_wrong_2px, s.acc), s.acc_occluded,
+              S::rms(s.interior_acc_sum2, s.interior_acc, s.interior_acc_wrong), s.interior_acc,
+              S::pct(s.interior_acc_wrong, s.interior_acc));
+}
+
+/// Renders `n_frames` of the campus avenue at `rate_hz` (nullopt: no renderer).
+std::optional<std::vector<sim::render::CameraFrame>> renderCampus(double rate_hz, int n_frames,
+                                                                  std::unique_ptr<CameraSimulator>& camera_sim) {
   CameraSimConfig config;
   config.intrinsics.width = 640;
   config.intrinsics.height = 480;
@@ -97,103 +258,47 @@ TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
   config.intrinsics.k2 = 0.08;
   config.intrinsics.p1 = 1.7e-4;
   config.intrinsics.p2 = 1.6e-4;
-  config.rate_hz = 10.0;  // the IC-GVINS datasets' camera rate
+  config.rate_hz = rate_hz;
   config.T_b_c = extrinsic();
   config.photometric.auto_exposure = true;
   config.output_depth = true;
   config.output_mask = true;
   config.dynamic_level = sim::render::DynamicLevel::kHigh;
   try {
-    scene = std::make_shared<const sim::render::Scene>(
+    const auto scene = std::make_shared<const sim::render::Scene>(
         sim::render::loadScene(std::string(GVINS_SOURCE_DIR) + "/scenes/campus/scene.yaml"));
     camera_sim = std::make_unique<CameraSimulator>(scene, config, 42, 0);
-  } catch (const InputError& e) {
-    GTEST_SKIP() << "no renderer: " << e.what();
+  } catch (const InputError&) {
+    return std::nullopt;
   }
-  const CameraModel& camera = camera_sim->camera();
-  VisualFrontend frontend(FrontendConfig{}, camera, extrinsic(), 0);
-  const TruthPoses ins;
-
-  const int n_frames = 40;
-  std::map<uint64_t, bool> on_moving;  // feature id -> born on a moving object
-  std::map<uint64_t, Eigen::Vector2d> prev_pixel;
-  std::optional<sim::render::CameraFrame> prev;
-  double sum2 = 0.0;
-  int steps = 0, wrong = 0, moving_born = 0, moving_triangulated = 0, keyframes = 0, landmarks_sum = 0;
-  int landmarks_min = 1 << 30;
-  int interior_steps = 0, interior_wrong = 0;
-  double interior_sum2 = 0.0;
-  double features_sum = 0.0;
+  std::vector<sim::render::CameraFrame> frames;
   for (int k = 0; k < n_frames; ++k) {
-    const TimeNs t = secondsToNs(1.0 + k / config.rate_hz);
-    std::optional<sim::render::CameraFrame> f = camera_sim->render(t, &truthBody);
-    ASSERT_TRUE(f.has_value());
-    const FrameResult r = frontend.processFrame(f->toImageFrame(), ins);
-    features_sum += static_cast<double>(r.observations.size());
-    if (r.type == FrameType::kKeyframe) {
-      ++keyframes;
-      if (keyframes > 3) {
-        landmarks_min = std::min(landmarks_min, r.landmarks);
-        landmarks_sum += r.landmarks;
-      }
-    }
-    for (const FeatureObservation& o : r.observations) {
-      const int u = static_cast<int>(std::lround(o.pixel.x())), v = static_cast<int>(std::lround(o.pixel.y()));
-      if (!on_moving.count(o.id)) {
-        const bool moving = f->mask[static_cast<size_t>(v * camera.width() + u)] != 0;
-        on_moving[o.id] = moving;
-        moving_born += moving;
-        continue;
-      }
-      const auto pp = prev_pixel.find(o.id);
-      if (on_moving[o.id] || pp == prev_pixel.end()) continue;
-      // True image now of the point seen at the previous pixel (static world only).
-      const std::optional<double> z = depthAt(*prev, camera.width(), camera.height(), pp->second);
-      if (!z) continue;
-      const Eigen::Vector3d b = camera.unproject(pp->second);
-      const Eigen::Vector3d p_w = prev->T_w_c * Eigen::Vector3d(b * (*z / b.z()));
-      Eigen::Vector2d uv;
-      if (!camera.project(f->T_w_c.inverse() * p_w, &uv)) continue;
-      const double e = (uv - o.pixel).norm();
-      ++steps;
-      if (e > 1.0) {
-        ++wrong;
-      } else {
-        sum2 += e * e;
-      }
-      if (!nearDepthEdge(*prev, camera.width(), camera.height(), pp->second, 10)) {
-        ++interior_steps;
-        if (e > 1.0) {
-          ++interior_wrong;
-        } else {
-          interior_sum2 += e * e;
-        }
-      }
-    }
-    for (const LandmarkInit& l : r.new_landmarks) moving_triangulated += on_moving.at(l.id);
-    prev_pixel.clear();
-    for (const FeatureObservation& o : r.observations) prev_pixel[o.id] = o.pixel;
-    prev = std::move(f);
+    std::optional<sim::render::CameraFrame> f = camera_sim->render(secondsToNs(1.0 + k / rate_hz), &truthBody);
+    if (!f) return std::nullopt;
+    frames.push_back(std::move(*f));
   }
-  const double rms = std::sqrt(sum2 / std::max(1, steps - wrong));
-  const double wrong_fraction = static_cast<double>(wrong) / std::max(1, steps);
-  const double interior_rms = std::sqrt(interior_sum2 / std::max(1, interior_steps - interior_wrong));
-  const double interior_wrong_fraction = static_cast<double>(interior_wrong) / std::max(1, interior_steps);
-  std::printf("[rendered campus] away from depth edges (21x21 window on one surface): step rms %.3f px over %d, "
-              "wrong %.2f %%\n", interior_rms, interior_steps, 100.0 * interior_wrong_fraction);
-  std::printf("[rendered campus] frames %d keyframes %d | step rms %.3f px over %d, wrong (>1 px) %.2f %% | "
-              "features mean %.1f | landmarks per keyframe (after the 3rd) min %d mean %.1f | moving born %d, "
-              "triangulated %d\n",
-              n_frames, keyframes, rms, steps, 100.0 * wrong_fraction, features_sum / n_frames, landmarks_min,
-              landmarks_sum / std::max(1.0, keyframes - 3.0), moving_born, moving_triangulated);
-  // Measured (see the report): step rms 0.36 px and 7 % of steps off by > 1 px at 10 Hz (0.31 px / 3.3 % at
-  // 20 Hz; noise makes little difference), against the aims 0.3 px and 1 %: on these frames most corners sit on
-  // silhouettes and the near road deforms strongly between frames. Asserted here: what the back-end relies on.
-  EXPECT_GT(steps, 1500);
-  EXPECT_GE(keyframes, 5);
-  EXPECT_GT(landmarks_min, 40);  // the paper's Fig. 11 level for INS-aided tracking
-  if (moving_born >= 20) {
-    EXPECT_LE(moving_triangulated, moving_born / 20);
+  return frames;
+}
+
+TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
+  std::unique_ptr<CameraSimulator> camera_sim;
+  const auto frames = renderCampus(10.0, 40, camera_sim);  // the IC-GVINS datasets' camera rate
+  if (!frames) GTEST_SKIP() << "no renderer";
+  const CameraModel& camera = camera_sim->camera();
+  FrontendConfig off;
+  off.refine.enabled = false;
+  const RenderedStats before = runFrontend(*frames, camera, off);
+  const RenderedStats after = runFrontend(*frames, camera, FrontendConfig{});
+  print("campus 10 Hz, LK only", before);
+  print("campus 10 Hz, refined", after);
+  // Asserted here: what the back-end relies on (see the report for the measured figures).
+  for (const RenderedStats* s : {&before, &after}) {
+    EXPECT_GT(s->steps, 1500);
+    EXPECT_GE(s->keyframes, 5);
+    EXPECT_GT(s->landmarks_min, 40);  // the paper's Fig. 11 level for INS-aided tracking
+    if (s->moving_born >= 20) {
+      EXPECT_LE(s->moving_triangulated, s->moving_born / 20);
+    }
   }
 }
 

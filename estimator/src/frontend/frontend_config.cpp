@@ -89,6 +89,21 @@ std::vector<Field> fieldsOf(KeyframeConfig& c) {
           {"min_triangulation_keyframes", &c.min_triangulation_keyframes}};
 }
 
+std::vector<Field> fieldsOf(RefineConfig& c) {
+  return {{"enabled", &c.enabled},
+          {"window_px", &c.window_px},
+          {"max_iterations", &c.max_iterations},
+          {"epsilon_px", &c.epsilon_px},
+          {"max_dissimilarity", &c.max_dissimilarity},
+          {"max_shift_px", &c.max_shift_px},
+          {"min_scale", &c.min_scale},
+          {"max_scale", &c.max_scale},
+          {"max_anisotropy", &c.max_anisotropy},
+          {"min_gain", &c.min_gain},
+          {"max_gain", &c.max_gain},
+          {"min_gradient", &c.min_gradient}};
+}
+
 void writeFields(YAML::Node& out, const std::vector<Field>& fields) {
   for (const Field& f : fields) {
     if (std::holds_alternative<int*>(f.value)) out[f.key] = *std::get<int*>(f.value);
@@ -142,10 +157,25 @@ void KeyframeConfig::validate(const std::string& where) const {
           "min_triangulation_keyframes", "must be in [2, max_keyframe_history]");
 }
 
+void RefineConfig::validate(const std::string& where) const {
+  require(window_px >= 5 && window_px % 2 == 1 && window_px <= 41, where, "window_px", "must be odd, in [5, 41]");
+  require(max_iterations >= 1, where, "max_iterations", "must be >= 1");
+  require(epsilon_px > 0.0, where, "epsilon_px", "must be > 0");
+  require(max_dissimilarity > 0.0 && max_dissimilarity <= 1.0, where, "max_dissimilarity", "must be in (0, 1]");
+  require(max_shift_px > 0.0, where, "max_shift_px", "must be > 0");
+  require(min_scale > 0.0 && min_scale < 1.0, where, "min_scale", "must be in (0, 1)");
+  require(max_scale > 1.0, where, "max_scale", "must be > 1");
+  require(max_anisotropy >= 1.0, where, "max_anisotropy", "must be >= 1");
+  require(min_gain > 0.0 && min_gain < 1.0, where, "min_gain", "must be in (0, 1)");
+  require(max_gain > 1.0, where, "max_gain", "must be > 1");
+  require(min_gradient >= 0.0, where, "min_gradient", "must be >= 0");
+}
+
 void FrontendConfig::validate(const std::string& where) const {
   detector.validate(where + ".detector");
   tracker.validate(where + ".tracker");
   keyframe.validate(where + ".keyframe");
+  refine.validate(where + ".refine");
 }
 
 FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& file) {
@@ -154,12 +184,13 @@ FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& fil
   if (!node.IsMap()) throw InputError(file, node.Mark().line + 1, "frontend", "expected a map");
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
-    if (key != "detector" && key != "tracker" && key != "keyframe")
+    if (key != "detector" && key != "tracker" && key != "keyframe" && key != "refine")
       throw InputError(file, kv.first.Mark().line + 1, "frontend." + key, "unknown key");
   }
   loadFields(node["detector"], file, "frontend.detector", fieldsOf(c.detector));
   loadFields(node["tracker"], file, "frontend.tracker", fieldsOf(c.tracker));
   loadFields(node["keyframe"], file, "frontend.keyframe", fieldsOf(c.keyframe));
+  loadFields(node["refine"], file, "frontend.refine", fieldsOf(c.refine));
   c.validate(file + ": frontend");
   return c;
 }
@@ -167,13 +198,15 @@ FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& fil
 YAML::Node toYaml(const FrontendConfig& config) {
   FrontendConfig c = config;  // fieldsOf() needs mutable pointers; writing only reads through them
   YAML::Node out;
-  YAML::Node d, t, k;
+  YAML::Node d, t, k, r;
   writeFields(d, fieldsOf(c.detector));
   writeFields(t, fieldsOf(c.tracker));
   writeFields(k, fieldsOf(c.keyframe));
+  writeFields(r, fieldsOf(c.refine));
   out["detector"] = d;
   out["tracker"] = t;
   out["keyframe"] = k;
+  out["refine"] = r;
   return out;
 }
 

@@ -37,7 +37,8 @@ VisualFrontend::VisualFrontend(const FrontendConfig& config, const CameraModel& 
       detector_(config.detector),
       tracker_(config.tracker),
       selector_(config.keyframe),
-      triangulator_(config.keyframe, focal_px_) {
+      triangulator_(config.keyframe, focal_px_),
+      refiner_(config.refine) {
   config_.validate();
   if (config_.tracker.use_clahe)
     clahe_ = cv::createCLAHE(config_.tracker.clahe_clip_limit,
@@ -103,7 +104,7 @@ FrameResult VisualFrontend::processImage(TimeNs t, const cv::Mat& gray, const Po
   result.timing.pyramid_ms = msSince(stage);
 
   const bool had_tracks = !tracks_.empty();
-  if (has_prev_ && had_tracks) trackFeatures(pyramid, T_w_c, t, result);
+  if (has_prev_ && had_tracks) trackFeatures(pyramid, image, T_w_c, t, result);
   if (had_tracks && tracks_.empty()) {
     // Everything lost (e.g. a black frame): restart cleanly; the next frame with a pose and corners becomes
     // the first keyframe of a new track set.
@@ -180,8 +181,8 @@ bool VisualFrontend::setBearing(Track& track) const {
   return true;
 }
 
-void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const std::optional<Eigen::Isometry3d>& T_w_c,
-                                   TimeNs t, FrameResult& result) {
+void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& image,
+                                   const std::optional<Eigen::Isometry3d>& T_w_c, TimeNs t, FrameResult& result) {
   Clock::time_point stage = Clock::now();
   std::vector<cv::Point2f> prev_px, guess_px, cur_px;
   prev_px.reserve(tracks_.size());
@@ -191,6 +192,37 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const std::optio
     guess_px.push_back(predict(tr, T_w_c));
   }
   std::vector<TrackStatus> status = tracker_.track(prev_pyramid_, pyramid, prev_px, guess_px, cur_px);
+
+  // Drift-free tracks: re-align every LK result against the feature's reference patch (first detection), and
+  // drop those whose appearance no longer matches it (Shi & Tomasi 1994). The LK step only initializes.
+  std::vector<Eigen::Matrix2d> affine(tracks_.size(), Eigen::Matrix2d::Identity());
+  if (config_.refine.enabled) {
+    const Clock::time_point refine_start = Clock::now();
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      affine[i] = tracks_[i].affine;
+      if (status[i] != TrackStatus::kOk || !tracks_[i].reference) continue;
+      AffineWarp initial;
+      initial.A = tracks_[i].affine;
+      initial.t = Eigen::Vector2d(cur_px[i].x, cur_px[i].y);
+      const RefineResult rr = refiner_.refine(*tracks_[i].reference, image, initial);
+      if (rr.rejected()) {
+        status[i] = TrackStatus::kLost;
+        ++result.rejected_appearance;
+        continue;
+      }
+      if (rr.status != RefineStatus::kOk) continue;  // window outside the image: keep the LK result
+      const cv::Point2f refined(static_cast<float>(rr.warp.t.x()), static_cast<float>(rr.warp.t.y()));
+      const float b = static_cast<float>(config_.tracker.border_px);
+      if (!(refined.x >= b && refined.y >= b && refined.x <= static_cast<float>(image.cols - 1) - b &&
+            refined.y <= static_cast<float>(image.rows - 1) - b)) {
+        status[i] = TrackStatus::kBorder;
+        continue;
+      }
+      cur_px[i] = refined;
+      affine[i] = rr.warp.A;
+    }
+    result.timing.refine_ms = msSince(refine_start);
+  }
 
   const double dt = nsToSeconds(t - prev_t_);
   std::vector<Track> survivors;
@@ -203,6 +235,7 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const std::optio
     }
     Track tr = tracks_[i];
     tr.pixel = cur_px[i];
+    tr.affine = affine[i];
     if (!setBearing(tr)) continue;
     tr.velocity = (tr.normalized - tracks_[i].normalized) / dt;
     tr.pixel_velocity = Eigen::Vector2d(cur_px[i].x - prev_px[i].x, cur_px[i].y - prev_px[i].y) / dt;
@@ -332,6 +365,7 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
     tr.id = next_feature_id_++;
     tr.pixel = c;
     if (!setBearing(tr)) continue;
+    if (config_.refine.enabled) tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(c.x, c.y));
     tr.keyframe_obs.push_back({frame_id, tr.bearing});
     tr.frame_obs.push_back({frame_id, tr.bearing});
     tracks_.push_back(std::move(tr));

@@ -74,16 +74,41 @@ struct KeyframeConfig {
   void validate(const std::string& where = "keyframe") const;
 };
 
+/// Drift-free refinement of every LK track against the reference patch of its first detection (affine warp +
+/// gain/bias, inverse-compositional Gauss-Newton) and appearance monitoring (Shi & Tomasi 1994 dissimilarity);
+/// see affine_refiner.h. Disabled: the front-end behaves exactly as without it (ablation).
+struct RefineConfig {
+  bool enabled = true;
+  int window_px = 15;               ///< template side (px, odd), at full resolution
+  int max_iterations = 10;          ///< Gauss-Newton iterations per frame
+  double epsilon_px = 0.01;         ///< convergence: largest motion of a window corner in one update (px)
+  /// Appearance: maximum sqrt(1 - rho^2), rho = correlation of the reference patch and the aligned patch after
+  /// gain/bias (0 = identical; 0.5 = rho 0.87).
+  double max_dissimilarity = 0.5;
+  double max_shift_px = 2.0;        ///< maximum |refined - LK| translation (px): LK and alignment disagree
+  double min_scale = 0.5;           ///< range of sqrt(det A) (template -> current scale)
+  double max_scale = 3.0;
+  double max_anisotropy = 2.0;      ///< maximum ratio of the singular values of A (shear / squash)
+  double min_gain = 0.33;           ///< range of the photometric gain (auto-exposure, lighting)
+  double max_gain = 3.0;
+  /// Minimum RMS gradient in the weakest direction over the template (gray levels / px); weaker patches get no
+  /// template and are tracked by LK alone.
+  double min_gradient = 1.0;
+
+  void validate(const std::string& where = "refine") const;
+};
+
 /// The whole front-end.
 struct FrontendConfig {
   DetectorConfig detector;
   TrackerConfig tracker;
   KeyframeConfig keyframe;
+  RefineConfig refine;
 
   void validate(const std::string& where = "frontend") const;
 };
 
-/// Fills a FrontendConfig from a YAML map with optional sub-maps `detector`, `tracker`, `keyframe` (keys as the
+/// Fills a FrontendConfig from a YAML map with optional sub-maps `detector`, `tracker`, `keyframe`, `refine` (keys as the
 /// field names above); absent keys keep their defaults, unknown keys and wrong types throw InputError naming
 /// `file` and the key path. The result is validated.
 FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& file);

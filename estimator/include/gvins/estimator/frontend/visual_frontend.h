@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "gvins/common/camera_model.h"
 #include "gvins/common/gps_time.h"
 #include "gvins/common/measurements.h"
+#include "gvins/estimator/frontend/affine_refiner.h"
 #include "gvins/estimator/frontend/feature_detector.h"
 #include "gvins/estimator/frontend/feature_tracker.h"
 #include "gvins/estimator/frontend/frontend_config.h"
@@ -59,6 +61,7 @@ struct FrontendTiming {
   double preprocess_ms = 0.0;     ///< histogram check and CLAHE
   double pyramid_ms = 0.0;
   double tracking_ms = 0.0;       ///< prediction, forward + backward LK, undistortion
+  double refine_ms = 0.0;         ///< affine refinement against the reference patches (part of tracking_ms)
   double ransac_ms = 0.0;
   double detection_ms = 0.0;
   double triangulation_ms = 0.0;
@@ -76,9 +79,10 @@ struct FrameResult {
   bool reset = false;                  ///< all tracks were lost before this frame: tracking restarted
   double parallax_px = 0.0;            ///< mean rotation-compensated parallax to the last keyframe (px)
   int tracked = 0;                     ///< tracks that survived from the previous frame
-  int lost = 0;                        ///< tracks that died (LK, backward check, border, RANSAC)
+  int lost = 0;                        ///< tracks that died (LK, backward check, border, refine, RANSAC)
   int rejected_backward = 0;           ///< of which by the backward check
   int rejected_ransac = 0;             ///< of which by RANSAC
+  int rejected_appearance = 0;         ///< of which by the refinement (dissimilar, degenerate, diverged, shifted)
   int new_features = 0;                ///< corners detected at this frame (keyframes only)
   int rejected_triangulation = 0;      ///< features removed as triangulation outliers
   int landmarks = 0;                   ///< observations with a landmark
@@ -124,6 +128,8 @@ class VisualFrontend {
     std::vector<KeyframeObservation> frame_obs;     ///< every posed frame since the anchor (for the checks)
     bool has_landmark = false;
     Eigen::Vector3d p_w = Eigen::Vector3d::Zero();
+    std::shared_ptr<const AffineTemplate> reference;  ///< patch of the first detection (null: LK only)
+    Eigen::Matrix2d affine = Eigen::Matrix2d::Identity();  ///< last refined linear part of the warp
   };
   struct KeyframeRecord {
     uint64_t frame_id = 0;
@@ -132,8 +138,8 @@ class VisualFrontend {
   };
 
   bool histogramRejects(const cv::Mat& gray);
-  void trackFeatures(const ImagePyramid& pyramid, const std::optional<Eigen::Isometry3d>& T_w_c, TimeNs t,
-                     FrameResult& result);
+  void trackFeatures(const ImagePyramid& pyramid, const cv::Mat& image,
+                     const std::optional<Eigen::Isometry3d>& T_w_c, TimeNs t, FrameResult& result);
   cv::Point2f predict(const Track& track, const std::optional<Eigen::Isometry3d>& T_w_c) const;
   bool setBearing(Track& track) const;
   double meanParallax(const Eigen::Isometry3d& T_w_c) const;
@@ -151,6 +157,7 @@ class VisualFrontend {
   FeatureTracker tracker_;
   KeyframeSelector selector_;
   Triangulator triangulator_;
+  AffineRefiner refiner_;
   cv::Ptr<cv::CLAHE> clahe_;
 
   std::vector<Track> tracks_;                 ///< ids ascending
