@@ -98,9 +98,9 @@ TEST(AffineRefiner, RecoversKnownAffineAndGainBias) {
       sum2 += e * e;
       max_e = std::max(max_e, e);
       max_a = std::max(max_a, (r.warp.A - A).cwiseAbs().maxCoeff());
-      // Bilinear sampling lowers the aligned patch's contrast by ~3 % (measured), hence the gain tolerance; the
-      // bias follows (3 % of the mean gray level 128 is ~4).
-      EXPECT_NEAR(r.gain, k.gain, 0.05 * k.gain);
+      // Bilinear sampling lowers the aligned patch's contrast by 2-5 % (measured), hence the gain tolerance;
+      // the bias follows (5 % of the mean gray level 128 is ~6).
+      EXPECT_NEAR(r.gain, k.gain, 0.07 * k.gain);
       EXPECT_NEAR(r.bias, k.bias, 7.0);
       EXPECT_LT(r.dissimilarity, 0.1);
       ++n;

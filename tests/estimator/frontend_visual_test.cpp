@@ -67,18 +67,16 @@ void print(const char* name, const test::SequenceStats& s) {
               s.acc_observations, 100.0 * s.acc_wrong_2px / std::max(1, s.acc_observations), s.acc_occluded);
 }
 
-FrontendConfig withoutRefinement() {
+FrontendConfig withRefinement() {
   FrontendConfig c;
-  c.refine.enabled = false;
+  c.refine.enabled = true;
   return c;
 }
 
 TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
   test::Scene& scene = corridor();
   const test::SequenceStats s = test::runSequence(scene, &forwardMotion, 40, FrontendConfig{});
-  const test::SequenceStats off = test::runSequence(scene, &forwardMotion, 40, withoutRefinement());
   print("forward", s);
-  print("forward no-refine", off);
   EXPECT_EQ(s.resets, 0);
   EXPECT_GE(s.keyframes, 4);
   // Tracker accuracy: each frame-to-frame step against the true image of the previous pixel (aim 0.3 px),
@@ -90,6 +88,28 @@ TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
   // reported, not asserted at 0.3 px (it is ~0.9 px, see the report). Triangulation: median inverse-depth error.
   EXPECT_GT(s.landmarks_created, 50);
   EXPECT_LT(s.median_depth_rel, 0.05);
+}
+
+// Drift-free tracks (RefineConfig): the accumulated error against the birth point, which is what one landmark =
+// one 3-D point needs, with and without the affine refinement against the first-detection patch.
+TEST(VisualFrontend, RefinementRemovesAccumulatedDriftOnForwardMotion) {
+  test::Scene& scene = corridor();
+  const test::SequenceStats lk = test::runSequence(scene, &forwardMotion, 40, FrontendConfig{});
+  const test::SequenceStats ref = test::runSequence(scene, &forwardMotion, 40, withRefinement());
+  print("forward LK only", lk);
+  print("forward refined", ref);
+  // Measured: LK only 43 % of the observations > 1 px from the birth point's image (rms of the rest 0.50 px);
+  // refined 4.2 % (0.19 px), inverse-depth median error 1.5 % -> 0.09 %. Asserted with ~1.5x margin.
+  ASSERT_GT(ref.acc_observations, 4000);
+  EXPECT_LE(ref.acc_wrong, ref.acc_observations * 6 / 100);
+  EXPECT_LE(ref.acc_wrong * 5, lk.acc_wrong);
+  EXPECT_LT(ref.acc_rms_px, 0.27);
+  EXPECT_LT(ref.acc_rms_px, lk.acc_rms_px);
+  EXPECT_LE(ref.rms_step_error_px, 0.2);
+  EXPECT_LE(ref.wrong_steps, ref.step_observations / 100);
+  EXPECT_GT(ref.landmarks_created, lk.landmarks_created * 9 / 10);  // no collapse (measured 255 vs 245)
+  EXPECT_GT(ref.min_features, 100);                                 // measured 123 (LK only 138)
+  EXPECT_LT(ref.median_depth_rel, 0.005);
 }
 
 TEST(VisualFrontend, PureRotationMakesNoKeyframeButObservationFrames) {

@@ -112,12 +112,13 @@ struct BirthPoint {
   Eigen::Vector3d p_w = Eigen::Vector3d::Zero();  // point, or unit direction in w when at infinity
 };
 
-/// True when the rendered depth around uv (2x2 neighbours) matches camera depth z within 2 % (visible there).
+/// True when the rendered depth of a pixel within 1 px of uv (3x3 around the nearest pixel, the tolerance of the
+/// birth rule) matches camera depth z within 2 % (visible there).
 bool visibleAt(const sim::render::CameraFrame& f, int width, int height, const Eigen::Vector2d& uv, double z) {
-  const int u0 = static_cast<int>(std::floor(uv.x())), v0 = static_cast<int>(std::floor(uv.y()));
-  if (u0 < 0 || v0 < 0 || u0 >= width - 1 || v0 >= height - 1) return false;
-  for (int dv = 0; dv <= 1; ++dv)
-    for (int du = 0; du <= 1; ++du) {
+  const int u0 = static_cast<int>(std::lround(uv.x())), v0 = static_cast<int>(std::lround(uv.y()));
+  if (u0 < 1 || v0 < 1 || u0 >= width - 1 || v0 >= height - 1) return false;
+  for (int dv = -1; dv <= 1; ++dv)
+    for (int du = -1; du <= 1; ++du) {
       const double d = f.depth[static_cast<size_t>((v0 + dv) * width + u0 + du)];
       if (z <= 0.0 ? d <= 0.0 : (d > 0.0 && std::abs(d - z) <= 0.02 * z)) return true;
     }
@@ -157,10 +158,20 @@ RenderedStats runFrontend(const std::vector<sim::render::CameraFrame>& frames, c
         b.moving = f.mask[static_cast<size_t>(v * w + u)] != 0;
         st.moving_born += b.moving;
         const Eigen::Vector3d ray = camera.unproject(o.pixel);
-        // At a depth edge depthAt() has no answer: the corner belongs to the surface of its nearest pixel (a
-        // T-junction corner then drifts or gets hidden, and counts as wrong unless the front-end drops it).
+        // At a depth edge depthAt() has no answer: the corner is taken as the nearest surface's (3x3 pixels):
+        // the corner of an occluding contour (a roof against the sky) is a true 3-D point, while a T-junction
+        // with the background slides along that contour and so counts as wrong unless the front-end drops it.
         std::optional<double> z = depthAt(f, w, h, o.pixel);
-        if (!z && f.depth[static_cast<size_t>(v * w + u)] > 0.0f) z = f.depth[static_cast<size_t>(v * w + u)];
+        if (!z) {
+          float nearest = 0.0f;
+          for (int dv = -1; dv <= 1; ++dv)
+            for (int du = -1; du <= 1; ++du) {
+              const int x = std::clamp(u + du, 0, w - 1), y = std::clamp(v + dv, 0, h - 1);
+              const float d = f.depth[static_cast<size_t>(y * w + x)];
+              if (d > 0.0f && (nearest == 0.0f || d < nearest)) nearest = d;
+            }
+          if (nearest > 0.0f) z = nearest;
+        }
         if (z) {
           b.p_w = f.T_w_c * Eigen::Vector3d(ray * (*z / ray.z()));
         } else {
@@ -285,21 +296,48 @@ TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
   const auto frames = renderCampus(10.0, 40, camera_sim);  // the IC-GVINS datasets' camera rate
   if (!frames) GTEST_SKIP() << "no renderer";
   const CameraModel& camera = camera_sim->camera();
-  FrontendConfig off;
-  off.refine.enabled = false;
-  const RenderedStats before = runFrontend(*frames, camera, off);
-  const RenderedStats after = runFrontend(*frames, camera, FrontendConfig{});
-  print("campus 10 Hz, LK only", before);
-  print("campus 10 Hz, refined", after);
-  // Asserted here: what the back-end relies on (see the report for the measured figures).
-  for (const RenderedStats* s : {&before, &after}) {
-    EXPECT_GT(s->steps, 1500);
-    EXPECT_GE(s->keyframes, 5);
-    EXPECT_GT(s->landmarks_min, 40);  // the paper's Fig. 11 level for INS-aided tracking
+  FrontendConfig refined;
+  refined.refine.enabled = true;
+  const RenderedStats lk = runFrontend(*frames, camera, FrontendConfig{});
+  const RenderedStats ref = runFrontend(*frames, camera, refined);
+  print("campus 10 Hz, LK only", lk);
+  print("campus 10 Hz, refined", ref);
+  // The default front-end (LK only): what the back-end relies on.
+  EXPECT_GT(lk.steps, 1500);
+  EXPECT_GE(lk.keyframes, 5);
+  EXPECT_GT(lk.landmarks_min, 40);  // the paper's Fig. 11 level for INS-aided tracking
+  for (const RenderedStats* s : {&lk, &ref}) {
     if (s->moving_born >= 20) {
       EXPECT_LE(s->moving_triangulated, s->moving_born / 20);
     }
   }
+  // Refined (measured, see the report): accumulated wrong 57 % -> 23 % overall (nearly all of the rest within 10
+  // px of a depth edge: silhouettes and T-junctions the appearance check does not catch), 30 % -> 1.0 % for
+  // features born away from depth edges (rms 0.52 -> 0.21 px); steps 7.7 % -> 1.6 % wrong. Landmarks per keyframe
+  // min 33 (LK only 57): short of the 40 aim, which is why refinement is not on by default yet. Asserted with
+  // margin for platform differences in the renderer.
+  EXPECT_GE(ref.keyframes, 5);
+  EXPECT_LE(ref.acc_wrong * 2, lk.acc_wrong);
+  EXPECT_LE(RenderedStats::pct(ref.acc_wrong, ref.acc), 30.0);
+  EXPECT_LE(RenderedStats::pct(ref.interior_acc_wrong, ref.interior_acc), 2.5);
+  EXPECT_LT(RenderedStats::rms(ref.interior_acc_sum2, ref.interior_acc, ref.interior_acc_wrong), 0.27);
+  EXPECT_LE(RenderedStats::pct(ref.wrong_steps, ref.steps), 3.0);
+  EXPECT_GT(ref.landmarks_min, 25);
+}
+
+// The same at 20 Hz (half the image motion per frame, twice the frames for a track's life): reported only.
+TEST(FrontendRendered, CampusAvenueAt20Hz) {
+  std::unique_ptr<CameraSimulator> camera_sim;
+  const auto frames = renderCampus(20.0, 80, camera_sim);
+  if (!frames) GTEST_SKIP() << "no renderer";
+  const CameraModel& camera = camera_sim->camera();
+  FrontendConfig refined;
+  refined.refine.enabled = true;
+  const RenderedStats lk = runFrontend(*frames, camera, FrontendConfig{});
+  const RenderedStats ref = runFrontend(*frames, camera, refined);
+  print("campus 20 Hz, LK only", lk);
+  print("campus 20 Hz, refined", ref);
+  EXPECT_LT(ref.acc_wrong, lk.acc_wrong);
 }
 
 }  // namespace

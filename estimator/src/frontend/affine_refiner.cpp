@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -115,8 +116,8 @@ RefineResult AffineRefiner::refine(const AffineTemplate& tmpl, const cv::Mat& im
   const int side = 2 * tmpl.half + 1;
   const float n = static_cast<float>(side * side);
   AffineWarp w = initial;
-  bool converged = false;
   double rho = 0.0;
+  double last_motion = std::numeric_limits<double>::infinity();
   for (int it = 0; it < config_.max_iterations; ++it) {
     if (!windowInside(w, tmpl, image.cols, image.rows)) {
       res.status = RefineStatus::kDiverged;
@@ -162,22 +163,19 @@ RefineResult AffineRefiner::refine(const AffineTemplate& tmpl, const cv::Mat& im
     const AffineWarp previous = w;
     w.A = previous.A * dA_inv;
     w.t = previous.t - w.A * dt;
-    // Convergence: the largest displacement of a window corner caused by this update.
-    double motion = 0.0;
-    const double side_d = 2.0 * tmpl.half;
-    for (int c = 0; c < 4; ++c) {
-      const Eigen::Vector2d x =
-          tmpl.origin.cast<double>() + Eigen::Vector2d((c & 1) ? side_d : 0.0, (c & 2) ? side_d : 0.0);
-      motion = std::max(motion, ((w.A - previous.A) * x + (w.t - previous.t)).norm());
-    }
+    // Convergence of the track position (the image of the detection point). The linear part is only a means to
+    // that end: on edge-like patches it is weakly determined and may still creep when the position has settled.
+    const double motion = (w.t - previous.t).norm();
     if (!w.A.allFinite() || !w.t.allFinite()) break;
-    if (motion < config_.epsilon_px) {
-      converged = true;
-      break;
-    }
+    last_motion = motion;
+    if (motion < config_.epsilon_px) break;
   }
   res.warp = w;
   res.dissimilarity = rho > 0.0 ? std::sqrt(std::max(0.0, 1.0 - rho * rho)) : 1.0;
+  // Where the translation is coupled to a weakly determined linear part (edge-like patches, strong perspective)
+  // Gauss-Newton converges only linearly: a last step within 5 epsilon still leaves the position within a few
+  // hundredths of a pixel; anything slower is not a match.
+  const bool converged = last_motion < 5.0 * config_.epsilon_px;
   if (!converged || !w.A.allFinite() || !w.t.allFinite()) {
     res.status = RefineStatus::kDiverged;
     return res;

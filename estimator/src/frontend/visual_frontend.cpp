@@ -144,6 +144,7 @@ FrameResult VisualFrontend::processImage(TimeNs t, const cv::Mat& gray, const Po
     o.velocity = tr.velocity;
     o.pixel_velocity = tr.pixel_velocity;
     o.has_landmark = tr.has_landmark;
+    o.dissimilarity = tr.dissimilarity;
     result.landmarks += tr.has_landmark;
     result.observations.push_back(o);
   }
@@ -196,6 +197,7 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
   // Drift-free tracks: re-align every LK result against the feature's reference patch (first detection), and
   // drop those whose appearance no longer matches it (Shi & Tomasi 1994). The LK step only initializes.
   std::vector<Eigen::Matrix2d> affine(tracks_.size(), Eigen::Matrix2d::Identity());
+  std::vector<double> dissimilarity(tracks_.size(), 0.0);
   if (config_.refine.enabled) {
     const Clock::time_point refine_start = Clock::now();
     for (size_t i = 0; i < tracks_.size(); ++i) {
@@ -220,6 +222,7 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
       }
       cur_px[i] = refined;
       affine[i] = rr.warp.A;
+      dissimilarity[i] = rr.dissimilarity;
     }
     result.timing.refine_ms = msSince(refine_start);
   }
@@ -236,6 +239,7 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
     Track tr = tracks_[i];
     tr.pixel = cur_px[i];
     tr.affine = affine[i];
+    tr.dissimilarity = dissimilarity[i];
     if (!setBearing(tr)) continue;
     tr.velocity = (tr.normalized - tracks_[i].normalized) / dt;
     tr.pixel_velocity = Eigen::Vector2d(cur_px[i].x - prev_px[i].x, cur_px[i].y - prev_px[i].y) / dt;

@@ -78,10 +78,14 @@ struct KeyframeConfig {
 /// gain/bias, inverse-compositional Gauss-Newton) and appearance monitoring (Shi & Tomasi 1994 dissimilarity);
 /// see affine_refiner.h. Disabled: the front-end behaves exactly as without it (ablation).
 struct RefineConfig {
-  bool enabled = true;
+  /// Off by default for now: on the rendered campus frames it removes most of the accumulated drift but also
+  /// ~40 % of the landmarks per keyframe (min 33 vs 57, below the 40 of paper Fig. 11); see the issue 6 report.
+  bool enabled = false;
   int window_px = 15;               ///< template side (px, odd), at full resolution
-  int max_iterations = 10;          ///< Gauss-Newton iterations per frame
-  double epsilon_px = 0.01;         ///< convergence: largest motion of a window corner in one update (px)
+  int max_iterations = 15;          ///< Gauss-Newton iterations per frame
+  /// Convergence: motion of the track position in one update (px); a track whose last update still moves it by
+  /// more than 5 epsilon is rejected (no match).
+  double epsilon_px = 0.01;
   /// Appearance: maximum sqrt(1 - rho^2), rho = correlation of the reference patch and the aligned patch after
   /// gain/bias (0 = identical; 0.5 = rho 0.87).
   double max_dissimilarity = 0.5;

@@ -43,6 +43,9 @@ struct FeatureObservation {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();     ///< d(normalized)/dt (1/s), for td compensation
   Eigen::Vector2d pixel_velocity = Eigen::Vector2d::Zero();  ///< d(pixel)/dt (px/s)
   bool has_landmark = false;                              ///< triangulated (now or earlier)
+  /// Appearance residual of the last refinement against the first-detection patch, sqrt(1 - rho^2) (0 = same;
+  /// 0 when not refined: refinement disabled, birth frame, no template or window outside the image).
+  double dissimilarity = 0.0;
 };
 
 /// A landmark triangulated at this keyframe, anchored in its first keyframe with inverse depth.
@@ -130,6 +133,7 @@ class VisualFrontend {
     Eigen::Vector3d p_w = Eigen::Vector3d::Zero();
     std::shared_ptr<const AffineTemplate> reference;  ///< patch of the first detection (null: LK only)
     Eigen::Matrix2d affine = Eigen::Matrix2d::Identity();  ///< last refined linear part of the warp
+    double dissimilarity = 0.0;                             ///< of the last refinement
   };
   struct KeyframeRecord {
     uint64_t frame_id = 0;
