@@ -74,12 +74,18 @@ inline SequenceStats runSequence(Scene& scene, FunctionPoses::Fn fn, int n_frame
     const Eigen::Isometry3d T_w_c = fn(t) * T_b_c;
     const bool black = std::find(black_frames.begin(), black_frames.end(), k) != black_frames.end();
     // Rendering dominates the test time: frames of the same scene and trajectory are rendered once per process.
-    static std::map<std::tuple<const Scene*, FunctionPoses::Fn, int64_t>, cv::Mat> cache;
+    // Keyed on a content fingerprint besides the address: a test's local Scene may reuse a destroyed one's
+    // address (the dark and repetitive corridors used to get another scene's frames that way).
+    static std::map<std::tuple<const Scene*, double, FunctionPoses::Fn, int64_t>, cv::Mat> cache;
     cv::Mat image;
     if (black) {
       image = cv::Mat(camera.height(), camera.width(), CV_8UC1, cv::Scalar(0));
     } else {
-      const auto key = std::make_tuple(&scene, fn, secondsToNs(t));
+      double fingerprint = scene.brightness + 3.0 * scene.brightness_after + 5.0 * static_cast<double>(scene.rects.size());
+      if (std::isfinite(scene.brightness_change_time)) fingerprint += 7.0 * scene.brightness_change_time;
+      for (int i = 0; i < 64; ++i) fingerprint += (i + 1.0) * scene.texture.at<float>(i % scene.texture.rows, (37 * i) % scene.texture.cols);
+      for (const SceneRect& r : scene.rects) fingerprint += r.centre.sum() + 11.0 * r.velocity.sum() + r.texture_offset;
+      const auto key = std::make_tuple(&scene, fingerprint, fn, secondsToNs(t));
       auto it = cache.find(key);
       if (it == cache.end()) it = cache.emplace(key, scene.render(camera, T_w_c, t)).first;
       image = it->second;
