@@ -156,6 +156,14 @@ TEST(VisualFrontend, FeaturesOnMovingObjectsAreNotTriangulated) {
   const double rejected = 1.0 - static_cast<double>(s.moving_triangulated) / s.moving_detected;
   std::printf("[moving] rejected before triangulation: %.1f %% of %d\n", 100.0 * rejected, s.moving_detected);
   EXPECT_GE(rejected, 0.95);
+  const test::SequenceStats r = test::runSequence(scene, &forwardMotion, 40, withRefinement());
+  print("moving refined", r);
+  ASSERT_GT(r.moving_detected, 10);
+  const double rejected_refined = 1.0 - static_cast<double>(r.moving_triangulated) / r.moving_detected;
+  std::printf("[moving refined] rejected before triangulation: %.1f %% of %d\n", 100.0 * rejected_refined,
+              r.moving_detected);
+  // Measured 95.0 % (3 of 60 triangulated): exactly at the aim, so checked in integers (at most 1 in 20).
+  EXPECT_LE(r.moving_triangulated * 20, r.moving_detected);
 }
 
 TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
@@ -186,9 +194,12 @@ TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
   EXPECT_GT(a_mean, u_mean);
 }
 
-TEST(VisualFrontend, ResultsIndependentOfThreadCount) {
+class VisualFrontendDeterminism : public ::testing::TestWithParam<bool> {};
+
+TEST_P(VisualFrontendDeterminism, ResultsIndependentOfThreadCount) {
   test::Scene& scene = corridor();
   FrontendConfig one, two;
+  one.refine.enabled = two.refine.enabled = GetParam();
   one.detector.num_threads = 1;
   two.detector.num_threads = 3;
   const test::SequenceStats a =
@@ -212,6 +223,8 @@ TEST(VisualFrontend, ResultsIndependentOfThreadCount) {
       EXPECT_EQ(ra.new_landmarks[i].inverse_depth, rb.new_landmarks[i].inverse_depth);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(RefineOffOn, VisualFrontendDeterminism, ::testing::Bool());
 
 TEST(VisualFrontend, BlackFramesResetTrackingCleanly) {
   test::Scene& scene = corridor();

@@ -97,6 +97,8 @@ struct RenderedStats {
   // hidden in this frame (it should have been lost). "interior": born away from depth edges.
   int acc = 0, acc_wrong = 0, acc_wrong_2px = 0, acc_occluded = 0, interior_acc = 0, interior_acc_wrong = 0;
   double acc_sum2 = 0.0, interior_acc_sum2 = 0.0;
+  int landmark_acc = 0, landmark_acc_wrong = 0;  // the same over observations with a triangulated landmark
+  double landmark_acc_sum2 = 0.0;
   int rejected_appearance = 0;
   double refine_ms = 0.0, tracking_ms = 0.0;
 
@@ -196,6 +198,11 @@ RenderedStats runFrontend(const std::vector<sim::render::CameraFrame>& frames, c
       st.acc_wrong += wrong;
       st.acc_wrong_2px += hidden || e > 2.0;
       if (!wrong) st.acc_sum2 += e * e;
+      if (o.has_landmark) {
+        ++st.landmark_acc;
+        st.landmark_acc_wrong += wrong;
+        if (!wrong) st.landmark_acc_sum2 += e * e;
+      }
       if (b.interior) {
         ++st.interior_acc;
         st.interior_acc_wrong += wrong;
@@ -253,6 +260,9 @@ void print(const char* name, const RenderedStats& s) {
               S::pct(s.acc_wrong_2px, s.acc), s.acc_occluded,
               S::rms(s.interior_acc_sum2, s.interior_acc, s.interior_acc_wrong), s.interior_acc,
               S::pct(s.interior_acc_wrong, s.interior_acc));
+  std::printf("[rendered %s] accumulated, observations with a landmark: rms %.3f px over %d, wrong %.2f %%\n", name,
+              S::rms(s.landmark_acc_sum2, s.landmark_acc, s.landmark_acc_wrong), s.landmark_acc,
+              S::pct(s.landmark_acc_wrong, s.landmark_acc));
 }
 
 /// Renders `n_frames` of the campus avenue at `rate_hz` (nullopt: no renderer).
