@@ -100,6 +100,7 @@ struct RenderedStats {
   int landmark_acc = 0, landmark_acc_wrong = 0;  // the same over observations with a triangulated landmark
   double landmark_acc_sum2 = 0.0;
   int rejected_appearance = 0;
+  int lost_right = 0, lost_wrong = 0;  // static tracks that ended, by the state of their last observation
   double refine_ms = 0.0, tracking_ms = 0.0;
 
   static double rms(double sum2, int n, int wrong) { return std::sqrt(sum2 / std::max(1, n - wrong)); }
@@ -134,6 +135,7 @@ RenderedStats runFrontend(const std::vector<sim::render::CameraFrame>& frames, c
   const int w = camera.width(), h = camera.height();
   std::map<uint64_t, BirthPoint> birth;
   std::map<uint64_t, Eigen::Vector2d> prev_pixel;
+  std::map<uint64_t, bool> last_wrong;  // static features of the previous frame: was the observation wrong
   const sim::render::CameraFrame* prev = nullptr;
   RenderedStats st;
   for (const sim::render::CameraFrame& f : frames) {
@@ -195,6 +197,7 @@ RenderedStats runFrontend(const std::vector<sim::render::CameraFrame>& frames, c
       ++st.acc;
       st.acc_occluded += hidden;
       const bool wrong = hidden || e > 1.0;
+      last_wrong[o.id] = wrong;
       st.acc_wrong += wrong;
       st.acc_wrong_2px += hidden || e > 2.0;
       if (!wrong) st.acc_sum2 += e * e;
@@ -234,6 +237,16 @@ RenderedStats runFrontend(const std::vector<sim::render::CameraFrame>& frames, c
       }
     }
     for (const LandmarkInit& l : r.new_landmarks) st.moving_triangulated += birth.at(l.id).moving;
+    for (auto it = last_wrong.begin(); it != last_wrong.end();) {
+      const bool alive = std::any_of(r.observations.begin(), r.observations.end(),
+                                     [&](const FeatureObservation& o) { return o.id == it->first; });
+      if (alive) {
+        ++it;
+        continue;
+      }
+      (it->second ? st.lost_wrong : st.lost_right) += 1;
+      it = last_wrong.erase(it);
+    }
     prev_pixel.clear();
     for (const FeatureObservation& o : r.observations) prev_pixel[o.id] = o.pixel;
     prev = &f;
@@ -260,9 +273,10 @@ void print(const char* name, const RenderedStats& s) {
               S::pct(s.acc_wrong_2px, s.acc), s.acc_occluded,
               S::rms(s.interior_acc_sum2, s.interior_acc, s.interior_acc_wrong), s.interior_acc,
               S::pct(s.interior_acc_wrong, s.interior_acc));
-  std::printf("[rendered %s] accumulated, observations with a landmark: rms %.3f px over %d, wrong %.2f %%\n", name,
+  std::printf("[rendered %s] accumulated, observations with a landmark: rms %.3f px over %d, wrong %.2f %% | "
+              "tracks ended: %d right, %d wrong at their last observation\n", name,
               S::rms(s.landmark_acc_sum2, s.landmark_acc, s.landmark_acc_wrong), s.landmark_acc,
-              S::pct(s.landmark_acc_wrong, s.landmark_acc));
+              S::pct(s.landmark_acc_wrong, s.landmark_acc), s.lost_right, s.lost_wrong);
 }
 
 /// Renders `n_frames` of the campus avenue at `rate_hz` (nullopt: no renderer).
