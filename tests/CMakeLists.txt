@@ -52,3 +52,16 @@ add_executable(gvins_gins_figures bench/gins_figures.cpp)
 target_link_libraries(gvins_gins_figures PRIVATE gvins_tools)
 target_compile_definitions(gvins_gins_figures PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gvins_target_defaults(gvins_gins_figures)
+
+# Front-end figures on rendered scenarios (a program, not a test): gvins_frontend_figures SCENARIO [--out DIR] ...
+add_executable(gvins_frontend_figures bench/frontend_figures.cpp)
+target_link_libraries(gvins_frontend_figures PRIVATE gvins_tools)
+target_compile_definitions(gvins_frontend_figures PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gvins_target_defaults(gvins_frontend_figures)
+
+# Front-end scenario tests (label "scenario"): rendered scenarios through GNSS/INS + the INS-aided front-end.
+add_executable(gvins_frontend_scenario_tests scenario/frontend_scenario_test.cpp)
+target_link_libraries(gvins_frontend_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(gvins_frontend_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gvins_target_defaults(gvins_frontend_scenario_tests)
+gtest_discover_tests(gvins_frontend_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)

@@ -14,6 +14,7 @@
 #include "gvins/common/io/dataset_writer.h"
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/rotation.h"
+#include "gvins/simulator/camera_stream.h"
 #include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/render/camera_simulator.h"
 #include "gvins/simulator/render/image_io.h"
@@ -142,17 +143,10 @@ std::vector<ImageFrame> renderCamera(const Simulator& sim, const render::CameraS
   const TruthTrajectory& truth = sim.truth();
   auto scene = std::make_shared<const render::Scene>(render::loadScene(sc.scene));
   render::CameraSimulator camera(scene, config, sc.seed, truth.startTime());
-  const Eigen::Vector3d scene_from_w(0.0, 0.0, -sc.vehicle.imu_height);
   const TimeNs t0 = truth.startTime();
   const TimeNs t1 = truth.endTime();
-  const render::PoseFunction pose = [&](TimeNs t) {
-    // The exposure reaches slightly beyond the run at its ends: hold the end poses there.
-    const TruthState s = truth.atTime(std::clamp(t, t0, t1));
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = s.R_w_b;
-    T.translation() = s.p_w + scene_from_w;
-    return T;
-  };
+  // The exposure reaches slightly beyond the run at its ends: the pose function holds the end poses there.
+  const render::PoseFunction pose = truthScenePose(sim);
   std::error_code ec;
   std::filesystem::create_directories(dir / "cam0", ec);
   if (ec) throw InputError((dir / "cam0").string(), 0, "", "cannot create directory: " + ec.message());

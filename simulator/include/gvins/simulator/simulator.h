@@ -36,8 +36,8 @@ class Simulator {
   const SimulatedData& data() const { return data_; }
 
   /// A stream over the generated data in DESIGN §2 order (IMU, odometer, GNSS at equal times). The stream
-  /// refers to this simulator, which must outlive it. It carries no camera frames (those are rendered only by
-  /// writeDataset).
+  /// refers to this simulator, which must outlive it. It carries no camera frames (CameraMeasurementStream in
+  /// camera_stream.h adds rendered frames in-process; writeDataset renders them to disk).
   std::unique_ptr<MeasurementStream> stream() const;
 
  private:

@@ -1,0 +1,63 @@
+#include "gvins/simulator/camera_stream.h"
+
+#include <algorithm>
+
+#include "gvins/common/error.h"
+#include "gvins/simulator/render/scene.h"
+
+namespace gvins::sim {
+
+render::CameraSimConfig scenarioCameraConfig(const Scenario& sc) {
+  if (!sc.camera.IsDefined() || sc.camera.IsNull())
+    throw InputError(sc.file, 0, "sensors.camera", "the scenario has no camera");
+  if (sc.scene.empty()) throw InputError(sc.file, 0, "scene", "sensors.camera needs a scene file");
+  return render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+}
+
+Eigen::Vector3d sceneFromW(const Scenario& sc) { return Eigen::Vector3d(0.0, 0.0, -sc.vehicle.imu_height); }
+
+render::PoseFunction truthScenePose(const Simulator& sim) {
+  const TruthTrajectory* truth = &sim.truth();
+  const Eigen::Vector3d offset = sceneFromW(sim.scenario());
+  return [truth, offset](TimeNs t) {
+    const TruthState s = truth->atTime(std::clamp(t, truth->startTime(), truth->endTime()));
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = s.R_w_b;
+    T.translation() = s.p_w + offset;
+    return T;
+  };
+}
+
+CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim)
+    : CameraMeasurementStream(sim, scenarioCameraConfig(sim.scenario())) {}
+
+CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim, const render::CameraSimConfig& config,
+                                                 TimeNs first_frame)
+    : base_(sim.stream()), pose_(truthScenePose(sim)) {
+  const Scenario& sc = sim.scenario();
+  if (sc.scene.empty()) throw InputError(sc.file, 0, "scene", "a rendered camera needs a scene file");
+  auto scene = std::make_shared<const render::Scene>(render::loadScene(sc.scene));
+  camera_ = std::make_unique<render::CameraSimulator>(scene, config, sc.seed, sim.truth().startTime());
+  frame_times_ = camera_->frameTimes(std::max(first_frame, sim.truth().startTime()), sim.truth().endTime());
+  base_next_ = base_->next();
+}
+
+std::optional<Measurement> CameraMeasurementStream::next() {
+  for (;;) {
+    // At equal times the image comes after the other measurements (measurement_stream.h).
+    const bool frames_left = next_frame_ < frame_times_.size();
+    if (base_next_ && (!frames_left || measurementTime(*base_next_) <= frame_times_[next_frame_])) {
+      std::optional<Measurement> m = std::move(base_next_);
+      base_next_ = base_->next();
+      return m;
+    }
+    if (!frames_left) return std::nullopt;
+    std::optional<render::CameraFrame> f = camera_->render(frame_times_[next_frame_++], pose_);
+    if (!f) continue;  // a scheduled drop
+    auto frame = std::make_shared<const render::CameraFrame>(std::move(*f));
+    last_frame_ = frame;
+    return Measurement(frame->toImageFrame());
+  }
+}
+
+}  // namespace gvins::sim
