@@ -9,7 +9,8 @@
 // Not a test: tests/scenario/frontend_scenario_test.cpp asserts the aims.
 //
 //   gvins_frontend_figures SCENARIO [--out DIR] [--truth 0|1] [--seed N] [--max-time S]
-//                          [--segments NAME:X0:X1,NAME:X0:X1,...] [--windows S]
+//                          [--segments NAME:X0:X1,NAME:X0:X1,...] [--windows S] [--depth 0|1]
+// --depth 1 also renders depth and prints triangulated / true depth of the landmarks (moving and static).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -50,12 +51,13 @@ void writeCsv(const std::string& dir, const gvins::tools::FrontendVariantFigures
   std::ofstream kf(dir + "/" + v.name + "/keyframes.csv");
   kf << "time_s,north_m,landmarks,features\n";
   std::ofstream fr(dir + "/" + v.name + "/frames.csv");
-  fr << "time_s,north_m,has_pose,keyframe,reset,black,features,tracked,lost,new,landmarks,on_moving,ms\n";
+  fr << "time_s,north_m,has_pose,keyframe,reset,black,features,tracked,lost,rej_backward,rej_ransac,new,landmarks,"
+        "on_moving,ms\n";
   for (const gvins::tools::FrontendFrameRecord& r : v.frames) {
     char line[256];
-    std::snprintf(line, sizeof(line), "%.3f,%.3f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.3f\n", r.time_s, r.north_m,
-                  r.has_pose, r.keyframe, r.reset, r.black, r.features, r.tracked, r.lost, r.new_features,
-                  r.landmarks, r.on_moving, r.ms);
+    std::snprintf(line, sizeof(line), "%.3f,%.3f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.3f\n", r.time_s,
+                  r.north_m, r.has_pose, r.keyframe, r.reset, r.black, r.features, r.tracked, r.lost,
+                  r.rejected_backward, r.rejected_ransac, r.new_features, r.landmarks, r.on_moving, r.ms);
     fr << line;
     if (r.keyframe && r.has_pose) {
       std::snprintf(line, sizeof(line), "%.3f,%.3f,%d,%d\n", r.time_s, r.north_m, r.landmarks, r.features);
@@ -71,12 +73,12 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: %s SCENARIO [--out DIR] [--truth 0|1] [--seed N] [--max-time S] "
-                 "[--segments NAME:X0:X1,...] [--windows S]\n",
+                 "[--segments NAME:X0:X1,...] [--windows S] [--depth 0|1]\n",
                  argv[0]);
     return 2;
   }
   std::string out_dir = "frontend_figures";
-  bool truth = false;
+  bool truth = false, depth = false;
   long seed = -1;
   double max_time = -1.0, windows = 10.0;
   std::vector<Segment> segments;
@@ -89,6 +91,7 @@ int main(int argc, char** argv) {
       else if (a == "--max-time") max_time = std::atof(v.c_str());
       else if (a == "--segments") segments = parseSegments(v);
       else if (a == "--windows") windows = std::atof(v.c_str());
+      else if (a == "--depth") depth = v == "1";
       else throw InputError("unknown option " + a);
     }
     sim::Scenario sc = sim::loadScenario(argv[1], GVINS_SOURCE_DIR);
@@ -98,6 +101,7 @@ int main(int argc, char** argv) {
     if (truth) opt.variants.push_back({"truth", FrontendConfig{}, true});
     opt.output_dir = out_dir;
     opt.max_time_s = max_time;
+    opt.truth_depth = depth;
     const tools::FrontendScenarioFigures f = tools::runFrontendScenario(sc, opt);
 
     std::printf("scenario %s seed %llu: %d frames, render %.1f ms/frame, first INS pose at %.1f s, INS prior vs "
@@ -116,6 +120,20 @@ int main(int argc, char** argv) {
                   v.moving_born, v.moving_candidates, v.moving_triangulated, rej_born, rej_cand,
                   v.static_triangulated, v.static_candidates, v.ms_mean, v.ms_median, v.ms_max);
     }
+    if (depth) {
+      std::printf("\ntriangulated depth / true depth at the triangulating keyframe (percentiles 10 50 90):\n");
+      for (const tools::FrontendVariantFigures& v : f.variants) {
+        for (int moving = 1; moving >= 0; --moving) {
+          std::vector<double> r = moving ? v.moving_depth_ratio : v.static_depth_ratio;
+          std::sort(r.begin(), r.end());
+          auto pct = [&](double p) { return r.empty() ? 0.0 : r[static_cast<size_t>(p * (r.size() - 1))]; };
+          std::printf("  %-9s %-7s n %4zu  %.3f %.3f %.3f\n", v.name.c_str(), moving ? "moving" : "static", r.size(),
+                      pct(0.1), pct(0.5), pct(0.9));
+          if (moving)
+            for (double x : r) std::printf("    %.3f\n", x);
+        }
+      }
+    }
     // Segments: given along north, else time windows.
     if (segments.empty() && !f.variants.empty() && !f.variants[0].frames.empty()) {
       const double t_end = f.variants[0].frames.back().time_s;
@@ -125,33 +143,45 @@ int main(int argc, char** argv) {
         segments.push_back({name, t, t + windows, true});
       }
     }
-    std::printf("\nper segment: frames, features per frame mean/min, frames with 0 features, resets, landmarks per "
-                "keyframe mean/min\n");
+    std::printf("\nper segment (frames with a pose prior; 'no pose' = before the INS started): features after the "
+                "frame mean/min, tracked from the previous frame mean/min, frames with 0 features, resets, lost per "
+                "frame (of which backward check / RANSAC), landmarks per keyframe mean/min\n");
     for (const tools::FrontendVariantFigures& v : f.variants) {
       std::printf("[%s]\n", v.name.c_str());
       for (const Segment& s : segments) {
-        int n = 0, zero = 0, resets = 0, fmin = 1 << 30, kfs = 0, lmin = 1 << 30;
-        double fsum = 0.0, lsum = 0.0;
+        int n = 0, no_pose = 0, zero = 0, resets = 0, fmin = 1 << 30, tmin = 1 << 30, kfs = 0, lmin = 1 << 30;
+        double fsum = 0.0, tsum = 0.0, lsum = 0.0, lost = 0.0, back = 0.0, ransac = 0.0;
         for (const tools::FrontendFrameRecord& r : v.frames) {
           const double x = s.by_time ? r.time_s : r.north_m;
           if (x < s.lo || x >= s.hi) continue;
+          if (!r.has_pose) {
+            ++no_pose;
+            continue;
+          }
           ++n;
           fsum += r.features;
           fmin = std::min(fmin, r.features);
+          tsum += r.tracked;
+          tmin = std::min(tmin, r.tracked);
           zero += r.features == 0;
           resets += r.reset;
-          if (r.keyframe && r.has_pose) {
+          lost += r.lost;
+          back += r.rejected_backward;
+          ransac += r.rejected_ransac;
+          if (r.keyframe) {
             ++kfs;
             lsum += r.landmarks;
             lmin = std::min(lmin, r.landmarks);
           }
         }
         if (n == 0) {
-          std::printf("  %-14s no frames\n", s.name.c_str());
+          std::printf("  %-10s no posed frames (%d without pose)\n", s.name.c_str(), no_pose);
           continue;
         }
-        std::printf("  %-14s %4d frames  features %6.1f / %3d  zero %3d  resets %2d  landmarks %6.1f / %d\n",
-                    s.name.c_str(), n, fsum / n, fmin, zero, resets, kfs ? lsum / kfs : 0.0, kfs ? lmin : 0);
+        std::printf("  %-10s %4d frames (+%3d no pose)  features %6.1f / %3d  tracked %6.1f / %3d  zero %3d  "
+                    "resets %2d  lost %5.1f (%4.1f / %4.1f)  landmarks %5.1f / %d\n",
+                    s.name.c_str(), n, no_pose, fsum / n, fmin, tsum / n, tmin, zero, resets, lost / n, back / n,
+                    ransac / n, kfs ? lsum / kfs : 0.0, kfs ? lmin : 0);
       }
     }
     std::printf("\nwritten: %s/<variant>/{tracking.txt,keyframes.csv,frames.csv}\n", out_dir.c_str());

@@ -78,6 +78,7 @@ FrontendScenarioFigures runFrontendScenario(const sim::Scenario& sc, const Front
   sim::Simulator sim(sc);
   sim::render::CameraSimConfig cam_cfg = sim::scenarioCameraConfig(sc);
   cam_cfg.output_mask = true;  // which features sit on moving objects
+  cam_cfg.output_depth = options.truth_depth;
   const double frames_from_s =
       options.frames_from_s >= 0.0 ? options.frames_from_s : std::max(0.0, sc.route.static_start - 1.0);
   sim::CameraMeasurementStream stream(sim, cam_cfg, sim.truth().startTime() + secondsToNs(frames_from_s));
@@ -135,6 +136,8 @@ FrontendScenarioFigures runFrontendScenario(const sim::Scenario& sc, const Front
       rec.features = static_cast<int>(r.observations.size());
       rec.tracked = r.tracked;
       rec.lost = r.lost;
+      rec.rejected_backward = r.rejected_backward;
+      rec.rejected_ransac = r.rejected_ransac;
       rec.new_features = r.new_features;
       rec.landmarks = r.landmarks;
       rec.ms = r.timing.total_ms;
@@ -145,9 +148,23 @@ FrontendScenarioFigures runFrontendScenario(const sim::Scenario& sc, const Front
         if (born) it->second.moving = moving;
         if (rec.keyframe) ++it->second.keyframes;
       }
+      std::optional<Eigen::Isometry3d> T_c_w;
+      if (!frame.depth.empty() && !r.new_landmarks.empty())
+        if (const std::optional<Eigen::Isometry3d> T_w_b = poses.poseAt(t_imu)) T_c_w = (*T_w_b * cam_cfg.T_b_c).inverse();
       for (const LandmarkInit& l : r.new_landmarks) {
         auto it = s.features.find(l.id);
-        if (it != s.features.end()) it->second.triangulated = true;
+        if (it == s.features.end()) continue;
+        it->second.triangulated = true;
+        if (!T_c_w) continue;
+        const auto o = std::lower_bound(r.observations.begin(), r.observations.end(), l.id,
+                                        [](const FeatureObservation& a, uint64_t id) { return a.id < id; });
+        if (o == r.observations.end() || o->id != l.id) continue;
+        const int u = std::clamp(static_cast<int>(std::lround(o->pixel.x())), 0, camera.width() - 1);
+        const int v = std::clamp(static_cast<int>(std::lround(o->pixel.y())), 0, camera.height() - 1);
+        const double z_true = frame.depth[static_cast<size_t>(v) * static_cast<size_t>(camera.width()) + u];
+        if (z_true <= 0.0) continue;  // sky
+        const double ratio = (*T_c_w * l.p_w).z() / z_true;
+        (it->second.moving ? s.figures.moving_depth_ratio : s.figures.static_depth_ratio).push_back(ratio);
       }
       FrontendVariantFigures& f = s.figures;
       f.keyframes += rec.keyframe;

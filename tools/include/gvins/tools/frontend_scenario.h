@@ -32,6 +32,8 @@ struct FrontendFrameRecord {
   int features = 0;          ///< current features after this frame
   int tracked = 0;           ///< tracks that survived from the previous frame
   int lost = 0;              ///< tracks that died at this frame
+  int rejected_backward = 0; ///< of which by the backward check
+  int rejected_ransac = 0;   ///< of which by RANSAC
   int new_features = 0;      ///< corners detected at this frame
   int landmarks = 0;         ///< current features with a landmark
   int on_moving = 0;         ///< current features whose pixel lies on a moving object (mask)
@@ -56,6 +58,10 @@ struct FrontendVariantFigures {
   int static_born = 0;
   int static_candidates = 0;
   int static_triangulated = 0;
+  /// With FrontendScenarioOptions::truth_depth: triangulated depth / true depth (renderer's depth at the feature's
+  /// pixel) in the keyframe that triangulated it, for landmarks born on moving objects and on static ones.
+  std::vector<double> moving_depth_ratio;
+  std::vector<double> static_depth_ratio;
   double ms_mean = 0.0;
   double ms_median = 0.0;
   double ms_max = 0.0;
@@ -69,6 +75,7 @@ struct FrontendScenarioOptions {
   /// Frames are rendered from this scenario time on (s); < 0: from 1 s before the end of the route's static start
   /// (the INS starts when the vehicle moves: static frames would only wait for it).
   double frames_from_s = -1.0;
+  bool truth_depth = false;    ///< render depth too and fill the depth ratios (slower)
 };
 
 struct FrontendScenarioFigures {
