@@ -1,9 +1,10 @@
 # Issue 6 figure (degenerated scenes), the whole of scenes/corridor_tunnel: 150 m of corridor between walls with
 # identical windows (repetitive texture; side corridor at x = 100..106 m), the dark tunnel (x = 150..260 m, light
 # zone factor 0.06, auto-exposure on) with 1 s of black frames inside (about x = 205 m), and the open ground to
-# x = 400 m. 10 s static at x = -10 m, then 410 m north along y = 0 at up to 4 m/s, 3 s static; GNSS float in
-# the corridor, lost in the tunnel. About 118 s; frames from 9 s on (about 1090). A figure, too long for CI
-# (tunnel_camera.yaml is the CI cut around the tunnel entry).
+# x = 400 m. 10 s static at x = -10 m, then 410 m north along y = 0 at up to 4 m/s, 3 s static; GNSS RTK at the
+# start (the INS initializes its heading from it), float from x = 40 m,
+# lost in the tunnel. About 118 s; frames from 9 s on (about 1150). A figure, too long for CI (tunnel_camera.yaml
+# is the CI cut around the tunnel entry).
 name: corridor_tunnel_camera
 description: "Whole corridor (repetitive windows), dark tunnel with black frames, open ground at 4 m/s, forward camera 640x512 at 10 Hz (about 118 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
@@ -29,7 +30,7 @@ sensors:
   imu: {rate_hz: 200, truth: {profile: adis16465}, assumed: {profile: icgvins}}
   gnss:
     degraded:
-      - {start_s: 14, length_s: 36, state: float}
+      - {start_s: 25, length_s: 25, state: float}
     outages:
       - {start_s: 50, length_s: 32}
   odometer: {enabled: true, in_imu: false, rate_hz: 50}

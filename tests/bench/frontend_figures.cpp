@@ -52,12 +52,13 @@ void writeCsv(const std::string& dir, const gvins::tools::FrontendVariantFigures
   kf << "time_s,north_m,landmarks,features\n";
   std::ofstream fr(dir + "/" + v.name + "/frames.csv");
   fr << "time_s,north_m,has_pose,keyframe,reset,black,features,tracked,lost,rej_backward,rej_ransac,new,landmarks,"
-        "on_moving,ms\n";
+        "on_moving,ms,prior_pos_err_m,prior_att_err_deg\n";
   for (const gvins::tools::FrontendFrameRecord& r : v.frames) {
     char line[256];
-    std::snprintf(line, sizeof(line), "%.3f,%.3f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.3f\n", r.time_s,
+    std::snprintf(line, sizeof(line), "%.3f,%.3f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.3f,%.4f,%.4f\n", r.time_s,
                   r.north_m, r.has_pose, r.keyframe, r.reset, r.black, r.features, r.tracked, r.lost,
-                  r.rejected_backward, r.rejected_ransac, r.new_features, r.landmarks, r.on_moving, r.ms);
+                  r.rejected_backward, r.rejected_ransac, r.new_features, r.landmarks, r.on_moving, r.ms,
+                  r.prior_position_error_m, r.prior_attitude_error_deg);
     fr << line;
     if (r.keyframe && r.has_pose) {
       std::snprintf(line, sizeof(line), "%.3f,%.3f,%d,%d\n", r.time_s, r.north_m, r.landmarks, r.features);

@@ -82,7 +82,7 @@ TEST(FrontendScenario, DISABLED_BumpsAidedAboveFortyLandmarksAim) {
 // --- Degenerated scenes: repetitive corridor, tunnel entry (dark, auto-exposure), 1 s of black frames inside the
 // tunnel (no features: tracking must reset and recover), exit into the open. Measured (seed 1): resets 2 (the
 // first black frame and the exit's over-exposed frames), 192 features at the first frame after the black ones and
-// 49 landmarks 0.2 s later; tunnel (x 165..255 m) 124 features per frame; exit (x >= 270 m) about 90.
+// 49 landmarks 0.2 s later; tunnel (x 165..255 m, black frames left out) 133 features per frame; exit (x >= 270 m) 92.
 TEST(FrontendScenario, TunnelResetsCleanlyAndRecovers) {
   GVINS_REQUIRE_GL();
   const tools::FrontendScenarioFigures f = tools::runFrontendScenario(scenario("tunnel_camera.yaml"), aidedOnly());

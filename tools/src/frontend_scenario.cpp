@@ -114,11 +114,13 @@ FrontendScenarioFigures runFrontendScenario(const sim::Scenario& sc, const Front
     const ImageFrame image = frame.toImageFrame();
     const TimeNs t_imu = frame.t + td;
     const sim::TruthState truth = sim.truth().atTime(std::clamp(t_imu, t_start, sim.truth().endTime()));
+    double prior_p = -1.0, prior_a = -1.0;
     if (const std::optional<Eigen::Isometry3d> prior = ins.poseAt(t_imu)) {
       if (out.ins_first_pose_s < 0.0) out.ins_first_pose_s = nsToSeconds(frame.t - t_start);
-      prior_p2 += (prior->translation() - truth.p_w).squaredNorm();
-      const double a = Eigen::AngleAxisd(truth.R_w_b.transpose() * prior->linear()).angle() * kRadToDeg;
-      prior_a2 += a * a;
+      prior_p = (prior->translation() - truth.p_w).norm();
+      prior_a = Eigen::AngleAxisd(truth.R_w_b.transpose() * prior->linear()).angle() * kRadToDeg;
+      prior_p2 += prior_p * prior_p;
+      prior_a2 += prior_a * prior_a;
       ++prior_n;
     }
     for (VariantState& s : states) {
@@ -141,6 +143,8 @@ FrontendScenarioFigures runFrontendScenario(const sim::Scenario& sc, const Front
       rec.new_features = r.new_features;
       rec.landmarks = r.landmarks;
       rec.ms = r.timing.total_ms;
+      rec.prior_position_error_m = prior_p;
+      rec.prior_attitude_error_deg = prior_a;
       for (const FeatureObservation& o : r.observations) {
         const bool moving = onMask(frame, camera.width(), camera.height(), o.pixel);
         rec.on_moving += moving;

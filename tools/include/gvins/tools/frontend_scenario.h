@@ -38,6 +38,9 @@ struct FrontendFrameRecord {
   int landmarks = 0;         ///< current features with a landmark
   int on_moving = 0;         ///< current features whose pixel lies on a moving object (mask)
   double ms = 0.0;           ///< front-end CPU time (ms)
+  /// INS pose prior against the truth at the exposure (-1: no INS pose): position (m), attitude (deg).
+  double prior_position_error_m = -1.0;
+  double prior_attitude_error_deg = -1.0;
 };
 
 /// One variant's results.
