@@ -35,7 +35,8 @@ TEST(InsPoseBuffer, InterpolatesUniformMotionExactly) {
   InsPoseBuffer buf;
   const TimeNs step = 5'000'000;  // 200 Hz
   for (TimeNs t = 0; t <= secondsToNs(1.0); t += step) buf.add(t, uniformMotion(t));
-  for (TimeNs t : {TimeNs{0}, TimeNs{1}, TimeNs{2'500'000}, TimeNs{123'456'789}, secondsToNs(0.9999), secondsToNs(1.0)}) {
+  for (TimeNs t :
+       {TimeNs{0}, TimeNs{1}, TimeNs{2'500'000}, TimeNs{123'456'789}, secondsToNs(0.9999), secondsToNs(1.0)}) {
     const std::optional<Eigen::Isometry3d> T = buf.poseAt(t);
     ASSERT_TRUE(T.has_value()) << t;
     const Eigen::Isometry3d truth = uniformMotion(t);

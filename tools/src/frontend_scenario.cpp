@@ -153,8 +153,11 @@ FrontendScenarioFigures runFrontendScenario(const sim::Scenario& sc, const Front
         if (rec.keyframe) ++it->second.keyframes;
       }
       std::optional<Eigen::Isometry3d> T_c_w;
-      if (!frame.depth.empty() && !r.new_landmarks.empty())
-        if (const std::optional<Eigen::Isometry3d> T_w_b = poses.poseAt(t_imu)) T_c_w = (*T_w_b * cam_cfg.T_b_c).inverse();
+      if (!frame.depth.empty() && !r.new_landmarks.empty()) {
+        if (const std::optional<Eigen::Isometry3d> T_w_b = poses.poseAt(t_imu)) {
+          T_c_w = (*T_w_b * cam_cfg.T_b_c).inverse();
+        }
+      }
       for (const LandmarkInit& l : r.new_landmarks) {
         auto it = s.features.find(l.id);
         if (it == s.features.end()) continue;
