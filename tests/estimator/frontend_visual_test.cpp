@@ -61,6 +61,16 @@ void print(const char* name, const test::SequenceStats& s) {
               s.wrong_steps, s.rms_error_px, s.tracked_observations,
               s.wrong_tracks, s.checked_tracks, s.landmarks_created, s.median_depth_rel, s.p90_depth_rel, s.rms_inverse_depth_rel, s.max_depth_rel,
               s.moving_detected, s.moving_triangulated, s.min_features, s.mean_features);
+  std::printf("[%s] accumulated (vs birth point, all static obs): rms %.3f px over %d non-wrong, wrong (>1 px or "
+              "occluded) %.2f %% of %d, >2 px %.2f %%, occluded %d\n",
+              name, s.acc_rms_px, s.acc_observations - s.acc_wrong, 100.0 * s.acc_wrong / std::max(1, s.acc_observations),
+              s.acc_observations, 100.0 * s.acc_wrong_2px / std::max(1, s.acc_observations), s.acc_occluded);
+}
+
+FrontendConfig withRefinement() {
+  FrontendConfig c;
+  c.refine.enabled = true;
+  return c;
 }
 
 TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
@@ -78,6 +88,28 @@ TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
   // reported, not asserted at 0.3 px (it is ~0.9 px, see the report). Triangulation: median inverse-depth error.
   EXPECT_GT(s.landmarks_created, 50);
   EXPECT_LT(s.median_depth_rel, 0.05);
+}
+
+// Drift-free tracks (RefineConfig): the accumulated error against the birth point, which is what one landmark =
+// one 3-D point needs, with and without the affine refinement against the first-detection patch.
+TEST(VisualFrontend, RefinementRemovesAccumulatedDriftOnForwardMotion) {
+  test::Scene& scene = corridor();
+  const test::SequenceStats lk = test::runSequence(scene, &forwardMotion, 40, FrontendConfig{});
+  const test::SequenceStats ref = test::runSequence(scene, &forwardMotion, 40, withRefinement());
+  print("forward LK only", lk);
+  print("forward refined", ref);
+  // Measured: LK only 43 % of the observations > 1 px from the birth point's image (rms of the rest 0.50 px);
+  // refined 4.2 % (0.19 px), inverse-depth median error 1.5 % -> 0.09 %. Asserted with ~1.5x margin.
+  ASSERT_GT(ref.acc_observations, 4000);
+  EXPECT_LE(ref.acc_wrong, ref.acc_observations * 6 / 100);
+  EXPECT_LE(ref.acc_wrong * 5, lk.acc_wrong);
+  EXPECT_LT(ref.acc_rms_px, 0.27);
+  EXPECT_LT(ref.acc_rms_px, lk.acc_rms_px);
+  EXPECT_LE(ref.rms_step_error_px, 0.2);
+  EXPECT_LE(ref.wrong_steps, ref.step_observations / 100);
+  EXPECT_GT(ref.landmarks_created, lk.landmarks_created * 9 / 10);  // no collapse (measured 255 vs 245)
+  EXPECT_GT(ref.min_features, 100);                                 // measured 123 (LK only 138)
+  EXPECT_LT(ref.median_depth_rel, 0.005);
 }
 
 TEST(VisualFrontend, PureRotationMakesNoKeyframeButObservationFrames) {
@@ -124,6 +156,14 @@ TEST(VisualFrontend, FeaturesOnMovingObjectsAreNotTriangulated) {
   const double rejected = 1.0 - static_cast<double>(s.moving_triangulated) / s.moving_detected;
   std::printf("[moving] rejected before triangulation: %.1f %% of %d\n", 100.0 * rejected, s.moving_detected);
   EXPECT_GE(rejected, 0.95);
+  const test::SequenceStats r = test::runSequence(scene, &forwardMotion, 40, withRefinement());
+  print("moving refined", r);
+  ASSERT_GT(r.moving_detected, 10);
+  const double rejected_refined = 1.0 - static_cast<double>(r.moving_triangulated) / r.moving_detected;
+  std::printf("[moving refined] rejected before triangulation: %.1f %% of %d\n", 100.0 * rejected_refined,
+              r.moving_detected);
+  // Measured 95.0 % (3 of 60 triangulated): exactly at the aim, so checked in integers (at most 1 in 20).
+  EXPECT_LE(r.moving_triangulated * 20, r.moving_detected);
 }
 
 TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
@@ -154,9 +194,12 @@ TEST(VisualFrontend, InsAidingKeepsLandmarksThroughSpeedBump) {
   EXPECT_GT(a_mean, u_mean);
 }
 
-TEST(VisualFrontend, ResultsIndependentOfThreadCount) {
+class VisualFrontendDeterminism : public ::testing::TestWithParam<bool> {};
+
+TEST_P(VisualFrontendDeterminism, ResultsIndependentOfThreadCount) {
   test::Scene& scene = corridor();
   FrontendConfig one, two;
+  one.refine.enabled = two.refine.enabled = GetParam();
   one.detector.num_threads = 1;
   two.detector.num_threads = 3;
   const test::SequenceStats a =
@@ -180,6 +223,8 @@ TEST(VisualFrontend, ResultsIndependentOfThreadCount) {
       EXPECT_EQ(ra.new_landmarks[i].inverse_depth, rb.new_landmarks[i].inverse_depth);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(RefineOffOn, VisualFrontendDeterminism, ::testing::Bool());
 
 TEST(VisualFrontend, BlackFramesResetTrackingCleanly) {
   test::Scene& scene = corridor();
