@@ -8,7 +8,7 @@
 //   - front-end ms per frame; <out>/<variant>/tracking.txt (DESIGN §4)
 // Not a test: tests/scenario/frontend_scenario_test.cpp asserts the aims.
 //
-//   gvins_frontend_figures SCENARIO [--out DIR] [--truth 0|1] [--seed N] [--max-time S]
+//   gvins_frontend_figures SCENARIO [--out DIR] [--truth 0|1] [--seed N] [--max-time S] [--config FRONTEND.yaml]
 //                          [--segments NAME:X0:X1,NAME:X0:X1,...] [--windows S] [--depth 0|1]
 // --depth 1 also renders depth and prints triangulated / true depth of the landmarks (moving and static).
 #include <algorithm>
@@ -19,7 +19,10 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "gvins/common/error.h"
+#include "gvins/estimator/frontend/frontend_config.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/tools/frontend_scenario.h"
 
@@ -73,7 +76,7 @@ int main(int argc, char** argv) {
   using namespace gvins;
   if (argc < 2) {
     std::fprintf(stderr,
-                 "usage: %s SCENARIO [--out DIR] [--truth 0|1] [--seed N] [--max-time S] "
+                 "usage: %s SCENARIO [--out DIR] [--truth 0|1] [--seed N] [--max-time S] [--config FRONTEND.yaml] "
                  "[--segments NAME:X0:X1,...] [--windows S] [--depth 0|1]\n",
                  argv[0]);
     return 2;
@@ -83,6 +86,7 @@ int main(int argc, char** argv) {
   long seed = -1;
   double max_time = -1.0, windows = 10.0;
   std::vector<Segment> segments;
+  std::string config_file;  // front-end YAML (frontend_config.h keys) applied to every variant
   try {
     for (int i = 2; i + 1 < argc; i += 2) {
       const std::string a = argv[i], v = argv[i + 1];
@@ -93,6 +97,7 @@ int main(int argc, char** argv) {
       else if (a == "--segments") segments = parseSegments(v);
       else if (a == "--windows") windows = std::atof(v.c_str());
       else if (a == "--depth") depth = v == "1";
+      else if (a == "--config") config_file = v;
       else throw InputError("unknown option " + a);
     }
     sim::Scenario sc = sim::loadScenario(argv[1], GVINS_SOURCE_DIR);
@@ -100,6 +105,14 @@ int main(int argc, char** argv) {
     tools::FrontendScenarioOptions opt;
     opt.variants = tools::defaultFrontendVariants();
     if (truth) opt.variants.push_back({"truth", FrontendConfig{}, true});
+    if (!config_file.empty()) {
+      const FrontendConfig base = loadFrontendConfig(YAML::LoadFile(config_file), config_file);
+      for (tools::FrontendVariant& v : opt.variants) {
+        const bool aided = v.config.tracker.use_ins_prediction;
+        v.config = base;
+        v.config.tracker.use_ins_prediction = aided && base.tracker.use_ins_prediction;
+      }
+    }
     opt.output_dir = out_dir;
     opt.max_time_s = max_time;
     opt.truth_depth = depth;
