@@ -1,23 +1,32 @@
-// Front-end speed: median ms per frame at 1280x1024 with 200 features, split into pyramid, tracking,
-// detection and RANSAC (issue 6). Frames: a seeded random texture moved by a smooth homography (translation,
-// rotation, zoom), played forwards and backwards so the motion stays continuous however many iterations run.
-// One core: OpenCV's own threading is switched off and the detector uses one thread (unless --threads is given
-// through the benchmark argument).
+// Front-end speed: ms per frame at 1280x1024 with 200 features on one core, split into the stages of
+// FrontendTiming (issue 6). Frames: a seeded random texture moved by a smooth similarity (6 px/frame translation,
+// rotation, zoom), played forwards and backwards so the motion stays continuous however many iterations run. The
+// pose source answers identity, so the initial flow is the previous pixel (the ~6 px motion is found by the
+// pyramid): the cost without the INS benefit.
 //
-// Run: build/release/tests/gvins_bench_frontend [--benchmark_min_time=...]
+// One core: OpenCV's own threading is switched off (cv::setNumThreads(0): every parallel_for_ runs inline) and the
+// detector uses one thread; run it under `taskset -c 0` as well. Two cases per thread count: the tracker and
+// detector settings before the speed work (window 21, 30 iterations, ...) and the current defaults, in the same
+// run. Then micro-benchmarks of the OpenCV calls behind each stage.
+//
+// Run: taskset -c 0 build/release/tests/gvins_bench_frontend [--benchmark_filter=Frame]
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <vector>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
 
 #include "gvins/common/camera_model.h"
+#include "gvins/estimator/frontend/feature_detector.h"
 #include "gvins/estimator/frontend/visual_frontend.h"
 #include "../estimator/frontend_test_images.h"
 
@@ -31,67 +40,238 @@ class IdentityPoses : public PoseSource {
   std::optional<Eigen::Isometry3d> poseAt(TimeNs) const override { return Eigen::Isometry3d::Identity(); }
 };
 
-double median(std::vector<double> v) {
+constexpr int kWidth = 1280, kHeight = 1024, kFrames = 30;
+
+const std::vector<cv::Mat>& frames() {
+  static const std::vector<cv::Mat> f = [] {
+    const cv::Mat base = test::randomTexture(kWidth + 400, kHeight + 400, 1);
+    std::vector<cv::Mat> out;
+    for (int k = 0; k < kFrames; ++k) {
+      const double a = 0.002 * k, s = 1.0 + 0.001 * k;
+      const cv::Matx23d M(s * std::cos(a), -s * std::sin(a), -200.0 + 6.0 * k, s * std::sin(a), s * std::cos(a),
+                          -200.0 + 2.0 * k);
+      cv::Mat img;
+      cv::warpAffine(base, img, cv::Mat(M), cv::Size(kWidth, kHeight), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+      out.push_back(img);
+    }
+    return out;
+  }();
+  return f;
+}
+
+double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+/// The tracker settings before the speed work (for the same-run comparison).
+FrontendConfig previousDefaults() {
+  FrontendConfig c;
+  c.tracker.window_px = 21;
+  c.tracker.max_iterations = 30;
+  c.tracker.max_pyramid_level = 3;
+  c.tracker.backward_max_pyramid_level = 3;
+  return c;
 }
 
 void BM_FrontendFrame(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
+  const bool current = state.range(1) != 0;
   cv::setNumThreads(threads > 1 ? threads : 0);  // 0: OpenCV runs everything sequentially
-  const int width = 1280, height = 1024, n_frames = 30;
-  const cv::Mat base = test::randomTexture(width + 400, height + 400, 1);
-  std::vector<cv::Mat> frames;
-  for (int k = 0; k < n_frames; ++k) {
-    const double a = 0.002 * k, s = 1.0 + 0.001 * k;
-    const cv::Matx23d M(s * std::cos(a), -s * std::sin(a), -200.0 + 6.0 * k, s * std::sin(a), s * std::cos(a),
-                        -200.0 + 2.0 * k);
-    cv::Mat f;
-    cv::warpAffine(base, f, cv::Mat(M), cv::Size(width, height), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-    frames.push_back(f);
-  }
   CameraIntrinsics k;
-  k.width = width;
-  k.height = height;
+  k.width = kWidth;
+  k.height = kHeight;
   k.fx = k.fy = 800.0;
   k.cx = 639.5;
   k.cy = 511.5;
   k.k1 = -0.09;
   k.k2 = 0.08;
-  FrontendConfig config;
+  FrontendConfig config = current ? FrontendConfig{} : previousDefaults();
   config.detector.num_threads = threads;
   VisualFrontend frontend(config, CameraModel(k), Eigen::Isometry3d::Identity(), 0);
   const IdentityPoses poses;
+  const std::vector<cv::Mat>& f = frames();
 
-  std::vector<double> total, pyramid, tracking, ransac, detection, detection_kf, features;
+  struct Series {
+    const char* name;
+    double FrontendTiming::*field;
+    std::vector<double> all, keyframes;
+  };
+  std::vector<Series> series = {{"total", &FrontendTiming::total_ms, {}, {}},
+                                {"pyramid", &FrontendTiming::pyramid_ms, {}, {}},
+                                {"tracking", &FrontendTiming::tracking_ms, {}, {}},
+                                {"ransac", &FrontendTiming::ransac_ms, {}, {}},
+                                {"detection", &FrontendTiming::detection_ms, {}, {}},
+                                {"triangulation", &FrontendTiming::triangulation_ms, {}, {}},
+                                {"preprocess", &FrontendTiming::preprocess_ms, {}, {}}};
+  std::vector<double> features;
   int64_t i = 0;
   for (auto _ : state) {
-    const int64_t cycle = i % (2 * n_frames - 2);
-    const int index = static_cast<int>(cycle < n_frames ? cycle : 2 * n_frames - 2 - cycle);
-    const FrameResult r = frontend.processImage((i + 1) * 50'000'000, frames[static_cast<size_t>(index)], poses);
+    const int64_t cycle = i % (2 * kFrames - 2);
+    const int index = static_cast<int>(cycle < kFrames ? cycle : 2 * kFrames - 2 - cycle);
+    const FrameResult r = frontend.processImage((i + 1) * 50'000'000, f[static_cast<size_t>(index)], poses);
     ++i;
     benchmark::DoNotOptimize(r.observations.data());
-    total.push_back(r.timing.total_ms);
-    pyramid.push_back(r.timing.pyramid_ms);
-    tracking.push_back(r.timing.tracking_ms);
-    ransac.push_back(r.timing.ransac_ms);
-    detection.push_back(r.timing.detection_ms);
-    if (r.type == FrameType::kKeyframe) detection_kf.push_back(r.timing.detection_ms);
+    if (i <= 2) continue;  // the start-up (first detection on an empty image) is not a steady-state frame
+    for (Series& s : series) {
+      s.all.push_back(r.timing.*s.field);
+      if (r.type == FrameType::kKeyframe) s.keyframes.push_back(r.timing.*s.field);
+    }
     features.push_back(static_cast<double>(r.observations.size()));
   }
-  state.counters["total_ms_median"] = median(total);
-  state.counters["pyramid_ms_median"] = median(pyramid);
-  state.counters["tracking_ms_median"] = median(tracking);
-  state.counters["ransac_ms_median"] = median(ransac);
-  state.counters["detection_ms_median"] = median(detection);
-  state.counters["detection_ms_median_keyframes"] = median(detection_kf);
-  state.counters["keyframe_fraction"] = static_cast<double>(detection_kf.size()) / std::max<size_t>(1, total.size());
-  state.counters["features_median"] = median(features);
+  for (const Series& s : series) {
+    const std::string n = s.name;
+    state.counters[n + "_med"] = percentile(s.all, 0.5);
+    state.counters[n + "_mean"] = mean(s.all);
+    state.counters[n + "_p95"] = percentile(s.all, 0.95);
+  }
+  state.counters["kf_total_med"] = percentile(series[0].keyframes, 0.5);
+  state.counters["kf_detection_med"] = percentile(series[4].keyframes, 0.5);
+  state.counters["kf_fraction"] =
+      static_cast<double>(series[0].keyframes.size()) / std::max<size_t>(1, series[0].all.size());
+  state.counters["features_med"] = percentile(features, 0.5);
 }
 
-// Arg: detector threads (1 = the single-core figure of the issue).
-BENCHMARK(BM_FrontendFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(300);
+// Args: detector threads (1 = the single-core figure of the issue), settings (0 = before the speed work,
+// 1 = current defaults).
+BENCHMARK(BM_FrontendFrame)
+    ->ArgNames({"threads", "current"})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(302);
+
+// ---- Micro-benchmarks of the OpenCV calls behind each stage (one core) ----
+
+struct MicroData {
+  cv::Mat a, b;
+  std::vector<cv::Point2f> pts, guess;
+  MicroData() {
+    a = frames()[10];
+    b = frames()[11];
+    pts = FeatureDetector(DetectorConfig{}).detect(a, {});
+    // The true motion between the frames is ~6 px; the guess is the previous pixel plus a 1 px error, like an
+    // INS prediction.
+    for (const cv::Point2f& p : pts) guess.push_back(p + cv::Point2f(6.0f + 0.7f, 2.0f - 0.5f));
+  }
+};
+const MicroData& micro() {
+  static const MicroData d;
+  return d;
+}
+
+// Args: window, max level, derivatives.
+void BM_BuildOpticalFlowPyramid(benchmark::State& state) {
+  cv::setNumThreads(0);
+  const MicroData& d = micro();
+  const int win = static_cast<int>(state.range(0));
+  std::vector<cv::Mat> p;
+  for (auto _ : state) {
+    cv::buildOpticalFlowPyramid(d.a, p, cv::Size(win, win), static_cast<int>(state.range(1)), state.range(2) != 0);
+    benchmark::DoNotOptimize(p.data());
+  }
+}
+BENCHMARK(BM_BuildOpticalFlowPyramid)
+    ->ArgNames({"win", "levels", "deriv"})
+    ->Args({21, 3, 1})
+    ->Args({21, 3, 0})
+    ->Args({21, 0, 1})
+    ->Args({21, 0, 0})
+    ->Unit(benchmark::kMillisecond);
+
+// Args: window, max level, iterations, error output; one forward pass over ~200 points.
+void BM_CalcOpticalFlowPyrLK(benchmark::State& state) {
+  cv::setNumThreads(0);
+  const MicroData& d = micro();
+  const int win = static_cast<int>(state.range(0)), levels = static_cast<int>(state.range(1));
+  std::vector<cv::Mat> pa, pb;
+  cv::buildOpticalFlowPyramid(d.a, pa, cv::Size(win, win), levels, true);
+  cv::buildOpticalFlowPyramid(d.b, pb, cv::Size(win, win), levels, true);
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, static_cast<int>(state.range(2)),
+                                  0.01);
+  std::vector<uchar> status;
+  std::vector<float> error;
+  for (auto _ : state) {
+    std::vector<cv::Point2f> cur = d.guess;
+    if (state.range(3) != 0)
+      cv::calcOpticalFlowPyrLK(pa, pb, d.pts, cur, status, error, cv::Size(win, win), levels, criteria,
+                               cv::OPTFLOW_USE_INITIAL_FLOW);
+    else
+      cv::calcOpticalFlowPyrLK(pa, pb, d.pts, cur, status, cv::noArray(), cv::Size(win, win), levels, criteria,
+                               cv::OPTFLOW_USE_INITIAL_FLOW);
+    benchmark::DoNotOptimize(cur.data());
+  }
+  state.counters["points"] = static_cast<double>(d.pts.size());
+}
+BENCHMARK(BM_CalcOpticalFlowPyrLK)
+    ->ArgNames({"win", "levels", "iter", "err"})
+    ->Args({21, 3, 30, 1})
+    ->Args({21, 3, 30, 0})
+    ->Args({21, 3, 10, 0})
+    ->Args({21, 2, 30, 0})
+    ->Args({21, 1, 30, 0})
+    ->Args({17, 3, 30, 0})
+    ->Args({15, 3, 30, 0})
+    ->Args({25, 3, 30, 0})
+    ->Unit(benchmark::kMillisecond);
+
+// The detector on a whole image (first keyframe) and with 60 % of the features already there.
+void BM_Detect(benchmark::State& state) {
+  cv::setNumThreads(0);
+  const MicroData& d = micro();
+  const FeatureDetector detector(DetectorConfig{});
+  const std::vector<cv::Point2f> existing(d.pts.begin(),
+                                          d.pts.begin() + static_cast<long>(d.pts.size() * state.range(0) / 100));
+  for (auto _ : state) {
+    const std::vector<cv::Point2f> c = detector.detect(d.a, existing);
+    benchmark::DoNotOptimize(c.data());
+  }
+}
+BENCHMARK(BM_Detect)->ArgName("existing_pct")->Arg(0)->Arg(60)->Unit(benchmark::kMillisecond);
+
+void BM_GoodFeaturesToTrackCell(benchmark::State& state) {
+  cv::setNumThreads(0);
+  const cv::Mat cell = micro().a(cv::Rect(0, 0, 213, 204));
+  std::vector<cv::Point2f> c;
+  for (auto _ : state) {
+    cv::goodFeaturesToTrack(cell, c, 7, 0.01, 62);
+    benchmark::DoNotOptimize(c.data());
+  }
+}
+BENCHMARK(BM_GoodFeaturesToTrackCell)->Unit(benchmark::kMicrosecond);
+
+void BM_CornerSubPix(benchmark::State& state) {
+  cv::setNumThreads(0);
+  const MicroData& d = micro();
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.01);
+  for (auto _ : state) {
+    std::vector<cv::Point2f> c = d.pts;
+    cv::cornerSubPix(d.a, c, cv::Size(2, 2), cv::Size(-1, -1), criteria);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["points"] = static_cast<double>(d.pts.size());
+}
+BENCHMARK(BM_CornerSubPix)->Unit(benchmark::kMicrosecond);
+
+void BM_FindFundamentalMat(benchmark::State& state) {
+  cv::setNumThreads(0);
+  const MicroData& d = micro();
+  std::vector<cv::Point2f> b;
+  for (const cv::Point2f& p : d.pts) b.push_back(p + cv::Point2f(6.0f, 2.0f));
+  std::vector<uchar> mask;
+  for (auto _ : state) {
+    const cv::Mat F = cv::findFundamentalMat(d.pts, b, cv::FM_RANSAC, 1.5, 0.99, mask);
+    benchmark::DoNotOptimize(F.data);
+  }
+}
+BENCHMARK(BM_FindFundamentalMat)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

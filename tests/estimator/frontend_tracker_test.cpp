@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include <opencv2/video/tracking.hpp>
+
 #include "frontend_test_images.h"
 #include "gvins/estimator/frontend/feature_detector.h"
 #include "gvins/estimator/frontend/feature_tracker.h"
@@ -150,6 +152,87 @@ TEST(FeatureTracker, RansacRejectsInjectedOutliers) {
   ASSERT_GT(n_detectable, 20);
   EXPECT_EQ(kept_bad, 0);
   EXPECT_LE(lost_good, 3);
+}
+
+/// Forward and backward LK with OpenCV's own derivative pyramids (computed over every pixel): the reference the
+/// tracker's lazily filled derivative tiles must reproduce bit for bit.
+std::vector<TrackStatus> referenceTrack(const TrackerConfig& c, const cv::Mat& prev, const cv::Mat& cur,
+                                        const std::vector<cv::Point2f>& prev_px, std::vector<cv::Point2f>& cur_px) {
+  const cv::Size w(c.window_px, c.window_px);
+  std::vector<cv::Mat> p0, p1;
+  cv::buildOpticalFlowPyramid(prev, p0, w, c.max_pyramid_level, true);
+  cv::buildOpticalFlowPyramid(cur, p1, w, c.max_pyramid_level, true);
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, c.max_iterations, c.epsilon_px);
+  std::vector<uchar> fwd, bwd;
+  cur_px = prev_px;
+  cv::calcOpticalFlowPyrLK(p0, p1, prev_px, cur_px, fwd, cv::noArray(), w, c.max_pyramid_level, criteria,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  std::vector<cv::Point2f> back = prev_px;
+  cv::calcOpticalFlowPyrLK(p1, p0, cur_px, back, bwd, cv::noArray(), w, c.backward_max_pyramid_level, criteria,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  std::vector<TrackStatus> status(prev_px.size(), TrackStatus::kLost);
+  for (size_t i = 0; i < prev_px.size(); ++i) {
+    if (!fwd[i] || !bwd[i]) continue;
+    const cv::Point2f& p = cur_px[i];
+    const float b = static_cast<float>(c.border_px);
+    if (!(p.x >= b && p.y >= b && p.x <= static_cast<float>(cur.cols - 1) - b &&
+          p.y <= static_cast<float>(cur.rows - 1) - b)) {
+      status[i] = TrackStatus::kBorder;
+      continue;
+    }
+    status[i] = cv::norm(back[i] - prev_px[i]) <= c.backward_check_px ? TrackStatus::kOk : TrackStatus::kBackward;
+  }
+  return status;
+}
+
+TEST(FeatureTracker, LazyDerivativesReproduceOpenCvPyramidExactly) {
+  const Pair pair = makePair(9.0, -5.0, 13);
+  std::vector<cv::Point2f> prev_px = FeatureDetector(DetectorConfig{}).detect(pair.prev, {});
+  // Points at and beyond the edges, where the derivative border (zero) and the reflected image border matter.
+  for (const cv::Point2f& q : {cv::Point2f(0.3f, 0.2f), cv::Point2f(2.5f, 500.0f), cv::Point2f(1279.0f, 1023.0f),
+                               cv::Point2f(1276.4f, 3.7f), cv::Point2f(640.0f, 1022.5f), cv::Point2f(-3.0f, 10.0f)})
+    prev_px.push_back(q);
+  for (const TrackerConfig& c : {TrackerConfig{}, [] {
+                                   TrackerConfig t;
+                                   t.window_px = 21;
+                                   t.max_iterations = 30;
+                                   t.backward_max_pyramid_level = 1;
+                                   return t;
+                                 }()}) {
+    FeatureTracker tracker(c);
+    const ImagePyramid p0 = tracker.buildPyramid(pair.prev), p1 = tracker.buildPyramid(pair.cur);
+    std::vector<cv::Point2f> cur_px, ref_px;
+    const std::vector<TrackStatus> status = tracker.track(p0, p1, prev_px, prev_px, cur_px);
+    const std::vector<TrackStatus> ref = referenceTrack(c, pair.prev, pair.cur, prev_px, ref_px);
+    ASSERT_EQ(status.size(), ref.size());
+    int mismatches = 0;
+    for (size_t i = 0; i < status.size(); ++i)
+      if (status[i] != ref[i] || (status[i] == TrackStatus::kOk && cur_px[i] != ref_px[i])) ++mismatches;
+    EXPECT_EQ(mismatches, 0) << "window " << c.window_px;
+  }
+}
+
+TEST(FeatureTracker, RecycledPyramidStorageGivesTheSameTracks) {
+  const Pair a = makePair(5.0, 3.0, 14), b = makePair(-4.0, 6.0, 15);
+  const std::vector<cv::Point2f> px = FeatureDetector(DetectorConfig{}).detect(b.prev, {});
+  FeatureTracker tracker(TrackerConfig{});
+  std::vector<cv::Point2f> fresh, recycled;
+  {
+    const ImagePyramid q0 = tracker.buildPyramid(b.prev), q1 = tracker.buildPyramid(b.cur);
+    tracker.track(q0, q1, px, px, fresh);
+  }
+  // Fill the pool with other images (and their derivative tiles), release them, then build again.
+  for (int k = 0; k < 3; ++k) {
+    const ImagePyramid p0 = tracker.buildPyramid(a.prev), p1 = tracker.buildPyramid(a.cur);
+    std::vector<cv::Point2f> tmp;
+    tracker.track(p0, p1, px, px, tmp);
+  }
+  const ImagePyramid held = tracker.buildPyramid(a.prev);  // held: its storage must not be reused below
+  const ImagePyramid q0 = tracker.buildPyramid(b.prev), q1 = tracker.buildPyramid(b.cur);
+  EXPECT_NE(q0.buffers, held.buffers);
+  EXPECT_NE(q1.buffers, held.buffers);
+  tracker.track(q0, q1, px, px, recycled);
+  EXPECT_EQ(fresh, recycled);
 }
 
 TEST(FeatureTracker, EmptyInputsAreHandled) {

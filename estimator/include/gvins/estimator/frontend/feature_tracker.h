@@ -4,6 +4,7 @@
 /// prediction of the initial flow is made by the caller (VisualFrontend), so it can be tested in isolation.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -12,13 +13,26 @@
 
 namespace gvins {
 
-/// Image pyramid with derivatives, built once per frame and used both as "previous" and as "current".
-struct ImagePyramid {
-  std::vector<cv::Mat> levels;  ///< cv::buildOpticalFlowPyramid output
-  cv::Size size;                ///< base image size (px)
-  bool empty() const { return levels.empty(); }
+/// Storage of one image pyramid: the gray levels, each with a border of window_px (cv::buildOpticalFlowPyramid
+/// layout, BORDER_REFLECT_101), and their Scharr derivatives (CV_16SC2, dx dy interleaved, same border, zero
+/// outside the image: the values OpenCV's own derivative pyramid holds). The derivatives are filled lazily, only
+/// where a Lucas-Kanade window reads them (FeatureTracker::track): with ~200 features that is under a tenth of
+/// the base level, whose derivatives were most of the pyramid time. Coarse levels are filled whole.
+struct PyramidBuffers {
+  std::vector<cv::Mat> levels;       ///< gray levels (ROI views into bordered images)
+  std::vector<cv::Mat> derivatives;  ///< Scharr derivatives per level (ROI views into bordered images)
+  std::vector<uint8_t> level_done;   ///< per level: 1 = derivatives filled everywhere
+  int border = 0;                    ///< border width of every level (px) = LK window side
 };
 
+/// Image pyramid built once per frame and used both as "previous" and as "current". Copies share the storage
+/// (the derivatives filled through one copy serve all); the tracker recycles the storage of pyramids
+/// nobody holds any more, so building one per frame allocates nothing in the steady state.
+struct ImagePyramid {
+  std::shared_ptr<PyramidBuffers> buffers;
+  cv::Size size;                ///< base image size (px)
+  bool empty() const { return !buffers || buffers->levels.empty(); }
+};
 /// Why a track survived or died.
 enum class TrackStatus : uint8_t {
   kOk = 0,         ///< tracked and passed every check
@@ -32,11 +46,13 @@ class FeatureTracker {
  public:
   explicit FeatureTracker(const TrackerConfig& config);
 
-  /// Pyramid of an 8-bit gray image for LK with the configured window and levels.
+  /// Pyramid of an 8-bit gray image for LK with the configured window and levels (derivatives are filled
+  /// later, on demand). Not thread-safe: one tracker per thread.
   ImagePyramid buildPyramid(const cv::Mat& image) const;
 
   /// Tracks `prev_px` (px in the previous image) into the current image starting from `guess_px` (the
   /// predicted positions, same size). `cur_px` receives the tracked positions; returns one status per point.
+  /// Fills the derivatives of `prev` and `cur` that the forward and backward passes read.
   std::vector<TrackStatus> track(const ImagePyramid& prev, const ImagePyramid& cur,
                                  const std::vector<cv::Point2f>& prev_px, const std::vector<cv::Point2f>& guess_px,
                                  std::vector<cv::Point2f>& cur_px) const;
@@ -51,7 +67,13 @@ class FeatureTracker {
   const TrackerConfig& config() const { return config_; }
 
  private:
+  /// Fills the derivatives of `pyramid` that LK windows centred on `px` (base-level px) read on levels
+  /// 0..max_level.
+  void ensureDerivatives(const ImagePyramid& pyramid, const std::vector<cv::Point2f>& px, int max_level) const;
+
   TrackerConfig config_;
+  /// Storage of recent pyramids; an entry is reused once no ImagePyramid refers to it (use_count() == 1).
+  mutable std::vector<std::shared_ptr<PyramidBuffers>> pool_;
 };
 
 }  // namespace gvins
