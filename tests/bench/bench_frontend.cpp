@@ -6,8 +6,8 @@
 //
 // One core: OpenCV's own threading is switched off (cv::setNumThreads(0): every parallel_for_ runs inline) and the
 // detector uses one thread; run it under `taskset -c 0` as well. Two cases per thread count: the tracker and
-// detector settings before the speed work (window 21, 30 iterations, ...) and the current defaults, in the same
-// run. Then micro-benchmarks of the OpenCV calls behind each stage.
+// detector settings before the speed work (window 21, 30 iterations, ...), the current defaults and the fast
+// option (17 x 17 window), in the same run. Then micro-benchmarks of the OpenCV calls behind each stage.
 //
 // Run: taskset -c 0 build/release/tests/gvins_bench_frontend [--benchmark_filter=Frame]
 
@@ -82,7 +82,7 @@ FrontendConfig previousDefaults() {
 
 void BM_FrontendFrame(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
-  const bool current = state.range(1) != 0;
+  const int settings = static_cast<int>(state.range(1));
   cv::setNumThreads(threads > 1 ? threads : 0);  // 0: OpenCV runs everything sequentially
   CameraIntrinsics k;
   k.width = kWidth;
@@ -92,7 +92,8 @@ void BM_FrontendFrame(benchmark::State& state) {
   k.cy = 511.5;
   k.k1 = -0.09;
   k.k2 = 0.08;
-  FrontendConfig config = current ? FrontendConfig{} : previousDefaults();
+  FrontendConfig config = settings == 0 ? previousDefaults() : FrontendConfig{};
+  if (settings == 2) config.tracker.window_px = 17;  // the documented fast option (see TrackerConfig::window_px)
   config.detector.num_threads = threads;
   VisualFrontend frontend(config, CameraModel(k), Eigen::Isometry3d::Identity(), 0);
   const IdentityPoses poses;
@@ -138,12 +139,13 @@ void BM_FrontendFrame(benchmark::State& state) {
   state.counters["features_med"] = percentile(features, 0.5);
 }
 
-// Args: detector threads (1 = the single-core figure of the issue), settings (0 = before the speed work,
-// 1 = current defaults).
+// Args: detector threads (1 = the single-core figure of the issue), settings (0 = the tracker settings before
+// the speed work, 1 = current defaults, 2 = current defaults with the fast 17 x 17 LK window).
 BENCHMARK(BM_FrontendFrame)
-    ->ArgNames({"threads", "current"})
+    ->ArgNames({"threads", "settings"})
     ->Args({1, 0})
     ->Args({1, 1})
+    ->Args({1, 2})
     ->Args({2, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(302);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "frontend_test_images.h"
 #include "gvins/common/error.h"
 #include "gvins/estimator/frontend/feature_detector.h"
@@ -112,6 +114,30 @@ TEST(FeatureDetector, ResultIndependentOfThreadCount) {
     EXPECT_EQ(a[i].x, b[i].x);
     EXPECT_EQ(a[i].y, b[i].y);
   }
+}
+
+TEST(FeatureDetector, ShiTomasiCornersEqualOpenCvGoodFeaturesToTrack) {
+  const cv::Mat image = test::randomTexture(640, 480, 3);
+  cv::Mat mask(image.size(), CV_8UC1, cv::Scalar(255));
+  cv::circle(mask, cv::Point(300, 200), 80, cv::Scalar(0), -1);
+  mask(cv::Rect(0, 0, 640, 7)).setTo(0);
+  int compared = 0;
+  for (const cv::Rect& rect : {cv::Rect(0, 0, 213, 204), cv::Rect(200, 120, 213, 204), cv::Rect(427, 276, 213, 204),
+                               cv::Rect(0, 0, 640, 480)})
+    for (const int wanted : {1, 7, 40})
+      for (const double quality : {0.01, 0.2})
+        for (const double min_distance : {0.0, 10.0, 62.0}) {
+          std::vector<cv::Point2f> expected;
+          cv::goodFeaturesToTrack(image(rect), expected, wanted, quality, min_distance, mask(rect));
+          const std::vector<cv::Point2f> got = shiTomasiCorners(image(rect), mask(rect), wanted, quality, min_distance);
+          EXPECT_EQ(got, expected) << rect << " wanted " << wanted << " quality " << quality << " distance "
+                                   << min_distance;
+          compared += !expected.empty();
+        }
+  EXPECT_GT(compared, 60);
+  // A flat image has no corners (and the all-zero response must not produce any).
+  const cv::Mat flat(100, 100, CV_8UC1, cv::Scalar(77));
+  EXPECT_TRUE(shiTomasiCorners(flat, cv::Mat(flat.size(), CV_8UC1, cv::Scalar(255)), 5, 0.01, 10).empty());
 }
 
 TEST(FeatureDetector, BlackImageGivesNoCorners) {

@@ -11,6 +11,66 @@
 
 namespace gvins {
 
+std::vector<cv::Point2f> shiTomasiCorners(const cv::Mat& image, const cv::Mat& mask, int max_corners,
+                                          double quality_level, double min_distance) {
+  GVINS_ASSERT(image.type() == CV_8UC1 && mask.type() == CV_8UC1 && mask.size() == image.size(),
+               "8-bit gray image and a mask of its size");
+  std::vector<cv::Point2f> corners;
+  if (max_corners <= 0 || image.rows < 3 || image.cols < 3) return corners;
+  cv::Mat eig, dilated;
+  cv::cornerMinEigenVal(image, eig, 3, 3);  // Shi & Tomasi (1994): the smaller eigenvalue, 3 x 3 blocks
+  double max_value = 0.0;
+  cv::minMaxLoc(eig, nullptr, &max_value, nullptr, nullptr, mask);
+  cv::threshold(eig, eig, max_value * quality_level, 0, cv::THRESH_TOZERO);
+  cv::dilate(eig, dilated, cv::Mat());  // 3 x 3 maximum: a candidate is a local maximum
+
+  struct Candidate {
+    float value;
+    int index;  // y * cols + x
+  };
+  // Scratch kept per thread: a fresh cell-sized buffer per call costs more in page faults than the scan.
+  static thread_local std::vector<Candidate> scratch;
+  const size_t pixels = static_cast<size_t>(image.rows) * static_cast<size_t>(image.cols);
+  if (scratch.size() < pixels) scratch.resize(pixels);
+  size_t n = 0;
+  Candidate* out = scratch.data();
+  const int cols = image.cols;
+  for (int y = 1; y < image.rows - 1; ++y) {
+    const float* e = eig.ptr<float>(y);
+    const float* d = dilated.ptr<float>(y);
+    const uint8_t* m = mask.ptr<uint8_t>(y);
+    for (int x = 1; x < cols - 1; ++x) {
+      // Branch-free test (most pixels fail it in an unpredictable pattern); the slot is overwritten unless taken.
+      out[n] = {e[x], y * cols + x};
+      n += static_cast<size_t>((e[x] != 0.0f) & (e[x] == d[x]) & (m[x] != 0));
+    }
+  }
+  const auto begin = scratch.begin();
+  // Strongest first, ties broken towards the later pixel (cv::goodFeaturesToTrack's order). Only a few corners
+  // are wanted from thousands of candidates, so they come off a heap instead of a full sort.
+  const auto weaker = [](const Candidate& a, const Candidate& b) {
+    return a.value < b.value || (a.value == b.value && a.index < b.index);
+  };
+  auto end = begin + static_cast<long>(n);
+  std::make_heap(begin, end, weaker);
+  const double min_distance2 = min_distance * min_distance;
+  while (end != begin && static_cast<int>(corners.size()) < max_corners) {
+    std::pop_heap(begin, end, weaker);
+    --end;
+    const float x = static_cast<float>(end->index % image.cols), y = static_cast<float>(end->index / image.cols);
+    bool far = true;
+    for (const cv::Point2f& c : corners) {
+      const float dx = x - c.x, dy = y - c.y;
+      if (dx * dx + dy * dy < min_distance2) {
+        far = false;
+        break;
+      }
+    }
+    if (far) corners.emplace_back(x, y);
+  }
+  return corners;
+}
+
 cv::Rect DetectorGrid::cell(int col, int row, int width, int height) const {
   // Integer boundaries by proportional split, so the cells tile the image exactly.
   const int x0 = col * width / cols, x1 = (col + 1) * width / cols;
@@ -38,17 +98,15 @@ std::vector<cv::Point2f> FeatureDetector::detect(const cv::Mat& image, const std
   const int width = image.cols, height = image.rows;
   const DetectorGrid g = grid(width, height);
 
-  // Mask: the image minus the border minus a disc around every existing feature.
-  cv::Mat mask(image.size(), CV_8UC1, cv::Scalar(0));
-  const int b = config_.border_px;
-  if (width > 2 * b && height > 2 * b) mask(cv::Rect(b, b, width - 2 * b, height - 2 * b)).setTo(255);
   std::vector<int> count(static_cast<size_t>(g.cols * g.rows), 0);
   for (const cv::Point2f& p : existing) {
-    cv::circle(mask, cv::Point(cvRound(p.x), cvRound(p.y)), static_cast<int>(g.min_distance), cv::Scalar(0), -1);
     const int c = std::clamp(static_cast<int>(p.x * g.cols / width), 0, g.cols - 1);
     const int r = std::clamp(static_cast<int>(p.y * g.rows / height), 0, g.rows - 1);
     ++count[static_cast<size_t>(r * g.cols + c)];
   }
+  const int b = config_.border_px;
+  const cv::Rect inner(b, b, std::max(0, width - 2 * b), std::max(0, height - 2 * b));
+  const int radius = static_cast<int>(g.min_distance);
 
   const int num_cells = g.cols * g.rows;
   std::vector<std::vector<cv::Point2f>> found(static_cast<size_t>(num_cells));
@@ -59,10 +117,22 @@ std::vector<cv::Point2f> FeatureDetector::detect(const cv::Mat& image, const std
     const int wanted = g.quota - count[static_cast<size_t>(index)];
     if (wanted <= 0) return;
     const cv::Rect rect = g.cell(index % g.cols, index / g.cols, width, height);
-    const cv::Mat cell_mask = mask(rect);
+    // The cell's mask: the image minus the border minus a disc around every existing feature (drawn in cell
+    // coordinates, only the discs that reach the cell; a filled cv::circle is shift-invariant, so this is the
+    // cell's part of a whole-image mask).
+    cv::Mat cell_mask(rect.size(), CV_8UC1, cv::Scalar(0));
+    const cv::Rect open = inner & rect;
+    if (open.area() == 0) return;
+    cell_mask(open - rect.tl()).setTo(255);
+    for (const cv::Point2f& p : existing) {
+      const cv::Point c(cvRound(p.x), cvRound(p.y));
+      if (c.x + radius < rect.x || c.y + radius < rect.y || c.x - radius >= rect.br().x || c.y - radius >= rect.br().y)
+        continue;
+      cv::circle(cell_mask, c - rect.tl(), radius, cv::Scalar(0), -1);
+    }
     if (cv::countNonZero(cell_mask) == 0) return;
-    std::vector<cv::Point2f> corners;
-    cv::goodFeaturesToTrack(image(rect), corners, wanted, config_.quality_level, g.min_distance, cell_mask);
+    std::vector<cv::Point2f> corners =
+        shiTomasiCorners(image(rect), cell_mask, wanted, config_.quality_level, g.min_distance);
     if (corners.empty()) return;
     for (cv::Point2f& p : corners) {
       p.x += static_cast<float>(rect.x);

@@ -22,6 +22,14 @@ struct DetectorGrid {
   cv::Rect cell(int col, int row, int width, int height) const;
 };
 
+/// Shi-Tomasi corners (px, integer positions in `image`) where `mask` is non-zero, strongest first, at most
+/// `max_corners`, each at least `min_distance` px from the stronger ones: the algorithm and results of
+/// cv::goodFeaturesToTrack (3 x 3 blocks, quality relative to the best masked response, 3 x 3 non-maximum
+/// suppression, the image's outermost pixels excluded), with the candidates drawn from a heap rather than fully
+/// sorted, since a cell wants a handful of corners out of thousands of candidates.
+std::vector<cv::Point2f> shiTomasiCorners(const cv::Mat& image, const cv::Mat& mask, int max_corners,
+                                          double quality_level, double min_distance);
+
 class FeatureDetector {
  public:
   explicit FeatureDetector(const DetectorConfig& config);
