@@ -121,9 +121,14 @@ TEST(FeatureDetector, ShiTomasiCornersEqualOpenCvGoodFeaturesToTrack) {
   cv::Mat mask(image.size(), CV_8UC1, cv::Scalar(255));
   cv::circle(mask, cv::Point(300, 200), 80, cv::Scalar(0), -1);
   mask(cv::Rect(0, 0, 640, 7)).setTo(0);
+  // Right half: only a few small open windows (the response is then computed around them only).
+  mask(cv::Rect(420, 0, 220, 480)).setTo(0);
+  mask(cv::Rect(500, 300, 30, 25)).setTo(255);
+  mask(cv::Rect(430, 100, 12, 40)).setTo(255);
+  mask(cv::Rect(637, 460, 3, 20)).setTo(255);
   int compared = 0;
   for (const cv::Rect& rect : {cv::Rect(0, 0, 213, 204), cv::Rect(200, 120, 213, 204), cv::Rect(427, 276, 213, 204),
-                               cv::Rect(0, 0, 640, 480)})
+                               cv::Rect(420, 0, 220, 480), cv::Rect(480, 280, 80, 80), cv::Rect(0, 0, 640, 480)})
     for (const int wanted : {1, 7, 40})
       for (const double quality : {0.01, 0.2})
         for (const double min_distance : {0.0, 10.0, 62.0}) {

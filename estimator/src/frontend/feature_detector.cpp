@@ -17,10 +17,21 @@ std::vector<cv::Point2f> shiTomasiCorners(const cv::Mat& image, const cv::Mat& m
                "8-bit gray image and a mask of its size");
   std::vector<cv::Point2f> corners;
   if (max_corners <= 0 || image.rows < 3 || image.cols < 3) return corners;
+  // The response is needed only where the mask is open, plus 3 px: the 3 x 3 block sums of the gradient
+  // products reflect at the edge of the computed region (1 px) and the 3 x 3 maximum reads 1 px further (the
+  // gradients themselves read the real neighbouring pixels, ROI or not). Every value used is then the one a
+  // computation over the whole image gives; in a cell short of one or two features most of it is masked.
+  const cv::Rect open = cv::boundingRect(mask);
+  if (open.empty()) return corners;
+  const int margin = 3;
+  const cv::Rect region =
+      cv::Rect(open.x - margin, open.y - margin, open.width + 2 * margin, open.height + 2 * margin) &
+      cv::Rect(0, 0, image.cols, image.rows);
   cv::Mat eig, dilated;
-  cv::cornerMinEigenVal(image, eig, 3, 3);  // Shi & Tomasi (1994): the smaller eigenvalue, 3 x 3 blocks
+  cv::cornerMinEigenVal(image(region), eig, 3, 3);  // Shi & Tomasi (1994): the smaller eigenvalue, 3 x 3 blocks
+  const cv::Mat region_mask = mask(region);
   double max_value = 0.0;
-  cv::minMaxLoc(eig, nullptr, &max_value, nullptr, nullptr, mask);
+  cv::minMaxLoc(eig, nullptr, &max_value, nullptr, nullptr, region_mask);
   cv::threshold(eig, eig, max_value * quality_level, 0, cv::THRESH_TOZERO);
   cv::dilate(eig, dilated, cv::Mat());  // 3 x 3 maximum: a candidate is a local maximum
 
@@ -35,11 +46,14 @@ std::vector<cv::Point2f> shiTomasiCorners(const cv::Mat& image, const cv::Mat& m
   size_t n = 0;
   Candidate* out = scratch.data();
   const int cols = image.cols;
-  for (int y = 1; y < image.rows - 1; ++y) {
-    const float* e = eig.ptr<float>(y);
-    const float* d = dilated.ptr<float>(y);
+  // The image's outermost pixels are never candidates (as in cv::goodFeaturesToTrack).
+  const int y_begin = std::max(1, region.y), y_end = std::min(image.rows - 1, region.br().y);
+  const int x_begin = std::max(1, region.x), x_end = std::min(cols - 1, region.br().x);
+  for (int y = y_begin; y < y_end; ++y) {
+    const float* e = eig.ptr<float>(y - region.y) - region.x;  // indexed by image x
+    const float* d = dilated.ptr<float>(y - region.y) - region.x;
     const uint8_t* m = mask.ptr<uint8_t>(y);
-    for (int x = 1; x < cols - 1; ++x) {
+    for (int x = x_begin; x < x_end; ++x) {
       // Branch-free test (most pixels fail it in an unpredictable pattern); the slot is overwritten unless taken.
       out[n] = {e[x], y * cols + x};
       n += static_cast<size_t>((e[x] != 0.0f) & (e[x] == d[x]) & (m[x] != 0));

@@ -27,14 +27,27 @@ struct DetectorConfig {
 
 /// Pyramidal Lucas-Kanade tracking with prediction, backward check and fundamental-matrix RANSAC.
 struct TrackerConfig {
-  int window_px = 21;                 ///< LK window side (px)
-  int max_pyramid_level = 3;          ///< LK pyramid levels above the base image (OpenCV maxLevel)
-  int max_iterations = 30;            ///< LK iterations per level
+  /// LK window side (px). 21 is the accurate default. 17 is the documented fast option: OpenCV's LK loops run 8
+  /// pixels at a time with a scalar tail, so 17 (16 + 1) costs half of 21 (16 + 5): 1.2 vs 2.4 ms per pass for
+  /// 200 points at 1280x1024 (median frame 4.2-4.7 vs 6.2-7.2 ms in tests/bench/bench_frontend.cpp). Measured
+  /// against 21 it tracks as well or better on most figures (ray-cast corridor step rms 0.173 vs 0.174 px,
+  /// accumulated 0.856 vs 0.883 px; rendered campus wrong steps 5.7 vs 7.7 %, landmarks per keyframe mean 64.8
+  /// vs 59.0) but rejects fewer moving-object features before triangulation (93.8 % of 48 vs 96.7 % of 61,
+  /// below the 95 % aim) and the rendered campus step rms away from depth edges is 0.286 vs 0.268 px. 15, 19
+  /// and 23 gain little speed (long scalar tails); 25 (24 + 1) costs less than 21 but tracks worse.
+  int window_px = 21;
+  /// LK pyramid levels above the base image (OpenCV maxLevel). Every level costs about the same per point (same
+  /// window), but fewer levels leave more iterations to the base level: with a guess 1 px off, 2 levels cost as
+  /// much as 3 (2.5 vs 2.4 ms per pass for 200 points); the unaided ablation needs 3.
+  int max_pyramid_level = 3;
+  /// LK iterations per level. Convergence (epsilon_px) ends nearly every window within a few iterations, so 10
+  /// instead of 30 saves nothing measurable.
+  int max_iterations = 30;
   double epsilon_px = 0.01;           ///< LK convergence (px)
   double backward_check_px = 0.5;     ///< maximum |backward(forward(x)) - x| (px)
-  /// Pyramid levels of the backward pass (it starts at the original point). Fewer levels save ~2 ms per frame
-  /// at 1280x1024 but let some wrong tracks pass (FeatureTracker.BackwardCheckRejectsOccludedFeatures fails
-  /// with 1), so the default searches as deep as the forward pass.
+  /// Pyramid levels of the backward pass (it starts at the original point). Fewer levels save up to 1/4 of the
+  /// backward pass per level but let some wrong tracks pass (FeatureTracker.BackwardCheckRejectsOccludedFeatures
+  /// fails with 1 and with 2), so the default searches as deep as the forward pass.
   int backward_max_pyramid_level = 3;
   int border_px = 5;                  ///< tracks closer than this to the image edge are dropped (px)
   double ransac_threshold_px = 1.5;   ///< fundamental-matrix RANSAC threshold (px, in undistorted pixels)
