@@ -17,6 +17,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -277,4 +278,18 @@ BENCHMARK(BM_FindFundamentalMat)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // Record what "one core" means in this run: OpenCV's parallel back-end and its thread count once switched off.
+  cv::setNumThreads(0);
+  const std::string info = cv::getBuildInformation();
+  const size_t at = info.find("Parallel framework:");
+  benchmark::AddCustomContext("opencv_parallel_framework",
+                              at == std::string::npos ? "?" : info.substr(at + 19, info.find('\n', at) - at - 19));
+  benchmark::AddCustomContext("opencv_threads_after_setNumThreads_0", std::to_string(cv::getNumThreads()));
+  benchmark::AddCustomContext("opencv_version", CV_VERSION);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

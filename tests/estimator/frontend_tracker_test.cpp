@@ -172,7 +172,7 @@ std::vector<TrackStatus> referenceTrack(const TrackerConfig& c, const cv::Mat& p
                            cv::OPTFLOW_USE_INITIAL_FLOW);
   std::vector<TrackStatus> status(prev_px.size(), TrackStatus::kLost);
   for (size_t i = 0; i < prev_px.size(); ++i) {
-    if (!fwd[i] || !bwd[i]) continue;
+    if (!fwd[i]) continue;
     const cv::Point2f& p = cur_px[i];
     const float b = static_cast<float>(c.border_px);
     if (!(p.x >= b && p.y >= b && p.x <= static_cast<float>(cur.cols - 1) - b &&
@@ -180,6 +180,7 @@ std::vector<TrackStatus> referenceTrack(const TrackerConfig& c, const cv::Mat& p
       status[i] = TrackStatus::kBorder;
       continue;
     }
+    if (!bwd[i]) continue;
     status[i] = cv::norm(back[i] - prev_px[i]) <= c.backward_check_px ? TrackStatus::kOk : TrackStatus::kBackward;
   }
   return status;

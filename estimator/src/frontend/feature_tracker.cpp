@@ -150,24 +150,38 @@ std::vector<TrackStatus> FeatureTracker::track(const ImagePyramid& prev, const I
   cv::calcOpticalFlowPyrLK(prev_levels, cur_levels, prev_px, cur_px, forward_ok, cv::noArray(), window,
                            config_.max_pyramid_level, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
 
-  // Backward: from the tracked position to the previous image, starting at the original point.
-  std::vector<cv::Point2f> back_px = prev_px;
-  ensureDerivatives(cur, cur_px, config_.backward_max_pyramid_level);
-  cv::calcOpticalFlowPyrLK(cur_levels, prev_levels, cur_px, back_px, backward_ok, cv::noArray(), window,
-                           config_.backward_max_pyramid_level, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
-
+  // Tracks that failed or left the image (minus the border) are lost whatever the backward pass says: it runs
+  // on the others only.
   const float b = static_cast<float>(config_.border_px);
   const float max_x = static_cast<float>(cur.size.width - 1) - b;
   const float max_y = static_cast<float>(cur.size.height - 1) - b;
-  const double max_back2 = config_.backward_check_px * config_.backward_check_px;
+  std::vector<size_t> checked;
+  std::vector<cv::Point2f> from_px, back_px;
+  checked.reserve(prev_px.size());
+  from_px.reserve(prev_px.size());
+  back_px.reserve(prev_px.size());
   for (size_t i = 0; i < prev_px.size(); ++i) {
-    if (!forward_ok[i] || !backward_ok[i]) continue;
+    if (!forward_ok[i]) continue;
     const cv::Point2f& p = cur_px[i];
     if (!(p.x >= b && p.y >= b && p.x <= max_x && p.y <= max_y)) {  // also rejects NaN
       status[i] = TrackStatus::kBorder;
       continue;
     }
-    const double dx = back_px[i].x - prev_px[i].x, dy = back_px[i].y - prev_px[i].y;
+    checked.push_back(i);
+    from_px.push_back(p);
+    back_px.push_back(prev_px[i]);  // the backward pass starts at the original point
+  }
+  if (checked.empty()) return status;
+
+  // Backward: from the tracked position to the previous image.
+  ensureDerivatives(cur, from_px, config_.backward_max_pyramid_level);
+  cv::calcOpticalFlowPyrLK(cur_levels, prev_levels, from_px, back_px, backward_ok, cv::noArray(), window,
+                           config_.backward_max_pyramid_level, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+  const double max_back2 = config_.backward_check_px * config_.backward_check_px;
+  for (size_t k = 0; k < checked.size(); ++k) {
+    const size_t i = checked[k];
+    if (!backward_ok[k]) continue;  // stays kLost
+    const double dx = back_px[k].x - prev_px[i].x, dy = back_px[k].y - prev_px[i].y;
     status[i] = (dx * dx + dy * dy <= max_back2) ? TrackStatus::kOk : TrackStatus::kBackward;
   }
   return status;
