@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -49,14 +50,20 @@ std::vector<cv::Point2f> shiTomasiCorners(const cv::Mat& image, const cv::Mat& m
   // The image's outermost pixels are never candidates (as in cv::goodFeaturesToTrack).
   const int y_begin = std::max(1, region.y), y_end = std::min(image.rows - 1, region.br().y);
   const int x_begin = std::max(1, region.x), x_end = std::min(cols - 1, region.br().x);
+  std::vector<uint8_t> hit(static_cast<size_t>(std::max(0, x_end - x_begin)) + 8, 0);
   for (int y = y_begin; y < y_end; ++y) {
     const float* e = eig.ptr<float>(y - region.y) - region.x;  // indexed by image x
     const float* d = dilated.ptr<float>(y - region.y) - region.x;
     const uint8_t* m = mask.ptr<uint8_t>(y);
-    for (int x = x_begin; x < x_end; ++x) {
-      // Branch-free test (most pixels fail it in an unpredictable pattern); the slot is overwritten unless taken.
-      out[n] = {e[x], y * cols + x};
-      n += static_cast<size_t>((e[x] != 0.0f) & (e[x] == d[x]) & (m[x] != 0));
+    // Flags first (a loop the compiler vectorizes), then the rare hits, 8 flags at a time.
+    for (int x = x_begin; x < x_end; ++x)
+      hit[static_cast<size_t>(x - x_begin)] = static_cast<uint8_t>((e[x] != 0.0f) & (e[x] == d[x]) & (m[x] != 0));
+    for (int x0 = x_begin; x0 < x_end; x0 += 8) {
+      uint64_t word;
+      std::memcpy(&word, &hit[static_cast<size_t>(x0 - x_begin)], sizeof(word));
+      if (word == 0) continue;
+      for (int x = x0; x < std::min(x0 + 8, x_end); ++x)
+        if (hit[static_cast<size_t>(x - x_begin)]) out[n++] = {e[x], y * cols + x};
     }
   }
   const auto begin = scratch.begin();
