@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -43,21 +44,24 @@ class IdentityPoses : public PoseSource {
 
 constexpr int kWidth = 1280, kHeight = 1024, kFrames = 30;
 
-const std::vector<cv::Mat>& frames() {
-  static const std::vector<cv::Mat> f = [] {
+/// The sequence moving `step_px` per frame (6: the flow the identity pose source leaves to the pyramid; 1: the
+/// residual an INS prediction good to ~1 px leaves, so LK converges as in the aided tracker).
+const std::vector<cv::Mat>& frames(int step_px = 6) {
+  static std::map<int, std::vector<cv::Mat>> cache;
+  std::vector<cv::Mat>& out = cache[step_px];
+  if (out.empty()) {
     const cv::Mat base = test::randomTexture(kWidth + 400, kHeight + 400, 1);
-    std::vector<cv::Mat> out;
+    const double r = step_px / 6.0;
     for (int k = 0; k < kFrames; ++k) {
-      const double a = 0.002 * k, s = 1.0 + 0.001 * k;
-      const cv::Matx23d M(s * std::cos(a), -s * std::sin(a), -200.0 + 6.0 * k, s * std::sin(a), s * std::cos(a),
-                          -200.0 + 2.0 * k);
+      const double a = 0.002 * r * k, s = 1.0 + 0.001 * r * k;
+      const cv::Matx23d M(s * std::cos(a), -s * std::sin(a), -200.0 + 6.0 * r * k, s * std::sin(a), s * std::cos(a),
+                          -200.0 + 2.0 * r * k);
       cv::Mat img;
       cv::warpAffine(base, img, cv::Mat(M), cv::Size(kWidth, kHeight), cv::INTER_LINEAR, cv::BORDER_REFLECT);
       out.push_back(img);
     }
-    return out;
-  }();
-  return f;
+  }
+  return out;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -98,7 +102,7 @@ void BM_FrontendFrame(benchmark::State& state) {
   config.detector.num_threads = threads;
   VisualFrontend frontend(config, CameraModel(k), Eigen::Isometry3d::Identity(), 0);
   const IdentityPoses poses;
-  const std::vector<cv::Mat>& f = frames();
+  const std::vector<cv::Mat>& f = frames(static_cast<int>(state.range(2)));
 
   struct Series {
     const char* name;
@@ -141,13 +145,16 @@ void BM_FrontendFrame(benchmark::State& state) {
 }
 
 // Args: detector threads (1 = the single-core figure of the issue), settings (0 = the tracker settings before
-// the speed work, 1 = current defaults, 2 = current defaults with the fast 17 x 17 LK window).
+// the speed work, 1 = current defaults, 2 = current defaults with the fast 17 x 17 LK window), image motion per
+// frame (px; 6 = unpredicted flow, 1 = what is left after an INS prediction).
 BENCHMARK(BM_FrontendFrame)
-    ->ArgNames({"threads", "settings"})
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({1, 2})
-    ->Args({2, 1})
+    ->ArgNames({"threads", "settings", "step_px"})
+    ->Args({1, 0, 6})
+    ->Args({1, 1, 6})
+    ->Args({1, 2, 6})
+    ->Args({2, 1, 6})
+    ->Args({1, 1, 1})
+    ->Args({1, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(302);
 
