@@ -73,6 +73,8 @@ ImagePyramid FeatureTracker::buildPyramid(const cv::Mat& image) const {
   buffers->levels.resize(n);
   buffers->derivatives.resize(n);
   buffers->level_done.assign(n, 0);
+  buffers->windows_done.resize(n);
+  for (std::unordered_set<uint64_t>& w : buffers->windows_done) w.clear();
   for (size_t l = 0; l < n; ++l) {
     const cv::Size s = buffers->levels[l].size();
     cv::Mat whole = buffers->derivatives[l].empty() ? cv::Mat() : wholeOf(buffers->derivatives[l], win);
@@ -111,6 +113,8 @@ void FeatureTracker::ensureDerivatives(const ImagePyramid& pyramid, const std::v
       if (!(std::abs(qx) <= lim && std::abs(qy) <= lim)) continue;  // also NaN: LK rejects those points itself
       // LK reads the (win + 1)^2 pixels from floor(q - half); one pixel of margin on each side.
       const int fx = static_cast<int>(std::floor(qx)) + border, fy = static_cast<int>(std::floor(qy)) + border;
+      const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(fx)) << 32) | static_cast<uint32_t>(fy);
+      if (!buf.windows_done[li].insert(key).second) continue;
       const int x0 = std::max(0, fx - 1), x1 = std::min(deriv.cols, fx + win + 2);
       const int y0 = std::max(0, fy - 1), y1 = std::min(deriv.rows, fy + win + 2);
       if (x0 < x1 && y0 < y1) scharrRect(img, deriv, border, x0, x1, y0, y1);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <unordered_set>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -22,6 +23,9 @@ struct PyramidBuffers {
   std::vector<cv::Mat> levels;       ///< gray levels (ROI views into bordered images)
   std::vector<cv::Mat> derivatives;  ///< Scharr derivatives per level (ROI views into bordered images)
   std::vector<uint8_t> level_done;   ///< per level: 1 = derivatives filled everywhere
+  /// Per level, the windows already filled (key: window origin x << 32 | y in the bordered image). A frame's
+  /// backward pass fills the windows around its tracked pixels, which are exactly the next forward pass's.
+  std::vector<std::unordered_set<uint64_t>> windows_done;
   int border = 0;                    ///< border width of every level (px) = LK window side
 };
 
