@@ -37,6 +37,7 @@ struct ImagePyramid {
   cv::Size size;                ///< base image size (px)
   bool empty() const { return !buffers || buffers->levels.empty(); }
 };
+
 /// Why a track survived or died.
 enum class TrackStatus : uint8_t {
   kOk = 0,         ///< tracked and passed every check
