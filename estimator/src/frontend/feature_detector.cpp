@@ -52,18 +52,20 @@ std::vector<cv::Point2f> shiTomasiCorners(const cv::Mat& image, const cv::Mat& m
   const int x_begin = std::max(1, region.x), x_end = std::min(cols - 1, region.br().x);
   std::vector<uint8_t> hit(static_cast<size_t>(std::max(0, x_end - x_begin)) + 8, 0);
   for (int y = y_begin; y < y_end; ++y) {
-    const float* e = eig.ptr<float>(y - region.y) - region.x;  // indexed by image x
-    const float* d = dilated.ptr<float>(y - region.y) - region.x;
-    const uint8_t* m = mask.ptr<uint8_t>(y);
+    // Rows from x_begin on: e, d in region coordinates, m in image coordinates.
+    const float* e = eig.ptr<float>(y - region.y) + (x_begin - region.x);
+    const float* d = dilated.ptr<float>(y - region.y) + (x_begin - region.x);
+    const uint8_t* m = mask.ptr<uint8_t>(y) + x_begin;
+    const int w = x_end - x_begin;
     // Flags first (a loop the compiler vectorizes), then the rare hits, 8 flags at a time.
-    for (int x = x_begin; x < x_end; ++x)
-      hit[static_cast<size_t>(x - x_begin)] = static_cast<uint8_t>((e[x] != 0.0f) & (e[x] == d[x]) & (m[x] != 0));
-    for (int x0 = x_begin; x0 < x_end; x0 += 8) {
+    for (int i = 0; i < w; ++i)
+      hit[static_cast<size_t>(i)] = static_cast<uint8_t>((e[i] != 0.0f) & (e[i] == d[i]) & (m[i] != 0));
+    for (int i0 = 0; i0 < w; i0 += 8) {
       uint64_t word;
-      std::memcpy(&word, &hit[static_cast<size_t>(x0 - x_begin)], sizeof(word));
+      std::memcpy(&word, &hit[static_cast<size_t>(i0)], sizeof(word));
       if (word == 0) continue;
-      for (int x = x0; x < std::min(x0 + 8, x_end); ++x)
-        if (hit[static_cast<size_t>(x - x_begin)]) out[n++] = {e[x], y * cols + x};
+      for (int i = i0; i < std::min(i0 + 8, w); ++i)
+        if (hit[static_cast<size_t>(i)]) out[n++] = {e[i], y * cols + x_begin + i};
     }
   }
   const auto begin = scratch.begin();
