@@ -167,8 +167,8 @@ struct MicroData {
     a = frames()[10];
     b = frames()[11];
     pts = FeatureDetector(DetectorConfig{}).detect(a, {});
-    // The true motion between the frames is ~6 px; the guess is the previous pixel plus a 1 px error, like an
-    // INS prediction.
+    // The guess: the previous pixel moved by the mean translation of the sequence (6, 2) px plus (0.7, -0.5) px;
+    // the frames also rotate and zoom about the image origin, so it is off by ~1-4 px, like a rough prediction.
     for (const cv::Point2f& p : pts) guess.push_back(p + cv::Point2f(6.0f + 0.7f, 2.0f - 0.5f));
   }
 };

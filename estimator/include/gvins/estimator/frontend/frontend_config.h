@@ -29,7 +29,7 @@ struct DetectorConfig {
 struct TrackerConfig {
   /// LK window side (px). 21 is the accurate default. 17 is the documented fast option: OpenCV's LK loops run 8
   /// pixels at a time with a scalar tail, so 17 (16 + 1) costs half of 21 (16 + 5): 1.2 vs 2.4 ms per pass for
-  /// 200 points with a 6 px guess error at 1280x1024; median frame 4.9 vs 7.4 ms unpredicted, 3.3 vs 5.2 ms with
+  /// 200 points at 1280x1024 (guess a few px off); median frame 4.9 vs 7.4 ms unpredicted, 3.3 vs 5.2 ms with
   /// a ~1 px prediction residual (tests/bench/bench_frontend.cpp, one core). Measured
   /// against 21 it tracks as well or better on most figures (ray-cast corridor step rms 0.173 vs 0.174 px,
   /// accumulated 0.856 vs 0.883 px; rendered campus wrong steps 5.7 vs 7.7 %, landmarks per keyframe mean 64.8
