@@ -165,6 +165,9 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.number("zero_velocity_gyro_std_rad_per_s", &c.zero_velocity_gyro_std);
     m.number("zero_velocity_accel_std_m_per_s2", &c.zero_velocity_accel_std);
     m.number("heading_std_deg", &c.init_heading_std_deg);
+    m.boolean("at_last_static", &c.init_at_last_static);
+    m.number("max_backtrack_s", &c.init_max_backtrack_s);
+    m.number("accel_bias_std_mgal", &c.init_accel_bias_std_mgal);
     m.finish();
   }
   {
@@ -214,6 +217,8 @@ void GinsConfig::validate(const std::string& source) const {
   positive(zero_velocity_gyro_std, "init.zero_velocity_gyro_std_rad_per_s");
   positive(zero_velocity_accel_std, "init.zero_velocity_accel_std_m_per_s2");
   positive(init_heading_std_deg, "init.heading_std_deg");
+  positive(init_max_backtrack_s, "init.max_backtrack_s");
+  positive(init_accel_bias_std_mgal, "init.accel_bias_std_mgal");
   positive(bias_bound_gyro_deg_per_hr, "bias_bound.gyro_deg_per_hr");
   positive(bias_bound_accel_mgal, "bias_bound.accel_mgal");
   if (output_decimation < 1) throw InputError(source, 0, "output.decimation", "must be >= 1");
@@ -277,7 +282,10 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
   o << "init:\n  min_speed_m_per_s: " << c.init_min_speed_m_per_s << "\n  min_static_s: " << c.init_min_static_s
     << "\n  zero_velocity_gyro_std_rad_per_s: " << c.zero_velocity_gyro_std
     << "\n  zero_velocity_accel_std_m_per_s2: " << c.zero_velocity_accel_std
-    << "\n  heading_std_deg: " << c.init_heading_std_deg << "\n";
+    << "\n  heading_std_deg: " << c.init_heading_std_deg
+    << "\n  at_last_static: " << (c.init_at_last_static ? "true" : "false")
+    << "\n  max_backtrack_s: " << c.init_max_backtrack_s
+    << "\n  accel_bias_std_mgal: " << c.init_accel_bias_std_mgal << "\n";
   o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_deg_per_hr
     << "\n  accel_mgal: " << c.bias_bound_accel_mgal << "\n";
   o << "output:\n  decimation: " << c.output_decimation << "\n";

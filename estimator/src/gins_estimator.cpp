@@ -58,8 +58,10 @@ std::optional<GinsOutput> GinsEstimator::addImu(const ImuSample& s_in) {
     gaps_seen_ = imu_.gaps().size();
   }
   if (!initialized_) {
-    // Keep a bounded history before initialization (the initializer needs one epoch interval).
-    if (imu_.endTime() - imu_.startTime() > 5 * kSecond) imu_.discardBefore(imu_.endTime() - 3 * kSecond);
+    // Keep a bounded history before initialization: one epoch interval, and for a start from rest everything
+    // back to the last static epoch (at most init.max_backtrack_s before the heading epoch).
+    const TimeNs keep = secondsToNs(config_.init_max_backtrack_s) + 3 * kSecond;
+    if (imu_.endTime() - imu_.startTime() > keep + 2 * kSecond) imu_.discardBefore(imu_.endTime() - keep);
     return std::nullopt;
   }
   // Mechanize every buffered sample after the INS time (a bridged gap adds several).
@@ -131,16 +133,27 @@ void GinsEstimator::addGnss(const GnssFix& fix) {
     g.std_w *= 1.2;
   }
   if (!initialized_) {
+    init_gnss_[t_node] = g;
+    const TimeNs keep = secondsToNs(config_.init_max_backtrack_s) + 2 * kSecond;
+    init_gnss_.erase(init_gnss_.begin(), init_gnss_.lower_bound(t_node - keep));
     const std::optional<GinsInitialState> init = initializer_.addEpoch(t_node, g.p_ant_w, v_w, *frame_, imu_);
     if (!init) return;
-    window_.start(t_node, init->state, init->bias, init->prior, g);
+    // The first node is at t_node, or at the last static epoch before it: then the fixes seen since become
+    // the GNSS of the nodes created (and optimized one by one) up to the newest IMU sample.
+    const TimeNs t0 = init->state.t;
+    const auto it0 = init_gnss_.find(t0);
+    GVINS_ASSERT(it0 != init_gnss_.end(), "initial node at an epoch without a stored fix");
+    window_.start(t0, init->state, init->bias, init->prior, it0->second);
     initialized_ = true;
     ++counters_.gnss_used;
     ++counters_.nodes;
-    next_node_t_ = t_node + kSecond;
+    next_node_t_ = t0 + kSecond;
+    for (auto it = std::next(it0); it != init_gnss_.end(); ++it) pending_gnss_[it->first] = it->second;
+    init_gnss_.clear();
     ins_prev_.dt = 0.0;
     remechanizeFrom(init->state, init->bias);
-    imu_.discardBefore(t_node);
+    imu_.discardBefore(t0);
+    createDueNodes();
     return;
   }
   if (t_node < next_node_t_) {

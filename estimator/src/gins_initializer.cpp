@@ -7,6 +7,12 @@
 
 namespace gvins {
 
+namespace {
+/// Velocity σ (m/s) of the first node when it is placed at a static epoch: the vehicle is at rest there up to
+/// the vibration of a parked vehicle and the motion onset the static test lets through (a few mm/s).
+constexpr double kStaticVelocityStd = 0.02;
+}  // namespace
+
 std::string toString(GinsStatus s) {
   switch (s) {
     case GinsStatus::kWaitingForGnss: return "waiting: no GNSS";
@@ -46,6 +52,9 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
   const bool gnss_still = horizontal / dt < std::min(0.05, 0.1 * config_.init_min_speed_m_per_s);
   if (zv.is_static && gnss_still) {
     static_time_ += dt;
+    // Two consecutive static seconds: the epoch between them is at rest (only the newer one may hold the onset
+    // of a smooth acceleration, see below).
+    if (++static_run_ >= 2) static_epoch_ = {t_prev, p_prev};
     // The last static-looking window before motion may contain the onset of a smooth acceleration: the
     // attitude is taken from the window before it (lagged by one), or from the only one there is.
     if (candidate_) {
@@ -64,6 +73,7 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
     status_ = static_time_ >= config_.init_min_static_s ? GinsStatus::kWaitingForMotion : GinsStatus::kWaitingForStatic;
     return std::nullopt;
   }
+  static_run_ = 0;
   if (static_time_ < config_.init_min_static_s) {
     static_time_ = 0.0;  // the static period must be contiguous
     status_ = GinsStatus::kWaitingForStatic;
@@ -76,13 +86,21 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
   // Heading of the displacement: valid at mid-interval. Roll and pitch from the static period; without one,
   // level roll and the slope of the displacement as pitch.
   const double yaw_mid = std::atan2(dp.y(), dp.x());
+  const TimeNs t_mid = t_prev + (t - t_prev) / 2;
+  if (config_.init_at_last_static && had_static_ && static_epoch_ &&
+      nsToSeconds(t - static_epoch_->first) <= config_.init_max_backtrack_s) {
+    std::optional<GinsInitialState> init = initializeAtStaticEpoch(t, yaw_mid, t_mid, frame, imu);
+    if (init) {
+      status_ = GinsStatus::kRunning;
+      return init;
+    }
+  }
   const double roll = had_static_ ? roll_ : 0.0;
   const double pitch = had_static_ ? pitch_ : std::atan2(-dp.z(), horizontal);
   const Eigen::Matrix3d R_mid = rotationFromEuler(Eigen::Vector3d(roll, pitch, yaw_mid));
   // Carry the attitude and velocity from mid-interval to t with the IMU of the second half (bias-free guess).
   Eigen::Matrix3d R = R_mid;
   Eigen::Vector3d v = dp / dt;
-  const TimeNs t_mid = t_prev + (t - t_prev) / 2;
   const Eigen::Vector3d g = frame.gravityW(p_ant_w);
   Eigen::Vector3d bias_g = Eigen::Vector3d::Zero();
   if (had_static_) bias_g = static_mean_gyro_ - earthRateInBody(lat, roll, pitch, yaw_mid);
@@ -95,6 +113,7 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
 
   GinsInitialState init;
   init.had_static = had_static_;
+  init.decision_t = t;
   init.state.t = t;
   init.state.q_w_b = Eigen::Quaterniond(R).normalized();
   init.state.p_w_b = p_ant_w - R * config_.gnss_lever_b;
@@ -107,8 +126,48 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
   init.prior.vel_std = Eigen::Vector3d::Constant(v_ant_w ? 0.1 : 0.5);
   init.prior.gyro_bias_std = Eigen::Vector3d::Constant(
       had_static_ ? 3.0 * gbstd : config_.bias_bound_gyro_deg_per_hr * kDegToRad / 3600.0);
-  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.bias_bound_accel_mgal * 1e-5);
+  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_mgal * 1e-5);
   status_ = GinsStatus::kRunning;
+  return init;
+}
+
+std::optional<GinsInitialState> GinsInitializer::initializeAtStaticEpoch(TimeNs t, double yaw_mid, TimeNs t_mid,
+                                                                         const LocalFrame& frame,
+                                                                         const ImuBuffer& imu) const {
+  const TimeNs t_s = static_epoch_->first;
+  const std::optional<ImuInterval> iv = imu.extract(t_s, t_mid);
+  if (!iv) return std::nullopt;  // the buffer no longer reaches back to the static epoch
+  const double lat = frame.origin().lat;
+  // R(t_mid) = Rz(ψ) R_rp ΔR with R_rp the static roll/pitch and ΔR the gyro rotation from t_s to t_mid.
+  // Left-multiplying by Rz(ψ) adds ψ to the ZYX yaw exactly, so ψ follows from the displacement heading at
+  // t_mid. The gyro bias (Earth rate removed with the heading) and ψ are iterated once.
+  const Eigen::Matrix3d R_rp = rotationFromEuler(Eigen::Vector3d(roll_, pitch_, 0.0));
+  double psi = yaw_mid;
+  Eigen::Vector3d bias_g = static_mean_gyro_ - earthRateInBody(lat, roll_, pitch_, psi);
+  for (int iter = 0; iter < 2; ++iter) {
+    Eigen::Matrix3d dR = Eigen::Matrix3d::Identity();
+    for (const ImuSample& s : iv->samples) dR = dR * so3Exp(s.dtheta - bias_g * s.dt);
+    const Eigen::Matrix3d M = R_rp * dR;
+    psi = wrapToPi(yaw_mid - std::atan2(M(1, 0), M(0, 0)));
+    bias_g = static_mean_gyro_ - earthRateInBody(lat, roll_, pitch_, psi);
+  }
+  const Eigen::Matrix3d R = rotationFromEuler(Eigen::Vector3d(roll_, pitch_, psi));
+
+  GinsInitialState init;
+  init.had_static = true;
+  init.at_static_epoch = true;
+  init.decision_t = t;
+  init.state.t = t_s;
+  init.state.q_w_b = Eigen::Quaterniond(R).normalized();
+  init.state.p_w_b = static_epoch_->second - R * config_.gnss_lever_b;
+  init.state.v_w_b = Eigen::Vector3d::Zero();
+  init.bias.gyro = bias_g;
+  const double att_level = 0.5 * kDegToRad;
+  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_deg * kDegToRad);
+  init.prior.pos_std = Eigen::Vector3d::Constant(0.5);
+  init.prior.vel_std = Eigen::Vector3d::Constant(kStaticVelocityStd);
+  init.prior.gyro_bias_std = Eigen::Vector3d::Constant(3.0 * config_.imu_noise.gyro_bias_std);
+  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_mgal * 1e-5);
   return init;
 }
 

@@ -201,8 +201,12 @@ OptimizationStats GinsWindow::optimize() {
     st.ms_second = msSince(t0);
     if (config_.compute_covariance) {
       ceres::Covariance::Options co;
-      co.algorithm_type = ceres::DENSE_SVD;
-      co.null_space_rank = -1;
+      // Sparse QR: the window's Jacobian is full rank (priors, marginalization prior and bias bound), and a
+      // dense SVD of the whole window costs ~100x more.
+      co.algorithm_type = ceres::SPARSE_QR;
+      co.sparse_linear_algebra_library_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
+                                                  ? ceres::SUITE_SPARSE
+                                                  : ceres::EIGEN_SPARSE;
       ceres::Covariance cov(co);
       double* pose = nodes_.back()->pose.data();
       const std::vector<std::pair<const double*, const double*>> blocks = {{pose, pose}};

@@ -2,7 +2,10 @@
 // run, compare the INS output with the truth (no alignment). Not a test: it prints per-seed values and medians.
 //
 //   gvins_gins_figures SCENARIO [--seeds FIRST:LAST] [--odometer 0|1] [--earth 0|1]
-//                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S]
+//                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1]
+//                      [--init-static 0|1] [--accel-prior MGAL] [--truth-calibrated 1]
+// --truth-calibrated 1 zeroes the simulated IMU's scale factor, misalignment and g-sensitivity (the errors the
+// estimator does not model), to separate their effect from the estimator's.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -38,7 +41,10 @@ int main(int argc, char** argv) {
   bool odometer = false, earth = true;
   double out_start = -1, out_len = 0, out_period = 0, skip = 0.0;
   bool nees = false;
-  std::vector<std::vector<double>> nees_p, nees_a;  // per seed, per node
+  int init_static = -1;     // -1: the config default
+  double accel_prior = -1;  // mGal; < 0: the config default
+  bool truth_calibrated = false;
+  std::vector<std::vector<double>> nees_p, nees_a, nees_y;  // per seed, per node
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--seeds") std::sscanf(v.c_str(), "%d:%d", &seed_a, &seed_b);
@@ -47,6 +53,9 @@ int main(int argc, char** argv) {
     else if (a == "--outages") std::sscanf(v.c_str(), "%lf:%lf:%lf", &out_start, &out_len, &out_period);
     else if (a == "--skip") skip = std::atof(v.c_str());
     else if (a == "--nees") nees = v == "1";
+    else if (a == "--init-static") init_static = v == "1";
+    else if (a == "--accel-prior") accel_prior = std::atof(v.c_str());
+    else if (a == "--truth-calibrated") truth_calibrated = v == "1";
   }
   std::vector<double> m_h, m_roll, m_pitch, m_yaw, m_drift, m_rtf;
   std::printf("seed horiz_rms_m roll_rms_deg pitch_rms_deg yaw_rms_deg outage_drift_rms_m n_outages rtf\n");
@@ -54,6 +63,12 @@ int main(int argc, char** argv) {
     try {
       sim::Scenario sc = sim::loadScenario(scenario_file, GVINS_SOURCE_DIR);
       sc.seed = static_cast<uint64_t>(seed);
+      if (truth_calibrated) {
+        sim::ImuErrorProfile& t = sc.imu.truth;
+        t.gyro_scale = t.accel_scale = 0.0;
+        t.gyro_misalignment = t.accel_misalignment = 0.0;
+        t.gyro_g_sensitivity = 0.0;
+      }
       if (out_start >= 0) sc.gnss.outages.clear();
       for (double s = out_start; out_start >= 0 && s < 1e6; s += out_period) {
         sc.gnss.outages.push_back({s, out_len});
@@ -63,6 +78,8 @@ int main(int argc, char** argv) {
       cfg.odometer_enabled = odometer;
       cfg.earth_rotation = earth;
       cfg.compute_covariance = nees;
+      if (init_static >= 0) cfg.init_at_last_static = init_static == 1;
+      if (accel_prior > 0) cfg.init_accel_bias_std_mgal = accel_prior;
       const tools::GinsSeedFigures f = tools::runGinsScenario(sc, cfg, skip);
       const double drift = f.outage_drift_rms_m;
       const double rtf = f.real_time_factor;
@@ -80,6 +97,7 @@ int main(int argc, char** argv) {
       if (nees) {
         nees_p.push_back(f.nees_pos);
         nees_a.push_back(f.nees_att);
+        nees_y.push_back(f.nees_yaw);
       }
     } catch (const InputError& e) {
       std::fprintf(stderr, "seed %d: %s\n", seed, e.what());
@@ -112,6 +130,16 @@ int main(int argc, char** argv) {
                   which == 0 ? "position" : "attitude", len, N, mean_all / len, lo, hi, 100.0 * inside / len,
                   100.0 * below / len, 100.0 * above / len);
     }
+    // Heading alone (1 DoF) and roll/pitch alone (attitude minus heading, approximately 2 DoF): mean over all.
+    double my = 0.0, ma = 0.0;
+    for (size_t s = 0; s < nees_y.size(); ++s)
+      for (size_t i = 0; i < len; ++i) {
+        my += nees_y[s][i];
+        ma += nees_a[s][i];
+      }
+    my /= N * static_cast<double>(len);
+    ma /= N * static_cast<double>(len);
+    std::printf("NEES heading (1 DoF): mean %.2f (ideal 1); attitude %.2f (ideal 3)\n", my, ma);
   }
   return 0;
 }

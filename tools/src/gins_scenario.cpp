@@ -84,7 +84,12 @@ GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfig& cfg, 
     const Eigen::Vector3d et = so3Log(tr.R_w_b.transpose() * est.q_w_b.toRotationMatrix());
     f.nees_time_s.push_back(tr.time);
     f.nees_pos.push_back(ep.dot(cov->topLeftCorner<3, 3>().ldlt().solve(ep)));
-    f.nees_att.push_back(et.dot(cov->bottomRightCorner<3, 3>().ldlt().solve(et)));
+    const Eigen::Matrix3d C = cov->bottomRightCorner<3, 3>();
+    f.nees_att.push_back(et.dot(C.ldlt().solve(et)));
+    // Right perturbation in body: the w-frame rotation error is R_est δθ; its vertical part is the heading.
+    const Eigen::Vector3d up_b = est.q_w_b.toRotationMatrix().transpose().col(2);
+    const double e_yaw = up_b.dot(et);
+    f.nees_yaw.push_back(e_yaw * e_yaw / up_b.dot(C * up_b));
   }
   f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
   return f;

@@ -53,6 +53,11 @@ struct GinsConfig {
   double zero_velocity_gyro_std = 0.002;   ///< rad/s
   double zero_velocity_accel_std = 0.1;    ///< m/s^2
   double init_heading_std_deg = 3.0;       ///< prior σ of the GNSS-derived heading (deg)
+  /// Start from rest: put the first node at the last static GNSS epoch (zero velocity) so that the window holds
+  /// the whole start-up acceleration (heading observability); false: at the epoch that gave the heading.
+  bool init_at_last_static = true;
+  double init_max_backtrack_s = 10.0;      ///< the static epoch may be at most this long before the heading epoch (s)
+  double init_accel_bias_std_mgal = 20000.0;  ///< prior σ of the initial accelerometer bias (mGal)
 
   // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node
   double bias_bound_gyro_deg_per_hr = 7200.0;

@@ -89,6 +89,7 @@ class GinsEstimator {
   ImuSample ins_prev_;                  ///< sample before the INS time (coning/sculling), dt = 0 if none
   TimeNs next_node_t_ = 0;
   std::map<TimeNs, NodeGnss> pending_gnss_;              ///< accepted fixes by node time
+  std::map<TimeNs, NodeGnss> init_gnss_;  ///< accepted fixes before initialization (for a start at a static epoch)
   std::map<TimeNs, std::optional<Eigen::Vector3d>> pending_vel_;  ///< GNSS velocity in w, for initialization
   std::optional<TimeNs> last_imu_t_, last_gnss_t_, last_odo_t_;
   std::optional<OdometerSample> last_odo_;

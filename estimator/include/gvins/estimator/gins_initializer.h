@@ -4,6 +4,11 @@
 /// the GNSS displacement. A moving start is allowed: velocity is taken from GNSS (never forced to zero, unlike
 /// the public IC-GVINS). The result seeds the first node; the window's GNSS/INS optimization then refines
 /// attitude and biases.
+///
+/// Start from rest (init.at_last_static): the first node is placed at the last GNSS epoch known to be at rest
+/// (the end of the older of two consecutive static seconds), with zero velocity, so that the window holds the
+/// whole start-up acceleration, which is what makes heading observable on a slow vehicle. Its heading is the
+/// displacement heading of the first fast-enough epoch carried back to the static epoch with the gyro.
 
 #include <optional>
 #include <string>
@@ -32,10 +37,12 @@ std::string toString(GinsStatus s);
 
 /// The initial node found by the initializer.
 struct GinsInitialState {
-  NavState state;        ///< at the GNSS epoch time, IMU centre, w frame
+  NavState state;        ///< at state.t (the decision epoch, or the last static epoch), IMU centre, w frame
   ImuBias bias;
   InitialPrior prior;
   bool had_static = false;
+  bool at_static_epoch = false;  ///< state.t is the last static epoch (zero velocity), before `decision_t`
+  TimeNs decision_t = 0;         ///< the GNSS epoch whose displacement gave the heading
 };
 
 /// Initialization state machine, fed once per valid GNSS epoch.
@@ -44,7 +51,9 @@ class GinsInitializer {
   explicit GinsInitializer(const GinsConfig& config) : config_(config) {}
 
   /// One valid GNSS epoch: antenna position in w (m) and σ, the frame, the IMU buffer covering the last
-  /// epoch interval. Returns the initial state when all conditions hold.
+  /// epoch interval (and, for a start from rest, everything since the last static epoch, at most
+  /// init.max_backtrack_s). Returns the initial state when all conditions hold; its time is either `t` or,
+  /// when at_static_epoch, an earlier GNSS epoch the caller has seen.
   std::optional<GinsInitialState> addEpoch(TimeNs t, const Eigen::Vector3d& p_ant_w,
                                            const std::optional<Eigen::Vector3d>& v_ant_w, const LocalFrame& frame,
                                            const ImuBuffer& imu);
@@ -59,6 +68,11 @@ class GinsInitializer {
   double roll_ = 0.0, pitch_ = 0.0;
   Eigen::Vector3d static_mean_gyro_ = Eigen::Vector3d::Zero();
   std::optional<ZeroVelocityResult> candidate_;  ///< the newest static window (used once a newer one exists)
+  int static_run_ = 0;                           ///< consecutive static epoch intervals up to the newest epoch
+  std::optional<std::pair<TimeNs, Eigen::Vector3d>> static_epoch_;  ///< last epoch at rest and its antenna position
+
+  std::optional<GinsInitialState> initializeAtStaticEpoch(TimeNs t, double yaw_mid, TimeNs t_mid,
+                                                          const LocalFrame& frame, const ImuBuffer& imu) const;
 };
 
 }  // namespace gvins

@@ -19,6 +19,8 @@ struct GinsSeedFigures {
   /// NEES of the newest node after each optimization (position and attitude, 3 DoF each), when the config
   /// asked for covariances; times in s since the scenario start. Outage nodes included.
   std::vector<double> nees_time_s, nees_pos, nees_att;
+  /// 1-DoF NEES of the heading alone: the w-frame vertical component of the attitude error (ideal mean 1).
+  std::vector<double> nees_yaw;
   GinsRunResult run;
 };
 

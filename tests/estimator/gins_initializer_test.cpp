@@ -1,0 +1,121 @@
+// Initialization from rest (init.at_last_static): on exact Earth-aware data of a vehicle that stands still for
+// 10 s and then accelerates smoothly, the first window node must be the last epoch the vehicle was at rest, with
+// zero velocity and the right heading, and the window must then hold every second of the start-up. With the
+// option off the first node is the epoch that gave the heading (the previous behaviour).
+#include <cmath>
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "gvins/common/rotation.h"
+#include "gvins/estimator/gins_estimator.h"
+#include "ins_test_trajectory.h"
+
+namespace gvins {
+namespace {
+
+constexpr double kT0 = 100.0;      // s, data start
+constexpr double kMove = 110.0;    // s, motion onset (exactly on a GNSS second, the hardest case)
+constexpr double kYaw = 40.0 * kDegToRad;
+
+/// Static, then a jerk-limited start along kYaw: a(τ) = A (1 - cos(πτ/Tr)) / 2 for τ < Tr, then A.
+test::Kinematics startFromRest(double t) {
+  const double A = 0.5, Tr = 1.0, k = Tr / kPi;
+  const double tau = std::max(0.0, t - kMove);
+  double s = 0.0, v = 0.0, a = 0.0;
+  if (tau < Tr) {
+    a = 0.5 * A * (1.0 - std::cos(tau / k));
+    v = 0.5 * A * (tau - k * std::sin(tau / k));
+    s = 0.5 * A * (0.5 * tau * tau + k * k * (std::cos(tau / k) - 1.0));
+  } else {
+    const double sr = 0.5 * A * (0.5 * Tr * Tr - 2.0 * k * k), vr = 0.5 * A * Tr, d = tau - Tr;
+    a = A;
+    v = vr + A * d;
+    s = sr + vr * d + 0.5 * A * d * d;
+  }
+  const Eigen::Vector3d dir(std::cos(kYaw), std::sin(kYaw), 0.0);
+  test::Kinematics kin;
+  kin.p = Eigen::Vector3d(3.0, -2.0, 0.5) + s * dir;
+  kin.v = v * dir;
+  kin.a = a * dir;
+  kin.R = rotationFromEuler(Eigen::Vector3d(0.01, -0.02, kYaw));
+  kin.w_wb_b = Eigen::Vector3d::Zero();
+  return kin;
+}
+
+struct InitRun {
+  std::optional<TimeNs> first_node_t;  // window's first node when the first output appears
+  size_t window_size_at_init = 0;
+  NavState first_node;
+  double final_yaw_err_deg = 0.0;
+  GinsCounters counters;
+};
+
+InitRun runStart(bool at_last_static, double duration_s = 25.0) {
+  const Geodetic origin{30.5 * kDegToRad, 114.3 * kDegToRad, 20.0};
+  const LocalFrame frame(origin);
+  GinsConfig cfg;
+  cfg.gnss_lever_b = Eigen::Vector3d(-0.37, 0.008, -0.353);
+  cfg.init_at_last_static = at_last_static;
+  GinsEstimator est(cfg, origin);
+  auto truth = [&](double t) { return startFromRest(t); };
+  InitRun r;
+  const TimeNs dt = kNsPerSecond / 200;
+  const TimeNs t_begin = secondsToNs(kT0);
+  std::optional<GinsOutput> last;
+  for (TimeNs t = t_begin + dt; t <= t_begin + secondsToNs(duration_s); t += dt) {
+    const std::optional<GinsOutput> out = est.addImu(test::exactSample(frame, truth, t - dt, t, 2));
+    if (out && !r.first_node_t) {
+      r.first_node_t = est.window().node(0).t;
+      r.window_size_at_init = est.window().size();
+      r.first_node = est.window().node(0).nav();
+    }
+    if (out) last = out;
+    if ((t - t_begin) % kNsPerSecond == 0) {
+      const test::Kinematics k = truth(nsToSeconds(t));
+      GnssFix fix;
+      fix.t = t;
+      fix.position = frame.toGeodetic(k.p + k.R * cfg.gnss_lever_b);
+      fix.std_ned = Eigen::Vector3d::Constant(0.005);
+      est.addGnss(fix);
+    }
+  }
+  if (last) {
+    const test::Kinematics k = truth(nsToSeconds(last->nav.t));
+    const double yaw = eulerFromRotation(last->nav.q_w_b.toRotationMatrix())[2];
+    r.final_yaw_err_deg = std::abs(wrapToPi(yaw - eulerFromRotation(k.R)[2])) * kRadToDeg;
+  }
+  r.counters = est.counters();
+  return r;
+}
+
+TEST(GinsInitializer, StartFromRestPutsTheFirstNodeAtTheLastStaticEpoch) {
+  const InitRun r = runStart(true);
+  ASSERT_TRUE(r.first_node_t.has_value());
+  // (109, 110] is the newest static second (it may hold a motion onset in general): its start is the epoch
+  // known to be at rest.
+  EXPECT_EQ(*r.first_node_t, secondsToNs(kMove - 1.0));
+  EXPECT_EQ(startFromRest(nsToSeconds(*r.first_node_t)).v.norm(), 0.0);
+  // The heading epoch (displacement ≥ 0.5 m in one second) comes 2-3 s after the onset: all seconds between
+  // are in the window at once.
+  EXPECT_GE(r.window_size_at_init, 3u);
+  EXPECT_LT(r.first_node.v_w_b.norm(), 0.01);
+  const test::Kinematics k = startFromRest(nsToSeconds(*r.first_node_t));
+  EXPECT_LT(rotationAngleBetween(r.first_node.q_w_b, Eigen::Quaterniond(k.R)), 0.2 * kDegToRad);
+  EXPECT_LT(r.final_yaw_err_deg, 0.02);
+  // Every GNSS second from the first node on is a node (none lost in the hand-over).
+  EXPECT_EQ(r.counters.nodes, r.counters.optimizations + 1);
+  EXPECT_EQ(r.counters.nodes_without_gnss, 0);
+}
+
+TEST(GinsInitializer, WithoutTheOptionTheFirstNodeIsTheHeadingEpoch) {
+  const InitRun r = runStart(false);
+  ASSERT_TRUE(r.first_node_t.has_value());
+  EXPECT_GT(*r.first_node_t, secondsToNs(kMove + 1.0));
+  EXPECT_EQ(r.window_size_at_init, 1u);
+  // Its velocity is the GNSS displacement rate, not zero.
+  EXPECT_GT(r.first_node.v_w_b.norm(), 0.4);
+}
+
+}  // namespace
+}  // namespace gvins
