@@ -57,7 +57,11 @@ struct GinsConfig {
   /// the whole start-up acceleration (heading observability); false: at the epoch that gave the heading.
   bool init_at_last_static = true;
   double init_max_backtrack_s = 10.0;      ///< the static epoch may be at most this long before the heading epoch (s)
-  double init_accel_bias_std_mgal = 20000.0;  ///< prior σ of the initial accelerometer bias (mGal)
+  /// Prior σ of the initial accelerometer bias (mGal). 2000 mGal (2 mg) covers an ADIS16465-class part: its
+  /// turn-on bias (~0.1 mg) plus the bias its ±0.05° axis misalignment (datasheet) makes of gravity (0.86 mg),
+  /// which the bias state absorbs, with a margin of ~2. IC-GVINS uses its 20000 mGal bias bound here, which lets
+  /// the start-up acceleration leak into pitch (doc/gins_estimator.md, "Initial accel-bias prior").
+  double init_accel_bias_std_mgal = 2000.0;
 
   // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node
   double bias_bound_gyro_deg_per_hr = 7200.0;
