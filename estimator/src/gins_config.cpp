@@ -96,6 +96,11 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.number("gyro_bias_std_deg_per_hr", &bg);
     m.number("accel_bias_std_mgal", &ba);
     m.number("corr_time_hr", &tc);
+    double sf_ppm = c.gyro_scale_std * 1e6, mis_deg = c.gyro_misalignment_std * kRadToDeg;
+    m.number("gyro_scale_ppm", &sf_ppm);
+    m.number("gyro_misalignment_deg", &mis_deg);
+    c.gyro_scale_std = sf_ppm * 1e-6;
+    c.gyro_misalignment_std = mis_deg * kDegToRad;
     m.finish();
     if (any) {
       c.imu_noise = ImuNoise::fromDatasheet(arw, vrw, bg, ba, tc);
@@ -197,6 +202,8 @@ void GinsConfig::validate(const std::string& source) const {
   positive(imu_noise.gyro_bias_std, "imu_noise.gyro_bias_std_deg_per_hr");
   positive(imu_noise.accel_bias_std, "imu_noise.accel_bias_std_mgal");
   positive(imu_noise.corr_time, "imu_noise.corr_time_hr");
+  if (!(gyro_scale_std >= 0.0) || !(gyro_misalignment_std >= 0.0))
+    throw InputError(source, 0, "imu_noise.gyro_scale_ppm", "scale factor and misalignment σ must be >= 0");
   positive(imu_rate_hz, "imu_rate_hz");
   if (window_size < 2) throw InputError(source, 0, "window.size", "must be >= 2");
   if (first_pass_iterations < 1) throw InputError(source, 0, "window.first_pass_iterations", "must be >= 1");
@@ -260,6 +267,8 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
   o << "  gyro_bias_std_deg_per_hr: " << n.gyro_bias_std / kDegToRad * 3600.0 << "\n";
   o << "  accel_bias_std_mgal: " << n.accel_bias_std / 1e-5 << "\n";
   o << "  corr_time_hr: " << n.corr_time / 3600.0 << "\n";
+  o << "  gyro_scale_ppm: " << c.gyro_scale_std * 1e6 << "\n";
+  o << "  gyro_misalignment_deg: " << c.gyro_misalignment_std * kRadToDeg << "\n";
   if (c.origin)
     o << "origin: {lat_deg: " << c.origin->lat * kRadToDeg << ", lon_deg: " << c.origin->lon * kRadToDeg
       << ", h_m: " << c.origin->h << "}\n";

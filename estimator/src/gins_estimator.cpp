@@ -192,6 +192,13 @@ void GinsEstimator::createNode(TimeNs t) {
     const double sv = 9.8 * T, sth = 0.1 * T;  // m/s, rad
     pre->addUncertainty(sv * sv * T * T, sv * sv, sth * sth);
   }
+  // Unmodelled gyro scale factor and misalignment: a rotation error proportional to the interval's rotation.
+  const double k2 = config_.gyro_scale_std * config_.gyro_scale_std +
+                    config_.gyro_misalignment_std * config_.gyro_misalignment_std;
+  if (k2 > 0.0) {
+    const double angle = so3Log(pre->deltaQ().toRotationMatrix()).norm();
+    pre->addUncertainty(0.0, 0.0, k2 * angle * angle);
+  }
   std::optional<NodeGnss> g;
   if (auto it = pending_gnss_.find(t); it != pending_gnss_.end()) {
     g = it->second;

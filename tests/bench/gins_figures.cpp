@@ -5,7 +5,8 @@
 //                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1]
 //                      [--init-static 0|1] [--accel-prior MGAL] [--truth-calibrated 1]
 // --truth-calibrated 1 zeroes the simulated IMU's scale factor, misalignment and g-sensitivity (the errors the
-// estimator does not model), to separate their effect from the estimator's.
+// estimator does not model), to separate their effect from the estimator's; --assume-truth-calibration 1 tells
+// the estimator their σ (imu_noise.gyro_scale_ppm / gyro_misalignment_deg).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   int init_static = -1;     // -1: the config default
   double accel_prior = -1;  // mGal; < 0: the config default
   bool truth_calibrated = false;
+  bool assume_truth_cal = false;  // the estimator is told the truth's gyro scale-factor / misalignment σ
   std::vector<std::vector<double>> nees_p, nees_a, nees_y;  // per seed, per node
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -56,6 +58,7 @@ int main(int argc, char** argv) {
     else if (a == "--init-static") init_static = v == "1";
     else if (a == "--accel-prior") accel_prior = std::atof(v.c_str());
     else if (a == "--truth-calibrated") truth_calibrated = v == "1";
+    else if (a == "--assume-truth-calibration") assume_truth_cal = v == "1";
   }
   std::vector<double> m_h, m_roll, m_pitch, m_yaw, m_drift, m_rtf;
   std::printf("seed horiz_rms_m roll_rms_deg pitch_rms_deg yaw_rms_deg outage_drift_rms_m n_outages rtf\n");
@@ -80,6 +83,10 @@ int main(int argc, char** argv) {
       cfg.compute_covariance = nees;
       if (init_static >= 0) cfg.init_at_last_static = init_static == 1;
       if (accel_prior > 0) cfg.init_accel_bias_std_mgal = accel_prior;
+      if (assume_truth_cal) {
+        cfg.gyro_scale_std = sc.imu.truth.gyro_scale;
+        cfg.gyro_misalignment_std = sc.imu.truth.gyro_misalignment;
+      }
       const tools::GinsSeedFigures f = tools::runGinsScenario(sc, cfg, skip);
       const double drift = f.outage_drift_rms_m;
       const double rtf = f.real_time_factor;

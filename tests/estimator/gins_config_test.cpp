@@ -43,6 +43,9 @@ TEST(GinsConfig, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_THROW(parseGinsConfig("chi2: {threshold: -1}\n", "t.yaml"), InputError);
   EXPECT_THROW(parseGinsConfig("earth_rotation: maybe\n", "t.yaml"), InputError);
   EXPECT_THROW(parseGinsConfig("bogus: 1\n", "t.yaml"), InputError);
+  EXPECT_THROW(parseGinsConfig("init: {max_backtrack_s: 0}\n", "t.yaml"), InputError);
+  EXPECT_THROW(parseGinsConfig("init: {accel_bias_std_mgal: -5}\n", "t.yaml"), InputError);
+  EXPECT_THROW(parseGinsConfig("imu_noise: {gyro_scale_ppm: -1}\n", "t.yaml"), InputError);
 }
 
 TEST(GinsConfig, WrittenYamlLoadsBack) {
@@ -53,6 +56,11 @@ TEST(GinsConfig, WrittenYamlLoadsBack) {
   c.odometer.R_b_v = rotationFromEuler(Eigen::Vector3d(0.0, -0.3, -1.09) * kDegToRad).transpose();
   c.gnss_lever_b = Eigen::Vector3d(-0.37, 0.008, 0.353);
   c.origin = Geodetic{0.5, 2.0, 23.0};
+  c.gyro_scale_std = 300e-6;
+  c.gyro_misalignment_std = 0.02 * kDegToRad;
+  c.init_at_last_static = false;
+  c.init_max_backtrack_s = 7.0;
+  c.init_accel_bias_std_mgal = 500.0;
   const GinsConfig d = parseGinsConfig(ginsConfigToYaml(c), "config.yaml");
   EXPECT_EQ(d.window_size, 17);
   EXPECT_TRUE(d.odometer_enabled);
@@ -62,6 +70,11 @@ TEST(GinsConfig, WrittenYamlLoadsBack) {
   EXPECT_NEAR(d.imu_noise.gyro_arw, c.imu_noise.gyro_arw, 1e-15);
   ASSERT_TRUE(d.origin.has_value());
   EXPECT_NEAR(d.origin->lat, 0.5, 1e-12);
+  EXPECT_NEAR(d.gyro_scale_std, 300e-6, 1e-15);
+  EXPECT_NEAR(d.gyro_misalignment_std, 0.02 * kDegToRad, 1e-15);
+  EXPECT_FALSE(d.init_at_last_static);
+  EXPECT_EQ(d.init_max_backtrack_s, 7.0);
+  EXPECT_EQ(d.init_accel_bias_std_mgal, 500.0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // zero velocity and the right heading, and the window must then hold every second of the start-up. With the
 // option off the first node is the epoch that gave the heading (the previous behaviour).
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -115,6 +116,46 @@ TEST(GinsInitializer, WithoutTheOptionTheFirstNodeIsTheHeadingEpoch) {
   EXPECT_EQ(r.window_size_at_init, 1u);
   // Its velocity is the GNSS displacement rate, not zero.
   EXPECT_GT(r.first_node.v_w_b.norm(), 0.4);
+}
+
+/// Newest-node attitude variance (rad², trace of the δθ block) after `duration_s` of the turning truth of
+/// ins_test_trajectory.h (moving start), with the given unmodelled gyro scale-factor σ.
+double attitudeVarianceOnTurns(double gyro_scale_std, double duration_s = 60.0) {
+  const Geodetic origin{30.5 * kDegToRad, 114.3 * kDegToRad, 20.0};
+  const LocalFrame frame(origin);
+  GinsConfig cfg;
+  cfg.compute_covariance = true;
+  cfg.gyro_scale_std = gyro_scale_std;
+  GinsEstimator est(cfg, origin);
+  double trace = -1.0;
+  est.on_optimization = [&](const OptimizationStats& st, const WindowNode&) {
+    if (st.newest_pose_covariance) trace = st.newest_pose_covariance->bottomRightCorner<3, 3>().trace();
+  };
+  auto truth = [](double t) { return test::movingTruth(t); };
+  const TimeNs dt = kNsPerSecond / 200;
+  const TimeNs t_begin = secondsToNs(kT0);
+  for (TimeNs t = t_begin + dt; t <= t_begin + secondsToNs(duration_s); t += dt) {
+    est.addImu(test::exactSample(frame, truth, t - dt, t));
+    if ((t - t_begin) % kNsPerSecond == 0) {
+      const test::Kinematics k = truth(nsToSeconds(t));
+      GnssFix fix;
+      fix.t = t;
+      fix.position = frame.toGeodetic(k.p);
+      fix.std_ned = Eigen::Vector3d::Constant(0.005);
+      est.addGnss(fix);
+    }
+  }
+  return trace;
+}
+
+TEST(GinsEstimator, UnmodelledGyroScaleFactorWidensTheAttitudeCovariance) {
+  const double v0 = attitudeVarianceOnTurns(0.0);
+  const double v1 = attitudeVarianceOnTurns(1e-2);
+  ASSERT_GT(v0, 0.0);
+  std::printf("attitude variance trace %.3e -> %.3e rad^2\n", v0, v1);
+  // The truth turns at ~3-8 deg/s: 1 % adds ~(1e-2 · 0.1 rad)² = 1e-6 rad² per second to each axis, more than
+  // the converged window's attitude variance with 5 mm GNSS.
+  EXPECT_GT(v1, 1.5 * v0);
 }
 
 }  // namespace

@@ -25,6 +25,8 @@ GinsConfig ginsConfigForScenario(const sim::Scenario& sc) {
   cfg.imu_noise.gyro_bias_std = as.gyro_bias_gm_std;
   cfg.imu_noise.accel_bias_std = as.accel_bias_gm_std;
   cfg.imu_noise.corr_time = as.bias_corr_time;
+  cfg.gyro_scale_std = as.gyro_scale;
+  cfg.gyro_misalignment_std = as.gyro_misalignment;
   cfg.imu_rate_hz = sc.imu.rate;
   cfg.gnss_lever_b = sc.vehicle.antenna_lever_b;
   cfg.odometer.lever_b = sc.vehicle.odometer_lever_b;

@@ -22,6 +22,12 @@ struct GinsConfig {
   // IMU
   ImuNoise imu_noise = ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);  ///< assumed noise (IC-GVINS default)
   bool imu_noise_from_config = false;  ///< true when the YAML gave imu_noise (else sensors.yaml's is used)
+  /// σ of the gyro scale-factor and axis-misalignment errors (unitless; rad) the states do not model. Each
+  /// preintegration interval gets their rotation variance (σ_sf² + σ_mis²)·|θ|² (θ: the interval's rotation),
+  /// isotropic, so that turns do not make the attitude covariance over-confident. 0 (default, as IC-GVINS): off.
+  /// YAML: imu_noise.gyro_scale_ppm, imu_noise.gyro_misalignment_deg.
+  double gyro_scale_std = 0.0;
+  double gyro_misalignment_std = 0.0;
   double imu_rate_hz = 200.0;          ///< nominal IMU rate (Hz), for gap detection
   bool earth_rotation = true;          ///< Earth rotation in INS and preintegration
 
