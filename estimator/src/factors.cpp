@@ -160,6 +160,31 @@ struct ScalarPriorCost {
   }
 };
 
+struct ZeroVelocityCost {
+  double inv_std;
+  template <typename T>
+  bool operator()(const T* sb, T* residual) const {
+    if (!finiteJets(sb, 9)) return false;
+    for (int i = 0; i < 3; ++i) residual[i] = sb[i] * T(inv_std);
+    return true;
+  }
+};
+
+struct ZeroRotationCost {
+  double inv_std;
+  template <typename T>
+  bool operator()(const T* pose_i, const T* pose_j, T* residual) const {
+    if (!finiteJets(pose_i, 7) || !finiteJets(pose_j, 7)) return false;
+    Eigen::Map<const Eigen::Quaternion<T>> qi(pose_i + 3), qj(pose_j + 3);
+    const Eigen::Quaternion<T> dq = qi.normalized().conjugate() * qj.normalized();
+    T wxyz[4] = {dq.w(), dq.x(), dq.y(), dq.z()};
+    T aa[3];
+    ceres::QuaternionToAngleAxis(wxyz, aa);
+    for (int i = 0; i < 3; ++i) residual[i] = aa[i] * T(inv_std);
+    return true;
+  }
+};
+
 struct ScalarRandomWalkCost {
   double inv_std;
   template <typename T>
@@ -196,6 +221,16 @@ ceres::CostFunction* makePosePriorFactor(const Eigen::Vector3d& p0, const Eigen:
 ceres::CostFunction* makeSpeedBiasPriorFactor(const Eigen::Matrix<double, 9, 1>& x0,
                                               const Eigen::Matrix<double, 9, 1>& std) {
   return new ceres::AutoDiffCostFunction<VectorPriorCost, 9, 9>(new VectorPriorCost{x0, std.cwiseInverse()});
+}
+
+ceres::CostFunction* makeZeroVelocityFactor(double std_v) {
+  GVINS_ASSERT(std_v > 0.0, "ZUPT σ must be positive");
+  return new ceres::AutoDiffCostFunction<ZeroVelocityCost, 3, 9>(new ZeroVelocityCost{1.0 / std_v});
+}
+
+ceres::CostFunction* makeZeroRotationFactor(double std_theta) {
+  GVINS_ASSERT(std_theta > 0.0, "zero-rotation σ must be positive");
+  return new ceres::AutoDiffCostFunction<ZeroRotationCost, 3, 7, 7>(new ZeroRotationCost{1.0 / std_theta});
 }
 
 ceres::CostFunction* makeScalarPriorFactor(double s0, double std) {

@@ -176,6 +176,15 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.finish();
   }
   {
+    StrictMap m = root.sub("zupt");
+    m.boolean("enabled", &c.zupt_enabled);
+    m.number("velocity_std_m_per_s", &c.zupt_velocity_std);
+    double rot_deg = c.zupt_rotation_std * kRadToDeg;
+    m.number("rotation_std_deg", &rot_deg);
+    c.zupt_rotation_std = rot_deg * kDegToRad;
+    m.finish();
+  }
+  {
     StrictMap m = root.sub("bias_bound");
     m.number("gyro_deg_per_hr", &c.bias_bound_gyro_deg_per_hr);
     m.number("accel_mgal", &c.bias_bound_accel_mgal);
@@ -226,6 +235,8 @@ void GinsConfig::validate(const std::string& source) const {
   positive(init_heading_std_deg, "init.heading_std_deg");
   positive(init_max_backtrack_s, "init.max_backtrack_s");
   positive(init_accel_bias_std_mgal, "init.accel_bias_std_mgal");
+  positive(zupt_velocity_std, "zupt.velocity_std_m_per_s");
+  positive(zupt_rotation_std, "zupt.rotation_std_deg");
   positive(bias_bound_gyro_deg_per_hr, "bias_bound.gyro_deg_per_hr");
   positive(bias_bound_accel_mgal, "bias_bound.accel_mgal");
   if (output_decimation < 1) throw InputError(source, 0, "output.decimation", "must be >= 1");
@@ -295,6 +306,9 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
     << "\n  at_last_static: " << (c.init_at_last_static ? "true" : "false")
     << "\n  max_backtrack_s: " << c.init_max_backtrack_s
     << "\n  accel_bias_std_mgal: " << c.init_accel_bias_std_mgal << "\n";
+  o << "zupt:\n  enabled: " << (c.zupt_enabled ? "true" : "false")
+    << "\n  velocity_std_m_per_s: " << c.zupt_velocity_std
+    << "\n  rotation_std_deg: " << c.zupt_rotation_std * kRadToDeg << "\n";
   o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_deg_per_hr
     << "\n  accel_mgal: " << c.bias_bound_accel_mgal << "\n";
   o << "output:\n  decimation: " << c.output_decimation << "\n";

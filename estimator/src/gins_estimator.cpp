@@ -6,6 +6,7 @@
 
 #include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
+#include "gvins/estimator/zero_velocity_detector.h"
 
 namespace gvins {
 
@@ -16,6 +17,9 @@ std::string sow(TimeNs t) {
   return o.str();
 }
 constexpr TimeNs kSecond = kNsPerSecond;
+/// m/s: a GNSS antenna or odometer slower than this over a static IMU interval counts as not moving (the
+/// initializer's rule, gins_initializer.cpp).
+constexpr double kStillSpeed = 0.05;
 TimeNs roundToSecond(TimeNs t) { return ((t + kSecond / 2) / kSecond) * kSecond - (t + kSecond / 2 < 0 ? kSecond : 0); }
 }  // namespace
 
@@ -207,7 +211,27 @@ void GinsEstimator::createNode(TimeNs t) {
     ++counters_.nodes_without_gnss;
   }
   pending_gnss_.erase(pending_gnss_.begin(), pending_gnss_.upper_bound(t));
+  // At rest: this interval static by the IMU test and not moving by GNSS (both ends fixed) or the odometer.
+  bool interval_static = false;
+  if (config_.zupt_enabled) {
+    ZeroVelocityOptions zopt;
+    zopt.gyro_std_threshold = config_.zero_velocity_gyro_std;
+    zopt.accel_std_threshold = config_.zero_velocity_accel_std;
+    if (detectZeroVelocity(iv->samples, zopt).is_static) {
+      const double dt = nsToSeconds(t - last.t);
+      bool odo_still = !iv->samples.empty();
+      for (const ImuSample& s : iv->samples)
+        if (!s.odometer_speed || std::abs(*s.odometer_speed) > kStillSpeed) odo_still = false;
+      const bool gnss_still =
+          g && last.gnss && (g->p_ant_w - last.gnss->p_ant_w).head<2>().norm() / dt < kStillSpeed;
+      interval_static = gnss_still || odo_still;
+    }
+  }
   window_.addNode(pre, g);
+  // The node between two static intervals is at rest (a static interval alone may hold a motion onset or the
+  // end of a deceleration at one of its ends).
+  if (interval_static && last_interval_static_ && window_.size() >= 2) window_.markPreviousAtRest();
+  last_interval_static_ = interval_static;
   ++counters_.nodes;
   OptimizationStats st = window_.optimize();
   ++counters_.optimizations;

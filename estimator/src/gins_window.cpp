@@ -78,6 +78,11 @@ void GinsWindow::addNode(std::shared_ptr<Preintegration> pre, std::optional<Node
   pre_.push_back(std::move(pre));
 }
 
+void GinsWindow::markPreviousAtRest() {
+  GVINS_ASSERT(nodes_.size() >= 2, "markPreviousAtRest needs two nodes");
+  nodes_[nodes_.size() - 2]->at_rest = true;
+}
+
 void GinsWindow::buildProblem(ceres::Problem* problem, bool first_pass,
                               std::vector<std::pair<WindowNode*, ceres::ResidualBlockId>>* gnss_blocks) {
   const bool odo = config_.odometer_enabled;
@@ -113,6 +118,16 @@ void GinsWindow::buildProblem(ceres::Problem* problem, bool first_pass,
       problem->AddResidualBlock(
           makeScalarRandomWalkFactor(config_.odometer_scale_random_walk * std::sqrt(pre_[i]->deltaTime())), nullptr,
           nodes_[i]->scale.data(), nodes_[i + 1]->scale.data());
+  }
+  // Zero-velocity and zero-rotation factors of nodes at rest.
+  if (config_.zupt_enabled) {
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      if (!nodes_[i]->at_rest) continue;
+      problem->AddResidualBlock(makeZeroVelocityFactor(config_.zupt_velocity_std), nullptr, nodes_[i]->sb.data());
+      if (i > 0)
+        problem->AddResidualBlock(makeZeroRotationFactor(config_.zupt_rotation_std), nullptr,
+                                  nodes_[i - 1]->pose.data(), nodes_[i]->pose.data());
+    }
   }
   // GNSS factors.
   for (auto& n : nodes_) {
@@ -259,6 +274,12 @@ void GinsWindow::marginalizeOldest() {
     res.push_back({std::shared_ptr<ceres::CostFunction>(makeGnssFactor(n0.gnss->p_ant_w, n0.gnss->std_w,
                                                                        config_.gnss_lever_b)),
                    {n0.pose.data()}});
+  if (config_.zupt_enabled && n0.at_rest)
+    res.push_back({std::shared_ptr<ceres::CostFunction>(makeZeroVelocityFactor(config_.zupt_velocity_std)),
+                   {n0.sb.data()}});
+  if (config_.zupt_enabled && n1.at_rest)
+    res.push_back({std::shared_ptr<ceres::CostFunction>(makeZeroRotationFactor(config_.zupt_rotation_std)),
+                   {n0.pose.data(), n1.pose.data()}});
   std::vector<double*> blocks = {n0.pose.data(), n0.sb.data(), n1.pose.data(), n1.sb.data()};
   if (pre_[0]->params().use_odometer) blocks.push_back(n0.scale.data());
   res.push_back({std::make_shared<PreintegrationFactor>(pre_[0]), blocks});

@@ -132,6 +132,15 @@ TEST(FactorJacobians, GnssAndPriorsMatchCentralDifferences) {
       makePosePriorFactor(Eigen::Vector3d(99.0, -21.0, 3.5), quaternionFromEuler(Eigen::Vector3d(0.12, -0.25, 2.4)),
                           Eigen::Vector3d(0.1, 0.1, 0.2), Eigen::Vector3d(0.01, 0.01, 0.03)));
   checkJacobians(*prior, {poseBlock(s)});
+  // ZUPT and zero-rotation (static nodes): near rest, as they are used, and away from it.
+  std::unique_ptr<ceres::CostFunction> zupt(makeZeroVelocityFactor(0.02));
+  checkJacobians(*zupt, {{0.01, -0.02, 0.005, 1e-4, -2e-4, 3e-5, 0.01, -0.02, 0.03}});
+  std::unique_ptr<ceres::CostFunction> zrot(makeZeroRotationFactor(1e-4));
+  NavState s2 = s;
+  s2.q_w_b = s.q_w_b * Eigen::Quaterniond(so3Exp(Eigen::Vector3d(2e-4, -1e-4, 3e-4)));
+  checkJacobians(*zrot, {poseBlock(s), poseBlock(s2)});
+  s2.q_w_b = s.q_w_b * Eigen::Quaterniond(so3Exp(Eigen::Vector3d(0.2, -0.1, 0.3)));
+  checkJacobians(*zrot, {poseBlock(s), poseBlock(s2)});
 }
 
 TEST(Factors, ReturnFalseOnNonFiniteInput) {

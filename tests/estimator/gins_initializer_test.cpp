@@ -44,6 +44,15 @@ test::Kinematics startFromRest(double t) {
   return kin;
 }
 
+/// Time-reversed start: moving along kYaw, decelerating (the mirror of startFromRest) to rest at `t_stop`.
+test::Kinematics stopAt(double t, double t_stop) {
+  test::Kinematics k = startFromRest(kMove + (t_stop - t));
+  const test::Kinematics k0 = startFromRest(kMove);
+  k.p = k0.p + (k0.p - k.p);  // mirrored about the rest point: the vehicle arrives there
+  k.a = -k.a;                 // v(t) = v_s(T - t) keeps its sign, a(t) = -a_s(T - t)
+  return k;
+}
+
 struct InitRun {
   std::optional<TimeNs> first_node_t;  // window's first node when the first output appears
   size_t window_size_at_init = 0;
@@ -156,6 +165,43 @@ TEST(GinsEstimator, UnmodelledGyroScaleFactorWidensTheAttitudeCovariance) {
   // The truth turns at ~3-8 deg/s: 1 % adds ~(1e-2 · 0.1 rad)² = 1e-6 rad² per second to each axis, more than
   // the converged window's attitude variance with 5 mm GNSS.
   EXPECT_GT(v1, 1.5 * v0);
+}
+
+TEST(GinsEstimator, NodesBetweenStaticIntervalsAtAStopGetZeroVelocity) {
+  const Geodetic origin{30.5 * kDegToRad, 114.3 * kDegToRad, 20.0};
+  const LocalFrame frame(origin);
+  const double t_stop = 112.0;
+  GinsConfig cfg;
+  GinsEstimator est(cfg, origin);
+  auto truth = [&](double t) { return stopAt(t, t_stop); };
+  const TimeNs dt = kNsPerSecond / 200;
+  const TimeNs t_begin = secondsToNs(kT0);
+  for (TimeNs t = t_begin + dt; t <= t_begin + secondsToNs(24.5); t += dt) {
+    est.addImu(test::exactSample(frame, truth, t - dt, t, 2));
+    if ((t - t_begin) % kNsPerSecond == 0) {
+      GnssFix fix;
+      fix.t = t;
+      fix.position = frame.toGeodetic(truth(nsToSeconds(t)).p);
+      fix.std_ned = Eigen::Vector3d::Constant(0.005);
+      est.addGnss(fix);
+    }
+  }
+  ASSERT_EQ(est.status(), GinsStatus::kRunning);
+  const GinsWindow& w = est.window();
+  int at_rest = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    const WindowNode& n = w.node(i);
+    const double t = nsToSeconds(n.t);
+    // (111, 112] holds the end of the deceleration, so 113 s is the first node with static intervals on both
+    // sides; the newest node has no interval after it yet.
+    const bool expected = t >= t_stop + 1.0 - 1e-9 && i + 1 < w.size();
+    EXPECT_EQ(n.at_rest, expected) << "node at " << t << " s";
+    if (n.at_rest) {
+      ++at_rest;
+      EXPECT_LT(n.nav().v_w_b.norm(), 1e-3);
+    }
+  }
+  EXPECT_GE(at_rest, 10);
 }
 
 }  // namespace

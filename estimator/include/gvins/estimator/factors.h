@@ -47,6 +47,11 @@ ceres::CostFunction* makeSpeedBiasPriorFactor(const Eigen::Matrix<double, 9, 1>&
 /// Random walk between two scalar blocks (odometer scale of consecutive nodes): r = (s_j − s_i)/σ.
 ceres::CostFunction* makeScalarRandomWalkFactor(double std);
 
+/// Zero-velocity update (ZUPT) for a node at rest: r = v_w_b/σ_v (σ in m/s). Block: sb.
+ceres::CostFunction* makeZeroVelocityFactor(double std_v);
+/// Zero angular rate between two nodes at rest: r = Log(q_i⁻¹ q_j)/σ_θ (σ in rad). Blocks: pose_i, pose_j.
+/// With the preintegration it pins the gyro bias to the static mean rate (minus the Earth rate).
+ceres::CostFunction* makeZeroRotationFactor(double std_theta);
 /// Prior on a scalar block (odometer scale): r = (s − s0)/σ.
 ceres::CostFunction* makeScalarPriorFactor(double s0, double std);
 

@@ -69,6 +69,13 @@ struct GinsConfig {
   /// the start-up acceleration leak into pitch (doc/gins_estimator.md, "Initial accel-bias prior").
   double init_accel_bias_std_mgal = 2000.0;
 
+  // Zero-velocity updates at stops (not in IC-GVINS; the public OB_GINS has a ZUPT option): a node whose IMU
+  // intervals on both sides pass the zero-velocity test, with GNSS (or the odometer) confirming no motion,
+  // gets v = 0 and no rotation from the previous node.
+  bool zupt_enabled = true;              ///< YAML zupt.enabled
+  double zupt_velocity_std = 0.01;       ///< m/s (YAML zupt.velocity_std_m_per_s)
+  double zupt_rotation_std = 1e-4;       ///< rad over one node interval (YAML zupt.rotation_std_deg)
+
   // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node
   double bias_bound_gyro_deg_per_hr = 7200.0;
   double bias_bound_accel_mgal = 20000.0;

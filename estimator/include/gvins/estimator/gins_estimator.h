@@ -94,6 +94,7 @@ class GinsEstimator {
   std::optional<TimeNs> last_imu_t_, last_gnss_t_, last_odo_t_;
   std::optional<OdometerSample> last_odo_;
   size_t gaps_seen_ = 0;
+  bool last_interval_static_ = false;  ///< the newest node interval passed the at-rest test
 };
 
 }  // namespace gvins

@@ -36,6 +36,9 @@ struct WindowNode {
   std::array<double, 9> sb{};     ///< v_w_b (m/s), b_g (rad/s), b_a (m/s^2)
   std::array<double, 1> scale{};  ///< odometer scale factor s (random walk between nodes)
   std::optional<NodeGnss> gnss;
+  /// At rest (both IMU intervals around it static, GNSS or odometer not moving): zero-velocity factor on this
+  /// node and zero-rotation factor from the previous node (GinsWindow::markNewestAtRest).
+  bool at_rest = false;
 
   NavState nav() const;
   ImuBias bias() const;
@@ -81,6 +84,9 @@ class GinsWindow {
              std::optional<NodeGnss> gnss);
   /// Appends a node reached by `pre` from the newest node; its initial value is pre's prediction.
   void addNode(std::shared_ptr<Preintegration> pre, std::optional<NodeGnss> gnss);
+  /// Marks the node before the newest one at rest (see WindowNode::at_rest); the caller has checked that the
+  /// intervals on both sides of it are static.
+  void markPreviousAtRest();
   /// Two-step optimization, re-integration of preintegrations whose bias moved, then marginalization of the
   /// oldest node while the window holds more than window_size nodes.
   OptimizationStats optimize();
