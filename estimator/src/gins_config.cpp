@@ -179,6 +179,8 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     StrictMap m = root.sub("zupt");
     m.boolean("enabled", &c.zupt_enabled);
     m.number("velocity_std_m_per_s", &c.zupt_velocity_std);
+    m.number("still_speed_m_per_s", &c.zupt_still_speed);
+    m.boolean("zero_rotation", &c.zupt_zero_rotation);
     double rot_deg = c.zupt_rotation_std * kRadToDeg;
     m.number("rotation_std_deg", &rot_deg);
     c.zupt_rotation_std = rot_deg * kDegToRad;
@@ -236,6 +238,7 @@ void GinsConfig::validate(const std::string& source) const {
   positive(init_max_backtrack_s, "init.max_backtrack_s");
   positive(init_accel_bias_std_mgal, "init.accel_bias_std_mgal");
   positive(zupt_velocity_std, "zupt.velocity_std_m_per_s");
+  positive(zupt_still_speed, "zupt.still_speed_m_per_s");
   positive(zupt_rotation_std, "zupt.rotation_std_deg");
   positive(bias_bound_gyro_deg_per_hr, "bias_bound.gyro_deg_per_hr");
   positive(bias_bound_accel_mgal, "bias_bound.accel_mgal");
@@ -308,6 +311,8 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
     << "\n  accel_bias_std_mgal: " << c.init_accel_bias_std_mgal << "\n";
   o << "zupt:\n  enabled: " << (c.zupt_enabled ? "true" : "false")
     << "\n  velocity_std_m_per_s: " << c.zupt_velocity_std
+    << "\n  still_speed_m_per_s: " << c.zupt_still_speed
+    << "\n  zero_rotation: " << (c.zupt_zero_rotation ? "true" : "false")
     << "\n  rotation_std_deg: " << c.zupt_rotation_std * kRadToDeg << "\n";
   o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_deg_per_hr
     << "\n  accel_mgal: " << c.bias_bound_accel_mgal << "\n";

@@ -17,9 +17,6 @@ std::string sow(TimeNs t) {
   return o.str();
 }
 constexpr TimeNs kSecond = kNsPerSecond;
-/// m/s: a GNSS antenna or odometer slower than this over a static IMU interval counts as not moving (the
-/// initializer's rule, gins_initializer.cpp).
-constexpr double kStillSpeed = 0.05;
 TimeNs roundToSecond(TimeNs t) { return ((t + kSecond / 2) / kSecond) * kSecond - (t + kSecond / 2 < 0 ? kSecond : 0); }
 }  // namespace
 
@@ -221,9 +218,9 @@ void GinsEstimator::createNode(TimeNs t) {
       const double dt = nsToSeconds(t - last.t);
       bool odo_still = !iv->samples.empty();
       for (const ImuSample& s : iv->samples)
-        if (!s.odometer_speed || std::abs(*s.odometer_speed) > kStillSpeed) odo_still = false;
+        if (!s.odometer_speed || std::abs(*s.odometer_speed) > config_.zupt_still_speed) odo_still = false;
       const bool gnss_still =
-          g && last.gnss && (g->p_ant_w - last.gnss->p_ant_w).head<2>().norm() / dt < kStillSpeed;
+          g && last.gnss && (g->p_ant_w - last.gnss->p_ant_w).head<2>().norm() / dt < config_.zupt_still_speed;
       interval_static = gnss_still || odo_still;
     }
   }

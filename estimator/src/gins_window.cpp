@@ -124,7 +124,7 @@ void GinsWindow::buildProblem(ceres::Problem* problem, bool first_pass,
     for (size_t i = 0; i < nodes_.size(); ++i) {
       if (!nodes_[i]->at_rest) continue;
       problem->AddResidualBlock(makeZeroVelocityFactor(config_.zupt_velocity_std), nullptr, nodes_[i]->sb.data());
-      if (i > 0)
+      if (i > 0 && config_.zupt_zero_rotation)
         problem->AddResidualBlock(makeZeroRotationFactor(config_.zupt_rotation_std), nullptr,
                                   nodes_[i - 1]->pose.data(), nodes_[i]->pose.data());
     }
@@ -277,7 +277,7 @@ void GinsWindow::marginalizeOldest() {
   if (config_.zupt_enabled && n0.at_rest)
     res.push_back({std::shared_ptr<ceres::CostFunction>(makeZeroVelocityFactor(config_.zupt_velocity_std)),
                    {n0.sb.data()}});
-  if (config_.zupt_enabled && n1.at_rest)
+  if (config_.zupt_enabled && config_.zupt_zero_rotation && n1.at_rest)
     res.push_back({std::shared_ptr<ceres::CostFunction>(makeZeroRotationFactor(config_.zupt_rotation_std)),
                    {n0.pose.data(), n1.pose.data()}});
   std::vector<double*> blocks = {n0.pose.data(), n0.sb.data(), n1.pose.data(), n1.sb.data()};

@@ -61,6 +61,10 @@ TEST(GinsConfig, WrittenYamlLoadsBack) {
   c.init_at_last_static = false;
   c.init_max_backtrack_s = 7.0;
   c.init_accel_bias_std_mgal = 500.0;
+  c.zupt_enabled = false;
+  c.zupt_zero_rotation = true;
+  c.zupt_still_speed = 0.03;
+  c.zupt_rotation_std = 2e-4;
   const GinsConfig d = parseGinsConfig(ginsConfigToYaml(c), "config.yaml");
   EXPECT_EQ(d.window_size, 17);
   EXPECT_TRUE(d.odometer_enabled);
@@ -75,6 +79,10 @@ TEST(GinsConfig, WrittenYamlLoadsBack) {
   EXPECT_FALSE(d.init_at_last_static);
   EXPECT_EQ(d.init_max_backtrack_s, 7.0);
   EXPECT_EQ(d.init_accel_bias_std_mgal, 500.0);
+  EXPECT_FALSE(d.zupt_enabled);
+  EXPECT_TRUE(d.zupt_zero_rotation);
+  EXPECT_EQ(d.zupt_still_speed, 0.03);
+  EXPECT_NEAR(d.zupt_rotation_std, 2e-4, 1e-15);
 }
 
 }  // namespace

@@ -10,11 +10,11 @@ namespace gvins {
 namespace {
 
 // Seeds 1..10 (gvins_gins_figures scenarios/ci_gins.yaml --seeds 1:10; first node at the last static epoch,
-// 2000 mGal initial accel-bias prior): horizontal RMS 0.0090..0.0134 m (median 0.0108), roll/pitch RMS
-// 0.014..0.047 deg, yaw RMS 0.19..0.47 deg (median 0.32; heading is weakly observable at 1.5 m/s).
+// 2000 mGal initial accel-bias prior, ZUPT at stops): horizontal RMS 0.0090..0.0133 m (median 0.0108),
+// roll/pitch RMS 0.014..0.047 deg, yaw RMS 0.19..0.47 deg (median 0.32; heading is weakly observable at 1.5 m/s).
 // Bounds = worst seed × 1.5.
 constexpr double kHorizBound = 0.020;      // m
-constexpr double kRollPitchBound = 0.070;  // deg
+constexpr double kRollPitchBound = 0.071;  // deg
 constexpr double kYawBound = 0.70;         // deg
 
 sim::Scenario ciScenario(uint64_t seed) {

@@ -71,9 +71,14 @@ struct GinsConfig {
 
   // Zero-velocity updates at stops (not in IC-GVINS; the public OB_GINS has a ZUPT option): a node whose IMU
   // intervals on both sides pass the zero-velocity test, with GNSS (or the odometer) confirming no motion,
-  // gets v = 0 and no rotation from the previous node.
+  // gets v = 0 and, optionally, no rotation from the previous node.
   bool zupt_enabled = true;              ///< YAML zupt.enabled
   double zupt_velocity_std = 0.01;       ///< m/s (YAML zupt.velocity_std_m_per_s)
+  double zupt_still_speed = 0.02;        ///< m/s: GNSS antenna / odometer slower than this = still (YAML zupt.still_speed_m_per_s)
+  /// Zero-rotation factor between nodes at rest (YAML zupt.zero_rotation). Off by default: a vehicle creeping to
+  /// a stop (a few mm/s, still turning slowly) passes the still test, and a tight zero rotation then moves the
+  /// gyro bias (0.16° yaw error on the Wuhan replay with an ideal IMU).
+  bool zupt_zero_rotation = false;
   double zupt_rotation_std = 1e-4;       ///< rad over one node interval (YAML zupt.rotation_std_deg)
 
   // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node
