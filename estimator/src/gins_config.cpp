@@ -96,6 +96,11 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.number("gyro_bias_std_deg_per_hr", &bg);
     m.number("accel_bias_std_mgal", &ba);
     m.number("corr_time_hr", &tc);
+    double sf_ppm = c.gyro_scale_std * 1e6, mis_deg = c.gyro_misalignment_std * kRadToDeg;
+    m.number("gyro_scale_ppm", &sf_ppm);
+    m.number("gyro_misalignment_deg", &mis_deg);
+    c.gyro_scale_std = sf_ppm * 1e-6;
+    c.gyro_misalignment_std = mis_deg * kDegToRad;
     m.finish();
     if (any) {
       c.imu_noise = ImuNoise::fromDatasheet(arw, vrw, bg, ba, tc);
@@ -165,6 +170,20 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.number("zero_velocity_gyro_std_rad_per_s", &c.zero_velocity_gyro_std);
     m.number("zero_velocity_accel_std_m_per_s2", &c.zero_velocity_accel_std);
     m.number("heading_std_deg", &c.init_heading_std_deg);
+    m.boolean("at_last_static", &c.init_at_last_static);
+    m.number("max_backtrack_s", &c.init_max_backtrack_s);
+    m.number("accel_bias_std_mgal", &c.init_accel_bias_std_mgal);
+    m.finish();
+  }
+  {
+    StrictMap m = root.sub("zupt");
+    m.boolean("enabled", &c.zupt_enabled);
+    m.number("velocity_std_m_per_s", &c.zupt_velocity_std);
+    m.number("still_speed_m_per_s", &c.zupt_still_speed);
+    m.boolean("zero_rotation", &c.zupt_zero_rotation);
+    double rot_deg = c.zupt_rotation_std * kRadToDeg;
+    m.number("rotation_std_deg", &rot_deg);
+    c.zupt_rotation_std = rot_deg * kDegToRad;
     m.finish();
   }
   {
@@ -194,6 +213,8 @@ void GinsConfig::validate(const std::string& source) const {
   positive(imu_noise.gyro_bias_std, "imu_noise.gyro_bias_std_deg_per_hr");
   positive(imu_noise.accel_bias_std, "imu_noise.accel_bias_std_mgal");
   positive(imu_noise.corr_time, "imu_noise.corr_time_hr");
+  if (!(gyro_scale_std >= 0.0) || !(gyro_misalignment_std >= 0.0))
+    throw InputError(source, 0, "imu_noise.gyro_scale_ppm", "scale factor and misalignment σ must be >= 0");
   positive(imu_rate_hz, "imu_rate_hz");
   if (window_size < 2) throw InputError(source, 0, "window.size", "must be >= 2");
   if (first_pass_iterations < 1) throw InputError(source, 0, "window.first_pass_iterations", "must be >= 1");
@@ -214,6 +235,11 @@ void GinsConfig::validate(const std::string& source) const {
   positive(zero_velocity_gyro_std, "init.zero_velocity_gyro_std_rad_per_s");
   positive(zero_velocity_accel_std, "init.zero_velocity_accel_std_m_per_s2");
   positive(init_heading_std_deg, "init.heading_std_deg");
+  positive(init_max_backtrack_s, "init.max_backtrack_s");
+  positive(init_accel_bias_std_mgal, "init.accel_bias_std_mgal");
+  positive(zupt_velocity_std, "zupt.velocity_std_m_per_s");
+  positive(zupt_still_speed, "zupt.still_speed_m_per_s");
+  positive(zupt_rotation_std, "zupt.rotation_std_deg");
   positive(bias_bound_gyro_deg_per_hr, "bias_bound.gyro_deg_per_hr");
   positive(bias_bound_accel_mgal, "bias_bound.accel_mgal");
   if (output_decimation < 1) throw InputError(source, 0, "output.decimation", "must be >= 1");
@@ -255,6 +281,8 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
   o << "  gyro_bias_std_deg_per_hr: " << n.gyro_bias_std / kDegToRad * 3600.0 << "\n";
   o << "  accel_bias_std_mgal: " << n.accel_bias_std / 1e-5 << "\n";
   o << "  corr_time_hr: " << n.corr_time / 3600.0 << "\n";
+  o << "  gyro_scale_ppm: " << c.gyro_scale_std * 1e6 << "\n";
+  o << "  gyro_misalignment_deg: " << c.gyro_misalignment_std * kRadToDeg << "\n";
   if (c.origin)
     o << "origin: {lat_deg: " << c.origin->lat * kRadToDeg << ", lon_deg: " << c.origin->lon * kRadToDeg
       << ", h_m: " << c.origin->h << "}\n";
@@ -277,7 +305,15 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
   o << "init:\n  min_speed_m_per_s: " << c.init_min_speed_m_per_s << "\n  min_static_s: " << c.init_min_static_s
     << "\n  zero_velocity_gyro_std_rad_per_s: " << c.zero_velocity_gyro_std
     << "\n  zero_velocity_accel_std_m_per_s2: " << c.zero_velocity_accel_std
-    << "\n  heading_std_deg: " << c.init_heading_std_deg << "\n";
+    << "\n  heading_std_deg: " << c.init_heading_std_deg
+    << "\n  at_last_static: " << (c.init_at_last_static ? "true" : "false")
+    << "\n  max_backtrack_s: " << c.init_max_backtrack_s
+    << "\n  accel_bias_std_mgal: " << c.init_accel_bias_std_mgal << "\n";
+  o << "zupt:\n  enabled: " << (c.zupt_enabled ? "true" : "false")
+    << "\n  velocity_std_m_per_s: " << c.zupt_velocity_std
+    << "\n  still_speed_m_per_s: " << c.zupt_still_speed
+    << "\n  zero_rotation: " << (c.zupt_zero_rotation ? "true" : "false")
+    << "\n  rotation_std_deg: " << c.zupt_rotation_std * kRadToDeg << "\n";
   o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_deg_per_hr
     << "\n  accel_mgal: " << c.bias_bound_accel_mgal << "\n";
   o << "output:\n  decimation: " << c.output_decimation << "\n";

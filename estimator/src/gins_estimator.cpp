@@ -6,6 +6,7 @@
 
 #include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
+#include "gvins/estimator/zero_velocity_detector.h"
 
 namespace gvins {
 
@@ -58,8 +59,10 @@ std::optional<GinsOutput> GinsEstimator::addImu(const ImuSample& s_in) {
     gaps_seen_ = imu_.gaps().size();
   }
   if (!initialized_) {
-    // Keep a bounded history before initialization (the initializer needs one epoch interval).
-    if (imu_.endTime() - imu_.startTime() > 5 * kSecond) imu_.discardBefore(imu_.endTime() - 3 * kSecond);
+    // Keep a bounded history before initialization: one epoch interval, and for a start from rest everything
+    // back to the last static epoch (at most init.max_backtrack_s before the heading epoch).
+    const TimeNs keep = secondsToNs(config_.init_max_backtrack_s) + 3 * kSecond;
+    if (imu_.endTime() - imu_.startTime() > keep + 2 * kSecond) imu_.discardBefore(imu_.endTime() - keep);
     return std::nullopt;
   }
   // Mechanize every buffered sample after the INS time (a bridged gap adds several).
@@ -131,16 +134,27 @@ void GinsEstimator::addGnss(const GnssFix& fix) {
     g.std_w *= 1.2;
   }
   if (!initialized_) {
+    init_gnss_[t_node] = g;
+    const TimeNs keep = secondsToNs(config_.init_max_backtrack_s) + 2 * kSecond;
+    init_gnss_.erase(init_gnss_.begin(), init_gnss_.lower_bound(t_node - keep));
     const std::optional<GinsInitialState> init = initializer_.addEpoch(t_node, g.p_ant_w, v_w, *frame_, imu_);
     if (!init) return;
-    window_.start(t_node, init->state, init->bias, init->prior, g);
+    // The first node is at t_node, or at the last static epoch before it: then the fixes seen since become
+    // the GNSS of the nodes created (and optimized one by one) up to the newest IMU sample.
+    const TimeNs t0 = init->state.t;
+    const auto it0 = init_gnss_.find(t0);
+    GVINS_ASSERT(it0 != init_gnss_.end(), "initial node at an epoch without a stored fix");
+    window_.start(t0, init->state, init->bias, init->prior, it0->second);
     initialized_ = true;
     ++counters_.gnss_used;
     ++counters_.nodes;
-    next_node_t_ = t_node + kSecond;
+    next_node_t_ = t0 + kSecond;
+    for (auto it = std::next(it0); it != init_gnss_.end(); ++it) pending_gnss_[it->first] = it->second;
+    init_gnss_.clear();
     ins_prev_.dt = 0.0;
     remechanizeFrom(init->state, init->bias);
-    imu_.discardBefore(t_node);
+    imu_.discardBefore(t0);
+    createDueNodes();
     return;
   }
   if (t_node < next_node_t_) {
@@ -179,6 +193,13 @@ void GinsEstimator::createNode(TimeNs t) {
     const double sv = 9.8 * T, sth = 0.1 * T;  // m/s, rad
     pre->addUncertainty(sv * sv * T * T, sv * sv, sth * sth);
   }
+  // Unmodelled gyro scale factor and misalignment: a rotation error proportional to the interval's rotation.
+  const double k2 = config_.gyro_scale_std * config_.gyro_scale_std +
+                    config_.gyro_misalignment_std * config_.gyro_misalignment_std;
+  if (k2 > 0.0) {
+    const double angle = so3Log(pre->deltaQ().toRotationMatrix()).norm();
+    pre->addUncertainty(0.0, 0.0, k2 * angle * angle);
+  }
   std::optional<NodeGnss> g;
   if (auto it = pending_gnss_.find(t); it != pending_gnss_.end()) {
     g = it->second;
@@ -187,7 +208,27 @@ void GinsEstimator::createNode(TimeNs t) {
     ++counters_.nodes_without_gnss;
   }
   pending_gnss_.erase(pending_gnss_.begin(), pending_gnss_.upper_bound(t));
+  // At rest: this interval static by the IMU test and not moving by GNSS (both ends fixed) or the odometer.
+  bool interval_static = false;
+  if (config_.zupt_enabled) {
+    ZeroVelocityOptions zopt;
+    zopt.gyro_std_threshold = config_.zero_velocity_gyro_std;
+    zopt.accel_std_threshold = config_.zero_velocity_accel_std;
+    if (detectZeroVelocity(iv->samples, zopt).is_static) {
+      const double dt = nsToSeconds(t - last.t);
+      bool odo_still = !iv->samples.empty();
+      for (const ImuSample& s : iv->samples)
+        if (!s.odometer_speed || std::abs(*s.odometer_speed) > config_.zupt_still_speed) odo_still = false;
+      const bool gnss_still =
+          g && last.gnss && (g->p_ant_w - last.gnss->p_ant_w).head<2>().norm() / dt < config_.zupt_still_speed;
+      interval_static = gnss_still || odo_still;
+    }
+  }
   window_.addNode(pre, g);
+  // The node between two static intervals is at rest (a static interval alone may hold a motion onset or the
+  // end of a deceleration at one of its ends).
+  if (interval_static && last_interval_static_ && window_.size() >= 2) window_.markPreviousAtRest();
+  last_interval_static_ = interval_static;
   ++counters_.nodes;
   OptimizationStats st = window_.optimize();
   ++counters_.optimizations;

@@ -22,6 +22,12 @@ struct GinsConfig {
   // IMU
   ImuNoise imu_noise = ImuNoise::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);  ///< assumed noise (IC-GVINS default)
   bool imu_noise_from_config = false;  ///< true when the YAML gave imu_noise (else sensors.yaml's is used)
+  /// σ of the gyro scale-factor and axis-misalignment errors (unitless; rad) the states do not model. Each
+  /// preintegration interval gets their rotation variance (σ_sf² + σ_mis²)·|θ|² (θ: the interval's rotation),
+  /// isotropic, so that turns do not make the attitude covariance over-confident. 0 (default, as IC-GVINS): off.
+  /// YAML: imu_noise.gyro_scale_ppm, imu_noise.gyro_misalignment_deg.
+  double gyro_scale_std = 0.0;
+  double gyro_misalignment_std = 0.0;
   double imu_rate_hz = 200.0;          ///< nominal IMU rate (Hz), for gap detection
   bool earth_rotation = true;          ///< Earth rotation in INS and preintegration
 
@@ -53,6 +59,27 @@ struct GinsConfig {
   double zero_velocity_gyro_std = 0.002;   ///< rad/s
   double zero_velocity_accel_std = 0.1;    ///< m/s^2
   double init_heading_std_deg = 3.0;       ///< prior σ of the GNSS-derived heading (deg)
+  /// Start from rest: put the first node at the last static GNSS epoch (zero velocity) so that the window holds
+  /// the whole start-up acceleration (heading observability); false: at the epoch that gave the heading.
+  bool init_at_last_static = true;
+  double init_max_backtrack_s = 10.0;      ///< the static epoch may be at most this long before the heading epoch (s)
+  /// Prior σ of the initial accelerometer bias (mGal). 2000 mGal (2 mg) covers an ADIS16465-class part: its
+  /// turn-on bias (~0.1 mg) plus the bias its ±0.05° axis misalignment (datasheet) makes of gravity (0.86 mg),
+  /// which the bias state absorbs, with a margin of ~2. IC-GVINS uses its 20000 mGal bias bound here, which lets
+  /// the start-up acceleration leak into pitch (doc/gins_estimator.md, "Initial accel-bias prior").
+  double init_accel_bias_std_mgal = 2000.0;
+
+  // Zero-velocity updates at stops (not in IC-GVINS; the public OB_GINS has a ZUPT option): a node whose IMU
+  // intervals on both sides pass the zero-velocity test, with GNSS (or the odometer) confirming no motion,
+  // gets v = 0 and, optionally, no rotation from the previous node.
+  bool zupt_enabled = true;              ///< YAML zupt.enabled
+  double zupt_velocity_std = 0.01;       ///< m/s (YAML zupt.velocity_std_m_per_s)
+  double zupt_still_speed = 0.02;        ///< m/s: GNSS antenna / odometer slower than this = still (YAML zupt.still_speed_m_per_s)
+  /// Zero-rotation factor between nodes at rest (YAML zupt.zero_rotation). Off by default: a vehicle creeping to
+  /// a stop (a few mm/s, still turning slowly) passes the still test, and a tight zero rotation then moves the
+  /// gyro bias (0.16° yaw error on the Wuhan replay with an ideal IMU).
+  bool zupt_zero_rotation = false;
+  double zupt_rotation_std = 1e-4;       ///< rad over one node interval (YAML zupt.rotation_std_deg)
 
   // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node
   double bias_bound_gyro_deg_per_hr = 7200.0;
