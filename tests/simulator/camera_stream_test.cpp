@@ -13,27 +13,14 @@
 #include "gvins/common/io/camera_file.h"
 #include "gvins/simulator/render/gl_context.h"
 #include "gvins/simulator/render/image_io.h"
+#include "short_camera_scenario.h"
 
 namespace gvins::sim {
 namespace {
 
 Scenario shortCameraScenario() {
-  YAML::Node n = YAML::LoadFile(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_camera.yaml");
-  n["route"]["segments"][0]["length_m"] = 15;
-  n["route"]["segments"][0]["speed_mps"] = 1.5;
-  n["route"]["static_start_s"] = 10;
-  n["route"]["static_end_s"] = 2;
-  YAML::Node cam = n["sensors"]["camera"];
-  cam["width"] = 320;
-  cam["height"] = 256;
-  cam["fx"] = 200;
-  cam["fy"] = 200;
-  cam["cx"] = 159.5;
-  cam["cy"] = 127.5;
-  cam["rate_hz"] = 2;
-  cam["td_ms"] = 3;
   YAML::Emitter e;
-  e << n;
+  e << test::shortCameraScenarioYaml();
   return parseScenario(e.c_str(), "ci_camera_short.yaml", GVINS_SOURCE_DIR);
 }
 

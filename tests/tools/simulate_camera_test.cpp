@@ -16,29 +16,17 @@
 #include "gvins/simulator/render/gl_context.h"
 #include "gvins/simulator/render/image_io.h"
 #include "gvins/tools/subcommands.h"
+#include "../simulator/short_camera_scenario.h"
 
 namespace gvins::tools {
 namespace {
 
 namespace fs = std::filesystem;
 
-// ci_camera.yaml, smaller: the test checks the wiring, not the image content.
+// ci_camera.yaml, smaller, with the scene path absolute (the scenario is written to a temporary folder).
 YAML::Node shortCameraScenario() {
-  YAML::Node n = YAML::LoadFile(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_camera.yaml");
+  YAML::Node n = test::shortCameraScenarioYaml();
   n["scene"] = std::string(GVINS_SOURCE_DIR) + "/scenes/campus/scene.yaml";
-  n["route"]["segments"][0]["length_m"] = 15;
-  n["route"]["segments"][0]["speed_mps"] = 1.5;
-  n["route"]["static_start_s"] = 10;
-  n["route"]["static_end_s"] = 2;
-  YAML::Node cam = n["sensors"]["camera"];
-  cam["width"] = 320;
-  cam["height"] = 256;
-  cam["fx"] = 200;
-  cam["fy"] = 200;
-  cam["cx"] = 159.5;
-  cam["cy"] = 127.5;
-  cam["rate_hz"] = 2;
-  cam["td_ms"] = 3;
   return n;
 }
 
