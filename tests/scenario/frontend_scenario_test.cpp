@@ -2,7 +2,7 @@
 // simulates the scenario, runs the GNSS/INS estimator in-process on its IMU + GNSS, renders the frames and feeds
 // them to the front-end with the INS pose prior at image time + td (tools/frontend_scenario.h). The bounds are the
 // measured figures of gvins_frontend_figures (doc/frontend_figures.md) with a margin; where the issue's aim is not
-// met, a DISABLED_ test states the aim (run with --gtest_also_run_disabled_tests) and the doc gives the cause.
+// met, the comment at the assertion states the aim and doc/frontend_figures.md gives the measured cause.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,20 +81,13 @@ TEST(FrontendScenario, BumpsAidedKeepsLandmarks) {
   EXPECT_LT(f.prior_attitude_rms_deg, 1.5);
   EXPECT_GT(aided.landmark_keyframes, 60);
   EXPECT_EQ(aided.resets, 0);
-  // The minimum over ~70 keyframes is a noisy statistic: it measured 34 with the GNSS/INS started after the
-  // start-up, 29 with the start at the last static epoch (INS prior 0.71 -> 0.42 deg RMS), at a different
-  // keyframe. The 10th percentile measured 43 (unaided 38). Aim 40 for the minimum: see the DISABLED_ test below.
+  // The minimum over ~70 keyframes is a noisy statistic: over seeds 1-5 it measured 29, 31, 26, 33, 22 (seed 1
+  // gave 34 before the GNSS/INS started at the last static epoch), while the 10th percentile measured 43, 43, 41,
+  // 40, 41 and the mean 55.7, 55.6, 56.4, 55.3, 53.8. This test runs seed 1. The issue's aim, > 40 in every
+  // keyframe (paper Fig. 11), is missed; doc/frontend_figures.md gives the cause (feature lifetime, not the prior).
   EXPECT_GE(aided.landmarks_min, 25);
   EXPECT_GE(keyframeLandmarksPercentile(aided, 0.10), 36);
   EXPECT_GT(aided.landmarks_mean, 50.0);      // measured 55.7
-}
-
-// The issue's aim (paper Fig. 11: > 40 landmarks in every keyframe). Missed: 34 (doc/frontend_figures.md).
-TEST(FrontendScenario, DISABLED_BumpsAidedAboveFortyLandmarksAim) {
-  GVINS_REQUIRE_GL();
-  const tools::FrontendScenarioFigures f = runBumps();
-  printBumps(f);
-  EXPECT_GT(f.variants[0].landmarks_min, 40);
 }
 
 // --- Degenerated scenes: repetitive corridor, tunnel entry (dark, auto-exposure), 1 s of black frames inside the
@@ -167,15 +160,10 @@ TEST(FrontendScenario, TrafficMovingObjectFeaturesRejected) {
               v.moving_born, v.moving_candidates, v.moving_triangulated, 100.0 * movingRejected(v),
               v.static_triangulated, v.static_candidates);
   EXPECT_GT(v.moving_born, 80);
-  EXPECT_GE(movingRejected(v), 0.88);  // measured 0.912 (aim 0.95: see DISABLED_ test below)
+  // Measured 0.904 (0.912 before the GNSS/INS start change). Issue aim 0.95, missed: the triangulated ones are on
+  // vehicles moving along the camera's line of travel, which a monocular camera cannot tell from static points.
+  EXPECT_GE(movingRejected(v), 0.88);
   EXPECT_GT(v.static_triangulated, 0.7 * v.static_candidates);
-}
-
-// The issue's aim. Missed: 91.2 %; the triangulated ones are on vehicles moving along the camera's line of travel,
-// which a monocular camera cannot tell from static points (doc/frontend_figures.md).
-TEST(FrontendScenario, DISABLED_TrafficMovingObjectFeaturesRejectedAim) {
-  GVINS_REQUIRE_GL();
-  EXPECT_GE(movingRejected(runTraffic().variants.at(0)), 0.95);
 }
 
 }  // namespace
