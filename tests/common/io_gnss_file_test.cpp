@@ -13,6 +13,7 @@
 namespace gvins {
 namespace {
 
+using test::expectBadLinesRejected;
 using test::expectInputError;
 using test::freshDir;
 using test::writeText;
@@ -99,12 +100,8 @@ TEST(GnssFile, VelocitySigmaZeroDropsVelocityOnly) {
 TEST(GnssFile, BadInputNamesFileLineAndField) {
   const std::string dir = freshDir("gnss_bad");
   const char* good = "10 30.5 114.4 20 0.01 0.01 0.03\n";
-  struct Case {
-    std::string line;
-    const char* field;
-    const char* text;
-  };
-  const Case cases[] = {
+  expectBadLinesRejected(dir, "gnss.pos", std::string("# comment\n") + good, "gnss.pos:3:",
+                         [](const std::string& path) { readGnssFile(path); }, {
       {"11 30.5 114.4 20 0.01 0.01 -0.03", "sigma_down", "must be > 0, got -0.03"},
       {"11 90.5 114.4 20 0.01 0.01 0.03", "latitude", "[-90, 90]"},
       {"11 -90.000001 114.4 20 0.01 0.01 0.03", "latitude", "[-90, 90]"},
@@ -116,12 +113,7 @@ TEST(GnssFile, BadInputNamesFileLineAndField) {
       {"11 30.5 114,4 20 0.01 0.01 0.03", "longitude", "not a number"},
       {"9 30.5 114.4 20 0.01 0.01 0.03", "sow", "backwards"},
       {"10 30.5 114.4 21 0.01 0.01 0.03", "sow", "duplicate timestamp"},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.line);
-    const std::string path = writeText(dir, "gnss.pos", std::string("# comment\n") + good + c.line + "\n");
-    expectInputError([&] { readGnssFile(path); }, {"gnss.pos:3:", c.field, c.text});
-  }
+  });
   const std::string path = writeText(dir, "gnss.pos", "11 30.5 114.4 20 0.01 0.01 0.03 1 2 3 0.1 -0.1 0.1\n");
   expectInputError([&] { readGnssFile(path); }, {"gnss.pos:1:", "sigma_velocity_east", "must be > 0"});
 }

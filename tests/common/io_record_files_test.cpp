@@ -14,6 +14,8 @@
 namespace gvins {
 namespace {
 
+using test::expectBadFilesRejected;
+using test::expectBadLinesRejected;
 using test::expectInputError;
 using test::freshDir;
 using test::writeText;
@@ -42,25 +44,14 @@ TEST(OdometerFile, RoundTripWithAndWithoutWheelSpeeds) {
 
 TEST(OdometerFile, BadInputNamesFileLineAndField) {
   const std::string dir = freshDir("odo_bad");
-  struct Case {
-    const char* content;
-    const char* location;
-    const char* field;
-    const char* text;
-  };
-  const Case cases[] = {
+  expectBadFilesRejected(dir, "odometer.txt", [](const std::string& path) { readOdometerFile(path); }, {
       {"1\n", "odometer.txt:1:", "columns", "2 or more"},
       {"1 2\n2 3 4\n", "odometer.txt:2:", "columns", "got 3"},
       {"1 2 inf\n", "odometer.txt:1:", "wheel_speed_1", "finite"},
       {"1 fast\n", "odometer.txt:1:", "speed", "not a number"},
       {"1 2\n1 3\n", "odometer.txt:2:", "sow", "duplicate timestamp"},
       {"2 2\n1 3\n", "odometer.txt:2:", "sow", "backwards"},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.content);
-    const std::string path = writeText(dir, "odometer.txt", c.content);
-    expectInputError([&] { readOdometerFile(path); }, {c.location, c.field, c.text});
-  }
+  });
   const ReadResult<OdometerSample> r = readOdometerFile(writeText(dir, "odometer.txt", "1 2\n1 2\n2 2\n"));
   EXPECT_EQ(r.records.size(), 2u);
   EXPECT_EQ(r.report.count(read_warning::kDuplicateLine), 1u);
@@ -98,13 +89,7 @@ TEST(CameraFile, RoundTripAndPaths) {
 
 TEST(CameraFile, BadInputNamesFileLineAndField) {
   const std::string dir = freshDir("cam_bad");
-  struct Case {
-    const char* content;
-    const char* location;
-    const char* field;
-    const char* text;
-  };
-  const Case cases[] = {
+  expectBadFilesRejected(dir, "cam0.txt", [](const std::string& path) { readCameraFile(path); }, {
       {"1 a.png extra\n", "cam0.txt:1:", "columns", "got 3"},
       {"1\n", "cam0.txt:1:", "columns", "got 1"},
       {"x a.png\n", "cam0.txt:1:", "sow", "not a number"},
@@ -113,12 +98,7 @@ TEST(CameraFile, BadInputNamesFileLineAndField) {
       {"1 ../a.png\n", "cam0.txt:1:", "image", "'..'"},
       {"1 a.png\n1 b.png\n", "cam0.txt:2:", "sow", "duplicate timestamp"},
       {"2 a.png\n1 b.png\n", "cam0.txt:2:", "sow", "backwards"},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.content);
-    const std::string path = writeText(dir, "cam0.txt", c.content);
-    expectInputError([&] { readCameraFile(path); }, {c.location, c.field, c.text});
-  }
+  });
   const ReadResult<ImageFrame> r = readCameraFile(writeText(dir, "cam0.txt", "1 a.png\n1 a.png\n2 b.png\n"));
   EXPECT_EQ(r.records.size(), 2u);
   EXPECT_EQ(r.report.count(read_warning::kDuplicateLine), 1u);
@@ -172,12 +152,8 @@ TEST(NavFile, WeekZeroPlaceholderUsesOption) {
 
 TEST(NavFile, BadInputNamesFileLineAndField) {
   const std::string dir = freshDir("nav_bad");
-  struct Case {
-    const char* line;
-    const char* field;
-    const char* text;
-  };
-  const Case cases[] = {
+  expectBadLinesRejected(dir, "truth.nav", "2100 5 30 114 20 0 0 0 0 0 0\n", "truth.nav:2:",
+                         [](const std::string& path) { readNavFile(path); }, {
       {"2100 10 30 114 20 0 0 0 0 0", "columns", "got 10"},
       {"-1 10 30 114 20 0 0 0 0 0 0", "week", "integer in [0, 10000]"},
       {"2100.5 10 30 114 20 0 0 0 0 0 0", "week", "integer in [0, 10000]"},
@@ -190,12 +166,7 @@ TEST(NavFile, BadInputNamesFileLineAndField) {
       {"2100 10 30 114 20 0 0 0 0 0 361", "yaw", "[-180, 360]"},
       {"2100 10 30 114 20 0 NaN 0 0 0 0", "velocity_east", "finite"},
       {"2100 4 30 114 20 0 0 0 0 0 0", "sow", "backwards"},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.line);
-    const std::string path = writeText(dir, "truth.nav", std::string("2100 5 30 114 20 0 0 0 0 0 0\n") + c.line + "\n");
-    expectInputError([&] { readNavFile(path); }, {"truth.nav:2:", c.field, c.text});
-  }
+  });
 }
 
 TEST(ImuErrorFile, RoundTripInDatasheetUnits) {
@@ -234,23 +205,14 @@ TEST(ImuErrorFile, RoundTripInDatasheetUnits) {
 
 TEST(ImuErrorFile, BadInputNamesFileLineAndField) {
   const std::string dir = freshDir("imuerr_bad");
-  struct Case {
-    const char* line;
-    const char* field;
-    const char* text;
-  };
-  const Case cases[] = {
+  expectBadLinesRejected(dir, "imu_err.txt", "1 1 2 3 4 5 6\n", "imu_err.txt:2:",
+                         [](const std::string& path) { readImuErrorFile(path); }, {
       {"2 1 2 3 4 5 6 7", "columns", "got 8"},
       {"2 1 2 3 4 5 6 7 8 9 10 11 12", "columns", "got 13"},  // changes from 7
       {"2 1 2 3 4 5 inf", "accel_bias_z", "finite"},
       {"2 1 2 3 4 5 --6", "accel_bias_z", "not a number"},
       {"1 1 2 3 4 5 7", "sow", "duplicate timestamp"},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.line);
-    const std::string path = writeText(dir, "imu_err.txt", std::string("1 1 2 3 4 5 6\n") + c.line + "\n");
-    expectInputError([&] { readImuErrorFile(path); }, {"imu_err.txt:2:", c.field, c.text});
-  }
+  });
 }
 
 }  // namespace

@@ -54,4 +54,42 @@ inline void expectInputError(const std::function<void()>& f, std::initializer_li
   }
 }
 
+/// A malformed file and what its InputError must name: location ("file:line:"), field and a part of the text.
+struct BadFileCase {
+  const char* content;
+  const char* location;
+  const char* field;
+  const char* text;
+};
+
+/// Writes each case's content to dir/name and checks that read(path) throws the InputError the case describes.
+inline void expectBadFilesRejected(const std::string& dir, const std::string& name,
+                                   const std::function<void(const std::string&)>& read,
+                                   std::initializer_list<BadFileCase> cases) {
+  for (const BadFileCase& c : cases) {
+    SCOPED_TRACE(c.content);
+    const std::string path = writeText(dir, name, c.content);
+    expectInputError([&] { read(path); }, {c.location, c.field, c.text});
+  }
+}
+
+/// A malformed record line and what its InputError must name (field, a part of the text).
+struct BadLineCase {
+  const char* line;
+  const char* field;
+  const char* text;
+};
+
+/// Writes `head` followed by each case's line to dir/name and checks that read(path) throws an InputError naming
+/// `location` (the bad line's "file:line:"), the case's field and text.
+inline void expectBadLinesRejected(const std::string& dir, const std::string& name, const std::string& head,
+                                   const char* location, const std::function<void(const std::string&)>& read,
+                                   std::initializer_list<BadLineCase> cases) {
+  for (const BadLineCase& c : cases) {
+    SCOPED_TRACE(c.line);
+    const std::string path = writeText(dir, name, head + c.line + "\n");
+    expectInputError([&] { read(path); }, {location, c.field, c.text});
+  }
+}
+
 }  // namespace gvins::test
