@@ -175,6 +175,22 @@ void GinsEstimator::createDueNodes() {
   }
 }
 
+bool GinsEstimator::intervalAtRest(const ImuInterval& iv, const WindowNode& last, const std::optional<NodeGnss>& g,
+                                   TimeNs t) const {
+  // Static by the IMU test, and not moving by GNSS (fixes at both ends) or by the odometer.
+  ZeroVelocityOptions zopt;
+  zopt.gyro_std_threshold = config_.zero_velocity_gyro_std;
+  zopt.accel_std_threshold = config_.zero_velocity_accel_std;
+  if (!detectZeroVelocity(iv.samples, zopt).is_static) return false;
+  const double dt = nsToSeconds(t - last.t);
+  if (g && last.gnss && (g->p_ant_w - last.gnss->p_ant_w).head<2>().norm() / dt < config_.zupt_still_speed)
+    return true;
+  if (iv.samples.empty()) return false;
+  for (const ImuSample& s : iv.samples)
+    if (!s.odometer_speed || std::abs(*s.odometer_speed) > config_.zupt_still_speed) return false;
+  return true;
+}
+
 void GinsEstimator::createNode(TimeNs t) {
   const WindowNode& last = window_.newest();
   const std::optional<ImuInterval> iv = imu_.extract(last.t, t);
@@ -208,22 +224,7 @@ void GinsEstimator::createNode(TimeNs t) {
     ++counters_.nodes_without_gnss;
   }
   pending_gnss_.erase(pending_gnss_.begin(), pending_gnss_.upper_bound(t));
-  // At rest: this interval static by the IMU test and not moving by GNSS (both ends fixed) or the odometer.
-  bool interval_static = false;
-  if (config_.zupt_enabled) {
-    ZeroVelocityOptions zopt;
-    zopt.gyro_std_threshold = config_.zero_velocity_gyro_std;
-    zopt.accel_std_threshold = config_.zero_velocity_accel_std;
-    if (detectZeroVelocity(iv->samples, zopt).is_static) {
-      const double dt = nsToSeconds(t - last.t);
-      bool odo_still = !iv->samples.empty();
-      for (const ImuSample& s : iv->samples)
-        if (!s.odometer_speed || std::abs(*s.odometer_speed) > config_.zupt_still_speed) odo_still = false;
-      const bool gnss_still =
-          g && last.gnss && (g->p_ant_w - last.gnss->p_ant_w).head<2>().norm() / dt < config_.zupt_still_speed;
-      interval_static = gnss_still || odo_still;
-    }
-  }
+  const bool interval_static = config_.zupt_enabled && intervalAtRest(*iv, last, g, t);
   window_.addNode(pre, g);
   // The node between two static intervals is at rest (a static interval alone may hold a motion onset or the
   // end of a deceleration at one of its ends).

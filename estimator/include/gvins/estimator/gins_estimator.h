@@ -71,6 +71,8 @@ class GinsEstimator {
   void initializeIfPossible(TimeNs t);
   void createDueNodes();
   void createNode(TimeNs t);
+  /// The node interval [last.t, t] is at rest (ZUPT): static by the IMU test and still by GNSS or odometer.
+  bool intervalAtRest(const ImuInterval& iv, const WindowNode& last, const std::optional<NodeGnss>& g, TimeNs t) const;
   void remechanizeFrom(const NavState& s, const ImuBias& b);
   PreintegrationParams preintegrationParams(const Eigen::Vector3d& p_start, bool odometer) const;
 
