@@ -307,6 +307,23 @@ void GinsConfig::validate(const std::string& source) const {
     throw InputError(source, 0, "reinit.min_error_m", "must be >= 0");
 }
 
+GinsConfig ginsConfigFromSensors(const SensorsConfig& sensors) {
+  GinsConfig c;
+  c.imu_rate_hz = sensors.imu.rate_hz;
+  c.imu_noise = sensors.imu.noise;
+  c.gnss_enabled = sensors.gnss.has_value();
+  if (sensors.gnss) c.gnss_lever_b = sensors.gnss->lever_arm_b;
+  c.odometer_enabled = sensors.odometer.has_value();
+  if (sensors.odometer) {
+    c.odometer.lever_b = sensors.odometer->lever_arm_b;
+    c.odometer.R_b_v = rotationFromEuler(sensors.odometer->rpy_v_b).transpose();
+    if (sensors.odometer->nhc_lever_arm_b) c.odometer.nhc_lever_b = *sensors.odometer->nhc_lever_arm_b;
+  }
+  // The dataset's w frame (its truth trajectories) becomes ours, unless an estimator YAML sets another one.
+  c.origin = sensors.origin;
+  return c;
+}
+
 GinsConfig parseGinsConfig(const std::string& yaml_text, const std::string& source, const GinsConfig& base) {
   YAML::Node root;
   try {

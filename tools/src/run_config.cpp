@@ -5,29 +5,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gvins/common/error.h"
-#include "gvins/common/rotation.h"
 
 namespace gvins::tools {
 
 namespace {
-
-/// Built-in defaults plus what the dataset says.
-GinsConfig estimatorConfigOfDataset(const SensorsConfig& sensors) {
-  GinsConfig c;
-  c.imu_rate_hz = sensors.imu.rate_hz;
-  c.imu_noise = sensors.imu.noise;
-  c.gnss_enabled = sensors.gnss.has_value();
-  if (sensors.gnss) c.gnss_lever_b = sensors.gnss->lever_arm_b;
-  c.odometer_enabled = sensors.odometer.has_value();
-  if (sensors.odometer) {
-    c.odometer.lever_b = sensors.odometer->lever_arm_b;
-    c.odometer.R_b_v = rotationFromEuler(sensors.odometer->rpy_v_b).transpose();
-    if (sensors.odometer->nhc_lever_arm_b) c.odometer.nhc_lever_b = *sensors.odometer->nhc_lever_arm_b;
-  }
-  // The dataset's w frame (its truth trajectories) becomes ours, unless the estimator YAML sets another one.
-  c.origin = sensors.origin;
-  return c;
-}
 
 YAML::Node loadYamlFile(const std::string& path) {
   try {
@@ -59,7 +40,7 @@ RunConfig loadRunConfig(const std::string& path, const RunConfig& base) {
 
 RunConfig runConfigForDataset(const SensorsConfig& sensors, const std::optional<std::string>& config_file) {
   RunConfig c;
-  c.estimator = estimatorConfigOfDataset(sensors);
+  c.estimator = ginsConfigFromSensors(sensors);
   if (config_file) c = loadRunConfig(*config_file, c);
   const std::string source = config_file.value_or("config");
   if (c.estimator.gnss_enabled && !sensors.gnss)

@@ -12,6 +12,7 @@
 
 #include "gvins/common/earth.h"
 #include "gvins/common/imu_noise_model.h"
+#include "gvins/common/io/sensors_config.h"
 #include "gvins/common/rotation.h"
 #include "gvins/estimator/preintegration.h"
 #include "gvins/estimator/visual_config.h"
@@ -154,6 +155,11 @@ struct GinsConfig {
   void validate(const std::string& source = "config") const;
 };
 
+/// The built-in defaults plus what a dataset says about its sensors (sensors.yaml): IMU rate and assumed noise,
+/// the GNSS lever arm, the odometer's lever arms and mounting, the w-frame origin, and which sensors exist (GNSS and
+/// odometer are enabled when their section is present). The one place where a dataset's calibration becomes an
+/// estimator configuration: `gvins run` (tools::runConfigForDataset) and programs that embed the estimator call it.
+GinsConfig ginsConfigFromSensors(const SensorsConfig& sensors);
 /// Loads an estimator YAML file over the defaults in `base`. Throws InputError (file, line, key path).
 GinsConfig loadGinsConfig(const std::string& path, const GinsConfig& base = {});
 /// Parses YAML text; `source` names it in errors.
