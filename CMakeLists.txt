@@ -16,6 +16,7 @@ endif()
 option(GVINS_BUILD_TESTS "Build unit tests, scenario tests and benchmarks" ON)
 option(GVINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+include(GNUInstallDirs)
 include(cmake/GvinsTargetDefaults.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -25,6 +26,7 @@ add_subdirectory(common)
 add_subdirectory(estimator)
 add_subdirectory(simulator)
 add_subdirectory(tools)
+include(cmake/GvinsInstall.cmake)
 
 if(GVINS_BUILD_TESTS)
   enable_testing()

@@ -18,10 +18,17 @@ endfunction()
 
 # A library of one folder: <folder>/src/*.cpp with public headers in <folder>/include.
 # Visibility between folders follows target_link_libraries only (no shared include root).
+# gvins_<name> is also gvins::<name>, the name an installed package gives it (cmake/GvinsInstall.cmake), so code
+# may link either; the headers are found in <folder>/include in the build tree and in include/ when installed.
 function(gvins_add_library target folder)
   gvins_glob_sources(sources ${folder})
   list(FILTER sources EXCLUDE REGEX ".*/src/main\\.cpp$")
   add_library(${target} STATIC ${sources})
-  target_include_directories(${target} PUBLIC ${folder}/include)
+  string(REGEX REPLACE "^gvins_" "" export_name ${target})
+  add_library(gvins::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${folder}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} PUBLIC cxx_std_20)  # the headers are C++20; consumers inherit it
   gvins_target_defaults(${target})
 endfunction()
