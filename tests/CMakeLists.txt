@@ -83,3 +83,16 @@ gtest_discover_tests(gvins_camera_scenario_tests PROPERTIES LABELS scenario DISC
 
 # Fuzz targets of the readers (GVINS_FUZZ=ON with clang) and the replay of their corpus (label unit).
 add_subdirectory(fuzz)
+
+# Install test (label "install"): cmake --install of this build tree, examples/embed_estimator built against the
+# installed package as a project of its own, and run on a short simulated dataset (tests/install/). Needs the gvins
+# program and the installed libraries built. Not under GVINS_SANITIZE: installed instrumented static libraries would
+# need the sanitizer runtime in every consumer (and the asan stage runs the unit tests only).
+if(NOT GVINS_SANITIZE)
+  add_test(NAME install.embed_estimator
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/embed_estimator_test.sh ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${CMAKE_INSTALL_LIBDIR} $<TARGET_FILE:gvins>
+                   ${CMAKE_CURRENT_BINARY_DIR}/install_test ${CMAKE_CXX_COMPILER} ${CMAKE_GENERATOR}
+                   "${CMAKE_CXX_COMPILER_LAUNCHER}")
+  set_tests_properties(install.embed_estimator PROPERTIES LABELS install TIMEOUT 600)
+endif()
