@@ -11,6 +11,7 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/yaml_strict.h"
 #include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 
 namespace gvins {
 
@@ -33,6 +34,13 @@ class StrictMap {
     if (!has(key)) return;
     const YAML::Node n = node_[key];
     *v = yaml_strict::as<double>(n, source_, path_ + key, "a finite number");
+  }
+  /// A key in a datasheet unit: the field gets value × to_si (units.h); absent, the field keeps its value.
+  void scaled(const char* key, double* v, double to_si) {
+    if (!has(key)) return;
+    double value = 0.0;
+    number(key, &value);
+    *v = value * to_si;
   }
   void integer(const char* key, int* v) {
     if (!has(key)) return;
@@ -82,20 +90,13 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     ImuNoiseModel& n = c.imu_noise;
     if (root.has("imu_noise")) c.imu_noise_from_config = true;
     // Only the keys given replace a value; the others keep the base's (the dataset's or the default) bit for bit.
-    auto convert = [&m](const char* key, double* field, double (*to_si)(double)) {
-      if (!m.has(key)) return;
-      double v = 0.0;
-      m.number(key, &v);
-      *field = to_si(v);
-    };
-    // The conversions of ImuNoiseModel::fromDatasheet.
-    convert("arw_deg_per_sqrt_hr", &n.gyro_arw, [](double v) { return v * kDegToRad / 60.0; });
-    convert("vrw_m_per_s_per_sqrt_hr", &n.accel_vrw, [](double v) { return v / 60.0; });
-    convert("gyro_bias_std_deg_per_hr", &n.gyro_bias_std, [](double v) { return v * kDegToRad / 3600.0; });
-    convert("accel_bias_std_mgal", &n.accel_bias_std, [](double v) { return v * 1e-5; });
-    convert("corr_time_hr", &n.bias_corr_time, [](double v) { return v * 3600.0; });
-    convert("gyro_scale_ppm", &n.gyro_scale_std, [](double v) { return v * 1e-6; });
-    convert("gyro_misalignment_deg", &n.gyro_misalignment_std, [](double v) { return v * kDegToRad; });
+    m.scaled("arw_deg_per_sqrt_hr", &n.gyro_arw, kDegPerSqrtHour);
+    m.scaled("vrw_m_per_s_per_sqrt_hr", &n.accel_vrw, kMPerSPerSqrtHour);
+    m.scaled("gyro_bias_std_deg_per_hr", &n.gyro_bias_std, kDegPerHour);
+    m.scaled("accel_bias_std_mgal", &n.accel_bias_std, kMilliGal);
+    m.scaled("corr_time_hr", &n.bias_corr_time, kHour);
+    m.scaled("gyro_scale_ppm", &n.gyro_scale_std, kPpm);
+    m.scaled("gyro_misalignment_deg", &n.gyro_misalignment_std, kDegToRad);
     m.finish();
   }
   if (root.has("origin")) {
@@ -167,10 +168,10 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.integer("min_moving_epochs", &c.init_min_moving_epochs);
     m.number("zero_velocity_gyro_std_rad_per_s", &c.zero_velocity_gyro_std);
     m.number("zero_velocity_accel_std_m_per_s2", &c.zero_velocity_accel_std);
-    m.number("heading_std_deg", &c.init_heading_std_deg);
+    m.scaled("heading_std_deg", &c.init_heading_std_rad, kDegToRad);
     m.boolean("at_last_static", &c.init_at_last_static);
     m.number("max_backtrack_s", &c.init_max_backtrack_s);
-    m.number("accel_bias_std_mgal", &c.init_accel_bias_std_mgal);
+    m.scaled("accel_bias_std_mgal", &c.init_accel_bias_std_m_per_s2, kMilliGal);
     m.finish();
   }
   {
@@ -179,15 +180,13 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.number("velocity_std_m_per_s", &c.zupt_velocity_std);
     m.number("still_speed_m_per_s", &c.zupt_still_speed);
     m.boolean("zero_rotation", &c.zupt_zero_rotation);
-    double rot_deg = c.zupt_rotation_std * kRadToDeg;
-    m.number("rotation_std_deg", &rot_deg);
-    c.zupt_rotation_std = rot_deg * kDegToRad;
+    m.scaled("rotation_std_deg", &c.zupt_rotation_std, kDegToRad);
     m.finish();
   }
   {
     StrictMap m = root.sub("bias_bound");
-    m.number("gyro_deg_per_hr", &c.bias_bound_gyro_deg_per_hr);
-    m.number("accel_mgal", &c.bias_bound_accel_mgal);
+    m.scaled("gyro_deg_per_hr", &c.bias_bound_gyro_rad_per_s, kDegPerHour);
+    m.scaled("accel_mgal", &c.bias_bound_accel_m_per_s2, kMilliGal);
     m.finish();
   }
   {
@@ -197,17 +196,12 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
   }
   {
     StrictMap m = root.sub("imu_checks");
-    double gyro_dps = c.imu_gyro_range * kRadToDeg, accel_g = c.imu_accel_range / 9.80665;
-    double gap_gyro_dps = c.imu_gap_gyro_std * kRadToDeg;
-    m.number("gyro_range_deg_per_s", &gyro_dps);
-    m.number("accel_range_g", &accel_g);
+    m.scaled("gyro_range_deg_per_s", &c.imu_gyro_range, kDegToRad);
+    m.scaled("accel_range_g", &c.imu_accel_range, kStandardGravity);
     m.number("min_gap_specific_force_m_per_s2", &c.imu_gap_min_specific_force);
     m.number("max_gap_s", &c.imu_max_gap_s);
     m.number("gap_accel_std_m_per_s2", &c.imu_gap_accel_std);
-    m.number("gap_gyro_std_deg_per_s", &gap_gyro_dps);
-    c.imu_gyro_range = gyro_dps * kDegToRad;
-    c.imu_accel_range = accel_g * 9.80665;
-    c.imu_gap_gyro_std = gap_gyro_dps * kDegToRad;
+    m.scaled("gap_gyro_std_deg_per_s", &c.imu_gap_gyro_std, kDegToRad);
     m.finish();
   }
   {
@@ -232,10 +226,10 @@ GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, con
     m.boolean("estimate_extrinsic", &v.estimate_extrinsic);
     m.boolean("estimate_td", &v.estimate_td);
     m.number("extrinsic_prior_position_std_m", &v.extrinsic_prior_position_std_m);
-    m.number("extrinsic_prior_rotation_std_deg", &v.extrinsic_prior_rotation_std_deg);
+    m.scaled("extrinsic_prior_rotation_std_deg", &v.extrinsic_prior_rotation_std_rad, kDegToRad);
     m.number("td_prior_std_s", &v.td_prior_std_s);
     m.number("extrinsic_max_jump_m", &v.extrinsic_max_jump_m);
-    m.number("extrinsic_max_jump_deg", &v.extrinsic_max_jump_deg);
+    m.scaled("extrinsic_max_jump_deg", &v.extrinsic_max_jump_rad, kDegToRad);
     m.number("vins_gnss_s", &v.vins_gnss_s);
     m.finish();
   }
@@ -284,14 +278,14 @@ void GinsConfig::validate(const std::string& source) const {
   if (init_min_moving_epochs < 1) throw InputError(source, 0, "init.min_moving_epochs", "must be >= 1");
   positive(zero_velocity_gyro_std, "init.zero_velocity_gyro_std_rad_per_s");
   positive(zero_velocity_accel_std, "init.zero_velocity_accel_std_m_per_s2");
-  positive(init_heading_std_deg, "init.heading_std_deg");
+  positive(init_heading_std_rad, "init.heading_std_deg");
   positive(init_max_backtrack_s, "init.max_backtrack_s");
-  positive(init_accel_bias_std_mgal, "init.accel_bias_std_mgal");
+  positive(init_accel_bias_std_m_per_s2, "init.accel_bias_std_mgal");
   positive(zupt_velocity_std, "zupt.velocity_std_m_per_s");
   positive(zupt_still_speed, "zupt.still_speed_m_per_s");
   positive(zupt_rotation_std, "zupt.rotation_std_deg");
-  positive(bias_bound_gyro_deg_per_hr, "bias_bound.gyro_deg_per_hr");
-  positive(bias_bound_accel_mgal, "bias_bound.accel_mgal");
+  positive(bias_bound_gyro_rad_per_s, "bias_bound.gyro_deg_per_hr");
+  positive(bias_bound_accel_m_per_s2, "bias_bound.accel_mgal");
   if (output_decimation < 1) throw InputError(source, 0, "output.decimation", "must be >= 1");
   positive(imu_gyro_range, "imu_checks.gyro_range_deg_per_s");
   positive(imu_accel_range, "imu_checks.accel_range_g");
@@ -348,12 +342,12 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
   const ImuNoiseModel& n = c.imu_noise;
   o << "# gvins estimator configuration (GNSS/INS), as used\n";
   o << "imu_noise:\n";
-  o << "  arw_deg_per_sqrt_hr: " << n.gyro_arw / kDegToRad * 60.0 << "\n";
-  o << "  vrw_m_per_s_per_sqrt_hr: " << n.accel_vrw * 60.0 << "\n";
-  o << "  gyro_bias_std_deg_per_hr: " << n.gyro_bias_std / kDegToRad * 3600.0 << "\n";
-  o << "  accel_bias_std_mgal: " << n.accel_bias_std / 1e-5 << "\n";
-  o << "  corr_time_hr: " << n.bias_corr_time / 3600.0 << "\n";
-  o << "  gyro_scale_ppm: " << n.gyro_scale_std * 1e6 << "\n";
+  o << "  arw_deg_per_sqrt_hr: " << n.gyro_arw / kDegPerSqrtHour << "\n";
+  o << "  vrw_m_per_s_per_sqrt_hr: " << n.accel_vrw / kMPerSPerSqrtHour << "\n";
+  o << "  gyro_bias_std_deg_per_hr: " << n.gyro_bias_std / kDegPerHour << "\n";
+  o << "  accel_bias_std_mgal: " << n.accel_bias_std / kMilliGal << "\n";
+  o << "  corr_time_hr: " << n.bias_corr_time / kHour << "\n";
+  o << "  gyro_scale_ppm: " << n.gyro_scale_std / kPpm << "\n";
   o << "  gyro_misalignment_deg: " << n.gyro_misalignment_std * kRadToDeg << "\n";
   if (c.origin)
     o << "origin: {lat_deg: " << c.origin->lat * kRadToDeg << ", lon_deg: " << c.origin->lon * kRadToDeg
@@ -383,20 +377,20 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
     << "\n  min_moving_epochs: " << c.init_min_moving_epochs
     << "\n  zero_velocity_gyro_std_rad_per_s: " << c.zero_velocity_gyro_std
     << "\n  zero_velocity_accel_std_m_per_s2: " << c.zero_velocity_accel_std
-    << "\n  heading_std_deg: " << c.init_heading_std_deg
+    << "\n  heading_std_deg: " << c.init_heading_std_rad / kDegToRad
     << "\n  at_last_static: " << (c.init_at_last_static ? "true" : "false")
     << "\n  max_backtrack_s: " << c.init_max_backtrack_s
-    << "\n  accel_bias_std_mgal: " << c.init_accel_bias_std_mgal << "\n";
+    << "\n  accel_bias_std_mgal: " << c.init_accel_bias_std_m_per_s2 / kMilliGal << "\n";
   o << "zupt:\n  enabled: " << (c.zupt_enabled ? "true" : "false")
     << "\n  velocity_std_m_per_s: " << c.zupt_velocity_std
     << "\n  still_speed_m_per_s: " << c.zupt_still_speed
     << "\n  zero_rotation: " << (c.zupt_zero_rotation ? "true" : "false")
     << "\n  rotation_std_deg: " << c.zupt_rotation_std * kRadToDeg << "\n";
-  o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_deg_per_hr
-    << "\n  accel_mgal: " << c.bias_bound_accel_mgal << "\n";
+  o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_rad_per_s / kDegPerHour
+    << "\n  accel_mgal: " << c.bias_bound_accel_m_per_s2 / kMilliGal << "\n";
   o << "output:\n  decimation: " << c.output_decimation << "\n";
   o << "imu_checks:\n  gyro_range_deg_per_s: " << c.imu_gyro_range * kRadToDeg
-    << "\n  accel_range_g: " << c.imu_accel_range / 9.80665
+    << "\n  accel_range_g: " << c.imu_accel_range / kStandardGravity
     << "\n  min_gap_specific_force_m_per_s2: " << c.imu_gap_min_specific_force
     << "\n  max_gap_s: " << c.imu_max_gap_s << "\n  gap_accel_std_m_per_s2: " << c.imu_gap_accel_std
     << "\n  gap_gyro_std_deg_per_s: " << c.imu_gap_gyro_std * kRadToDeg << "\n";
@@ -411,9 +405,9 @@ std::string ginsConfigToYaml(const GinsConfig& c) {
     << "\n  max_landmark_mean_error_px: " << v.max_landmark_mean_error_px
     << "\n  estimate_extrinsic: " << flag(v.estimate_extrinsic) << "\n  estimate_td: " << flag(v.estimate_td)
     << "\n  extrinsic_prior_position_std_m: " << v.extrinsic_prior_position_std_m
-    << "\n  extrinsic_prior_rotation_std_deg: " << v.extrinsic_prior_rotation_std_deg
+    << "\n  extrinsic_prior_rotation_std_deg: " << v.extrinsic_prior_rotation_std_rad / kDegToRad
     << "\n  td_prior_std_s: " << v.td_prior_std_s << "\n  extrinsic_max_jump_m: " << v.extrinsic_max_jump_m
-    << "\n  extrinsic_max_jump_deg: " << v.extrinsic_max_jump_deg << "\n  vins_gnss_s: " << v.vins_gnss_s << "\n";
+    << "\n  extrinsic_max_jump_deg: " << v.extrinsic_max_jump_rad / kDegToRad << "\n  vins_gnss_s: " << v.vins_gnss_s << "\n";
   return o.str();
 }
 

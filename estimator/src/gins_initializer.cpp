@@ -189,12 +189,12 @@ std::optional<GinsInitialState> GinsInitializer::initializeFromMotion(const Movi
   init.bias.gyro = bias_g;
   const double gbstd = config_.imu_noise.gyro_bias_std;
   const double att_level = (had_static_ ? 0.5 : 2.0) * kDegToRad;
-  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_deg * kDegToRad);
+  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_rad);
   init.prior.pos_std = Eigen::Vector3d::Constant(0.5);
   init.prior.vel_std = Eigen::Vector3d::Constant(v_ant_w ? 0.1 : 0.5);
   init.prior.gyro_bias_std = Eigen::Vector3d::Constant(
-      had_static_ ? 3.0 * gbstd : config_.bias_bound_gyro_deg_per_hr * kDegToRad / 3600.0);
-  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_mgal * 1e-5);
+      had_static_ ? 3.0 * gbstd : config_.bias_bound_gyro_rad_per_s);
+  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_m_per_s2);
   status_ = GinsStatus::kRunning;
   return init;
 }
@@ -231,11 +231,11 @@ std::optional<GinsInitialState> GinsInitializer::initializeAtStaticEpoch(TimeNs 
   init.state.v_w_b = Eigen::Vector3d::Zero();
   init.bias.gyro = bias_g;
   const double att_level = 0.5 * kDegToRad;
-  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_deg * kDegToRad);
+  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_rad);
   init.prior.pos_std = Eigen::Vector3d::Constant(0.5);
   init.prior.vel_std = Eigen::Vector3d::Constant(kStaticVelocityStd);
   init.prior.gyro_bias_std = Eigen::Vector3d::Constant(3.0 * config_.imu_noise.gyro_bias_std);
-  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_mgal * 1e-5);
+  init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_m_per_s2);
   return init;
 }
 

@@ -137,8 +137,7 @@ std::vector<WindowFactor> GinsWindow::nodeFactors(size_t i) const {
   } else {
     // Weak absolute bias bound on the newest node.
     add(WindowFactor::Kind::kBiasBound,
-        makeBiasErrorFactor(config_.bias_bound_gyro_deg_per_hr * kDegToRad / 3600.0,
-                            config_.bias_bound_accel_mgal * 1e-5),
+        makeBiasErrorFactor(config_.bias_bound_gyro_rad_per_s, config_.bias_bound_accel_m_per_s2),
         {n.sb.data()});
   }
   if (camera_) addVisualFactors(i, &out);

@@ -138,7 +138,7 @@ void GinsWindow::addVisualFactors(size_t i, std::vector<WindowFactor>* out) cons
   double* ext = const_cast<double*>(ext_.data());
   double* td = const_cast<double*>(td_.data());
   if (i == 0 && initial_prior_) {
-    const double sr = vc.extrinsic_prior_rotation_std_deg * kDegToRad;
+    const double sr = vc.extrinsic_prior_rotation_std_rad;
     const Eigen::Isometry3d& T = camera_->T_b_c;
     out->push_back({WindowFactor::Kind::kExtrinsicPrior,
                     std::shared_ptr<ceres::CostFunction>(makePosePriorFactor(
@@ -186,9 +186,9 @@ void GinsWindow::testReprojections(ceres::Problem& problem, const std::vector<Wi
 void GinsWindow::guardCalibration(const std::array<double, 7>& before) {
   const Eigen::Isometry3d a = isometryOf(before), b = isometryOf(ext_);
   const double dp = (b.translation() - a.translation()).norm();
-  const double dr = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * kRadToDeg;
+  const double dr = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
   const VisualConfig& vc = camera_->config;
-  if (!(dp <= vc.extrinsic_max_jump_m) || !(dr <= vc.extrinsic_max_jump_deg)) ext_ = before;
+  if (!(dp <= vc.extrinsic_max_jump_m) || !(dr <= vc.extrinsic_max_jump_rad)) ext_ = before;
 }
 
 void GinsWindow::cullLandmarks(OptimizationStats* st) {

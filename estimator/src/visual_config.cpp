@@ -35,10 +35,10 @@ void VisualConfig::validate(const std::string& source) const {
   positive(max_observation_error_px, "visual.max_observation_error_px");
   positive(max_landmark_mean_error_px, "visual.max_landmark_mean_error_px");
   positive(extrinsic_prior_position_std_m, "visual.extrinsic_prior_position_std_m");
-  positive(extrinsic_prior_rotation_std_deg, "visual.extrinsic_prior_rotation_std_deg");
+  positive(extrinsic_prior_rotation_std_rad, "visual.extrinsic_prior_rotation_std_deg");
   positive(td_prior_std_s, "visual.td_prior_std_s");
   positive(extrinsic_max_jump_m, "visual.extrinsic_max_jump_m");
-  positive(extrinsic_max_jump_deg, "visual.extrinsic_max_jump_deg");
+  positive(extrinsic_max_jump_rad, "visual.extrinsic_max_jump_deg");
   if (!(vins_gnss_s >= 0.0) || !std::isfinite(vins_gnss_s))
     throw InputError(source, 0, "visual.vins_gnss_s", "must be >= 0");
 }

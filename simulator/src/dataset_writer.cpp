@@ -13,7 +13,7 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/dataset_writer.h"
 #include "gvins/common/io/tum_trajectory.h"
-#include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "gvins/simulator/camera_stream.h"
 #include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/render/camera_simulator.h"
@@ -24,9 +24,6 @@
 namespace gvins::sim {
 
 namespace {
-constexpr double kDegPerHr = kDegToRad / 3600.0;
-constexpr double kMGal = 1e-5;
-
 struct FileCloser {
   void operator()(FILE* f) const {
     if (f) std::fclose(f);
@@ -56,34 +53,35 @@ void emitProfile(YAML::Emitter& e, const ImuErrorProfile& p, double dt) {
   const double sq = std::sqrt(dt);
   e << YAML::BeginMap;
   e << YAML::Key << "profile" << YAML::Value << p.name;
-  emitTerm(e, "gyro_white", p.noise.gyro_arw / (kDegToRad / 60.0), "deg/sqrt(h)", p.noise.gyro_arw * sq,
+  emitTerm(e, "gyro_white", p.noise.gyro_arw / kDegPerSqrtHour, "deg/sqrt(h)", p.noise.gyro_arw * sq,
            "rad per increment (sigma of dtheta)");
-  emitTerm(e, "accel_white", p.noise.accel_vrw * 60.0, "m/s/sqrt(h)", p.noise.accel_vrw * sq,
+  emitTerm(e, "accel_white", p.noise.accel_vrw / kMPerSPerSqrtHour, "m/s/sqrt(h)", p.noise.accel_vrw * sq,
            "m/s per increment (sigma of dvel)");
-  emitTerm(e, "gyro_bias_gm_std", p.noise.gyro_bias_std / kDegPerHr, "deg/h (stationary sigma)",
+  emitTerm(e, "gyro_bias_gm_std", p.noise.gyro_bias_std / kDegPerHour, "deg/h (stationary sigma)",
            p.noise.gyro_bias_std * std::sqrt(1.0 - std::exp(-2.0 * dt / p.gyro_bias_gm_tau)),
            "rad/s driving sigma per sample");
   e << YAML::Key << "gyro_bias_gm_tau_s" << YAML::Value << p.gyro_bias_gm_tau;
-  emitTerm(e, "accel_bias_gm_std", p.noise.accel_bias_std / kMGal, "mGal (stationary sigma)",
+  emitTerm(e, "accel_bias_gm_std", p.noise.accel_bias_std / kMilliGal, "mGal (stationary sigma)",
            p.noise.accel_bias_std * std::sqrt(1.0 - std::exp(-2.0 * dt / p.accel_bias_gm_tau)),
            "m/s^2 driving sigma per sample");
   e << YAML::Key << "accel_bias_gm_tau_s" << YAML::Value << p.accel_bias_gm_tau;
-  emitTerm(e, "gyro_bias_rw", p.gyro_bias_rw / (kDegPerHr / 60.0), "deg/h/sqrt(h)", p.gyro_bias_rw * sq,
+  emitTerm(e, "gyro_bias_rw", p.gyro_bias_rw / kDegPerHourPerSqrtHour, "deg/h/sqrt(h)", p.gyro_bias_rw * sq,
            "rad/s per sample");
-  emitTerm(e, "accel_bias_rw", p.accel_bias_rw / (kMGal / 60.0), "mGal/sqrt(h)", p.accel_bias_rw * sq,
+  emitTerm(e, "accel_bias_rw", p.accel_bias_rw / kMilliGalPerSqrtHour, "mGal/sqrt(h)", p.accel_bias_rw * sq,
            "m/s^2 per sample");
-  emitTerm(e, "gyro_turn_on", p.gyro_turn_on / kDegPerHr, "deg/h (sigma)", p.gyro_turn_on, "rad/s");
-  emitTerm(e, "accel_turn_on", p.accel_turn_on / kMGal, "mGal (sigma)", p.accel_turn_on, "m/s^2");
-  emitTerm(e, "gyro_scale", p.noise.gyro_scale_std * 1e6, "ppm (sigma)", p.noise.gyro_scale_std, "unitless");
-  emitTerm(e, "accel_scale", p.accel_scale * 1e6, "ppm (sigma)", p.accel_scale, "unitless");
+  emitTerm(e, "gyro_turn_on", p.gyro_turn_on / kDegPerHour, "deg/h (sigma)", p.gyro_turn_on, "rad/s");
+  emitTerm(e, "accel_turn_on", p.accel_turn_on / kMilliGal, "mGal (sigma)", p.accel_turn_on, "m/s^2");
+  emitTerm(e, "gyro_scale", p.noise.gyro_scale_std / kPpm, "ppm (sigma)", p.noise.gyro_scale_std, "unitless");
+  emitTerm(e, "accel_scale", p.accel_scale / kPpm, "ppm (sigma)", p.accel_scale, "unitless");
   emitTerm(e, "gyro_misalignment", p.noise.gyro_misalignment_std * kRadToDeg, "deg (sigma)", p.noise.gyro_misalignment_std, "rad");
   emitTerm(e, "accel_misalignment", p.accel_misalignment * kRadToDeg, "deg (sigma)", p.accel_misalignment, "rad");
   emitTerm(e, "gyro_quantum", p.gyro_quantum, "rad per count", p.gyro_quantum, "rad");
   emitTerm(e, "accel_quantum", p.accel_quantum, "m/s per count", p.accel_quantum, "m/s");
-  emitTerm(e, "gyro_g_sensitivity", p.gyro_g_sensitivity / (kDegPerHr / 9.80665), "deg/h/g (sigma)",
+  emitTerm(e, "gyro_g_sensitivity", p.gyro_g_sensitivity / kDegPerHourPerG, "deg/h/g (sigma)",
            p.gyro_g_sensitivity, "rad/s per m/s^2");
   emitTerm(e, "gyro_saturation", p.gyro_saturation * kRadToDeg, "deg/s", p.gyro_saturation * dt, "rad per increment");
-  emitTerm(e, "accel_saturation", p.accel_saturation / 9.80665, "g", p.accel_saturation * dt, "m/s per increment");
+  emitTerm(e, "accel_saturation", p.accel_saturation / kStandardGravity, "g", p.accel_saturation * dt,
+           "m/s per increment");
   e << YAML::EndMap;
 }
 
@@ -91,9 +89,9 @@ void emitProfile(YAML::Emitter& e, const ImuErrorProfile& p, double dt) {
 void emitClockArtifacts(YAML::Emitter& e, const ClockArtifacts& a, const ClockLogCounts& c) {
   e << YAML::BeginMap;
   e << YAML::Key << "active" << YAML::Value << a.active();
-  e << YAML::Key << "offset_ms" << YAML::Value << a.offset * 1e3;
-  e << YAML::Key << "jitter_ms" << YAML::Value << a.jitter_std * 1e3;
-  e << YAML::Key << "drift_ppm" << YAML::Value << a.drift * 1e6;
+  e << YAML::Key << "offset_ms" << YAML::Value << a.offset / kMilliSecond;
+  e << YAML::Key << "jitter_ms" << YAML::Value << a.jitter_std / kMilliSecond;
+  e << YAML::Key << "drift_ppm" << YAML::Value << a.drift / kPpm;
   e << YAML::Key << "drop_rate" << YAML::Value << a.drop_rate;
   e << YAML::Key << "duplicate_rate" << YAML::Value << a.duplicate_rate;
   e << YAML::Key << "lost_blocks" << YAML::Value << YAML::BeginSeq;

@@ -13,31 +13,23 @@
 #include <cmath>
 
 #include "gvins/common/error.h"
-#include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "gvins/simulator/scenario.h"
 
 namespace gvins::sim {
-
-namespace {
-constexpr double kDegPerHr = kDegToRad / 3600.0;  // rad/s per deg/h
-constexpr double kArw = kDegToRad / 60.0;         // rad/s/√Hz per deg/√h
-constexpr double kVrw = 1.0 / 60.0;               // m/s^2/√Hz per m/s/√h
-constexpr double kMicroG = 9.80665e-6;            // m/s^2 per µg
-constexpr double kMGal = 1e-5;                    // m/s^2 per mGal
-}  // namespace
 
 ImuErrorProfile imuProfile(const std::string& name) {
   ImuErrorProfile p;
   p.name = name;
   if (name == "ideal") return p;
   if (name == "adis16465") {
-    p.noise.gyro_arw = 0.1 * kArw;
-    p.noise.accel_vrw = 0.1 * kVrw;
-    p.noise.gyro_bias_std = 2.0 * kDegPerHr;
+    p.noise.gyro_arw = 0.1 * kDegPerSqrtHour;
+    p.noise.accel_vrw = 0.1 * kMPerSPerSqrtHour;
+    p.noise.gyro_bias_std = 2.0 * kDegPerHour;
     p.gyro_bias_gm_tau = 300.0;
     p.noise.accel_bias_std = 3.6 * kMicroG;
     p.accel_bias_gm_tau = 300.0;
-    p.gyro_turn_on = 5.0 * kDegPerHr;
+    p.gyro_turn_on = 5.0 * kDegPerHour;
     p.accel_turn_on = 100.0 * kMicroG;
     p.noise.gyro_scale_std = 300e-6;
     p.accel_scale = 300e-6;
@@ -45,49 +37,49 @@ ImuErrorProfile imuProfile(const std::string& name) {
     p.accel_misalignment = 0.02 * kDegToRad;
     p.gyro_saturation = 2000.0 * kDegToRad;
     p.accel_saturation = 392.0;  // 40 g
-    p.noise.bias_corr_time = 3600.0;
+    p.noise.bias_corr_time = kHour;
     return p;
   }
   if (name == "icm20602") {
-    p.noise.gyro_arw = 0.2 * kArw;
-    p.noise.accel_vrw = 0.2 * kVrw;
-    p.noise.gyro_bias_std = 10.0 * kDegPerHr;
+    p.noise.gyro_arw = 0.2 * kDegPerSqrtHour;
+    p.noise.accel_vrw = 0.2 * kMPerSPerSqrtHour;
+    p.noise.gyro_bias_std = 10.0 * kDegPerHour;
     p.gyro_bias_gm_tau = 100.0;
     p.noise.accel_bias_std = 40.0 * kMicroG;
     p.accel_bias_gm_tau = 100.0;
-    p.gyro_turn_on = 100.0 * kDegPerHr;
+    p.gyro_turn_on = 100.0 * kDegPerHour;
     p.accel_turn_on = 1000.0 * kMicroG;
     p.noise.gyro_scale_std = 3000e-6;
     p.accel_scale = 3000e-6;
     p.noise.gyro_misalignment_std = 0.1 * kDegToRad;
     p.accel_misalignment = 0.1 * kDegToRad;
     p.gyro_saturation = 2000.0 * kDegToRad;
-    p.accel_saturation = 16.0 * 9.80665;
-    p.noise.bias_corr_time = 3600.0;
+    p.accel_saturation = 16.0 * kStandardGravity;
+    p.noise.bias_corr_time = kHour;
     return p;
   }
   if (name == "tactical") {
-    p.noise.gyro_arw = 0.003 * kArw;
-    p.noise.accel_vrw = 0.03 * kVrw;
-    p.noise.gyro_bias_std = 0.027 * kDegPerHr;
-    p.gyro_bias_gm_tau = 4.0 * 3600.0;
-    p.noise.accel_bias_std = 15.0 * kMGal;
-    p.accel_bias_gm_tau = 4.0 * 3600.0;
-    p.gyro_turn_on = 0.05 * kDegPerHr;
-    p.accel_turn_on = 25.0 * kMGal;
+    p.noise.gyro_arw = 0.003 * kDegPerSqrtHour;
+    p.noise.accel_vrw = 0.03 * kMPerSPerSqrtHour;
+    p.noise.gyro_bias_std = 0.027 * kDegPerHour;
+    p.gyro_bias_gm_tau = 4.0 * kHour;
+    p.noise.accel_bias_std = 15.0 * kMilliGal;
+    p.accel_bias_gm_tau = 4.0 * kHour;
+    p.gyro_turn_on = 0.05 * kDegPerHour;
+    p.accel_turn_on = 25.0 * kMilliGal;
     p.noise.gyro_scale_std = 300e-6;
     p.accel_scale = 300e-6;
-    p.noise.bias_corr_time = 4.0 * 3600.0;
+    p.noise.bias_corr_time = 4.0 * kHour;
     return p;
   }
   if (name == "icgvins") {
-    p.noise.gyro_arw = 0.1 * kArw;
-    p.noise.accel_vrw = 0.1 * kVrw;
-    p.noise.gyro_bias_std = 50.0 * kDegPerHr;
-    p.gyro_bias_gm_tau = 3600.0;
-    p.noise.accel_bias_std = 50.0 * kMGal;
-    p.accel_bias_gm_tau = 3600.0;
-    p.noise.bias_corr_time = 3600.0;
+    p.noise.gyro_arw = 0.1 * kDegPerSqrtHour;
+    p.noise.accel_vrw = 0.1 * kMPerSPerSqrtHour;
+    p.noise.gyro_bias_std = 50.0 * kDegPerHour;
+    p.gyro_bias_gm_tau = kHour;
+    p.noise.accel_bias_std = 50.0 * kMilliGal;
+    p.accel_bias_gm_tau = kHour;
+    p.noise.bias_corr_time = kHour;
     return p;
   }
   throw InputError("unknown IMU profile '" + name + "' (known: adis16465, icm20602, tactical, icgvins, ideal)");

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "gvins/common/error.h"
-#include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "yaml_reader.h"
 
 namespace gvins::sim {
@@ -15,10 +15,6 @@ namespace gvins::sim {
 namespace {
 
 using detail::YamlMap;
-
-constexpr double kDegPerHr = kDegToRad / 3600.0;
-constexpr double kMGal = 1e-5;
-constexpr double kG = 9.80665;
 
 // Reads the IMU error keys on top of a named base profile. Units are in the key names.
 ImuErrorProfile readImuProfile(const YamlMap& m, const std::string& default_profile) {
@@ -38,25 +34,25 @@ ImuErrorProfile readImuProfile(const YamlMap& m, const std::string& default_prof
       m.getDouble(key, 0.0);  // marks the key as known
     }
   };
-  rd("arw_deg_per_sqrt_hr", p.noise.gyro_arw, kDegToRad / 60.0);
-  rd("vrw_m_per_s_per_sqrt_hr", p.noise.accel_vrw, 1.0 / 60.0);
-  rd("gyro_bias_gm_std_deg_per_hr", p.noise.gyro_bias_std, kDegPerHr);
+  rd("arw_deg_per_sqrt_hr", p.noise.gyro_arw, kDegPerSqrtHour);
+  rd("vrw_m_per_s_per_sqrt_hr", p.noise.accel_vrw, kMPerSPerSqrtHour);
+  rd("gyro_bias_gm_std_deg_per_hr", p.noise.gyro_bias_std, kDegPerHour);
   rd("gyro_bias_gm_tau_s", p.gyro_bias_gm_tau, 1.0);
-  rd("accel_bias_gm_std_mgal", p.noise.accel_bias_std, kMGal);
+  rd("accel_bias_gm_std_mgal", p.noise.accel_bias_std, kMilliGal);
   rd("accel_bias_gm_tau_s", p.accel_bias_gm_tau, 1.0);
-  rd("gyro_bias_rw_deg_per_hr_per_sqrt_hr", p.gyro_bias_rw, kDegPerHr / 60.0);
-  rd("accel_bias_rw_mgal_per_sqrt_hr", p.accel_bias_rw, kMGal / 60.0);
-  rd("gyro_turn_on_deg_per_hr", p.gyro_turn_on, kDegPerHr);
-  rd("accel_turn_on_mgal", p.accel_turn_on, kMGal);
-  rd("gyro_scale_ppm", p.noise.gyro_scale_std, 1e-6);
-  rd("accel_scale_ppm", p.accel_scale, 1e-6);
+  rd("gyro_bias_rw_deg_per_hr_per_sqrt_hr", p.gyro_bias_rw, kDegPerHourPerSqrtHour);
+  rd("accel_bias_rw_mgal_per_sqrt_hr", p.accel_bias_rw, kMilliGalPerSqrtHour);
+  rd("gyro_turn_on_deg_per_hr", p.gyro_turn_on, kDegPerHour);
+  rd("accel_turn_on_mgal", p.accel_turn_on, kMilliGal);
+  rd("gyro_scale_ppm", p.noise.gyro_scale_std, kPpm);
+  rd("accel_scale_ppm", p.accel_scale, kPpm);
   rd("gyro_misalignment_deg", p.noise.gyro_misalignment_std, kDegToRad);
   rd("accel_misalignment_deg", p.accel_misalignment, kDegToRad);
   rd("gyro_quantum_rad", p.gyro_quantum, 1.0);
   rd("accel_quantum_m_per_s", p.accel_quantum, 1.0);
-  rd("gyro_g_sensitivity_deg_per_hr_per_g", p.gyro_g_sensitivity, kDegPerHr / kG);
+  rd("gyro_g_sensitivity_deg_per_hr_per_g", p.gyro_g_sensitivity, kDegPerHourPerG);
   rd("gyro_saturation_deg_per_s", p.gyro_saturation, kDegToRad);
-  rd("accel_saturation_g", p.accel_saturation, kG);
+  rd("accel_saturation_g", p.accel_saturation, kStandardGravity);
   rd("bias_corr_time_s", p.noise.bias_corr_time, 1.0);
   if (p.noise.gyro_bias_std > 0 && p.gyro_bias_gm_tau <= 0) m.fail("gyro_bias_gm_tau_s", "must be > 0");
   if (p.noise.accel_bias_std > 0 && p.accel_bias_gm_tau <= 0) m.fail("accel_bias_gm_tau_s", "must be > 0");
@@ -123,20 +119,20 @@ GnssFixState parseFixState(const YamlMap& m, const std::string& key) {
 // Real-log artefacts of one sensor's log (clock_artifacts.h) with nominal sample period `period` (s).
 ClockArtifacts readClockArtifacts(const YamlMap& c, double period, std::vector<InsideRoute>* inside) {
   ClockArtifacts a;
-  const double period_ms = period * 1e3;
+  const double period_ms = period / kMilliSecond;
   a.offset = c.getDouble("offset_ms", 0.0);
   if (!(std::abs(a.offset) < period_ms)) {
     c.fail("offset_ms", "must lie inside (-" + std::to_string(period_ms) + ", " + std::to_string(period_ms) +
                             ") ms, one sample period (only the phase of the sampling matters)");
   }
-  a.offset *= 1e-3;
+  a.offset *= kMilliSecond;
   a.jitter_std = c.getDouble("jitter_ms", 0.0);
   // ±4σ clipping keeps the stamps increasing while 8σ < one period.
   c.checkRange("jitter_ms", a.jitter_std, 0.0, period_ms / 10.0);
-  a.jitter_std *= 1e-3;
+  a.jitter_std *= kMilliSecond;
   a.drift = c.getDouble("drift_ppm", 0.0);
   c.checkRange("drift_ppm", a.drift, -1000.0, 1000.0);
-  a.drift *= 1e-6;
+  a.drift *= kPpm;
   a.drop_rate = c.getDouble("drop_rate", 0.0);
   c.checkRange("drop_rate", a.drop_rate, 0.0, 0.5);
   a.duplicate_rate = c.getDouble("duplicate_rate", 0.0);

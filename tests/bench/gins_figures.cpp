@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
         cfg.earth_rotation = earth;
         cfg.compute_covariance = nees;
         if (init_static >= 0) cfg.init_at_last_static = init_static == 1;
-        if (accel_prior > 0) cfg.init_accel_bias_std_mgal = accel_prior;
+        if (accel_prior > 0) cfg.init_accel_bias_std_m_per_s2 = accel_prior * kMilliGal;
         if (assume_truth_cal) {
           cfg.imu_noise.gyro_scale_std = sc.imu.truth.noise.gyro_scale_std;
           cfg.imu_noise.gyro_misalignment_std = sc.imu.truth.noise.gyro_misalignment_std;

@@ -10,6 +10,7 @@
 #include "gvins/common/io/imu_error_record.h"
 #include "gvins/common/io/imu_file.h"
 #include "gvins/common/io/sensors_config.h"
+#include "gvins/common/units.h"
 #include "io_test_util.h"
 
 namespace gvins {
@@ -55,7 +56,7 @@ TEST(IoFormats, ObGinsEightColumnImuErrorFile) {
   const std::string path = writeText(dir, "imu_err.txt", "100 36 0 0 1000 0 0 0.0125\n101 36 0 0 1000 0 0 0.0130\n");
   const ReadResult<ImuErrorRecord> r = readImuErrorFile(path);
   ASSERT_EQ(r.records.size(), 2u);
-  EXPECT_NEAR(r.records[0].bias.gyro.x(), 36.0 * kDegPerHourToRadPerSecond, 1e-18);
+  EXPECT_NEAR(r.records[0].bias.gyro.x(), 36.0 * kDegPerHour, 1e-18);
   EXPECT_NEAR(r.records[0].bias.accel.x(), 1000.0 * 1e-5, 1e-18);
   EXPECT_EQ(r.records[1].odometer_scale.value_or(-1.0), 0.0130);
   EXPECT_FALSE(r.records[0].gyro_scale.has_value());

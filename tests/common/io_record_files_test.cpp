@@ -9,6 +9,7 @@
 #include "gvins/common/io/nav_record.h"
 #include "gvins/common/io/odometer_file.h"
 #include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "io_test_util.h"
 
 namespace gvins {
@@ -176,8 +177,8 @@ TEST(ImuErrorFile, RoundTripInDatasheetUnits) {
     for (int i = 0; i < 20; ++i) {
       ImuErrorRecord r;
       r.t = fromWeekSow(0, 357473.004082 + 0.05 * i);
-      r.bias.gyro = Eigen::Vector3d(87.0, 202.0, 145.0 + i) * kDegPerHourToRadPerSecond;
-      r.bias.accel = Eigen::Vector3d(-400.0, 60.0, -790.0 - i) * kMilliGalToMeterPerSecond2;
+      r.bias.gyro = Eigen::Vector3d(87.0, 202.0, 145.0 + i) * kDegPerHour;
+      r.bias.accel = Eigen::Vector3d(-400.0, 60.0, -790.0 - i) * kMilliGal;
       if (scale) {
         r.gyro_scale = Eigen::Vector3d(100.0, -200.0, 300.0) * kPpm;
         r.accel_scale = Eigen::Vector3d(-50.0, 0.0, 1000.0) * kPpm;

@@ -60,7 +60,7 @@ TEST(GinsConfig, WrittenYamlLoadsBack) {
   c.imu_noise.gyro_misalignment_std = 0.02 * kDegToRad;
   c.init_at_last_static = false;
   c.init_max_backtrack_s = 7.0;
-  c.init_accel_bias_std_mgal = 500.0;
+  c.init_accel_bias_std_m_per_s2 = 500.0 * kMilliGal;
   c.zupt_enabled = false;
   c.zupt_zero_rotation = true;
   c.zupt_still_speed = 0.03;
@@ -80,7 +80,7 @@ TEST(GinsConfig, WrittenYamlLoadsBack) {
   EXPECT_NEAR(d.imu_noise.gyro_misalignment_std, 0.02 * kDegToRad, 1e-15);
   EXPECT_FALSE(d.init_at_last_static);
   EXPECT_EQ(d.init_max_backtrack_s, 7.0);
-  EXPECT_EQ(d.init_accel_bias_std_mgal, 500.0);
+  EXPECT_EQ(d.init_accel_bias_std_m_per_s2, 500.0 * kMilliGal);
   EXPECT_FALSE(d.zupt_enabled);
   EXPECT_TRUE(d.zupt_zero_rotation);
   EXPECT_EQ(d.zupt_still_speed, 0.03);

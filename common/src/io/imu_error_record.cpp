@@ -1,6 +1,7 @@
 #include "gvins/common/io/imu_error_record.h"
 
 #include "gvins/common/error.h"
+#include "gvins/common/units.h"
 #include "text_table.h"
 
 namespace gvins {
@@ -31,8 +32,8 @@ ReadResult<ImuErrorRecord> readImuErrorFile(const std::string& path, const TimeR
     if (!order.accept(reader, t, v, "", out.report)) continue;
     ImuErrorRecord r;
     r.t = t;
-    r.bias.gyro = Eigen::Vector3d(v[1], v[2], v[3]) * kDegPerHourToRadPerSecond;
-    r.bias.accel = Eigen::Vector3d(v[4], v[5], v[6]) * kMilliGalToMeterPerSecond2;
+    r.bias.gyro = Eigen::Vector3d(v[1], v[2], v[3]) * kDegPerHour;
+    r.bias.accel = Eigen::Vector3d(v[4], v[5], v[6]) * kMilliGal;
     if (columns == 8) r.odometer_scale = v[7];
     if (columns == 13) {
       r.gyro_scale = Eigen::Vector3d(v[7], v[8], v[9]) * kPpm;
@@ -66,8 +67,8 @@ void writeImuErrorFile(const std::string& path, const std::vector<ImuErrorRecord
           : odometer ? "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal) odometer_scale (ratio)\n"
                      : "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal)\n");
   for (const ImuErrorRecord& r : records) {
-    const Eigen::Vector3d bg = r.bias.gyro / kDegPerHourToRadPerSecond;
-    const Eigen::Vector3d ba = r.bias.accel / kMilliGalToMeterPerSecond2;
+    const Eigen::Vector3d bg = r.bias.gyro / kDegPerHour;
+    const Eigen::Vector3d ba = r.bias.accel / kMilliGal;
     w.printf("%s %.16e %.16e %.16e %.16e %.16e %.16e", io_detail::formatSow(r.t).c_str(), bg.x(), bg.y(), bg.z(),
              ba.x(), ba.y(), ba.z());
     if (odometer) w.printf(" %.16e", *r.odometer_scale);

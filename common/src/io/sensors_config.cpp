@@ -11,19 +11,12 @@
 
 #include "gvins/common/error.h"
 #include "gvins/common/io/yaml_strict.h"
-#include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "text_table.h"
 
 namespace gvins {
 
 namespace {
-
-constexpr double kDegPerSqrtHour = kDegToRad / 60.0;    // deg/√h -> rad/√s
-constexpr double kMPerSPerSqrtHour = 1.0 / 60.0;        // m/s/√h -> m/s/√s
-constexpr double kDegPerHour = kDegToRad / 3600.0;      // deg/h -> rad/s
-constexpr double kMilliGal = 1e-5;                      // mGal -> m/s^2
-constexpr double kHour = 3600.0;                        // h -> s
-constexpr double kPpm = 1e-6;                           // ppm -> unitless
 
 /// One YAML map being read: every accessor records its key; finish() rejects the keys nobody asked for.
 class YamlMap {

@@ -6,6 +6,7 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/yaml_strict.h"
 #include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 
 namespace gvins::sim::render {
 
@@ -133,7 +134,7 @@ CameraSimConfig loadCameraSimConfig(const YAML::Node& node, const std::string& f
   keys.read(node, "rate_hz", &c.rate_hz);
   double td_ms = 0.0;
   keys.read(node, "td_ms", &td_ms);
-  c.td = td_ms * 1e-3;
+  c.td = td_ms * kMilliSecond;
   if (const YAML::Node t = node["T_b_c"]; t.IsDefined()) {
     const Keys tk = keys.child("T_b_c");
     tk.check(t, {"translation", "rpy_deg"});

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "gvins/common/units.h"  // kPi, kDegToRad, kRadToDeg: most callers of the Euler helpers need them
+
 namespace gvins {
 
 /// Skew-symmetric matrix [v×], so that skew(a) * b = a × b.
@@ -38,9 +40,5 @@ Eigen::Quaterniond quaternionFromEuler(const Eigen::Vector3d& roll_pitch_yaw);
 
 /// Wraps an angle (rad) into [-π, π).
 double wrapToPi(double angle);
-
-inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kDegToRad = kPi / 180.0;
-inline constexpr double kRadToDeg = 180.0 / kPi;
 
 }  // namespace gvins

@@ -12,7 +12,7 @@
 
 #include "gvins/common/earth.h"
 #include "gvins/common/imu_noise_model.h"
-#include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "gvins/estimator/preintegration.h"
 #include "gvins/estimator/visual_config.h"
 
@@ -79,16 +79,17 @@ struct GinsConfig {
   int init_min_moving_epochs = 2;
   double zero_velocity_gyro_std = 0.002;   ///< rad/s
   double zero_velocity_accel_std = 0.1;    ///< m/s^2
-  double init_heading_std_deg = 3.0;       ///< prior σ of the GNSS-derived heading (deg)
+  double init_heading_std_rad = 3.0 * kDegToRad;  ///< prior σ of the GNSS-derived heading (YAML init.heading_std_deg)
   /// Start from rest: put the first node at the last static GNSS epoch (zero velocity) so that the window holds
   /// the whole start-up acceleration (heading observability); false: at the epoch that gave the heading.
   bool init_at_last_static = true;
   double init_max_backtrack_s = 10.0;      ///< the static epoch may be at most this long before the heading epoch (s)
-  /// Prior σ of the initial accelerometer bias (mGal). 2000 mGal (2 mg) covers an ADIS16465-class part: its
-  /// turn-on bias (~0.1 mg) plus the bias its ±0.05° axis misalignment (datasheet) makes of gravity (0.86 mg),
-  /// which the bias state absorbs, with a margin of ~2. IC-GVINS uses its 20000 mGal bias bound here, which lets
-  /// the start-up acceleration leak into pitch (doc/gins_estimator.md, "Initial accel-bias prior").
-  double init_accel_bias_std_mgal = 2000.0;
+  /// Prior σ of the initial accelerometer bias (m/s²; YAML init.accel_bias_std_mgal). 2000 mGal (2 mg) covers an
+  /// ADIS16465-class part: its turn-on bias (~0.1 mg) plus the bias its ±0.05° axis misalignment (datasheet) makes
+  /// of gravity (0.86 mg), which the bias state absorbs, with a margin of ~2. IC-GVINS uses its 20000 mGal bias
+  /// bound here, which lets the start-up acceleration leak into pitch (doc/gins_estimator.md, "Initial accel-bias
+  /// prior").
+  double init_accel_bias_std_m_per_s2 = 2000.0 * kMilliGal;
 
   // Zero-velocity updates at stops (not in IC-GVINS; the public OB_GINS has a ZUPT option): a node whose IMU
   // intervals on both sides pass the zero-velocity test, with GNSS (or the odometer) confirming no motion,
@@ -102,9 +103,10 @@ struct GinsConfig {
   bool zupt_zero_rotation = false;
   double zupt_rotation_std = 1e-4;       ///< rad over one node interval (YAML zupt.rotation_std_deg)
 
-  // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node
-  double bias_bound_gyro_deg_per_hr = 7200.0;
-  double bias_bound_accel_mgal = 20000.0;
+  // Weak absolute bias bound (IC-GVINS ImuErrorFactor) on the newest node; also the initial gyro-bias prior σ of a
+  // moving start.
+  double bias_bound_gyro_rad_per_s = 7200.0 * kDegPerHour;  ///< YAML bias_bound.gyro_deg_per_hr
+  double bias_bound_accel_m_per_s2 = 20000.0 * kMilliGal;   ///< YAML bias_bound.accel_mgal
 
   // IMU input checks (YAML imu_checks): what a real log may hold that a sensor cannot have measured.
   /// Measurement range per axis (rad/s, m/s^2): an increment beyond it is a corrupted record, replaced by the held
@@ -112,7 +114,7 @@ struct GinsConfig {
   /// ADIS16465-class parts (±2000 deg/s for the -3 gyro option, ±8 g accelerometer) and of most automotive MEMS.
   /// YAML: imu_checks.gyro_range_deg_per_s, imu_checks.accel_range_g.
   double imu_gyro_range = 2000.0 * kDegToRad;
-  double imu_accel_range = 16.0 * 9.80665;
+  double imu_accel_range = 16.0 * kStandardGravity;
   /// The sample after a gap covers the gap only when its mean specific force over the gap is at least this (m/s^2;
   /// a ground vehicle's accelerometer always reads about g); otherwise the gap's increments are lost and the sample
   /// holds its own interval. YAML: imu_checks.min_gap_specific_force_m_per_s2.

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "gvins/common/units.h"
+
 namespace gvins {
 
 /// Which sensors the estimator fuses (DESIGN §6, `gvins run --mode`).
@@ -33,10 +35,10 @@ struct VisualConfig {
   bool estimate_extrinsic = true;
   bool estimate_td = true;
   double extrinsic_prior_position_std_m = 0.05;   ///< prior σ of T_b_c around sensors.yaml (m)
-  double extrinsic_prior_rotation_std_deg = 1.0;  ///< (deg, converted to rad by the loader's users)
+  double extrinsic_prior_rotation_std_rad = 1.0 * kDegToRad;  ///< (rad; YAML extrinsic_prior_rotation_std_deg)
   double td_prior_std_s = 0.01;                   ///< prior σ of td around sensors.yaml (s)
   double extrinsic_max_jump_m = 1.0;   ///< an estimate moving further in one solve is refused (IC-GVINS)
-  double extrinsic_max_jump_deg = 5.0;
+  double extrinsic_max_jump_rad = 5.0 * kDegToRad;  ///< (rad; YAML extrinsic_max_jump_deg)
   double vins_gnss_s = 5.0;            ///< mode vins: GNSS used this long after initialization (s)
 
   /// Throws InputError naming `source` for values out of range.

@@ -22,13 +22,6 @@
 
 namespace gvins {
 
-/// 1 deg/h in rad/s.
-inline constexpr double kDegPerHourToRadPerSecond = 3.14159265358979323846 / 180.0 / 3600.0;
-/// 1 mGal in m/s^2.
-inline constexpr double kMilliGalToMeterPerSecond2 = 1e-5;
-/// 1 ppm as a ratio.
-inline constexpr double kPpm = 1e-6;
-
 /// IMU errors at one time (SI).
 struct ImuErrorRecord {
   TimeNs t = 0;
