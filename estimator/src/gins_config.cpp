@@ -3,10 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "gvins/common/error.h"
 #include "gvins/common/io/yaml_strict.h"
@@ -17,305 +14,142 @@ namespace gvins {
 
 namespace {
 
-/// A YAML map where every key is optional but every present key must be known (strict loading).
-class StrictMap {
- public:
-  StrictMap(const YAML::Node& node, std::string path, const std::string& source)
-      : node_(node), path_(std::move(path)), source_(source) {
-    if (node_ && !node_.IsMap()) fail(node_, "", "must be a map");
-  }
-  ~StrictMap() = default;
+using config_fields::atLeast;
+using config_fields::inRange;
+using config_fields::positive;
+using config_fields::Table;
 
-  bool has(const char* key) {
-    seen_.insert(key);
-    return node_ && node_[key];
-  }
-  void number(const char* key, double* v) {
-    if (!has(key)) return;
-    const YAML::Node n = node_[key];
-    *v = yaml_strict::as<double>(n, source_, path_ + key, "a finite number");
-  }
-  /// A key in a datasheet unit: the field gets value × to_si (units.h); absent, the field keeps its value.
-  void scaled(const char* key, double* v, double to_si) {
-    if (!has(key)) return;
-    double value = 0.0;
-    number(key, &value);
-    *v = value * to_si;
-  }
-  void integer(const char* key, int* v) {
-    if (!has(key)) return;
-    const YAML::Node n = node_[key];
-    *v = yaml_strict::as<int>(n, source_, path_ + key, "an integer");
-  }
-  void boolean(const char* key, bool* v) {
-    if (!has(key)) return;
-    const YAML::Node n = node_[key];
-    *v = yaml_strict::as<bool>(n, source_, path_ + key, "true or false");
-  }
-  void vector3(const char* key, Eigen::Vector3d* v) {
-    if (!has(key)) return;
-    const YAML::Node n = node_[key];
-    if (!n.IsSequence() || n.size() != 3) fail(n, key, "must be a list of 3 numbers");
-    for (int i = 0; i < 3; ++i) {
-      (*v)[i] = yaml_strict::as<double>(n[i], source_, path_ + key, "a list of 3 numbers");
-    }
-  }
-  StrictMap sub(const char* key) {
-    seen_.insert(key);
-    return StrictMap(node_ ? node_[key] : YAML::Node(), path_ + key + ".", source_);
-  }
-  /// Rejects keys nobody asked for.
-  void finish() const {
-    // Paths here end with '.', the helper joins with one.
-    yaml_strict::checkKeys(node_, source_, path_.empty() ? path_ : path_.substr(0, path_.size() - 1), seen_);
-  }
+/// The odometer mounting as the YAML gives it, roll, pitch, yaw of R_v_b (rad), over the stored R_b_v.
+config_fields::Vector3View mountingAngles(Eigen::Matrix3d* R_b_v) {
+  return {[R_b_v] { return Eigen::Vector3d(eulerFromRotation(R_b_v->transpose())); },
+          [R_b_v](const Eigen::Vector3d& rpy) { *R_b_v = rotationFromEuler(rpy).transpose(); }};
+}
 
- private:
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& message) const {
-    const int line = n.Mark().is_null() ? 0 : n.Mark().line + 1;
-    throw InputError(source_, line, path_ + key, message);
-  }
-  YAML::Node node_;
-  std::string path_;
-  std::string source_;
-  std::set<std::string> seen_;
-};
+/// Every key but the visual section's, in the order config.yaml lists them. Cross-field conditions are in
+/// GinsConfig::validate.
+Table ownFields(GinsConfig& c) {
+  ImuNoiseModel& n = c.imu_noise;
+  OdometerParams& o = c.odometer;
+  return {
+      {"imu_noise.arw_deg_per_sqrt_hr", &n.gyro_arw, kDegPerSqrtHour, positive()},
+      {"imu_noise.vrw_m_per_s_per_sqrt_hr", &n.accel_vrw, kMPerSPerSqrtHour, positive()},
+      {"imu_noise.gyro_bias_std_deg_per_hr", &n.gyro_bias_std, kDegPerHour, positive()},
+      {"imu_noise.accel_bias_std_mgal", &n.accel_bias_std, kMilliGal, positive()},
+      {"imu_noise.corr_time_hr", &n.bias_corr_time, kHour, positive()},
+      {"imu_noise.gyro_scale_ppm", &n.gyro_scale_std, kPpm},
+      {"imu_noise.gyro_misalignment_deg", &n.gyro_misalignment_std, kDegToRad},
+      {"imu_rate_hz", &c.imu_rate_hz, 1.0, positive()},
+      {"earth_rotation", &c.earth_rotation},
+      {"window.size", &c.window_size, 1.0, atLeast(2)},
+      {"window.first_pass_iterations", &c.first_pass_iterations, 1.0, atLeast(1)},
+      {"window.second_pass_iterations", &c.second_pass_iterations, 1.0, atLeast(0)},
+      {"window.reintegration_sigmas", &c.reintegration_sigmas, 1.0, positive()},
+      {"chi2.enabled", &c.chi2_enabled},
+      {"chi2.threshold", &c.chi2_threshold, 1.0, positive()},
+      {"chi2.huber_delta", &c.huber_delta, 1.0, positive()},
+      {"gnss.enabled", &c.gnss_enabled},
+      {"gnss.lever_arm_m", &c.gnss_lever_b},
+      {"gnss.max_std_m", &c.gnss_max_std_m, 1.0, positive()},
+      {"gnss.snap_s", &c.gnss_snap_s, 1.0, inRange(0.0, 0.5)},
+      {"gnss.node_latency_s", &c.node_latency_s, 1.0, inRange(0.0, 1.0)},
+      {"gnss.min_std_m", &c.gnss_min_std_m, 1.0, positive()},
+      {"gnss.outlier_rejection", &c.gnss_outlier_rejection},
+      {"gnss.outlier_chi2", &c.gnss_outlier_chi2, 1.0, positive()},
+      {"gnss.outlier_prediction_std_m", &c.gnss_outlier_prediction_std_m, 1.0, positive()},
+      {"gnss.outlier_max_accel_m_per_s2", &c.gnss_outlier_max_accel_m_per_s2, 1.0, positive()},
+      {"odometer.enabled", &c.odometer_enabled},
+      {"odometer.lever_arm_m", &o.lever_b},
+      {"odometer.nhc_lever_arm_m", &o.nhc_lever_b},
+      {"odometer.mounting_rpy_deg", mountingAngles(&o.R_b_v), kDegToRad},
+      {"odometer.velocity_noise_m_per_s_sqrt_hz", &o.velocity_noise, 1.0, positive()},
+      {"odometer.scale_prior_std", &c.odometer_scale_prior_std, 1.0, positive()},
+      {"odometer.scale_random_walk_per_sqrt_s", &c.odometer_scale_random_walk, 1.0, positive()},
+      {"odometer.max_age_s", &c.odometer_max_age_s, 1.0, positive()},
+      {"init.min_speed_m_per_s", &c.init_min_speed_m_per_s, 1.0, positive()},
+      {"init.min_static_s", &c.init_min_static_s, 1.0, atLeast(0.0)},
+      {"init.min_moving_epochs", &c.init_min_moving_epochs, 1.0, atLeast(1)},
+      {"init.zero_velocity_gyro_std_rad_per_s", &c.zero_velocity_gyro_std, 1.0, positive()},
+      {"init.zero_velocity_accel_std_m_per_s2", &c.zero_velocity_accel_std, 1.0, positive()},
+      {"init.heading_std_deg", &c.init_heading_std_rad, kDegToRad, positive()},
+      {"init.at_last_static", &c.init_at_last_static},
+      {"init.max_backtrack_s", &c.init_max_backtrack_s, 1.0, positive()},
+      {"init.accel_bias_std_mgal", &c.init_accel_bias_std_m_per_s2, kMilliGal, positive()},
+      {"zupt.enabled", &c.zupt_enabled},
+      {"zupt.velocity_std_m_per_s", &c.zupt_velocity_std, 1.0, positive()},
+      {"zupt.still_speed_m_per_s", &c.zupt_still_speed, 1.0, positive()},
+      {"zupt.zero_rotation", &c.zupt_zero_rotation},
+      {"zupt.rotation_std_deg", &c.zupt_rotation_std, kDegToRad, positive()},
+      {"bias_bound.gyro_deg_per_hr", &c.bias_bound_gyro_rad_per_s, kDegPerHour, positive()},
+      {"bias_bound.accel_mgal", &c.bias_bound_accel_m_per_s2, kMilliGal, positive()},
+      {"output.decimation", &c.output_decimation, 1.0, atLeast(1)},
+      {"imu_checks.gyro_range_deg_per_s", &c.imu_gyro_range, kDegToRad, positive()},
+      {"imu_checks.accel_range_g", &c.imu_accel_range, kStandardGravity, positive()},
+      {"imu_checks.min_gap_specific_force_m_per_s2", &c.imu_gap_min_specific_force, 1.0, inRange(0.0, 9.0, "below g")},
+      {"imu_checks.max_gap_s", &c.imu_max_gap_s},
+      {"imu_checks.gap_accel_std_m_per_s2", &c.imu_gap_accel_std, 1.0, positive()},
+      {"imu_checks.gap_gyro_std_deg_per_s", &c.imu_gap_gyro_std, kDegToRad, positive()},
+      {"reinit.enabled", &c.reinit_enabled},
+      {"reinit.fixes", &c.reinit_fixes, 1.0, atLeast(1)},
+      {"reinit.chi2_factor", &c.reinit_chi2_factor, 1.0, positive()},
+      {"reinit.min_error_m", &c.reinit_min_error_m, 1.0, atLeast(0.0)},
+  };
+}
 
-GinsConfig parseRoot(const YAML::Node& root_node, const std::string& source, const GinsConfig& base,
-                     const std::string& key_prefix) {
+/// `origin: {lat_deg, lon_deg, h_m}`, by hand: it is optional as a whole but needs all three keys, and replaces the
+/// base's origin (the dataset's) entirely.
+void loadOrigin(const YAML::Node& root, const std::string& source, const std::string& path, GinsConfig* c) {
+  if (!root.IsMap()) return;
+  const YAML::Node node = root["origin"];
+  if (!node.IsDefined()) return;
+  const double nan = std::nan("");
+  Geodetic g{nan, nan, nan};
+  const std::string origin_path = yaml_strict::keyPath(path, "origin");
+  config_fields::loadFields(config_fields::geodeticFields(g), node, source, origin_path);
+  if (!std::isfinite(g.lat) || !std::isfinite(g.lon) || !std::isfinite(g.h))
+    throw InputError(source, 0, origin_path, "needs lat_deg, lon_deg and h_m");
+  c->origin = g;
+}
+
+GinsConfig parseRoot(const YAML::Node& root, const std::string& source, const GinsConfig& base,
+                     const std::string& path) {
   GinsConfig c = base;
-  StrictMap root(root_node, key_prefix, source);
-  {
-    StrictMap m = root.sub("imu_noise");
-    ImuNoiseModel& n = c.imu_noise;
-    if (root.has("imu_noise")) c.imu_noise_from_config = true;
-    // Only the keys given replace a value; the others keep the base's (the dataset's or the default) bit for bit.
-    m.scaled("arw_deg_per_sqrt_hr", &n.gyro_arw, kDegPerSqrtHour);
-    m.scaled("vrw_m_per_s_per_sqrt_hr", &n.accel_vrw, kMPerSPerSqrtHour);
-    m.scaled("gyro_bias_std_deg_per_hr", &n.gyro_bias_std, kDegPerHour);
-    m.scaled("accel_bias_std_mgal", &n.accel_bias_std, kMilliGal);
-    m.scaled("corr_time_hr", &n.bias_corr_time, kHour);
-    m.scaled("gyro_scale_ppm", &n.gyro_scale_std, kPpm);
-    m.scaled("gyro_misalignment_deg", &n.gyro_misalignment_std, kDegToRad);
-    m.finish();
-  }
-  if (root.has("origin")) {
-    StrictMap m = root.sub("origin");
-    double lat = std::nan(""), lon = std::nan(""), h = std::nan("");
-    m.number("lat_deg", &lat);
-    m.number("lon_deg", &lon);
-    m.number("h_m", &h);
-    m.finish();
-    if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(h))
-      throw InputError(source, 0, key_prefix + "origin", "needs lat_deg, lon_deg and h_m");
-    c.origin = Geodetic{lat * kDegToRad, lon * kDegToRad, h};
-  }
-  root.number("imu_rate_hz", &c.imu_rate_hz);
-  root.boolean("earth_rotation", &c.earth_rotation);
-  {
-    StrictMap m = root.sub("window");
-    m.integer("size", &c.window_size);
-    m.integer("first_pass_iterations", &c.first_pass_iterations);
-    m.integer("second_pass_iterations", &c.second_pass_iterations);
-    m.number("reintegration_sigmas", &c.reintegration_sigmas);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("chi2");
-    m.boolean("enabled", &c.chi2_enabled);
-    m.number("threshold", &c.chi2_threshold);
-    m.number("huber_delta", &c.huber_delta);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("gnss");
-    m.boolean("enabled", &c.gnss_enabled);
-    m.vector3("lever_arm_m", &c.gnss_lever_b);
-    m.number("max_std_m", &c.gnss_max_std_m);
-    m.number("snap_s", &c.gnss_snap_s);
-    m.number("node_latency_s", &c.node_latency_s);
-    m.number("min_std_m", &c.gnss_min_std_m);
-    m.boolean("outlier_rejection", &c.gnss_outlier_rejection);
-    m.number("outlier_chi2", &c.gnss_outlier_chi2);
-    m.number("outlier_prediction_std_m", &c.gnss_outlier_prediction_std_m);
-    m.number("outlier_max_accel_m_per_s2", &c.gnss_outlier_max_accel_m_per_s2);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("odometer");
-    m.boolean("enabled", &c.odometer_enabled);
-    m.vector3("lever_arm_m", &c.odometer.lever_b);
-    if (m.has("nhc_lever_arm_m")) {
-      Eigen::Vector3d l = c.odometer.nhc_lever_b.value_or(c.odometer.lever_b);
-      m.vector3("nhc_lever_arm_m", &l);
-      c.odometer.nhc_lever_b = l;
-    }
-    Eigen::Vector3d rpy = eulerFromRotation(c.odometer.R_b_v.transpose()) * kRadToDeg;
-    if (m.has("mounting_rpy_deg")) {
-      m.vector3("mounting_rpy_deg", &rpy);
-      c.odometer.R_b_v = rotationFromEuler(rpy * kDegToRad).transpose();
-    }
-    m.vector3("velocity_noise_m_per_s_sqrt_hz", &c.odometer.velocity_noise);
-    m.number("scale_prior_std", &c.odometer_scale_prior_std);
-    m.number("scale_random_walk_per_sqrt_s", &c.odometer_scale_random_walk);
-    m.number("max_age_s", &c.odometer_max_age_s);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("init");
-    m.number("min_speed_m_per_s", &c.init_min_speed_m_per_s);
-    m.number("min_static_s", &c.init_min_static_s);
-    m.integer("min_moving_epochs", &c.init_min_moving_epochs);
-    m.number("zero_velocity_gyro_std_rad_per_s", &c.zero_velocity_gyro_std);
-    m.number("zero_velocity_accel_std_m_per_s2", &c.zero_velocity_accel_std);
-    m.scaled("heading_std_deg", &c.init_heading_std_rad, kDegToRad);
-    m.boolean("at_last_static", &c.init_at_last_static);
-    m.number("max_backtrack_s", &c.init_max_backtrack_s);
-    m.scaled("accel_bias_std_mgal", &c.init_accel_bias_std_m_per_s2, kMilliGal);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("zupt");
-    m.boolean("enabled", &c.zupt_enabled);
-    m.number("velocity_std_m_per_s", &c.zupt_velocity_std);
-    m.number("still_speed_m_per_s", &c.zupt_still_speed);
-    m.boolean("zero_rotation", &c.zupt_zero_rotation);
-    m.scaled("rotation_std_deg", &c.zupt_rotation_std, kDegToRad);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("bias_bound");
-    m.scaled("gyro_deg_per_hr", &c.bias_bound_gyro_rad_per_s, kDegPerHour);
-    m.scaled("accel_mgal", &c.bias_bound_accel_m_per_s2, kMilliGal);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("output");
-    m.integer("decimation", &c.output_decimation);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("imu_checks");
-    m.scaled("gyro_range_deg_per_s", &c.imu_gyro_range, kDegToRad);
-    m.scaled("accel_range_g", &c.imu_accel_range, kStandardGravity);
-    m.number("min_gap_specific_force_m_per_s2", &c.imu_gap_min_specific_force);
-    m.number("max_gap_s", &c.imu_max_gap_s);
-    m.number("gap_accel_std_m_per_s2", &c.imu_gap_accel_std);
-    m.scaled("gap_gyro_std_deg_per_s", &c.imu_gap_gyro_std, kDegToRad);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("reinit");
-    m.boolean("enabled", &c.reinit_enabled);
-    m.integer("fixes", &c.reinit_fixes);
-    m.number("chi2_factor", &c.reinit_chi2_factor);
-    m.number("min_error_m", &c.reinit_min_error_m);
-    m.finish();
-  }
-  {
-    StrictMap m = root.sub("visual");
-    VisualConfig& v = c.visual;
-    m.integer("window_keyframes", &v.window_keyframes);
-    m.number("pixel_std_px", &v.pixel_std);
-    m.number("huber_delta", &v.huber_delta);
-    m.number("chi2_threshold", &v.chi2_threshold);
-    m.number("min_depth_m", &v.min_depth_m);
-    m.number("max_depth_m", &v.max_depth_m);
-    m.number("max_observation_error_px", &v.max_observation_error_px);
-    m.number("max_landmark_mean_error_px", &v.max_landmark_mean_error_px);
-    m.boolean("estimate_extrinsic", &v.estimate_extrinsic);
-    m.boolean("estimate_td", &v.estimate_td);
-    m.number("extrinsic_prior_position_std_m", &v.extrinsic_prior_position_std_m);
-    m.scaled("extrinsic_prior_rotation_std_deg", &v.extrinsic_prior_rotation_std_rad, kDegToRad);
-    m.number("td_prior_std_s", &v.td_prior_std_s);
-    m.number("extrinsic_max_jump_m", &v.extrinsic_max_jump_m);
-    m.scaled("extrinsic_max_jump_deg", &v.extrinsic_max_jump_rad, kDegToRad);
-    m.number("vins_gnss_s", &v.vins_gnss_s);
-    m.finish();
-  }
-  root.finish();
+  config_fields::loadFields(ginsConfigFields(c), root, source, path, {"origin"});
+  loadOrigin(root, source, path, &c);
   c.validate(source);
   return c;
 }
 
 }  // namespace
 
+config_fields::Table ginsConfigFields(GinsConfig& c) {
+  Table t = ownFields(c);
+  Table visual = config_fields::withPrefix("visual", visualConfigFields(c.visual));
+  t.insert(t.end(), visual.begin(), visual.end());
+  return t;
+}
+
 void GinsConfig::validate(const std::string& source) const {
   visual.validate(source);
-  auto positive = [&](double v, const char* key) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw InputError(source, 0, key, "must be > 0");
-  };
-  positive(imu_noise.gyro_arw, "imu_noise.arw_deg_per_sqrt_hr");
-  positive(imu_noise.accel_vrw, "imu_noise.vrw_m_per_s_per_sqrt_hr");
-  positive(imu_noise.gyro_bias_std, "imu_noise.gyro_bias_std_deg_per_hr");
-  positive(imu_noise.accel_bias_std, "imu_noise.accel_bias_std_mgal");
-  positive(imu_noise.bias_corr_time, "imu_noise.corr_time_hr");
+  GinsConfig copy = *this;  // the table points into a mutable configuration; validation only reads
+  config_fields::validateFields(ownFields(copy), source);
   if (!(imu_noise.gyro_scale_std >= 0.0) || !(imu_noise.gyro_misalignment_std >= 0.0))
     throw InputError(source, 0, "imu_noise.gyro_scale_ppm", "scale factor and misalignment σ must be >= 0");
-  positive(imu_rate_hz, "imu_rate_hz");
-  if (window_size < 2) throw InputError(source, 0, "window.size", "must be >= 2");
-  if (first_pass_iterations < 1) throw InputError(source, 0, "window.first_pass_iterations", "must be >= 1");
-  if (second_pass_iterations < 0) throw InputError(source, 0, "window.second_pass_iterations", "must be >= 0");
-  positive(reintegration_sigmas, "window.reintegration_sigmas");
-  positive(chi2_threshold, "chi2.threshold");
-  positive(huber_delta, "chi2.huber_delta");
-  positive(gnss_max_std_m, "gnss.max_std_m");
-  if (!(gnss_snap_s >= 0.0 && gnss_snap_s < 0.5)) throw InputError(source, 0, "gnss.snap_s", "must be in [0, 0.5)");
-  if (!(node_latency_s >= 0.0 && node_latency_s < 1.0))
-    throw InputError(source, 0, "gnss.node_latency_s", "must be in [0, 1)");
-  positive(gnss_min_std_m, "gnss.min_std_m");
   if (!(gnss_min_std_m < gnss_max_std_m))
     throw InputError(source, 0, "gnss.min_std_m", "must be below gnss.max_std_m");
-  positive(gnss_outlier_chi2, "gnss.outlier_chi2");
-  positive(gnss_outlier_prediction_std_m, "gnss.outlier_prediction_std_m");
-  positive(gnss_outlier_max_accel_m_per_s2, "gnss.outlier_max_accel_m_per_s2");
-  for (int i = 0; i < 3; ++i) positive(odometer.velocity_noise[i], "odometer.velocity_noise_m_per_s_sqrt_hz");
-  positive(odometer_scale_prior_std, "odometer.scale_prior_std");
-  positive(odometer_scale_random_walk, "odometer.scale_random_walk_per_sqrt_s");
-  positive(odometer_max_age_s, "odometer.max_age_s");
-  positive(init_min_speed_m_per_s, "init.min_speed_m_per_s");
-  if (!(init_min_static_s >= 0.0)) throw InputError(source, 0, "init.min_static_s", "must be >= 0");
-  if (init_min_moving_epochs < 1) throw InputError(source, 0, "init.min_moving_epochs", "must be >= 1");
-  positive(zero_velocity_gyro_std, "init.zero_velocity_gyro_std_rad_per_s");
-  positive(zero_velocity_accel_std, "init.zero_velocity_accel_std_m_per_s2");
-  positive(init_heading_std_rad, "init.heading_std_deg");
-  positive(init_max_backtrack_s, "init.max_backtrack_s");
-  positive(init_accel_bias_std_m_per_s2, "init.accel_bias_std_mgal");
-  positive(zupt_velocity_std, "zupt.velocity_std_m_per_s");
-  positive(zupt_still_speed, "zupt.still_speed_m_per_s");
-  positive(zupt_rotation_std, "zupt.rotation_std_deg");
-  positive(bias_bound_gyro_rad_per_s, "bias_bound.gyro_deg_per_hr");
-  positive(bias_bound_accel_m_per_s2, "bias_bound.accel_mgal");
-  if (output_decimation < 1) throw InputError(source, 0, "output.decimation", "must be >= 1");
-  positive(imu_gyro_range, "imu_checks.gyro_range_deg_per_s");
-  positive(imu_accel_range, "imu_checks.accel_range_g");
-  if (!(imu_gap_min_specific_force >= 0.0 && imu_gap_min_specific_force < 9.0))
-    throw InputError(source, 0, "imu_checks.min_gap_specific_force_m_per_s2", "must be in [0, 9) (below g)");
   if (!(imu_max_gap_s > 1.5 / imu_rate_hz) || !std::isfinite(imu_max_gap_s))
     throw InputError(source, 0, "imu_checks.max_gap_s", "must be finite and longer than 1.5 IMU intervals");
-  positive(imu_gap_accel_std, "imu_checks.gap_accel_std_m_per_s2");
-  positive(imu_gap_gyro_std, "imu_checks.gap_gyro_std_deg_per_s");
-  if (reinit_fixes < 1) throw InputError(source, 0, "reinit.fixes", "must be >= 1");
-  positive(reinit_chi2_factor, "reinit.chi2_factor");
-  if (!(reinit_min_error_m >= 0.0) || !std::isfinite(reinit_min_error_m))
-    throw InputError(source, 0, "reinit.min_error_m", "must be >= 0");
 }
 
 GinsConfig parseGinsConfig(const std::string& yaml_text, const std::string& source, const GinsConfig& base) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  }
+  YAML::Node root = yaml_strict::parse(yaml_text, source);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   return parseRoot(root, source, base, "");
 }
 
 GinsConfig ginsConfigFromYaml(const YAML::Node& node, const std::string& source, const GinsConfig& base,
-                              const std::string& key_prefix) {
+                              const std::string& section) {
   if (!node || node.IsNull()) return base;
-  return parseRoot(node, source, base, key_prefix);
+  return parseRoot(node, source, base, section);
 }
 
 GinsConfig loadGinsConfig(const std::string& path, const GinsConfig& base) {
@@ -330,85 +164,21 @@ GinsConfig loadGinsConfig(const std::string& path, const GinsConfig& base) {
   return parseGinsConfig(ss.str(), path, base);
 }
 
-std::string ginsConfigToYaml(const GinsConfig& c) {
-  std::ostringstream o;
-  o.precision(17);
-  auto v3 = [&](const Eigen::Vector3d& v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-    return s.str();
-  };
-  const ImuNoiseModel& n = c.imu_noise;
-  o << "# gvins estimator configuration (GNSS/INS), as used\n";
-  o << "imu_noise:\n";
-  o << "  arw_deg_per_sqrt_hr: " << n.gyro_arw / kDegPerSqrtHour << "\n";
-  o << "  vrw_m_per_s_per_sqrt_hr: " << n.accel_vrw / kMPerSPerSqrtHour << "\n";
-  o << "  gyro_bias_std_deg_per_hr: " << n.gyro_bias_std / kDegPerHour << "\n";
-  o << "  accel_bias_std_mgal: " << n.accel_bias_std / kMilliGal << "\n";
-  o << "  corr_time_hr: " << n.bias_corr_time / kHour << "\n";
-  o << "  gyro_scale_ppm: " << n.gyro_scale_std / kPpm << "\n";
-  o << "  gyro_misalignment_deg: " << n.gyro_misalignment_std * kRadToDeg << "\n";
-  if (c.origin)
-    o << "origin: {lat_deg: " << c.origin->lat * kRadToDeg << ", lon_deg: " << c.origin->lon * kRadToDeg
-      << ", h_m: " << c.origin->h << "}\n";
-  o << "imu_rate_hz: " << c.imu_rate_hz << "\n";
-  o << "earth_rotation: " << (c.earth_rotation ? "true" : "false") << "\n";
-  o << "window:\n  size: " << c.window_size << "\n  first_pass_iterations: " << c.first_pass_iterations
-    << "\n  second_pass_iterations: " << c.second_pass_iterations
-    << "\n  reintegration_sigmas: " << c.reintegration_sigmas << "\n";
-  o << "chi2:\n  enabled: " << (c.chi2_enabled ? "true" : "false") << "\n  threshold: " << c.chi2_threshold
-    << "\n  huber_delta: " << c.huber_delta << "\n";
-  o << "gnss:\n  enabled: " << (c.gnss_enabled ? "true" : "false") << "\n  lever_arm_m: " << v3(c.gnss_lever_b) << "\n  max_std_m: " << c.gnss_max_std_m
-    << "\n  snap_s: " << c.gnss_snap_s << "\n  node_latency_s: " << c.node_latency_s
-    << "\n  min_std_m: " << c.gnss_min_std_m
-    << "\n  outlier_rejection: " << (c.gnss_outlier_rejection ? "true" : "false")
-    << "\n  outlier_chi2: " << c.gnss_outlier_chi2
-    << "\n  outlier_prediction_std_m: " << c.gnss_outlier_prediction_std_m
-    << "\n  outlier_max_accel_m_per_s2: " << c.gnss_outlier_max_accel_m_per_s2 << "\n";
-  o << "odometer:\n  enabled: " << (c.odometer_enabled ? "true" : "false")
-    << "\n  lever_arm_m: " << v3(c.odometer.lever_b)
-    << (c.odometer.nhc_lever_b ? "\n  nhc_lever_arm_m: " + v3(*c.odometer.nhc_lever_b) : std::string())
-    << "\n  mounting_rpy_deg: " << v3(eulerFromRotation(c.odometer.R_b_v.transpose()) * kRadToDeg)
-    << "\n  velocity_noise_m_per_s_sqrt_hz: " << v3(c.odometer.velocity_noise)
-    << "\n  scale_prior_std: " << c.odometer_scale_prior_std
-    << "\n  scale_random_walk_per_sqrt_s: " << c.odometer_scale_random_walk << "\n  max_age_s: " << c.odometer_max_age_s << "\n";
-  o << "init:\n  min_speed_m_per_s: " << c.init_min_speed_m_per_s << "\n  min_static_s: " << c.init_min_static_s
-    << "\n  min_moving_epochs: " << c.init_min_moving_epochs
-    << "\n  zero_velocity_gyro_std_rad_per_s: " << c.zero_velocity_gyro_std
-    << "\n  zero_velocity_accel_std_m_per_s2: " << c.zero_velocity_accel_std
-    << "\n  heading_std_deg: " << c.init_heading_std_rad / kDegToRad
-    << "\n  at_last_static: " << (c.init_at_last_static ? "true" : "false")
-    << "\n  max_backtrack_s: " << c.init_max_backtrack_s
-    << "\n  accel_bias_std_mgal: " << c.init_accel_bias_std_m_per_s2 / kMilliGal << "\n";
-  o << "zupt:\n  enabled: " << (c.zupt_enabled ? "true" : "false")
-    << "\n  velocity_std_m_per_s: " << c.zupt_velocity_std
-    << "\n  still_speed_m_per_s: " << c.zupt_still_speed
-    << "\n  zero_rotation: " << (c.zupt_zero_rotation ? "true" : "false")
-    << "\n  rotation_std_deg: " << c.zupt_rotation_std * kRadToDeg << "\n";
-  o << "bias_bound:\n  gyro_deg_per_hr: " << c.bias_bound_gyro_rad_per_s / kDegPerHour
-    << "\n  accel_mgal: " << c.bias_bound_accel_m_per_s2 / kMilliGal << "\n";
-  o << "output:\n  decimation: " << c.output_decimation << "\n";
-  o << "imu_checks:\n  gyro_range_deg_per_s: " << c.imu_gyro_range * kRadToDeg
-    << "\n  accel_range_g: " << c.imu_accel_range / kStandardGravity
-    << "\n  min_gap_specific_force_m_per_s2: " << c.imu_gap_min_specific_force
-    << "\n  max_gap_s: " << c.imu_max_gap_s << "\n  gap_accel_std_m_per_s2: " << c.imu_gap_accel_std
-    << "\n  gap_gyro_std_deg_per_s: " << c.imu_gap_gyro_std * kRadToDeg << "\n";
-  o << "reinit:\n  enabled: " << (c.reinit_enabled ? "true" : "false") << "\n  fixes: " << c.reinit_fixes
-    << "\n  chi2_factor: " << c.reinit_chi2_factor << "\n  min_error_m: " << c.reinit_min_error_m << "\n";
-  const VisualConfig& v = c.visual;
-  auto flag = [](bool b) { return b ? "true" : "false"; };
-  o << "visual:\n  window_keyframes: " << v.window_keyframes << "\n  pixel_std_px: " << v.pixel_std
-    << "\n  huber_delta: " << v.huber_delta << "\n  chi2_threshold: " << v.chi2_threshold
-    << "\n  min_depth_m: " << v.min_depth_m << "\n  max_depth_m: " << v.max_depth_m
-    << "\n  max_observation_error_px: " << v.max_observation_error_px
-    << "\n  max_landmark_mean_error_px: " << v.max_landmark_mean_error_px
-    << "\n  estimate_extrinsic: " << flag(v.estimate_extrinsic) << "\n  estimate_td: " << flag(v.estimate_td)
-    << "\n  extrinsic_prior_position_std_m: " << v.extrinsic_prior_position_std_m
-    << "\n  extrinsic_prior_rotation_std_deg: " << v.extrinsic_prior_rotation_std_rad / kDegToRad
-    << "\n  td_prior_std_s: " << v.td_prior_std_s << "\n  extrinsic_max_jump_m: " << v.extrinsic_max_jump_m
-    << "\n  extrinsic_max_jump_deg: " << v.extrinsic_max_jump_rad / kDegToRad << "\n  vins_gnss_s: " << v.vins_gnss_s << "\n";
-  return o.str();
+YAML::Node toYaml(const GinsConfig& config) {
+  GinsConfig c = config;  // the tables point into a mutable configuration; writing only reads
+  YAML::Node root(YAML::NodeType::Map);
+  if (c.origin) {
+    YAML::Node origin(YAML::NodeType::Map);
+    config_fields::writeFields(config_fields::geodeticFields(*c.origin), &origin);
+    origin.SetStyle(YAML::EmitterStyle::Flow);
+    root["origin"] = origin;
+  }
+  config_fields::writeFields(ginsConfigFields(c), &root);
+  return root;
+}
+
+std::string ginsConfigToYaml(const GinsConfig& config) {
+  return "# gvins estimator configuration (GNSS/INS), as used\n" + YAML::Dump(toYaml(config)) + "\n";
 }
 
 }  // namespace gvins

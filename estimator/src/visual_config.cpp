@@ -1,7 +1,5 @@
 #include "gvins/estimator/visual_config.h"
 
-#include <cmath>
-
 #include "gvins/common/error.h"
 
 namespace gvins {
@@ -22,25 +20,34 @@ EstimatorMode parseEstimatorMode(const std::string& text, const std::string& whe
   throw InputError(where + ": mode '" + text + "' is not one of gins, vins, gvins");
 }
 
-void VisualConfig::validate(const std::string& source) const {
-  auto positive = [&](double v, const char* key) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw InputError(source, 0, key, "must be > 0");
+config_fields::Table visualConfigFields(VisualConfig& v) {
+  using config_fields::atLeast;
+  using config_fields::positive;
+  return {
+      {"window_keyframes", &v.window_keyframes, 1.0, atLeast(2)},
+      {"pixel_std_px", &v.pixel_std, 1.0, positive()},
+      {"huber_delta", &v.huber_delta, 1.0, positive()},
+      {"chi2_threshold", &v.chi2_threshold, 1.0, positive()},
+      {"min_depth_m", &v.min_depth_m, 1.0, positive()},
+      {"max_depth_m", &v.max_depth_m},
+      {"max_observation_error_px", &v.max_observation_error_px, 1.0, positive()},
+      {"max_landmark_mean_error_px", &v.max_landmark_mean_error_px, 1.0, positive()},
+      {"estimate_extrinsic", &v.estimate_extrinsic},
+      {"estimate_td", &v.estimate_td},
+      {"extrinsic_prior_position_std_m", &v.extrinsic_prior_position_std_m, 1.0, positive()},
+      {"extrinsic_prior_rotation_std_deg", &v.extrinsic_prior_rotation_std_rad, kDegToRad, positive()},
+      {"td_prior_std_s", &v.td_prior_std_s, 1.0, positive()},
+      {"extrinsic_max_jump_m", &v.extrinsic_max_jump_m, 1.0, positive()},
+      {"extrinsic_max_jump_deg", &v.extrinsic_max_jump_rad, kDegToRad, positive()},
+      {"vins_gnss_s", &v.vins_gnss_s, 1.0, atLeast(0.0)},
   };
-  if (window_keyframes < 2) throw InputError(source, 0, "visual.window_keyframes", "must be >= 2");
-  positive(pixel_std, "visual.pixel_std_px");
-  positive(huber_delta, "visual.huber_delta");
-  positive(chi2_threshold, "visual.chi2_threshold");
-  positive(min_depth_m, "visual.min_depth_m");
+}
+
+void VisualConfig::validate(const std::string& source) const {
+  VisualConfig copy = *this;  // the table points into a mutable configuration; validation only reads
+  config_fields::validateFields(config_fields::withPrefix("visual", visualConfigFields(copy)), source);
+  // Cross-field, by hand.
   if (!(max_depth_m > min_depth_m)) throw InputError(source, 0, "visual.max_depth_m", "must be > visual.min_depth_m");
-  positive(max_observation_error_px, "visual.max_observation_error_px");
-  positive(max_landmark_mean_error_px, "visual.max_landmark_mean_error_px");
-  positive(extrinsic_prior_position_std_m, "visual.extrinsic_prior_position_std_m");
-  positive(extrinsic_prior_rotation_std_rad, "visual.extrinsic_prior_rotation_std_deg");
-  positive(td_prior_std_s, "visual.td_prior_std_s");
-  positive(extrinsic_max_jump_m, "visual.extrinsic_max_jump_m");
-  positive(extrinsic_max_jump_rad, "visual.extrinsic_max_jump_deg");
-  if (!(vins_gnss_s >= 0.0) || !std::isfinite(vins_gnss_s))
-    throw InputError(source, 0, "visual.vins_gnss_s", "must be >= 0");
 }
 
 }  // namespace gvins

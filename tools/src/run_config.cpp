@@ -50,7 +50,7 @@ RunConfig loadRunConfig(const std::string& path, const RunConfig& base) {
     if (key != "estimator" && key != "frontend")
       throw InputError(path, kv.first.Mark().line + 1, key, "unknown section (known: estimator, frontend)");
   }
-  if (root["estimator"]) c.estimator = ginsConfigFromYaml(root["estimator"], path, base.estimator, "estimator.");
+  if (root["estimator"]) c.estimator = ginsConfigFromYaml(root["estimator"], path, base.estimator, "estimator");
   if (root["frontend"]) c.frontend = loadFrontendConfig(root["frontend"], path);
   return c;
 }
@@ -114,21 +114,10 @@ void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, b
 }
 
 std::string runConfigToYaml(const RunConfig& config) {
-  std::string text = "# gvins run configuration, as used (sections: estimator, frontend)\nestimator:\n";
-  // The estimator's own writer gives the section's body; indent it under its key.
-  const std::string body = ginsConfigToYaml(config.estimator);
-  size_t begin = 0;
-  while (begin < body.size()) {
-    size_t end = body.find('\n', begin);
-    if (end == std::string::npos) end = body.size();
-    const std::string line = body.substr(begin, end - begin);
-    if (!line.empty() && line[0] != '#') text += "  " + line + "\n";
-    begin = end + 1;
-  }
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << YAML::BeginMap << YAML::Key << "frontend" << YAML::Value << toYaml(config.frontend) << YAML::EndMap;
-  return text + e.c_str() + "\n";
+  YAML::Node root(YAML::NodeType::Map);
+  root["estimator"] = toYaml(config.estimator);
+  root["frontend"] = toYaml(config.frontend);
+  return "# gvins run configuration, as used (sections: estimator, frontend)\n" + YAML::Dump(root) + "\n";
 }
 
 }  // namespace gvins::tools

@@ -1,12 +1,6 @@
 #include "gvins/estimator/frontend/frontend_config.h"
 
-#include <functional>
-#include <set>
-#include <variant>
-#include <vector>
-
 #include "gvins/common/error.h"
-#include "gvins/common/io/yaml_strict.h"
 
 namespace gvins {
 
@@ -16,30 +10,9 @@ void require(bool ok, const std::string& where, const std::string& field, const 
   if (!ok) throw InputError(where, 0, field, what);
 }
 
-/// One configurable field: its key and a pointer to the value.
-struct Field {
-  std::string key;
-  std::variant<int*, double*, bool*> value;
-};
+using config_fields::Table;
 
-void loadFields(const YAML::Node& node, const std::string& file, const std::string& path,
-                const std::vector<Field>& fields) {
-  if (!node) return;
-  std::set<std::string> known;
-  for (const Field& f : fields) known.insert(f.key);
-  yaml_strict::checkKeys(node, file, path, known);
-  if (node.IsNull()) return;
-  for (const Field& f : fields) {
-    const YAML::Node v = node[f.key];
-    if (!v) continue;
-    const std::string key_path = path + "." + f.key;
-    if (int* const* p = std::get_if<int*>(&f.value)) **p = yaml_strict::as<int>(v, file, key_path, "an integer");
-    if (double* const* p = std::get_if<double*>(&f.value)) **p = yaml_strict::as<double>(v, file, key_path, "a number");
-    if (bool* const* p = std::get_if<bool*>(&f.value)) **p = yaml_strict::as<bool>(v, file, key_path, "true or false");
-  }
-}
-
-std::vector<Field> fieldsOf(DetectorConfig& c) {
+Table fieldsOf(DetectorConfig& c) {
   return {{"max_features", &c.max_features},
           {"grid_cell_px", &c.grid_cell_px},
           {"min_distance_px", &c.min_distance_px},
@@ -51,7 +24,7 @@ std::vector<Field> fieldsOf(DetectorConfig& c) {
           {"num_threads", &c.num_threads}};
 }
 
-std::vector<Field> fieldsOf(TrackerConfig& c) {
+Table fieldsOf(TrackerConfig& c) {
   return {{"window_px", &c.window_px},
           {"max_pyramid_level", &c.max_pyramid_level},
           {"max_iterations", &c.max_iterations},
@@ -70,7 +43,7 @@ std::vector<Field> fieldsOf(TrackerConfig& c) {
           {"clahe_tile_px", &c.clahe_tile_px}};
 }
 
-std::vector<Field> fieldsOf(KeyframeConfig& c) {
+Table fieldsOf(KeyframeConfig& c) {
   return {{"min_parallax_px", &c.min_parallax_px},
           {"max_interval_s", &c.max_interval_s},
           {"min_interval_s", &c.min_interval_s},
@@ -83,7 +56,7 @@ std::vector<Field> fieldsOf(KeyframeConfig& c) {
           {"min_triangulation_keyframes", &c.min_triangulation_keyframes}};
 }
 
-std::vector<Field> fieldsOf(RefineConfig& c) {
+Table fieldsOf(RefineConfig& c) {
   return {{"enabled", &c.enabled},
           {"window_px", &c.window_px},
           {"max_iterations", &c.max_iterations},
@@ -96,14 +69,6 @@ std::vector<Field> fieldsOf(RefineConfig& c) {
           {"min_gain", &c.min_gain},
           {"max_gain", &c.max_gain},
           {"min_gradient", &c.min_gradient}};
-}
-
-void writeFields(YAML::Node& out, const std::vector<Field>& fields) {
-  for (const Field& f : fields) {
-    if (std::holds_alternative<int*>(f.value)) out[f.key] = *std::get<int*>(f.value);
-    if (std::holds_alternative<double*>(f.value)) out[f.key] = *std::get<double*>(f.value);
-    if (std::holds_alternative<bool*>(f.value)) out[f.key] = *std::get<bool*>(f.value);
-  }
 }
 
 }  // namespace
@@ -172,31 +137,28 @@ void FrontendConfig::validate(const std::string& where) const {
   refine.validate(where + ".refine");
 }
 
+Table frontendConfigFields(FrontendConfig& c) {
+  Table t;
+  for (Table section : {config_fields::withPrefix("detector", fieldsOf(c.detector)),
+                        config_fields::withPrefix("tracker", fieldsOf(c.tracker)),
+                        config_fields::withPrefix("keyframe", fieldsOf(c.keyframe)),
+                        config_fields::withPrefix("refine", fieldsOf(c.refine))}) {
+    t.insert(t.end(), section.begin(), section.end());
+  }
+  return t;
+}
+
 FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& file) {
   FrontendConfig c;
-  if (!node) return c;
-  yaml_strict::checkKeys(node, file, "frontend", {"detector", "tracker", "keyframe", "refine"});
-  if (node.IsNull()) return c;
-  loadFields(node["detector"], file, "frontend.detector", fieldsOf(c.detector));
-  loadFields(node["tracker"], file, "frontend.tracker", fieldsOf(c.tracker));
-  loadFields(node["keyframe"], file, "frontend.keyframe", fieldsOf(c.keyframe));
-  loadFields(node["refine"], file, "frontend.refine", fieldsOf(c.refine));
+  config_fields::loadFields(frontendConfigFields(c), node, file, "frontend");
   c.validate(file + ": frontend");
   return c;
 }
 
 YAML::Node toYaml(const FrontendConfig& config) {
-  FrontendConfig c = config;  // fieldsOf() needs mutable pointers; writing only reads through them
-  YAML::Node out;
-  YAML::Node d, t, k, r;
-  writeFields(d, fieldsOf(c.detector));
-  writeFields(t, fieldsOf(c.tracker));
-  writeFields(k, fieldsOf(c.keyframe));
-  writeFields(r, fieldsOf(c.refine));
-  out["detector"] = d;
-  out["tracker"] = t;
-  out["keyframe"] = k;
-  out["refine"] = r;
+  FrontendConfig c = config;  // the table points into a mutable configuration; writing only reads
+  YAML::Node out(YAML::NodeType::Map);
+  config_fields::writeFields(frontendConfigFields(c), &out);
   return out;
 }
 

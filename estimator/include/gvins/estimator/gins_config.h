@@ -12,6 +12,7 @@
 
 #include "gvins/common/earth.h"
 #include "gvins/common/imu_noise_model.h"
+#include "gvins/common/io/config_fields.h"
 #include "gvins/common/units.h"
 #include "gvins/estimator/preintegration.h"
 #include "gvins/estimator/visual_config.h"
@@ -30,7 +31,6 @@ struct GinsConfig {
   /// the attitude covariance over-confident. 0 (default, as IC-GVINS): off. YAML: imu_noise.gyro_scale_ppm,
   /// imu_noise.gyro_misalignment_deg.
   ImuNoiseModel imu_noise = ImuNoiseModel::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
-  bool imu_noise_from_config = false;  ///< true when the YAML gave imu_noise (else sensors.yaml's is used)
   double imu_rate_hz = 200.0;          ///< nominal IMU rate (Hz), for gap detection
   bool earth_rotation = true;          ///< Earth rotation in INS and preintegration
 
@@ -161,10 +161,17 @@ GinsConfig loadGinsConfig(const std::string& path, const GinsConfig& base = {});
 /// Parses YAML text; `source` names it in errors.
 GinsConfig parseGinsConfig(const std::string& yaml_text, const std::string& source, const GinsConfig& base = {});
 /// Reads a YAML map (the estimator section of a larger file) over `base`; errors name `source`, the line and the
-/// key path prefixed with `key_prefix` (e.g. "estimator.").
+/// key path below `section` (e.g. "estimator" gives "estimator.window.size").
 GinsConfig ginsConfigFromYaml(const YAML::Node& node, const std::string& source, const GinsConfig& base,
-                              const std::string& key_prefix);
+                              const std::string& section);
+/// The configuration as YAML in the loader's units (round trip through ginsConfigFromYaml).
+YAML::Node toYaml(const GinsConfig& config);
 /// YAML text of a configuration in the loader's units (round trip through parseGinsConfig).
 std::string ginsConfigToYaml(const GinsConfig& config);
+
+/// The YAML keys of the estimator configuration, bound to `c`: what the loader reads, GinsConfig::validate bounds
+/// and the writer writes, so that a key is one row. Not in the table: `origin` (optional as a whole, but needs all
+/// three of its keys; read and written by hand beside the table) and the cross-field conditions of validate().
+config_fields::Table ginsConfigFields(GinsConfig& c);
 
 }  // namespace gvins

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gvins/common/io/config_fields.h"
 #include "gvins/common/units.h"
 
 namespace gvins {
@@ -44,5 +45,8 @@ struct VisualConfig {
   /// Throws InputError naming `source` for values out of range.
   void validate(const std::string& source) const;
 };
+
+/// The keys of the section `visual` of the estimator configuration (paths below the section), bound to `v`.
+config_fields::Table visualConfigFields(VisualConfig& v);
 
 }  // namespace gvins

@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "gvins/common/io/config_fields.h"
+
 namespace gvins {
 
 /// Corner detection on a grid (Shi-Tomasi, per cell, with minimum separation).
@@ -133,5 +135,10 @@ FrontendConfig loadFrontendConfig(const YAML::Node& node, const std::string& fil
 
 /// Writes every field (for the `config.yaml` written beside the results).
 YAML::Node toYaml(const FrontendConfig& config);
+
+/// The keys of the front-end configuration (paths below its section, "detector.max_features"), bound to `c`: what
+/// loadFrontendConfig reads and toYaml writes. The range checks stay in the validate() methods: most of them
+/// relate two fields or are not intervals (odd window sizes).
+config_fields::Table frontendConfigFields(FrontendConfig& c);
 
 }  // namespace gvins
