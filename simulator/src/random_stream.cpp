@@ -16,15 +16,6 @@ std::optional<uint64_t> parseSeed(std::string_view text) {
   return v;
 }
 
-namespace {
-uint64_t splitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-}  // namespace
-
 uint64_t streamSeed(uint64_t scenario_seed, std::string_view purpose) {
   uint64_t h = splitMix64(scenario_seed);
   for (char c : purpose) h = splitMix64(h ^ static_cast<unsigned char>(c));

@@ -102,18 +102,7 @@ namespace {
 // The estimator's camera section: the true calibration (the scenario has no separate assumed one yet).
 CameraConfig cameraConfigOf(const render::CameraSimConfig& cam) {
   CameraConfig c;
-  const CameraIntrinsics& in = cam.intrinsics;
-  c.width = in.width;
-  c.height = in.height;
-  c.fx = in.fx;
-  c.fy = in.fy;
-  c.cx = in.cx;
-  c.cy = in.cy;
-  c.k1 = in.k1;
-  c.k2 = in.k2;
-  c.p1 = in.p1;
-  c.p2 = in.p2;
-  c.k3 = in.k3;
+  c.intrinsics = cam.intrinsics;
   c.q_b_c = Eigen::Quaterniond(cam.T_b_c.linear()).normalized();
   c.t_b_c = cam.T_b_c.translation();
   c.td = cam.td;

@@ -1,5 +1,5 @@
 // Front-end speed: ms per frame at 1280x1024 with 200 features on one core, split into the stages of
-// FrontendTiming (issue 6). Frames: a seeded random texture moved by a smooth similarity (6 px/frame translation,
+// FrontendTiming. Frames: a seeded random texture moved by a smooth similarity (6 px/frame translation,
 // rotation, zoom), played forwards and backwards so the motion stays continuous however many iterations run. The
 // pose source answers identity, so the initial flow is the previous pixel (the ~6 px motion is found by the
 // pyramid): the cost without the INS benefit.
@@ -144,9 +144,9 @@ void BM_FrontendFrame(benchmark::State& state) {
   state.counters["features_med"] = percentile(features, 0.5);
 }
 
-// Args: detector threads (1 = the single-core figure of the issue), settings (0 = the tracker settings before
-// the speed work, 1 = current defaults, 2 = current defaults with the fast 17 x 17 LK window), image motion per
-// frame (px; 6 = unpredicted flow, 1 = what is left after an INS prediction).
+// Args: detector threads (1 = one core, the figure doc/visual_frontend.md quotes), settings (0 = the tracker
+// settings before the speed work, 1 = current defaults, 2 = current defaults with the fast 17 x 17 LK window), image
+// motion per frame (px; 6 = unpredicted flow, 1 = what is left after an INS prediction).
 BENCHMARK(BM_FrontendFrame)
     ->ArgNames({"threads", "settings", "step_px"})
     ->Args({1, 0, 6})

@@ -1,4 +1,4 @@
-// Speed of the GNSS/INS estimator (issue 4 "Speed"): the whole `--mode gins` pipeline on the in-memory stream
+// Speed of the GNSS/INS estimator: the whole `--mode gins` pipeline on the in-memory stream
 // of a simulated scenario (no disk I/O), with counters for the real-time factor and the median time per
 // window optimization once the window holds 30 nodes. Single thread (Ceres num_threads = 1).
 //   gvins_bench_gins [--benchmark_filter=...]   (env GVINS_BENCH_SCENARIO overrides scenarios/ci_gins.yaml)

@@ -1,4 +1,4 @@
-// Affine refinement speed (issue 6, drift-free tracks): ms per frame for 200 features at 1280x1024 on one core,
+// Affine refinement speed (drift-free tracks): ms per frame for 200 features at 1280x1024 on one core,
 // i.e. one AffineRefiner::refine() per feature from an initial translation off by ~0.3 px (what frame-to-frame LK
 // leaves), and the one-off template cost per new feature.
 //

@@ -1,4 +1,4 @@
-// Figures of the INS-aided visual front-end on a simulated scenario with a rendered camera (issue 6), in-process:
+// Figures of the INS-aided visual front-end on a simulated scenario with a rendered camera, in-process:
 // simulate, run the GNSS/INS estimator on the simulated IMU + GNSS, render the frames, run the front-end with the
 // INS pose prior (aided and unaided, optionally the truth as a labelled comparison) and print/write:
 //   - landmarks in the latest keyframe (paper Fig. 11): min / mean per variant, <out>/<variant>/keyframes.csv
@@ -6,7 +6,7 @@
 //     <out>/<variant>/frames.csv
 //   - features born on moving objects (instance mask) and how many were triangulated
 //   - front-end ms per frame; <out>/<variant>/tracking.txt (DESIGN §4)
-// Not a test: tests/scenario/frontend_scenario_test.cpp asserts the aims.
+// Not a test: tests/scenario/frontend_scenario_test.cpp asserts bounds on these figures.
 //
 //   gvins_frontend_figures SCENARIO [--out DIR] [--truth 0|1] [--seed N] [--max-time S] [--config FRONTEND.yaml]
 //                          [--segments NAME:X0:X1,NAME:X0:X1,...] [--windows S] [--depth 0|1]

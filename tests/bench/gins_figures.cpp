@@ -1,4 +1,4 @@
-// Accuracy figures of the GNSS/INS estimator over simulator seeds (issue 4 "Accuracy"), in-process: simulate,
+// Accuracy figures of the GNSS/INS estimator over simulator seeds, in-process: simulate,
 // run, compare the INS output with the truth (no alignment). Not a test: it prints per-seed values and medians.
 //
 //   gvins_gins_figures SCENARIO [--seeds FIRST:LAST] [--odometer 0|1 (default: as the scenario)] [--earth 0|1]

@@ -22,11 +22,11 @@ DatasetContents makeContents() {
   DatasetContents c;
   c.sensors.imu.rate_hz = 100.0;
   CameraConfig cam;
-  cam.width = 640;
-  cam.height = 480;
-  cam.fx = cam.fy = 400.0;
-  cam.cx = 320.0;
-  cam.cy = 240.0;
+  cam.intrinsics.width = 640;
+  cam.intrinsics.height = 480;
+  cam.intrinsics.fx = cam.intrinsics.fy = 400.0;
+  cam.intrinsics.cx = 320.0;
+  cam.intrinsics.cy = 240.0;
   c.sensors.camera = cam;
   c.sensors.gnss = GnssConfig{Eigen::Vector3d(0.1, 0.2, -0.3)};
   const TimeNs t0 = fromWeekSow(kWeek, 604798.0);  // the stream crosses a week rollover after 2 s
@@ -76,7 +76,7 @@ TEST(Dataset, WriteThenReadMergesInTimeAndRankOrder) {
   DatasetReader reader(dir);
   ASSERT_TRUE(reader.sensors().gps_week.has_value());
   EXPECT_EQ(*reader.sensors().gps_week, kWeek);  // set by the writer from the data
-  EXPECT_EQ(reader.sensors().camera->fx, 400.0);
+  EXPECT_EQ(reader.sensors().camera->intrinsics.fx, 400.0);
   EXPECT_EQ(reader.imu().size(), c.imu.size());
   EXPECT_EQ(reader.gnss().size(), c.gnss.size());
   EXPECT_EQ(reader.odometer().size(), c.odometer.size());

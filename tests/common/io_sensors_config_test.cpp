@@ -57,10 +57,10 @@ TEST(SensorsConfig, LoadsAndConvertsToSi) {
   ASSERT_TRUE(c.gps_week.has_value());
   EXPECT_EQ(*c.gps_week, 2100);
   ASSERT_TRUE(c.camera.has_value());
-  EXPECT_EQ(c.camera->width, 752);
-  EXPECT_EQ(c.camera->fx, 458.654);
-  EXPECT_EQ(c.camera->p2, 1.76187114e-05);
-  EXPECT_EQ(c.camera->k3, 0.0);
+  EXPECT_EQ(c.camera->intrinsics.width, 752);
+  EXPECT_EQ(c.camera->intrinsics.fx, 458.654);
+  EXPECT_EQ(c.camera->intrinsics.p2, 1.76187114e-05);
+  EXPECT_EQ(c.camera->intrinsics.k3, 0.0);
   // (x, y, z, w) = (0.5, 0.5, 0.5, 0.5): 120° about (1,1,1), maps camera z (forward) to body x.
   const Eigen::Vector3d z_in_b = c.camera->q_b_c * Eigen::Vector3d::UnitZ();
   EXPECT_NEAR((z_in_b - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-15);
@@ -90,7 +90,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 TEST(SensorsConfig, WriteLoadRoundTrip) {
   SensorsConfig c = parseSensorsConfig(kFull);
-  c.camera->k3 = 1e-3;
+  c.camera->intrinsics.k3 = 1e-3;
   c.camera->q_b_c = quaternionFromEuler(Eigen::Vector3d(0.1, -0.2, 1.7));
   const std::string path = test::freshDir("sensors_rt") + "/sensors.yaml";
   writeSensorsConfig(path, c);
@@ -102,12 +102,12 @@ TEST(SensorsConfig, WriteLoadRoundTrip) {
   EXPECT_NEAR(d.imu.noise.accel_bias_std, c.imu.noise.accel_bias_std, 1e-16 * c.imu.noise.accel_bias_std);
   EXPECT_EQ(d.imu.noise.bias_corr_time, c.imu.noise.bias_corr_time);
   EXPECT_EQ(d.gps_week, c.gps_week);
-  EXPECT_EQ(d.camera->width, c.camera->width);
-  EXPECT_EQ(d.camera->height, c.camera->height);
-  EXPECT_EQ(d.camera->fx, c.camera->fx);
-  EXPECT_EQ(d.camera->cy, c.camera->cy);
-  EXPECT_EQ(d.camera->k1, c.camera->k1);
-  EXPECT_EQ(d.camera->k3, c.camera->k3);
+  EXPECT_EQ(d.camera->intrinsics.width, c.camera->intrinsics.width);
+  EXPECT_EQ(d.camera->intrinsics.height, c.camera->intrinsics.height);
+  EXPECT_EQ(d.camera->intrinsics.fx, c.camera->intrinsics.fx);
+  EXPECT_EQ(d.camera->intrinsics.cy, c.camera->intrinsics.cy);
+  EXPECT_EQ(d.camera->intrinsics.k1, c.camera->intrinsics.k1);
+  EXPECT_EQ(d.camera->intrinsics.k3, c.camera->intrinsics.k3);
   EXPECT_NEAR(rotationAngleBetween(d.camera->q_b_c, c.camera->q_b_c), 0.0, 1e-15);
   EXPECT_EQ(d.camera->t_b_c, c.camera->t_b_c);
   EXPECT_EQ(d.camera->td, c.camera->td);

@@ -79,13 +79,13 @@ TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
   print("forward", s);
   EXPECT_EQ(s.resets, 0);
   EXPECT_GE(s.keyframes, 4);
-  // Tracker accuracy: each frame-to-frame step against the true image of the previous pixel (aim 0.3 px),
+  // Tracker accuracy: each frame-to-frame step against the true image of the previous pixel, rms at most 0.3 px,
   // and wrong matches (a step off by > 1 px) at most 1 %.
   EXPECT_GT(s.step_observations, 4000);
   EXPECT_LE(s.rms_step_error_px, 0.3);
   EXPECT_LE(s.wrong_steps, s.step_observations / 100);
   // The error against the birth point accumulates as a random walk over a track's life (40 frames here);
-  // reported, not asserted at 0.3 px (it is ~0.9 px, see the report). Triangulation: median inverse-depth error.
+  // reported, not asserted at 0.3 px (it is ~0.9 px). Triangulation: median inverse-depth error.
   EXPECT_GT(s.landmarks_created, 50);
   EXPECT_LT(s.median_depth_rel, 0.05);
 }
@@ -162,7 +162,7 @@ TEST(VisualFrontend, FeaturesOnMovingObjectsAreNotTriangulated) {
   const double rejected_refined = 1.0 - static_cast<double>(r.moving_triangulated) / r.moving_detected;
   std::printf("[moving refined] rejected before triangulation: %.1f %% of %d\n", 100.0 * rejected_refined,
               r.moving_detected);
-  // Measured 95.0 % (3 of 60 triangulated): exactly at the aim, so checked in integers (at most 1 in 20).
+  // Measured 95.0 % (3 of 60 triangulated): exactly the 95 % asserted, so checked in integers (at most 1 in 20).
   EXPECT_LE(r.moving_triangulated * 20, r.moving_detected);
 }
 

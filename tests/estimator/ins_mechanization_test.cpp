@@ -57,7 +57,7 @@ const Eigen::Vector3d kStaticRpy(3.0 * kDegToRad, -5.0 * kDegToRad, 123.0 * kDeg
 
 TEST(InsMechanization, StaticOneHourAt30N) {
   const StaticResult r = runStatic(30.0, Eigen::Vector3d::Zero(), kStaticRpy, 3600.0, InsOptions{});
-  EXPECT_LT(r.pos_drift, 1e-3);  // the aim
+  EXPECT_LT(r.pos_drift, 1e-3);  // 1 mm after an hour at rest
   // Measured 5.5e-9 m and 0 rad: the integration is exact at rest up to rounding (doc/ins_mechanization.md §4).
   EXPECT_LT(r.pos_drift, 1e-6);
   EXPECT_LT(r.vel_drift, 1e-6);

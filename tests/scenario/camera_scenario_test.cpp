@@ -1,4 +1,4 @@
-// CI scenario tests (label "scenario") of the camera modes (issue 12) on scenarios/ci_camera.yaml (60 s: 20 s
+// CI scenario tests (label "scenario") of the camera modes vins and gvins on scenarios/ci_camera.yaml (60 s: 20 s
 // static, 45 m along the rendered campus avenue at up to 3 m/s, 12 s static; RTK fixed, ADIS16465-class IMU,
 // 10 Hz 640x512 camera): simulated and rendered in-process, configured by the one route (runConfigForDataset +
 // applyMode), scored by the metrics library (tools::runGinsScenario). Bounds: the worst of seeds 1..10 measured

@@ -1,8 +1,9 @@
-// CI scenario tests (label "scenario") of the INS-aided visual front-end on rendered scenarios (issue 6): each
+// CI scenario tests (label "scenario") of the INS-aided visual front-end on rendered scenarios: each
 // simulates the scenario, runs the GNSS/INS estimator in-process on its IMU + GNSS, renders the frames and feeds
 // them to the front-end with the INS pose prior at image time + td (tools/frontend_scenario.h). The bounds are the
-// measured figures of gvins_frontend_figures (doc/frontend_figures.md) with a margin; where the issue's aim is not
-// met, the comment at the assertion states the aim and doc/frontend_figures.md gives the measured cause.
+// measured figures of gvins_frontend_figures (doc/frontend_figures.md) with a margin; where the measured figure
+// falls short of the wanted one (paper Fig. 11: > 40 landmarks in every keyframe; 95 % of the features on moving
+// objects rejected), the comment at the assertion says by how much and doc/frontend_figures.md gives the cause.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,8 +69,8 @@ TEST(FrontendScenario, BumpsAidedKeepsLandmarks) {
   EXPECT_EQ(aided.resets, 0);
   // The minimum over ~70 keyframes is a noisy statistic: over seeds 1-5 it measured 29, 31, 26, 33, 22 (seed 1
   // gave 34 before the GNSS/INS started at the last static epoch), while the 10th percentile measured 43, 43, 41,
-  // 40, 41 and the mean 55.7, 55.6, 56.4, 55.3, 53.8. This test runs seed 1. The issue's aim, > 40 in every
-  // keyframe (paper Fig. 11), is missed; doc/frontend_figures.md gives the cause (feature lifetime, not the prior).
+  // 40, 41 and the mean 55.7, 55.6, 56.4, 55.3, 53.8. This test runs seed 1. Paper Fig. 11 has > 40 in every
+  // keyframe; not met here, doc/frontend_figures.md gives the cause (feature lifetime, not the prior).
   EXPECT_GE(aided.landmarks_min, 25);
   EXPECT_GE(keyframeLandmarksPercentile(aided, 0.10), 36);
   EXPECT_GT(aided.landmarks_mean, 50.0);      // measured 55.7
@@ -127,7 +128,7 @@ TEST(FrontendScenario, TunnelResetsCleanlyAndRecovers) {
 }
 
 // --- Moving objects in heavy traffic. Measured (seed 1): 125 features born on moving objects, 11 triangulated:
-// 91.2 % rejected (aim 95 %); with truth poses 90.9 %. Static: 841 of 1044 candidates triangulated.
+// 91.2 % rejected (short of 95 %); with truth poses 90.9 %. Static: 841 of 1044 candidates triangulated.
 tools::FrontendScenarioFigures runTraffic() {
   return tools::runFrontendScenario(scenario("campus_traffic_camera.yaml"), aidedOnly());
 }
@@ -145,7 +146,7 @@ TEST(FrontendScenario, TrafficMovingObjectFeaturesRejected) {
               v.moving_born, v.moving_candidates, v.moving_triangulated, 100.0 * movingRejected(v),
               v.static_triangulated, v.static_candidates);
   EXPECT_GT(v.moving_born, 80);
-  // Measured 0.904 (0.912 before the GNSS/INS start change). Issue aim 0.95, missed: the triangulated ones are on
+  // Measured 0.904 (0.912 before the GNSS/INS start change), short of 0.95: the triangulated ones are on
   // vehicles moving along the camera's line of travel, which a monocular camera cannot tell from static points.
   EXPECT_GE(movingRejected(v), 0.88);
   EXPECT_GT(v.static_triangulated, 0.7 * v.static_candidates);

@@ -3,7 +3,7 @@
 // compute_relative_error / compute_comparison_indices_length), written on a different code path:
 // times as double seconds, Horn's closed-form quaternion instead of the SVD for the rotation, 4×4
 // homogeneous matrices with a general inverse, and acos-free atan2 angles from rotation matrices.
-// The issue asks for agreement to 1e-6 relative; the test asserts 1e-9.
+// The two agree to 1e-9 relative (asserted).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

@@ -335,11 +335,11 @@ TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
       EXPECT_LE(s->moving_triangulated, s->moving_born / 20);
     }
   }
-  // Refined (measured, see the report): accumulated wrong 57 % -> 23 % overall (nearly all of the rest within 10
-  // px of a depth edge: silhouettes and T-junctions the appearance check does not catch), 30 % -> 1.0 % for
-  // features born away from depth edges (rms 0.52 -> 0.21 px); steps 7.7 % -> 1.6 % wrong. Landmarks per keyframe
-  // min 33 (LK only 57): short of the 40 aim, which is why refinement is not on by default yet. Asserted with
-  // margin for platform differences in the renderer.
+  // Refined (measured): accumulated wrong 57 % -> 23 % overall (nearly all of the rest within 10 px of a depth
+  // edge: silhouettes and T-junctions the appearance check does not catch), 30 % -> 1.0 % for features born away
+  // from depth edges (rms 0.52 -> 0.21 px); steps 7.7 % -> 1.6 % wrong. Landmarks per keyframe min 33 (LK only 57):
+  // short of the 40 of paper Fig. 11, which is why refinement is not on by default yet. Asserted with margin for
+  // platform differences in the renderer.
   EXPECT_GE(ref.keyframes, 5);
   EXPECT_LE(ref.acc_wrong * 2, lk.acc_wrong);
   EXPECT_LE(RenderedStats::pct(ref.acc_wrong, ref.acc), 30.0);

@@ -69,20 +69,8 @@ RunConfig runConfigForDataset(const SensorsConfig& sensors, const std::optional<
                      "the dataset has no odometer (no odometer section in sensors.yaml)");
   if (sensors.camera) {
     const CameraConfig& k = *sensors.camera;
-    CameraIntrinsics in;
-    in.width = k.width;
-    in.height = k.height;
-    in.fx = k.fx;
-    in.fy = k.fy;
-    in.cx = k.cx;
-    in.cy = k.cy;
-    in.k1 = k.k1;
-    in.k2 = k.k2;
-    in.p1 = k.p1;
-    in.p2 = k.p2;
-    in.k3 = k.k3;
     RunCamera cam;
-    cam.model = CameraModel(in);
+    cam.model = CameraModel(k.intrinsics);
     cam.T_b_c.linear() = k.q_b_c.normalized().toRotationMatrix();
     cam.T_b_c.translation() = k.t_b_c;
     cam.td_s = k.td;

@@ -150,18 +150,19 @@ SensorsConfig parseRoot(const YAML::Node& root_node, const std::string& source) 
   if (root.has("camera")) {
     YamlMap cam = root.section("camera");
     CameraConfig k;
-    k.width = cam.integer("width");
-    k.height = cam.integer("height");
-    k.fx = cam.number("fx");
-    k.fy = cam.number("fy");
-    k.cx = cam.number("cx");
-    k.cy = cam.number("cy");
+    CameraIntrinsics& in = k.intrinsics;
+    in.width = cam.integer("width");
+    in.height = cam.integer("height");
+    in.fx = cam.number("fx");
+    in.fy = cam.number("fy");
+    in.cx = cam.number("cx");
+    in.cy = cam.number("cy");
     const std::vector<double> d = cam.list("distortion", 4, 5);
-    k.k1 = d[0];
-    k.k2 = d[1];
-    k.p1 = d[2];
-    k.p2 = d[3];
-    k.k3 = d.size() == 5 ? d[4] : 0.0;
+    in.k1 = d[0];
+    in.k2 = d[1];
+    in.p1 = d[2];
+    in.p2 = d[3];
+    in.k3 = d.size() == 5 ? d[4] : 0.0;
     const std::vector<double> q = cam.list("q_b_c", 4, 4);
     const Eigen::Quaterniond q_raw(q[3], q[0], q[1], q[2]);
     // Hand-written quaternions carry few digits: accept them close to unit and normalize once here.
@@ -214,7 +215,7 @@ void validateConfig(const SensorsConfig& c, const Checker& check) {
     check.fail("gps_week", "must be in [0, 10000], got " + std::to_string(*gps_week));
   }
   if (camera) {
-    const CameraConfig& k = *camera;
+    const CameraIntrinsics& k = camera->intrinsics;
     if (k.width <= 0) check.fail("camera.width", "must be > 0, got " + std::to_string(k.width));
     if (k.height <= 0) check.fail("camera.height", "must be > 0, got " + std::to_string(k.height));
     check.positive(k.fx, "camera.fx");
@@ -228,12 +229,13 @@ void validateConfig(const SensorsConfig& c, const Checker& check) {
     for (double d : {k.k1, k.k2, k.p1, k.p2, k.k3}) {
       if (!std::isfinite(d)) check.fail("camera.distortion", "must be finite");
     }
-    if (!k.q_b_c.coeffs().allFinite() || std::abs(k.q_b_c.norm() - 1.0) > 1e-6) {
+    const Eigen::Quaterniond& q_b_c = camera->q_b_c;
+    if (!q_b_c.coeffs().allFinite() || std::abs(q_b_c.norm() - 1.0) > 1e-6) {
       check.fail("camera.q_b_c", "must be a unit quaternion");
     }
-    check.finiteVec(k.t_b_c, 100.0, "camera.t_b_c");
-    if (!std::isfinite(k.td) || std::abs(k.td) > 1.0) {
-      check.fail("camera.td", "must be within [-1, 1] s, got " + std::to_string(k.td));
+    check.finiteVec(camera->t_b_c, 100.0, "camera.t_b_c");
+    if (!std::isfinite(camera->td) || std::abs(camera->td) > 1.0) {
+      check.fail("camera.td", "must be within [-1, 1] s, got " + std::to_string(camera->td));
     }
   }
   if (gnss) check.finiteVec(gnss->lever_arm_b, 100.0, "gnss.lever_arm");
@@ -295,15 +297,15 @@ std::string sensorsConfigToYaml(const SensorsConfig& c) {
          c.origin->lat * kRadToDeg, c.origin->lon * kRadToDeg, c.origin->h);
   }
   if (c.camera) {
-    const CameraConfig& k = *c.camera;
+    const CameraIntrinsics& k = c.camera->intrinsics;
+    const Eigen::Quaterniond& q = c.camera->q_b_c;
     s += "camera:\n";
     line("  width: %d\n  height: %d\n", k.width, k.height);
     line("  fx: %.17g\n  fy: %.17g\n  cx: %.17g\n  cy: %.17g\n", k.fx, k.fy, k.cx, k.cy);
     line("  distortion: [%.17g, %.17g, %.17g, %.17g, %.17g]  # k1 k2 p1 p2 k3\n", k.k1, k.k2, k.p1, k.p2, k.k3);
-    line("  q_b_c: [%.17g, %.17g, %.17g, %.17g]  # x y z w, R_b_c\n", k.q_b_c.x(), k.q_b_c.y(), k.q_b_c.z(),
-         k.q_b_c.w());
-    vec("  ", "t_b_c", k.t_b_c);
-    line("  td: %.17g  # s, t_imu = t_cam + td\n", k.td);
+    line("  q_b_c: [%.17g, %.17g, %.17g, %.17g]  # x y z w, R_b_c\n", q.x(), q.y(), q.z(), q.w());
+    vec("  ", "t_b_c", c.camera->t_b_c);
+    line("  td: %.17g  # s, t_imu = t_cam + td\n", c.camera->td);
   }
   if (c.gnss) {
     s += "gnss:\n";

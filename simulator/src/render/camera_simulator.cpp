@@ -14,13 +14,6 @@ namespace gvins::sim::render {
 
 namespace {
 
-uint64_t splitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 // Standard-normal quantiles at (i + 0.5) / 65536: a sensor-noise sample is one table entry picked by 16 bits of a
 // counter-based hash. A full-resolution frame needs a million normal draws; Box-Muller costs ~20 ns each, the table
 // ~1 ns, and its tails (|x| <= 4.3) are more than a camera's noise model resolves.

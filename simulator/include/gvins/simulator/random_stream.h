@@ -14,6 +14,15 @@ namespace gvins::sim {
 /// (a sign, a fraction, garbage, overflow) gives nullopt, so a seed is never silently wrapped or capped.
 std::optional<uint64_t> parseSeed(std::string_view text);
 
+/// One step of SplitMix64 (Steele, Lea & Flood 2014; the constants of Vigna's splitmix64.c): a bijective 64-bit
+/// mix. It hashes the seed and purpose name of a stream, and the frame and pixel counters of the camera's noise.
+inline uint64_t splitMix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
 /// Seed of the stream for one purpose: a SplitMix64 hash of the scenario seed and the purpose name.
 uint64_t streamSeed(uint64_t scenario_seed, std::string_view purpose);
 

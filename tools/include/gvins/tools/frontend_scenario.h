@@ -1,5 +1,5 @@
 #pragma once
-/// The visual front-end on a simulated scenario with a camera, in-process (issue 6 figures): simulate, run the
+/// The visual front-end on a simulated scenario with a camera, in-process (doc/frontend_figures.md): simulate, run the
 /// GNSS/INS estimator on the simulated IMU + GNSS, render the frames (sim::CameraMeasurementStream), and feed
 /// every frame to one or more front-end variants whose pose prior is the INS at image time + td (InsPoseBuffer)
 /// or, as a labelled comparison, the truth. Measures per frame what the figures need: features, landmarks,

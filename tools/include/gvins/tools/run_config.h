@@ -3,7 +3,7 @@
 /// the scenario tests and the figure programs (a simulator in-process) all call runConfigForDataset with what
 /// the dataset says, a SensorsConfig: read from sensors.yaml, or sim::Simulator::sensors(), which is by
 /// construction the configuration the simulator's sensors.yaml holds. Same data, same configuration, same
-/// result by both routes (tests/tools/route_equivalence_test.cpp).
+/// result by both routes (tests/scenario/route_equivalence_test.cpp).
 
 #include <optional>
 #include <string>
@@ -18,10 +18,6 @@
 
 namespace gvins::tools {
 
-/// Everything a run is configured with: the estimator and the visual front-end. One YAML file holds both, as
-/// the sections `estimator:` (keys of doc/gins_estimator.md) and `frontend:` (doc/visual_frontend.md); both
-/// are optional, any other top-level key is an error. config.yaml beside the results is written in the same
-/// form and loads back to the same configuration.
 /// The dataset's camera as the estimator takes it (sensors.yaml `camera`).
 struct RunCamera {
   CameraModel model;
@@ -29,6 +25,10 @@ struct RunCamera {
   double td_s = 0.0;                                        ///< t_imu = t_cam + td
 };
 
+/// Everything a run is configured with: the estimator and the visual front-end. One YAML file holds both, as
+/// the sections `estimator:` (keys of doc/gins_estimator.md) and `frontend:` (doc/visual_frontend.md); both
+/// are optional, any other top-level key is an error. config.yaml beside the results is written in the same
+/// form and loads back to the same configuration.
 struct RunConfig {
   GinsConfig estimator;
   FrontendConfig frontend;

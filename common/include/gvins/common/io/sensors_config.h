@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "gvins/common/camera_model.h"
 #include "gvins/common/earth.h"
 #include "gvins/common/imu_noise_model.h"
 
@@ -27,19 +28,11 @@ struct ImuConfig {
   ImuNoiseModel noise = ImuNoiseModel::fromDatasheet(0.24, 0.24, 50.0, 250.0, 1.0);
 };
 
-/// Pinhole camera with radial-tangential distortion (OpenCV model k1 k2 p1 p2 k3), pixel convention of DESIGN §3.
+/// Camera section: the camera model's intrinsics, its mounting and its time offset.
 struct CameraConfig {
-  int width = 0;     ///< image width (px)
-  int height = 0;    ///< image height (px)
-  double fx = 0.0;   ///< focal length x (px)
-  double fy = 0.0;   ///< focal length y (px)
-  double cx = 0.0;   ///< principal point x (px)
-  double cy = 0.0;   ///< principal point y (px)
-  double k1 = 0.0;   ///< radial distortion
-  double k2 = 0.0;   ///< radial distortion
-  double p1 = 0.0;   ///< tangential distortion
-  double p2 = 0.0;   ///< tangential distortion
-  double k3 = 0.0;   ///< radial distortion (optional in the file, 0 if absent)
+  /// Pinhole + radial-tangential distortion (camera_model.h; k3 optional in the file, 0 if absent). All zero by
+  /// default, not CameraModel's example camera: a camera section gives every intrinsic.
+  CameraIntrinsics intrinsics{.width = 0, .height = 0, .fx = 0.0, .fy = 0.0, .cx = 0.0, .cy = 0.0};
   Eigen::Quaterniond q_b_c = Eigen::Quaterniond::Identity();  ///< R_b_c (camera to body), unit
   Eigen::Vector3d t_b_c = Eigen::Vector3d::Zero();            ///< camera centre in body FRD (m)
   double td = 0.0;   ///< time offset (s): a frame stamped t_cam was exposed at IMU time t_cam + td

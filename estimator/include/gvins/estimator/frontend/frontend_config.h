@@ -36,7 +36,7 @@ struct TrackerConfig {
   /// against 21 it tracks as well or better on most figures (ray-cast corridor step rms 0.173 vs 0.174 px,
   /// accumulated 0.856 vs 0.883 px; rendered campus wrong steps 5.7 vs 7.7 %, landmarks per keyframe mean 64.8
   /// vs 59.0) but rejects fewer moving-object features before triangulation (93.8 % of 48 vs 96.7 % of 61,
-  /// below the 95 % aim) and the rendered campus step rms away from depth edges is 0.286 vs 0.268 px. 15, 19
+  /// below 95 %) and the rendered campus step rms away from depth edges is 0.286 vs 0.268 px. 15, 19
   /// and 23 gain little speed (long scalar tails); 25 (24 + 1) costs less than 21 but tracks worse.
   int window_px = 21;
   /// LK pyramid levels above the base image (OpenCV maxLevel). Every level costs about the same per point (same
@@ -95,7 +95,7 @@ struct KeyframeConfig {
 /// see affine_refiner.h. Disabled: the front-end behaves exactly as without it (ablation).
 struct RefineConfig {
   /// Off by default for now: on the rendered campus frames it removes most of the accumulated drift but also
-  /// ~40 % of the landmarks per keyframe (min 33 vs 57, below the 40 of paper Fig. 11); see the issue 6 report.
+  /// ~40 % of the landmarks per keyframe (min 33 vs 57, below the 40 of paper Fig. 11); doc/visual_frontend.md.
   bool enabled = false;
   int window_px = 15;               ///< template side (px, odd), at full resolution
   int max_iterations = 15;          ///< Gauss-Newton iterations per frame
