@@ -31,7 +31,7 @@ RunConfig loadRunConfig(const std::string& path, const RunConfig& base) {
     if (key != "estimator" && key != "frontend")
       throw InputError(path, kv.first.Mark().line + 1, key, "unknown section (known: estimator, frontend)");
   }
-  if (root["estimator"]) c.estimator = ginsConfigFromYaml(root["estimator"], path, base.estimator, "estimator.");
+  if (root["estimator"]) c.estimator = ginsConfigFromYaml(root["estimator"], path, base.estimator, "estimator");
   if (root["frontend"]) c.frontend = loadFrontendConfig(root["frontend"], path);
   return c;
 }
@@ -50,20 +50,8 @@ RunConfig runConfigForDataset(const SensorsConfig& sensors, const std::optional<
                      "the dataset has no odometer (no odometer section in sensors.yaml)");
   if (sensors.camera) {
     const CameraConfig& k = *sensors.camera;
-    CameraIntrinsics in;
-    in.width = k.width;
-    in.height = k.height;
-    in.fx = k.fx;
-    in.fy = k.fy;
-    in.cx = k.cx;
-    in.cy = k.cy;
-    in.k1 = k.k1;
-    in.k2 = k.k2;
-    in.p1 = k.p1;
-    in.p2 = k.p2;
-    in.k3 = k.k3;
     RunCamera cam;
-    cam.model = CameraModel(in);
+    cam.model = CameraModel(k.intrinsics);
     cam.T_b_c.linear() = k.q_b_c.normalized().toRotationMatrix();
     cam.T_b_c.translation() = k.t_b_c;
     cam.td_s = k.td;
@@ -95,21 +83,10 @@ void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, b
 }
 
 std::string runConfigToYaml(const RunConfig& config) {
-  std::string text = "# gvins run configuration, as used (sections: estimator, frontend)\nestimator:\n";
-  // The estimator's own writer gives the section's body; indent it under its key.
-  const std::string body = ginsConfigToYaml(config.estimator);
-  size_t begin = 0;
-  while (begin < body.size()) {
-    size_t end = body.find('\n', begin);
-    if (end == std::string::npos) end = body.size();
-    const std::string line = body.substr(begin, end - begin);
-    if (!line.empty() && line[0] != '#') text += "  " + line + "\n";
-    begin = end + 1;
-  }
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << YAML::BeginMap << YAML::Key << "frontend" << YAML::Value << toYaml(config.frontend) << YAML::EndMap;
-  return text + e.c_str() + "\n";
+  YAML::Node root(YAML::NodeType::Map);
+  root["estimator"] = toYaml(config.estimator);
+  root["frontend"] = toYaml(config.frontend);
+  return "# gvins run configuration, as used (sections: estimator, frontend)\n" + YAML::Dump(root) + "\n";
 }
 
 }  // namespace gvins::tools
