@@ -40,6 +40,7 @@ gvins_add_benchmark(render gvins_simulator)      # fps per shipped scene (needs 
 gvins_add_benchmark(frontend gvins_estimator)    # ms per frame at 1280x1024, by stage
 gvins_add_benchmark(refiner gvins_estimator)     # affine track refinement, ms per frame of 200 features
 gvins_add_benchmark(gins gvins_tools)            # ms per 30-node optimization, real-time factor of gvins run
+gvins_add_benchmark(visual gvins_tools)          # camera modes: ms per visual optimization, estimator real-time factor
 
 # Scenario tests (label "scenario"): simulated runs that must meet accuracy bounds derived from seed distributions.
 add_executable(gvins_gins_scenario_tests scenario/gins_scenario_test.cpp scenario/route_equivalence_test.cpp)
@@ -75,7 +76,7 @@ gvins_target_defaults(gvins_frontend_scenario_tests)
 gtest_discover_tests(gvins_frontend_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
 # Camera-mode scenario tests (label "scenario"): modes gvins and vins on a rendered scenario (issue 12).
-add_executable(gvins_camera_scenario_tests scenario/camera_scenario_test.cpp)
+add_executable(gvins_camera_scenario_tests scenario/camera_scenario_test.cpp scenario/camera_route_equivalence_test.cpp)
 target_link_libraries(gvins_camera_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(gvins_camera_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gvins_target_defaults(gvins_camera_scenario_tests)

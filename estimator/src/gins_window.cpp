@@ -234,9 +234,18 @@ ceres::Solver::Options solverOptions(int iterations) {
   ceres::Solver::Options o;
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  o.linear_solver_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
-                             ? ceres::SPARSE_NORMAL_CHOLESKY
-                             : ceres::DENSE_NORMAL_CHOLESKY;
+  // Sparse Cholesky of the normal equations by Eigen's simplicial LDLT: on the visual window (~30 nodes, ~180
+  // inverse depths, ~650 unknowns) it takes half the CPU time of CHOLMOD's supernodal factorization, whose BLAS
+  // and OpenMP overhead dominates at this size (ci_camera, mode gvins: 23 vs 45 ms median per optimization); on
+  // the GNSS/INS window the two are equally fast.
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
+    o.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+  } else if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
+    o.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  } else {
+    o.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  }
   o.max_num_iterations = iterations;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;

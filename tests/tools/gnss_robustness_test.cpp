@@ -19,21 +19,6 @@
 namespace gvins {
 namespace {
 
-/// IMU and GNSS vectors merged in time order (IMU first at equal stamps, as MeasurementStream requires).
-class VectorStream : public MeasurementStream {
- public:
-  VectorStream(const std::vector<ImuSample>& imu, const std::vector<GnssFix>& gnss) : imu_(imu), gnss_(gnss) {}
-  std::optional<Measurement> next() override {
-    if (i_ < imu_.size() && (g_ >= gnss_.size() || imu_[i_].t <= gnss_[g_].t)) return Measurement(imu_[i_++]);
-    if (g_ < gnss_.size()) return Measurement(gnss_[g_++]);
-    return std::nullopt;
-  }
-
- private:
-  const std::vector<ImuSample>& imu_;
-  const std::vector<GnssFix>& gnss_;
-  size_t i_ = 0, g_ = 0;
-};
 
 /// The first 45 s of the simulation (20 s static, 25 s of the loop): enough to initialize and to see recovery.
 struct Fixture {
@@ -68,7 +53,9 @@ struct RunFigures {
 
 RunFigures runWith(const std::vector<GnssFix>& gnss, const GinsConfig& cfg) {
   const Fixture& f = fixture();
-  VectorStream stream(f.imu, gnss);
+  std::vector<Measurement> all(f.imu.begin(), f.imu.end());
+  all.insert(all.end(), gnss.begin(), gnss.end());
+  VectorStream stream(std::move(all));
   RunFigures r;
   r.run = tools::runGins(stream, cfg);
   if (r.run.trajectory.empty()) return r;

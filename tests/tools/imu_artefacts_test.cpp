@@ -19,24 +19,6 @@
 namespace gvins {
 namespace {
 
-/// Measurements from vectors, in stream order (time, then IMU / odometer / GNSS).
-class VectorStream final : public MeasurementStream {
- public:
-  explicit VectorStream(std::vector<Measurement> all) : all_(std::move(all)) {
-    std::stable_sort(all_.begin(), all_.end(), [](const Measurement& a, const Measurement& b) {
-      const TimeNs ta = measurementTime(a), tb = measurementTime(b);
-      return ta != tb ? ta < tb : measurementOrderRank(a) < measurementOrderRank(b);
-    });
-  }
-  std::optional<Measurement> next() override {
-    if (k_ >= all_.size()) return std::nullopt;
-    return all_[k_++];
-  }
-
- private:
-  std::vector<Measurement> all_;
-  size_t k_ = 0;
-};
 
 struct Sim {
   sim::Scenario sc;

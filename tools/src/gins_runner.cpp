@@ -12,6 +12,7 @@
 #include "gvins/common/rotation.h"
 #include "gvins/tools/frame_image.h"
 #include "gvins/tools/output_files.h"
+#include "gvins/tools/run_anomalies.h"
 
 namespace gvins::tools {
 
@@ -252,6 +253,7 @@ std::string formatRunSummary(const GinsRunResult& r, const GinsConfig& config, c
                   c.optimizations, toString(r.status).c_str());
     line(buf);
   }
+  line(formatAnomalies(runAnomalies(r, config)));
   line("inputs: " + (r.inputs.source.empty() ? std::string("measurement stream") : r.inputs.source));
   for (const auto& [name, what] : r.inputs.files)
     line("  " + name + ": " + what + "; " + warningsOf(r.inputs.reports, name));

@@ -46,7 +46,7 @@ GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust&
   RunConfig rc = runConfigForDataset(sim.sensors());
   applyMode(&rc, mode.value_or("gins"), rc.camera.has_value());
   if (adjust) {
-    adjust(rc.estimator);
+    adjust(rc);
     rc.estimator.validate("adjusted configuration");
   }
   const bool camera = rc.estimator.mode != EstimatorMode::kGins;

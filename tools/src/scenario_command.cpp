@@ -18,6 +18,7 @@
 #include "gvins/tools/eval_report.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
+#include "gvins/tools/run_anomalies.h"
 #include "gvins/tools/run_config.h"
 #include "gvins/tools/subcommands.h"
 #include "gvins/tools/trajectory_metrics.h"
@@ -129,7 +130,8 @@ int runScenario(const ScenarioArgs& a) {
               sc.name.c_str(), static_cast<unsigned long long>(sc.seed), run.data_seconds,
               simulator.truth().totalDistance(), run.wall_seconds,
               run.wall_seconds > 0.0 ? run.data_seconds / run.wall_seconds : 0.0);
-  std::printf("estimator: %s\n\n", toString(run.status).c_str());
+  std::printf("estimator: %s; %s\n\n", toString(run.status).c_str(),
+              formatAnomalies(runAnomalies(run, cfg.estimator)).c_str());
   std::fputs(a.json ? formatEvalJson(result).c_str() : formatEvalTable(result).c_str(), stdout);
 
   const std::vector<BoundCheck> checks = checkBounds(sc.expect, result);

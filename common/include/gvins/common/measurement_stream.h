@@ -2,8 +2,10 @@
 /// The measurement stream (DESIGN §2): one interface that yields time-ordered measurements. A dataset reader
 /// implements it, and so does the simulator (in-process, without touching the disk).
 
+#include <cstddef>
 #include <optional>
 #include <variant>
+#include <vector>
 
 #include "gvins/common/measurements.h"
 
@@ -26,5 +28,28 @@ class MeasurementStream {
 
 /// Rank used to order measurements with equal timestamps (see MeasurementStream).
 int measurementOrderRank(const Measurement& m);
+
+}  // namespace gvins
+
+namespace gvins {
+
+/// Measurements held in memory, replayed in stream order (sorted by time, then by measurementOrderRank; the order
+/// of equal keys is kept). For tests and benchmarks that build a stream by hand or replay a recorded one (e.g.
+/// rendered frames, so that a benchmark times the estimator alone).
+class VectorStream final : public MeasurementStream {
+ public:
+  explicit VectorStream(std::vector<Measurement> measurements);
+  std::optional<Measurement> next() override;
+  /// Starts the replay again from the first measurement.
+  void rewind() { next_ = 0; }
+  std::size_t size() const { return all_.size(); }
+
+ private:
+  std::vector<Measurement> all_;
+  std::size_t next_ = 0;
+};
+
+/// Every measurement of `stream`, in its order (drains it).
+std::vector<Measurement> drainStream(MeasurementStream& stream);
 
 }  // namespace gvins

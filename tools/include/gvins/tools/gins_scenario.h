@@ -11,6 +11,7 @@
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
+#include "gvins/tools/run_config.h"
 #include "gvins/tools/trajectory_metrics.h"
 
 namespace gvins::tools {
@@ -48,8 +49,9 @@ struct GinsSeedFigures {
   GinsRunResult run;
 };
 
-/// Changes a figures program makes to the configuration the route gives (covariance on, variants...).
-using GinsConfigAdjust = std::function<void(GinsConfig&)>;
+/// Changes a figures program makes to the configuration the route gives (covariance on, ablations of the
+/// estimator or of the front-end...).
+using GinsConfigAdjust = std::function<void(RunConfig&)>;
 
 /// Simulates `sc`, configures the estimator by runConfigForDataset(Simulator::sensors()), applyMode(`mode`:
 /// "gins", "vins", "gvins"; absent: gins, the GNSS/INS figures) then `adjust`, runs it in-process (the camera

@@ -1,0 +1,98 @@
+// The two routes of a camera run give bit-identical results: `gvins scenario` (frames rendered in-process by
+// CameraMeasurementStream, sensors from Simulator::sensors()) and `gvins simulate` + `gvins run` (frames written
+// as 8-bit PNGs by writeDataset, read back by DatasetReader and loadFrameImage, sensors.yaml read back), both
+// configured by runConfigForDataset + applyMode. PNG is lossless for 8-bit frames, so any difference is a route
+// that disagrees (a setting, a stamp, a camera parameter written with fewer digits).
+//
+// ci_camera, shortened (15 m at 1.5 m/s after a 10 s static start) and at 320x256 so that rendering it twice
+// stays cheap; 10 Hz, so that the front-end tracks and the camera takes part in the window.
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "gvins/common/io/dataset_reader.h"
+#include "gvins/simulator/camera_stream.h"
+#include "gvins/simulator/scenario.h"
+#include "gvins/simulator/simulator.h"
+#include "gvins/tools/gins_runner.h"
+#include "gvins/tools/run_config.h"
+#include "require_gl.h"
+
+namespace gvins {
+namespace {
+
+sim::Scenario shortCiCamera() {
+  YAML::Node n = YAML::LoadFile(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_camera.yaml");
+  n["route"]["segments"][0]["length_m"] = 15;
+  n["route"]["segments"][0]["speed_mps"] = 1.5;
+  n["route"]["static_start_s"] = 10;
+  n["route"]["static_end_s"] = 3;
+  YAML::Node cam = n["sensors"]["camera"];
+  cam["width"] = 320;
+  cam["height"] = 256;
+  cam["fx"] = 200;
+  cam["fy"] = 200;
+  cam["cx"] = 159.5;
+  cam["cy"] = 127.5;
+  YAML::Emitter e;
+  e << n;
+  return sim::parseScenario(e.c_str(), "ci_camera_short_320.yaml", GVINS_SOURCE_DIR);
+}
+
+void expectBitIdentical(const tools::GinsRunResult& a, const tools::GinsRunResult& b) {
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (size_t i = 0; i < a.trajectory.size(); ++i) {
+    const StampedPose& p = a.trajectory[i];
+    const StampedPose& q = b.trajectory[i];
+    ASSERT_EQ(p.t, q.t) << i;
+    ASSERT_EQ(std::memcmp(p.p.data(), q.p.data(), sizeof(double) * 3), 0) << "pose " << i;
+    ASSERT_EQ(std::memcmp(p.q.coeffs().data(), q.q.coeffs().data(), sizeof(double) * 4), 0) << "pose " << i;
+  }
+}
+
+class CameraRouteEquivalence : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectories) {
+  GVINS_REQUIRE_GL();
+  const std::string mode = GetParam();
+  const sim::Simulator simulator(shortCiCamera());
+
+  // In-process (gvins scenario).
+  tools::RunConfig config_mem = tools::runConfigForDataset(simulator.sensors());
+  tools::applyMode(&config_mem, mode, config_mem.camera.has_value());
+  sim::CameraMeasurementStream mem(simulator);
+  const tools::GinsRunResult a = tools::runGins(mem, config_mem);
+
+  // Through the disk (gvins simulate + gvins run).
+  const std::string dir = ::testing::TempDir() + "/gvins_camera_route_" + mode;
+  std::filesystem::remove_all(dir);
+  sim::writeDataset(simulator, dir);
+  DatasetReader reader(dir);
+  tools::RunConfig config_disk = tools::runConfigForDataset(reader.sensors());
+  tools::applyMode(&config_disk, mode, !reader.images().empty());
+  const tools::GinsRunResult b = tools::runGins(reader, config_disk);
+  std::filesystem::remove_all(dir);
+
+  EXPECT_EQ(tools::runConfigToYaml(config_mem), tools::runConfigToYaml(config_disk));
+  EXPECT_EQ(a.status, GinsStatus::kRunning);
+  // The camera took part, by both routes alike.
+  EXPECT_GT(a.counters.keyframes, 5);
+  EXPECT_EQ(a.counters.keyframes, b.counters.keyframes);
+  EXPECT_EQ(a.counters.frames_processed, b.counters.frames_processed);
+  EXPECT_EQ(b.images_unreadable, 0);
+  EXPECT_EQ(a.counters.optimizations, b.counters.optimizations);
+  ASSERT_GT(a.trajectory.size(), 300u);
+  expectBitIdentical(a, b);
+  std::printf("mode %s: %zu poses, %d keyframes bit-identical in-process and through the PNGs\n", mode.c_str(),
+              a.trajectory.size(), a.counters.keyframes);
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, CameraRouteEquivalence, ::testing::Values("gvins", "vins"));
+
+}  // namespace
+}  // namespace gvins
