@@ -14,6 +14,7 @@
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
+#include "gvins/tools/run_anomalies.h"
 #include "gvins/tools/run_config.h"
 
 namespace gvins {
@@ -155,6 +156,23 @@ TEST(GnssRobustness, PersistentShiftIsNotLockedOut) {
   const StampedPose& last = r.run.trajectory.back();
   const Eigen::Vector3d shifted_truth = fixture().sim->truth().atTime(last.t).p_w + shift;
   EXPECT_LE((last.p - shifted_truth).norm(), 0.3) << "the estimate does not follow the shifted GNSS (measured 0.09 m)";
+}
+
+TEST(GnssRobustness, FixesOffTheImuClockAreFlaggedInTheSummary) {
+  // Every fix stamped 1 s early (a receiver clock or a time-system mix-up): the fixes agree with each other, so no
+  // single one is an outlier, but not with the IMU. Before, the run gave ATE 1.3 m and a summary without a word.
+  const std::vector<std::string> none = tools::runAnomalies(clean().run, fixture().cfg);
+  EXPECT_TRUE(none.empty()) << tools::formatAnomalies(none);
+  std::vector<GnssFix> g = fixture().gnss;
+  for (GnssFix& f : g) f.t -= secondsToNs(1.0);
+  const RunFigures r = runWith(g, fixture().cfg);
+  ASSERT_FALSE(r.run.trajectory.empty()) << r.run.failure;
+  const std::string anomalies = tools::formatAnomalies(tools::runAnomalies(r.run, fixture().cfg));
+  EXPECT_NE(anomalies.find("disagree with the IMU"), std::string::npos) << anomalies;
+  // The same data stamped right: a 10 ms error stays inside the noise and is not flagged.
+  for (GnssFix& f : g) f.t += secondsToNs(1.0) - secondsToNs(0.01);
+  const RunFigures small = runWith(g, fixture().cfg);
+  EXPECT_EQ(tools::formatAnomalies(tools::runAnomalies(small.run, fixture().cfg)), "anomalies: none");
 }
 
 TEST(GnssRobustness, DoesNotInitializeFromTooFewFixes) {
