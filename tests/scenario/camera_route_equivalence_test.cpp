@@ -4,8 +4,10 @@
 // configured by runConfigForDataset + applyMode. PNG is lossless for 8-bit frames, so any difference is a route
 // that disagrees (a setting, a stamp, a camera parameter written with fewer digits).
 //
-// ci_camera, shortened (15 m at 1.5 m/s after a 10 s static start) and at 320x256 so that rendering it twice
-// stays cheap; 10 Hz, so that the front-end tracks and the camera takes part in the window.
+// ci_camera, shortened (30 m at 2.5 m/s after a 10 s static start) and at half its resolution (320x256, same field
+// of view) so that rendering it twice stays cheap; 10 Hz, and the front-end's pixel thresholds halved with the
+// resolution (by both routes alike), so that the camera takes part in the window as in ci_camera. Mode gvins: the
+// modes differ in the configuration only, which is compared too.
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -28,8 +30,8 @@ namespace {
 
 sim::Scenario shortCiCamera() {
   YAML::Node n = YAML::LoadFile(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_camera.yaml");
-  n["route"]["segments"][0]["length_m"] = 15;
-  n["route"]["segments"][0]["speed_mps"] = 1.5;
+  n["route"]["segments"][0]["length_m"] = 30;
+  n["route"]["segments"][0]["speed_mps"] = 2.5;
   n["route"]["static_start_s"] = 10;
   n["route"]["static_end_s"] = 3;
   YAML::Node cam = n["sensors"]["camera"];
@@ -42,6 +44,12 @@ sim::Scenario shortCiCamera() {
   YAML::Emitter e;
   e << n;
   return sim::parseScenario(e.c_str(), "ci_camera_short_320.yaml", GVINS_SOURCE_DIR);
+}
+
+/// The keyframe and triangulation parallax thresholds for half the resolution of ci_camera.
+void halfResolutionThresholds(FrontendConfig* frontend) {
+  frontend->keyframe.min_parallax_px /= 2.0;
+  frontend->keyframe.triangulation_parallax_px /= 2.0;
 }
 
 void expectBitIdentical(const tools::GinsRunResult& a, const tools::GinsRunResult& b) {
@@ -65,6 +73,7 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
   // In-process (gvins scenario).
   tools::RunConfig config_mem = tools::runConfigForDataset(simulator.sensors());
   tools::applyMode(&config_mem, mode, config_mem.camera.has_value());
+  halfResolutionThresholds(&config_mem.frontend);
   sim::CameraMeasurementStream mem(simulator);
   const tools::GinsRunResult a = tools::runGins(mem, config_mem);
 
@@ -75,14 +84,20 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
   DatasetReader reader(dir);
   tools::RunConfig config_disk = tools::runConfigForDataset(reader.sensors());
   tools::applyMode(&config_disk, mode, !reader.images().empty());
+  halfResolutionThresholds(&config_disk.frontend);
   const tools::GinsRunResult b = tools::runGins(reader, config_disk);
   std::filesystem::remove_all(dir);
 
   EXPECT_EQ(tools::runConfigToYaml(config_mem), tools::runConfigToYaml(config_disk));
   EXPECT_EQ(a.status, GinsStatus::kRunning);
   // The camera took part, by both routes alike.
-  EXPECT_GT(a.counters.keyframes, 5);
+  EXPECT_GT(a.counters.keyframes, 5) << a.counters.frames_received << " frames, " << a.counters.frames_processed
+                                     << " processed, " << a.counters.frames_before_init << " before init, "
+                                     << a.counters.observation_frames << " observation frames";
   EXPECT_EQ(a.counters.keyframes, b.counters.keyframes);
+  int factors = 0;
+  for (const OptimizationStats& st : a.stats) factors += st.visual_factors;
+  EXPECT_GT(factors, 100);
   EXPECT_EQ(a.counters.frames_processed, b.counters.frames_processed);
   EXPECT_EQ(b.images_unreadable, 0);
   EXPECT_EQ(a.counters.optimizations, b.counters.optimizations);
@@ -92,7 +107,7 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
               a.trajectory.size(), a.counters.keyframes);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, CameraRouteEquivalence, ::testing::Values("gvins", "vins"));
+INSTANTIATE_TEST_SUITE_P(Modes, CameraRouteEquivalence, ::testing::Values("gvins"));
 
 }  // namespace
 }  // namespace gvins
