@@ -8,9 +8,13 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gvins/common/error.h"
+#include "gvins/common/measurement_stream.h"
+#include "gvins/simulator/camera_stream.h"
 #include "gvins/simulator/scenario.h"
+#include "gvins/simulator/simulator.h"
 #include "require_gl.h"
 #include "gvins/tools/gins_scenario.h"
 
@@ -23,6 +27,27 @@ sim::Scenario ciCamera(uint64_t seed) {
   return sc;
 }
 
+/// ci_camera seed 11, simulated and rendered once for every test of this file (the modes differ in the estimator).
+struct Rendered {
+  std::unique_ptr<sim::Simulator> sim;
+  std::vector<Measurement> measurements;
+};
+
+const Rendered& rendered() {
+  static const Rendered r = [] {
+    Rendered x;
+    x.sim = std::make_unique<sim::Simulator>(ciCamera(11));
+    sim::CameraMeasurementStream stream(*x.sim);
+    x.measurements = drainStream(stream);
+    return x;
+  }();
+  return r;
+}
+
+tools::GinsSeedFigures runMode(const std::string& mode) {
+  VectorStream stream(rendered().measurements);
+  return tools::runGinsScenario(*rendered().sim, stream, {}, 0.0, mode);
+}
 
 // Seeds 1..10, mode gvins: horizontal RMS 0.0087..0.0148 m (median 0.0094), roll/pitch RMS 0.008..0.070 deg, yaw
 // RMS 0.084..0.248 deg (median 0.186; mode gins on the same seeds: 0.104..0.387, median 0.190).
@@ -32,7 +57,7 @@ constexpr double kYawBound = 0.37;         // deg
 
 TEST(CameraCiScenario, GvinsFusesTheCameraAndMeetsBoundsFromSeedDistribution) {
   GVINS_REQUIRE_GL();
-  const tools::GinsSeedFigures f = tools::runGinsScenario(ciCamera(11), {}, 0.0, std::string("gvins"));
+  const tools::GinsSeedFigures f = runMode("gvins");
   EXPECT_EQ(f.run.status, GinsStatus::kRunning);
   EXPECT_GT(f.run.trajectory.size(), 600u);
   // The camera took part: keyframes became nodes, landmarks and reprojection factors reached the window.

@@ -40,20 +40,36 @@ EvalResult evaluateAgainstTruth(const sim::Simulator& sim, const std::vector<Sta
   return evaluateTrajectories(truthAt(sim, est), est, options);
 }
 
-GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
-                                const std::optional<std::string>& mode) {
-  sim::Simulator sim(sc);
+namespace {
+
+RunConfig scenarioRunConfig(const sim::Simulator& sim, const GinsConfigAdjust& adjust,
+                            const std::optional<std::string>& mode) {
   RunConfig rc = runConfigForDataset(sim.sensors());
   applyMode(&rc, mode.value_or("gins"), rc.camera.has_value());
   if (adjust) {
     adjust(rc);
     rc.estimator.validate("adjusted configuration");
   }
-  const bool camera = rc.estimator.mode != EstimatorMode::kGins;
+  return rc;
+}
+
+}  // namespace
+
+GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
+                                const std::optional<std::string>& mode) {
+  const sim::Simulator sim(sc);
+  const bool camera = scenarioRunConfig(sim, adjust, mode).estimator.mode != EstimatorMode::kGins;
   std::unique_ptr<MeasurementStream> stream =
       camera ? std::make_unique<sim::CameraMeasurementStream>(sim) : sim.stream();
+  return runGinsScenario(sim, *stream, adjust, skip_s, mode);
+}
+
+GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
+                                double skip_s, const std::optional<std::string>& mode) {
+  const sim::Scenario& sc = sim.scenario();
+  const RunConfig rc = scenarioRunConfig(sim, adjust, mode);
   GinsSeedFigures f;
-  f.run = runGins(*stream, rc);
+  f.run = runGins(stream, rc);
   const std::vector<StampedPose>& est = f.run.trajectory;
   const std::vector<StampedPose> truth = truthAt(sim, est);
   // Absolute errors over the poses outside the outages and after the first skip_s; drift inside the outages.

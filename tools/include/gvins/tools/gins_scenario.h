@@ -58,5 +58,9 @@ using GinsConfigAdjust = std::function<void(RunConfig&)>;
 /// rendered in-process for vins and gvins) and evaluates it.
 GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust = {}, double skip_s = 0.0,
                                 const std::optional<std::string>& mode = std::nullopt);
+/// The same on a given stream of `sim`'s measurements: for several modes or variants over one rendering (frames
+/// rendered once, kept in a VectorStream and replayed).
+GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
+                                double skip_s, const std::optional<std::string>& mode);
 
 }  // namespace gvins::tools
