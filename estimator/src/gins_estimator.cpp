@@ -320,7 +320,8 @@ void GinsEstimator::createDueNodes() {
 
 bool GinsEstimator::intervalAtRest(const ImuInterval& iv, const WindowNode& last, const std::optional<NodeGnss>& g,
                                    TimeNs t) const {
-  // Static by the IMU test, and not moving by GNSS (fixes at both ends) or by the odometer.
+  // Static by the IMU test, and not moving by GNSS (fixes at both ends), by the camera (the tracked features stood
+  // still) or by the odometer.
   ZeroVelocityOptions zopt;
   zopt.gyro_std_threshold = config_.zero_velocity_gyro_std;
   zopt.accel_std_threshold = config_.zero_velocity_accel_std;
@@ -328,6 +329,11 @@ bool GinsEstimator::intervalAtRest(const ImuInterval& iv, const WindowNode& last
   const double dt = nsToSeconds(t - last.t);
   if (g && last.gnss && (g->p_ant_w - last.gnss->p_ant_w).head<2>().norm() / dt < config_.zupt_still_speed)
     return true;
+  if (frontend_) {
+    // The newest frame within 0.3 s of t (a camera that stopped delivering says nothing), 20 common features.
+    const std::optional<double> moved_px = image_stillness_.medianDisplacementPx(last.t, t, 0.3, 20);
+    if (moved_px && *moved_px < config_.zupt_still_pixels) return true;
+  }
   if (iv.samples.empty()) return false;
   for (const ImuSample& s : iv.samples)
     if (!s.odometer_speed || std::abs(*s.odometer_speed) > config_.zupt_still_speed) return false;
@@ -495,6 +501,7 @@ void GinsEstimator::processFrames() {
 void GinsEstimator::processFrame(const ImageFrame& frame) {
   const FrameResult r = frontend_->processFrame(frame, ins_poses_);
   ++counters_.frames_processed;
+  image_stillness_.addFrame(frame.t + td_ns_, r.observations);
   if (r.type == FrameType::kObservation) ++counters_.observation_frames;
   // Keyframes and observation frames with a pose become nodes; an observation-frame node is merged away again
   // after its optimization (GinsWindow::addNode).

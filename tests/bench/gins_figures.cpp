@@ -4,7 +4,7 @@
 //   gvins_gins_figures SCENARIO [--seeds FIRST:LAST] [--odometer 0|1 (default: as the scenario)] [--earth 0|1]
 //                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1]
 //                      [--init-static 0|1] [--accel-prior MGAL] [--truth-calibrated 1] [--mode gins|vins|gvins]
-//                      [--aided 0|1]
+//                      [--aided 0|1] [--calibration 0|1]
 // --mode vins|gvins renders the scenario's camera in-process and fuses it; the last two columns are ATE / ARE
 // RMSE after the mode's alignment (posyaw for vins, as the paper scores IC-VINS; none otherwise). --aided 0 tracks
 // without the INS prediction of the feature flow (the paper's Fig. 11 ablation).
@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   bool assume_truth_cal = false;  // the estimator is told the truth's gyro scale-factor / misalignment σ
   std::optional<std::string> mode;  // gins (default), vins, gvins (camera rendered in-process)
   int aided = -1;  // -1: the config default; 0: tracking without the INS prediction (ablation)
+  int calibration = -1;  // -1: the config default; 0/1: online T_b_c and td estimation off/on
   std::vector<std::vector<double>> nees_p, nees_a, nees_y;  // per seed, per node
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
     else if (a == "--assume-truth-calibration") assume_truth_cal = v == "1";
     else if (a == "--mode") mode = v;
     else if (a == "--aided") aided = v == "1";
+    else if (a == "--calibration") calibration = v == "1";
   }
   std::vector<double> m_h, m_roll, m_pitch, m_yaw, m_drift, m_rtf, m_ate, m_are;
   std::printf("seed horiz_rms_m roll_rms_deg pitch_rms_deg yaw_rms_deg outage_drift_rms_m n_outages rtf ate_m are_deg\n");
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
       const auto adjust = [&](tools::RunConfig& rc) {
         GinsConfig& cfg = rc.estimator;
         if (aided >= 0) rc.frontend.tracker.use_ins_prediction = aided == 1;
+        if (calibration >= 0) cfg.visual.estimate_extrinsic = cfg.visual.estimate_td = calibration == 1;
         if (odometer == 0) cfg.odometer_enabled = false;
         cfg.earth_rotation = earth;
         cfg.compute_covariance = nees;

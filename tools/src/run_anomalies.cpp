@@ -68,7 +68,10 @@ std::vector<std::string> runAnomalies(const GinsRunResult& r, const GinsConfig& 
     out.push_back("re-initialized " + std::to_string(c.reinitializations) + " time(s) (" +
                   std::to_string(c.reinit_gnss_disagreement) + " after disagreeing with GNSS)");
   }
-  if (!config.odometer_enabled && c.odometer_received + r.imu_samples_with_speed > 0)
+  // Mode vins leaves the odometer out by design (camera and IMU alone); elsewhere unused odometer data is a setting
+  // the user should know about.
+  if (!config.odometer_enabled && config.mode != EstimatorMode::kVins &&
+      c.odometer_received + r.imu_samples_with_speed > 0)
     out.push_back("odometer data present but not used (odometer.enabled: false)");
   if (r.images_unreadable > 0) out.push_back(std::to_string(r.images_unreadable) + " unreadable camera frame(s)");
   return out;

@@ -21,6 +21,7 @@
 #include "gvins/estimator/gins_initializer.h"
 #include "gvins/estimator/gins_window.h"
 #include "gvins/estimator/gnss_consistency.h"
+#include "gvins/estimator/image_stillness.h"
 #include "gvins/estimator/imu_interpolation.h"
 #include "gvins/estimator/imu_plausibility.h"
 #include "gvins/estimator/ins_mechanization.h"
@@ -168,6 +169,7 @@ class GinsEstimator {
   std::unique_ptr<VisualFrontend> frontend_;
   std::optional<WindowCameraSetup> camera_setup_;
   InsPoseBuffer ins_poses_{10.0, 0.1};  ///< the front-end's pose prior: the INS at every IMU sample
+  ImageStillness image_stillness_;      ///< tracked pixels of recent frames: the camera's "still" test for ZUPT
   std::deque<ImageFrame> frames_;        ///< waiting for the IMU to pass t + td
   TimeNs td_ns_ = 0;
   TimeNs window_start_t_ = 0;            ///< first node of the current window (mode vins: GNSS period start)
