@@ -78,5 +78,28 @@ TEST(CameraCiScenario, GvinsFusesTheCameraAndMeetsBoundsFromSeedDistribution) {
   EXPECT_LT(f.yaw_rms_deg, kYawBound);
 }
 
+// Seeds 1..10, mode vins (GNSS for the first 5 s after initialization, then camera + IMU; scored after a position
+// + yaw alignment, as the paper scores IC-VINS): ATE 0.068..0.928 m (median 0.397), ARE 0.220..0.361 deg (median
+// 0.309), unaligned horizontal RMS 0.31..1.65 m (median 0.68) over 45 m. Wide: on this straight route the online
+// extrinsic and td estimation absorbs drift (held at sensors.yaml: ATE 0.18..0.57 m, median 0.26;
+// doc/visual_estimator.md).
+constexpr double kVinsAteBound = 1.39;    // m, posyaw-aligned
+constexpr double kVinsAreBound = 0.54;    // deg
+constexpr double kVinsHorizBound = 2.5;   // m, unaligned (the w frame and heading from the first 5 s of GNSS)
+
+TEST(CameraCiScenario, VinsLeavesGnssAfterFiveSecondsAndMeetsBoundsFromSeedDistribution) {
+  GVINS_REQUIRE_GL();
+  const tools::GinsSeedFigures f = runMode("vins");
+  EXPECT_EQ(f.run.status, GinsStatus::kRunning);
+  EXPECT_GT(f.run.trajectory.size(), 600u);
+  // GNSS only at the start: the fixes after the first 5 s reached the estimator and were left out.
+  EXPECT_GT(f.run.counters.gnss_unused_vins, 20);
+  EXPECT_LT(f.run.counters.gnss_used, 20);
+  EXPECT_GT(f.run.counters.keyframes, 20);
+  EXPECT_LT(f.ate_m, kVinsAteBound);
+  EXPECT_LT(f.are_deg, kVinsAreBound);
+  EXPECT_LT(f.horiz_rms_m, kVinsHorizBound);
+}
+
 }  // namespace
 }  // namespace gvins
