@@ -208,7 +208,11 @@ void loadFields(const Table& table, const YAML::Node& root, const std::string& s
 
 void writeFields(const Table& table, YAML::Node* out) {
   for (const Field& f : table) {
-    const auto [parent, name] = splitKey(f.key);
+    // Named copies, not a structured binding: the lambda below uses `name`, and clang 14 (the fuzz build) does not
+    // capture structured bindings yet.
+    const auto split = splitKey(f.key);
+    const std::string& parent = split.first;
+    const std::string& name = split.second;
     YAML::Node map = *out;
     std::size_t begin = 0;
     while (begin < parent.size()) {
