@@ -8,11 +8,17 @@
 // of view) so that rendering it twice stays cheap; 10 Hz, and the front-end's pixel thresholds halved with the
 // resolution (by both routes alike), so that the camera takes part in the window as in ci_camera. Mode gvins: the
 // modes differ in the configuration only, which is compared too.
+//
+// By hand, every shipped camera scenario at full length and resolution (minutes each):
+//   GVINS_ROUTE_FULL_LENGTH=1 build/release/tests/gvins_camera_scenario_tests --gtest_filter='*CameraRoute*'
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -63,28 +69,47 @@ void expectBitIdentical(const tools::GinsRunResult& a, const tools::GinsRunResul
   }
 }
 
+constexpr const char* kShortCiCamera = "ci_camera_short";
+
+/// CI: the shortened ci_camera. By hand (GVINS_ROUTE_FULL_LENGTH=1): every shipped camera scenario, whole.
+std::vector<std::string> cameraScenarios() {
+  if (std::getenv("GVINS_ROUTE_FULL_LENGTH") == nullptr) return {kShortCiCamera};
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(GVINS_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const sim::Scenario sc = sim::loadScenario(e.path().string(), GVINS_SOURCE_DIR);
+    if (sc.camera.IsDefined() && !sc.camera.IsNull()) names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 class CameraRouteEquivalence : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectories) {
   GVINS_REQUIRE_GL();
-  const std::string mode = GetParam();
-  const sim::Simulator simulator(shortCiCamera());
+  const std::string mode = "gvins";
+  const std::string name = GetParam();
+  const bool short_ci = name == kShortCiCamera;
+  const sim::Simulator simulator(
+      short_ci ? shortCiCamera()
+               : sim::loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/" + name + ".yaml", GVINS_SOURCE_DIR));
 
   // In-process (gvins scenario).
   tools::RunConfig config_mem = tools::runConfigForDataset(simulator.sensors());
   tools::applyMode(&config_mem, mode, config_mem.camera.has_value());
-  halfResolutionThresholds(&config_mem.frontend);
+  if (short_ci) halfResolutionThresholds(&config_mem.frontend);
   sim::CameraMeasurementStream mem(simulator);
   const tools::GinsRunResult a = tools::runGins(mem, config_mem);
 
   // Through the disk (gvins simulate + gvins run).
-  const std::string dir = ::testing::TempDir() + "/gvins_camera_route_" + mode;
+  const std::string dir = ::testing::TempDir() + "/gvins_camera_route_" + name;
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
   DatasetReader reader(dir);
   tools::RunConfig config_disk = tools::runConfigForDataset(reader.sensors());
   tools::applyMode(&config_disk, mode, !reader.images().empty());
-  halfResolutionThresholds(&config_disk.frontend);
+  if (short_ci) halfResolutionThresholds(&config_disk.frontend);
   const tools::GinsRunResult b = tools::runGins(reader, config_disk);
   std::filesystem::remove_all(dir);
 
@@ -103,11 +128,12 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
   EXPECT_EQ(a.counters.optimizations, b.counters.optimizations);
   ASSERT_GT(a.trajectory.size(), 300u);
   expectBitIdentical(a, b);
-  std::printf("mode %s: %zu poses, %d keyframes bit-identical in-process and through the PNGs\n", mode.c_str(),
-              a.trajectory.size(), a.counters.keyframes);
+  std::printf("%s, mode %s: %zu poses, %d keyframes bit-identical in-process and through the PNGs\n",
+              name.c_str(), mode.c_str(), a.trajectory.size(), a.counters.keyframes);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, CameraRouteEquivalence, ::testing::Values("gvins"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, CameraRouteEquivalence, ::testing::ValuesIn(cameraScenarios()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 }  // namespace
 }  // namespace gvins
