@@ -1,4 +1,4 @@
-# `cmake --install`: the estimator as a library (issue 10). Installs the static libraries gvins_common and
+# `cmake --install`: the estimator as a library. Installs the static libraries gvins_common and
 # gvins_estimator, their public headers (<folder>/include/gvins/... -> include/gvins/...) and a CMake package
 # (lib/cmake/gvins), so that a program does find_package(gvins) and target_link_libraries(app gvins::estimator).
 # The simulator and the tools are not installed: they are the test harness, not the navigation system.

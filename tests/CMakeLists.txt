@@ -75,7 +75,7 @@ target_compile_definitions(gvins_frontend_scenario_tests PRIVATE GVINS_SOURCE_DI
 gvins_target_defaults(gvins_frontend_scenario_tests)
 gtest_discover_tests(gvins_frontend_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
-# Camera-mode scenario tests (label "scenario"): modes gvins and vins on a rendered scenario (issue 12).
+# Camera-mode scenario tests (label "scenario"): modes gvins and vins on a rendered scenario.
 add_executable(gvins_camera_scenario_tests scenario/camera_scenario_test.cpp scenario/camera_route_equivalence_test.cpp)
 target_link_libraries(gvins_camera_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(gvins_camera_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
