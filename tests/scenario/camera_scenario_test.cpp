@@ -49,11 +49,11 @@ tools::GinsSeedFigures runMode(const std::string& mode) {
   return tools::runGinsScenario(*rendered().sim, stream, {}, 0.0, mode);
 }
 
-// Seeds 1..10, mode gvins: horizontal RMS 0.0087..0.0148 m (median 0.0094), roll/pitch RMS 0.008..0.070 deg, yaw
-// RMS 0.084..0.248 deg (median 0.186; mode gins on the same seeds: 0.104..0.387, median 0.190).
+// Seeds 1..10, mode gvins: horizontal RMS 0.0079..0.0142 m (median 0.0094), roll/pitch RMS 0.011..0.068 deg, yaw
+// RMS 0.062..0.190 deg (median 0.125; mode gins on the same seeds before the camera: 0.104..0.387, median 0.190).
 constexpr double kHorizBound = 0.022;      // m
 constexpr double kRollPitchBound = 0.105;  // deg
-constexpr double kYawBound = 0.37;         // deg
+constexpr double kYawBound = 0.29;         // deg
 
 TEST(CameraCiScenario, GvinsFusesTheCameraAndMeetsBoundsFromSeedDistribution) {
   GVINS_REQUIRE_GL();
