@@ -63,6 +63,9 @@ std::vector<std::string> runAnomalies(const GinsRunResult& r, const GinsConfig& 
                   100.0 * static_cast<double>(gnss_failed) / static_cast<double>(gnss_tests));
     gnss.push_back(buf);
   }
+  // Seconds without a fix once running: outages, or gaps in gnss.pos (mode vins leaves GNSS out by design).
+  if (config.mode != EstimatorMode::kVins)
+    addCount(&gnss, c.nodes_without_gnss, "second(s) without a fix while running (outages or gaps in the fixes)");
   for (const std::string& s : gnss) out.push_back("GNSS: " + s);
   if (c.reinitializations > 0) {
     out.push_back("re-initialized " + std::to_string(c.reinitializations) + " time(s) (" +
