@@ -65,6 +65,7 @@ Table ownFields(GinsConfig& c) {
       {"odometer.scale_prior_std", &c.odometer_scale_prior_std, 1.0, positive()},
       {"odometer.scale_random_walk_per_sqrt_s", &c.odometer_scale_random_walk, 1.0, positive()},
       {"odometer.max_age_s", &c.odometer_max_age_s, 1.0, positive()},
+      {"odometer.max_speed_m_per_s", &c.odometer_max_speed, 1.0, positive()},
       {"init.min_speed_m_per_s", &c.init_min_speed_m_per_s, 1.0, positive()},
       {"init.min_static_s", &c.init_min_static_s, 1.0, atLeast(0.0)},
       {"init.min_moving_epochs", &c.init_min_moving_epochs, 1.0, atLeast(1)},

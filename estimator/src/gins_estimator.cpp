@@ -63,8 +63,12 @@ std::optional<GinsOutput> GinsEstimator::addImu(const ImuSample& s_in) {
   last_imu_dvel_ = s_in.dvel;
   ImuSample s = s_in;
   // The odometer (imu.txt column 8 or odometer.txt) influences nothing, the ZUPT included, unless enabled.
-  if (!config_.odometer_enabled) s.odometer_speed.reset();
-  else if (!s.odometer_speed && last_odo_ && nsToSeconds(s.t - last_odo_->t) <= config_.odometer_max_age_s)
+  if (!config_.odometer_enabled) {
+    s.odometer_speed.reset();
+  } else if (s.odometer_speed && !plausibleOdometerSpeed(*s.odometer_speed)) {
+    s.odometer_speed.reset();  // an IMU record's own speed column (imu.txt column 8): implausible, not used
+    ++counters_.odometer_rejected;
+  } else if (!s.odometer_speed && last_odo_ && nsToSeconds(s.t - last_odo_->t) <= config_.odometer_max_age_s)
     s.odometer_speed = last_odo_->speed;
   // The interval the increments belong to: the time since the previous sample, or after a gap whose increments
   // are lost only the sample's own nominal interval (see gapCoveredBySample).
@@ -140,7 +144,15 @@ void GinsEstimator::addOdometer(const OdometerSample& s) {
     throw InputError("odometer record at SOW " + sow(s.t) + ": time does not increase");
   last_odo_t_ = s.t;
   ++counters_.odometer_received;
-  if (std::isfinite(s.speed)) last_odo_ = s;
+  if (!plausibleOdometerSpeed(s.speed)) {
+    ++counters_.odometer_rejected;  // the previous speed stays in use (within odometer.max_age_s)
+    return;
+  }
+  last_odo_ = s;
+}
+
+bool GinsEstimator::plausibleOdometerSpeed(double speed) const {
+  return std::isfinite(speed) && std::abs(speed) <= config_.odometer_max_speed;
 }
 
 void GinsEstimator::addGnss(const GnssFix& fix) {

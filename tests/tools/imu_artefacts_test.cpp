@@ -44,8 +44,10 @@ struct Figures {
   double first_output_s = std::numeric_limits<double>::infinity();
 };
 
-/// Runs the estimator on an edited IMU log (GNSS and odometer as simulated) and evaluates it against the truth.
-Figures runWith(const std::vector<ImuSample>& imu, double a = 0.0, double b = 0.0) {
+/// Runs the estimator on an edited IMU log (GNSS as simulated, the odometer as given or as simulated) and evaluates
+/// it against the truth.
+Figures runWith(const std::vector<ImuSample>& imu, double a = 0.0, double b = 0.0,
+                const std::vector<OdometerSample>* odometer = nullptr) {
   const Sim& s = simulated();
   std::vector<Measurement> all;
   // What the i2Nav readers do: dt is the time since the previous line.
@@ -55,7 +57,7 @@ Figures runWith(const std::vector<ImuSample>& imu, double a = 0.0, double b = 0.
     all.emplace_back(x);
   }
   for (const GnssFix& g : s.sim->data().gnss) all.emplace_back(g);
-  for (const OdometerSample& o : s.sim->data().odometer) all.emplace_back(o);
+  for (const OdometerSample& o : odometer ? *odometer : s.sim->data().odometer) all.emplace_back(o);
   VectorStream stream(std::move(all));
   Figures f;
   f.run = tools::runGins(stream, tools::runConfigForDataset(s.sim->sensors()).estimator);
@@ -137,6 +139,22 @@ TEST(ImuArtefacts, SingleSpikesWhileMovingAreRejected) {
   EXPECT_EQ(f.run.counters.imu_samples_rejected, 3);
   EXPECT_EQ(f.run.counters.reinitializations, 0);
   EXPECT_LE(f.ate, 1.1 * clean().ate);
+}
+
+TEST(ImuArtefacts, AnImplausibleOdometerSpeedIsRejectedNotFused) {
+  // One odometer record of 1e6 m/s while moving (found by the mutation campaign): before, ATE 5 m and a
+  // re-initialization; now the record is refused, counted, and the run is as good as clean.
+  const Sim& s = simulated();
+  const Figures clean = runWith(s.sim->data().imu);
+  std::vector<OdometerSample> odo = s.sim->data().odometer;
+  size_t k = 0;
+  while (k < odo.size() && routeTime(odo[k].t) < 40.0) ++k;
+  ASSERT_LT(k, odo.size());
+  odo[k].speed *= 1e6;
+  const Figures f = runWith(s.sim->data().imu, 0.0, 0.0, &odo);
+  EXPECT_EQ(f.run.counters.odometer_rejected, 1);
+  EXPECT_EQ(f.run.counters.reinitializations, 0);
+  EXPECT_LE(f.ate, 1.1 * clean.ate + 0.005) << "clean " << clean.ate;
 }
 
 }  // namespace

@@ -100,8 +100,8 @@ void writeStatistics(const std::string& path, const GinsRunResult& r, const Gins
                c.gnss_received, c.gnss_used, c.gnss_rejected_sigma_zero, c.gnss_rejected_not_finite,
                c.gnss_rejected_std, c.gnss_rejected_off_grid, c.gnss_rejected_late, c.gnss_rejected_outlier,
                c.gnss_sigma_floored, c.gnss_downweighted, sigma_zero_read);
-  std::fprintf(f.get(), "# nodes %d nodes_without_gnss %d optimizations %d odometer_samples %d\n", c.nodes,
-               c.nodes_without_gnss, c.optimizations, c.odometer_received);
+  std::fprintf(f.get(), "# nodes %d nodes_without_gnss %d optimizations %d odometer_samples %d odometer_rejected %d\n", c.nodes,
+               c.nodes_without_gnss, c.optimizations, c.odometer_received, c.odometer_rejected);
   std::fprintf(f.get(), "# imu_gaps %d\n", c.imu_gaps);
   if (config.mode != EstimatorMode::kGins)
     std::fprintf(f.get(),

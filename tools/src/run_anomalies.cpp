@@ -67,6 +67,7 @@ std::vector<std::string> runAnomalies(const GinsRunResult& r, const GinsConfig& 
   if (config.mode != EstimatorMode::kVins)
     addCount(&gnss, c.nodes_without_gnss, "second(s) without a fix while running (outages or gaps in the fixes)");
   for (const std::string& s : gnss) out.push_back("GNSS: " + s);
+  addCount(&out, c.odometer_rejected, "odometer speed(s) rejected (not finite or beyond odometer.max_speed_m_per_s)");
   if (c.reinitializations > 0) {
     out.push_back("re-initialized " + std::to_string(c.reinitializations) + " time(s) (" +
                   std::to_string(c.reinit_gnss_disagreement) + " after disagreeing with GNSS)");

@@ -71,6 +71,10 @@ struct GinsConfig {
   double odometer_scale_prior_std = 0.01;  ///< prior σ of the scale factor (ratio)
   double odometer_scale_random_walk = 1e-4;  ///< scale-factor random walk (1/√s; OB_GINS srw 100 ppm/√Hz)
   double odometer_max_age_s = 0.1;     ///< an odometer speed older than this is not used
+  /// A speed beyond this (m/s; YAML odometer.max_speed_m_per_s) is a corrupted record, not used: 70 m/s (252 km/h)
+  /// is beyond any wheeled robot or road vehicle this estimator is for. Before, one record of 1e6 m/s drove a
+  /// ci_gins run to ATE 5 m.
+  double odometer_max_speed = 70.0;
 
   // Initialization
   double init_min_speed_m_per_s = 0.5; ///< GNSS displacement per second needed for heading

@@ -52,6 +52,7 @@ struct GinsCounters {
   int optimizations = 0;
   int imu_gaps = 0;
   int odometer_received = 0;
+  int odometer_rejected = 0;      ///< speeds not finite or beyond odometer.max_speed_m_per_s (a corrupted record)
   int imu_samples_rejected = 0;   ///< implausible increments (beyond imu_checks ranges) replaced by held rates
   int imu_duplicates_skipped = 0;  ///< records repeated exactly (same stamp and increments), skipped as the readers do
   int imu_lost_samples = 0;       ///< nominal samples missing in gaps whose increments were lost
@@ -132,6 +133,8 @@ class GinsEstimator {
   void feedBackToFrontend(const OptimizationStats& st);
   /// The node interval [last.t, t] is at rest (ZUPT): static by the IMU test and still by GNSS or odometer.
   bool intervalAtRest(const ImuInterval& iv, const WindowNode& last, const std::optional<NodeGnss>& g, TimeNs t) const;
+  /// Finite and within odometer.max_speed_m_per_s.
+  bool plausibleOdometerSpeed(double speed) const;
   void remechanizeFrom(const NavState& s, const ImuBias& b);
   /// Outlier gate of a running estimator: false when `g` at `t_node` fails both the INS-prediction test and
   /// the consecutive-fix test (doc/gins_estimator.md, "GNSS outliers").
