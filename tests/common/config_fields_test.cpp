@@ -132,5 +132,128 @@ TEST(ConfigFields, PrefixNestsATableInAnother) {
   EXPECT_EQ(e.size, 7);
 }
 
+// What sensors.yaml needs: required keys, an optional integer, a section whose presence is the information, keys of
+// odd shapes, and range checks that name the line.
+struct Sensor {
+  double gain = 1.0;
+  std::optional<int> id;
+};
+struct Device {
+  double rate = 0.0;                // Hz, required
+  std::optional<Sensor> sensor;     // present <=> the file has `sensor:`
+  std::vector<double> coefficients = {0.0, 0.0, 0.0};  // 2 or 3 numbers
+};
+
+Table sensorFields(Sensor& s) {
+  return {{"gain_db", &s.gain, 1.0, {}, Need::required,
+           [](double si, double) { return si < 100.0 ? "" : "must be < 100, got " + std::to_string(si); }},
+          {"id", &s.id, 1.0, atLeast(0)}};
+}
+
+Table deviceFields(Device& d) {
+  Custom coefficients{
+      [&d](const YAML::Node& node, const std::string& source, const std::string& key_path, Lines*) {
+        d.coefficients = readNumbers(node, source, key_path, 2, 3);
+      },
+      [&d] { return numberList(d.coefficients); }, {}};
+  return {{"rate_hz", &d.rate, 1.0, positive(), Need::required},
+          {"sensor", optionalSection(&d.sensor, sensorFields)},
+          {"coefficients", coefficients}};
+}
+
+/// Loads and validates as a file reader does; `lines` gets the key lines.
+Device loadDevice(const std::string& text, Lines* lines = nullptr) {
+  Lines own;
+  if (lines == nullptr) lines = &own;
+  Device d;
+  const Table t = deviceFields(d);
+  loadFields(t, yaml_strict::parse(text, "d.yaml"), "d.yaml", "", {}, lines);
+  validateFields(t, "d.yaml", lines);
+  return d;
+}
+
+TEST(ConfigFields, RequiredKeysAndTheirMapsMustBeGiven) {
+  using test::expectInputError;
+  EXPECT_EQ(loadDevice("rate_hz: 5\n").rate, 5.0);
+  expectInputError([] { loadDevice("coefficients: [1, 2]\n"); },
+                   {"d.yaml:1:", "rate_hz", "missing required key 'rate_hz'"});
+  // A misspelling beside the missing key is named with its line.
+  expectInputError([] { loadDevice("coefficients: [1, 2]\nrate_hzz: 5\n"); },
+                   {"d.yaml:2:", "rate_hz", "missing required key", "'rate_hzz' a misspelling"});
+  // Inside a section that is given: required there, and the section's map is where the key is missing.
+  expectInputError([] { loadDevice("rate_hz: 5\nsensor: {id: 3}\n"); },
+                   {"d.yaml:2:", "sensor.gain_db", "missing required key 'gain_db'"});
+  // A required key's map given empty is not a map (an optional key's would have no keys). yaml-cpp places the
+  // empty value on the next line.
+  Example e;
+  Table t = fieldsOf(e);
+  t[1].need = Need::required;  // imu.bias_deg_per_hr
+  expectInputError([&] { loadFields(t, yaml_strict::parse("imu:\n", "f.yaml"), "f.yaml", ""); },
+                   {"f.yaml:2: imu: must be a map"});
+  expectInputError([&] { loadFields(t, yaml_strict::parse("on: true\n", "f.yaml"), "f.yaml", ""); },
+                   {"f.yaml:1:", "imu", "missing required key 'imu'"});
+}
+
+TEST(ConfigFields, OptionalSectionIsPresentExactlyWhenGiven) {
+  using test::expectInputError;
+  EXPECT_FALSE(loadDevice("rate_hz: 5\n").sensor.has_value());
+  const Device d = loadDevice("rate_hz: 5\nsensor:\n  gain_db: 3\n  id: 7\n");
+  ASSERT_TRUE(d.sensor.has_value());
+  EXPECT_EQ(d.sensor->gain, 3.0);
+  EXPECT_EQ(d.sensor->id, 7);
+  EXPECT_FALSE(loadDevice("rate_hz: 5\nsensor: {gain_db: 3}\n").sensor->id.has_value());
+  expectInputError([] { loadDevice("rate_hz: 5\nsensor:\n"); }, {"d.yaml:3: sensor: must be a map"});
+  expectInputError([] { loadDevice("rate_hz: 5\nsensor: {gain_db: 3, idd: 1}\n"); },
+                   {"d.yaml:2:", "sensor.idd", "unknown key", "did you mean 'id'"});
+  expectInputError([] { loadDevice("rate_hz: 5\nsensor: {gain_db: 3, id: 1.5}\n"); },
+                   {"d.yaml:2:", "sensor.id", "must be an integer"});
+  // Odd shapes: a list of 2 to 3 numbers.
+  EXPECT_EQ(loadDevice("rate_hz: 5\ncoefficients: [1, 2]\n").coefficients, (std::vector<double>{1.0, 2.0}));
+  expectInputError([] { loadDevice("rate_hz: 5\ncoefficients: [1]\n"); },
+                   {"d.yaml:2:", "coefficients", "must be a list of 2 to 3 numbers"});
+  expectInputError([] { loadDevice("rate_hz: 5\ncoefficients: [1, x]\n"); },
+                   {"d.yaml:2:", "coefficients", "must be a number"});
+}
+
+TEST(ConfigFields, ValidationNamesTheLineOfTheValueAndChecksSetSectionsOnly) {
+  using test::expectInputError;
+  Lines lines;
+  expectInputError([&] { loadDevice("rate_hz: 5\n\nsensor:\n  id: 2\n  gain_db: 120\n", &lines); },
+                   {"d.yaml:5: sensor.gain_db: must be < 100, got 120.000000"});
+  EXPECT_EQ(lineOf(&lines, "sensor.id"), 4);
+  EXPECT_EQ(lineOf(&lines, "rate_hz"), 1);
+  EXPECT_EQ(lineOf(&lines, "nothing"), 0);
+  EXPECT_EQ(lineOf(nullptr, "rate_hz"), 0);
+  expectInputError([] { loadDevice("rate_hz: 0\n"); }, {"d.yaml:1: rate_hz: must be > 0"});
+  expectInputError([] { loadDevice("rate_hz: 5\nsensor: {gain_db: 1, id: -1}\n"); },
+                   {"d.yaml:2: sensor.id: must be >= 0"});
+  Device d;
+  d.rate = 1.0;
+  d.sensor = Sensor{};
+  d.sensor->gain = 1000.0;
+  expectInputError([&] { validateFields(deviceFields(d), "v"); }, {"v: sensor.gain_db: must be < 100"});
+  d.sensor.reset();
+  EXPECT_NO_THROW(validateFields(deviceFields(d), "v"));
+}
+
+TEST(ConfigFields, OptionalSectionsAndCustomRowsWriteBack) {
+  Device d;
+  d.rate = 0.3;
+  d.coefficients = {0.1, -2.5, 1e-7};
+  YAML::Node out(YAML::NodeType::Map);
+  writeFields(deviceFields(d), &out);
+  EXPECT_FALSE(out["sensor"].IsDefined()) << YAML::Dump(out);  // unset: left out
+  EXPECT_NE(YAML::Dump(out).find("coefficients: [0.1, -2.5, 1e-07]"), std::string::npos) << YAML::Dump(out);
+  d.sensor = Sensor{2.0 / 3.0, 12};
+  YAML::Node with(YAML::NodeType::Map);
+  writeFields(deviceFields(d), &with);
+  const Device back = loadDevice(YAML::Dump(with));
+  ASSERT_TRUE(back.sensor.has_value()) << YAML::Dump(with);
+  EXPECT_EQ(back.sensor->gain, d.sensor->gain);
+  EXPECT_EQ(back.sensor->id, 12);
+  EXPECT_EQ(back.rate, d.rate);
+  EXPECT_EQ(back.coefficients, d.coefficients);
+}
+
 }  // namespace
 }  // namespace gvins::config_fields

@@ -79,14 +79,36 @@ YAML::Node sectionNode(const YAML::Node& root, const std::string& section, const
 }
 
 Eigen::Vector3d readVector3(const YAML::Node& n, const std::string& source, const std::string& key_path) {
-  if (!n.IsSequence() || n.size() != 3)
-    throw InputError(source, yaml_strict::lineOf(n), key_path, "must be a list of 3 numbers");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = yaml_strict::as<double>(n[i], source, key_path, "a list of 3 numbers");
-  return v;
+  const std::vector<double> v = readNumbers(n, source, key_path, 3, 3);
+  return {v[0], v[1], v[2]};
 }
 
-void readValue(const Field& f, const YAML::Node& n, const std::string& source, const std::string& key_path) {
+/// The value of a required row: throws for the first map on the key's path, or the key itself, that is absent
+/// (yaml_strict::failMissing, told the names of that map the rows so far have asked for), or that is not a map.
+YAML::Node requiredValue(const YAML::Node& root, const std::string& key, const std::string& source,
+                         const std::string& path, const std::map<std::string, std::set<std::string>>& asked) {
+  YAML::Node node = root;
+  std::string walked;
+  std::size_t begin = 0;
+  while (true) {
+    const std::string where = yaml_strict::keyPath(path, walked);
+    if (!node.IsMap()) throw InputError(source, yaml_strict::lineOf(node), where.empty() ? "(top level)" : where,
+                                        "must be a map");
+    std::size_t end = key.find('.', begin);
+    if (end == std::string::npos) end = key.size();
+    const std::string name = key.substr(begin, end - begin);
+    const YAML::Node& map = node;  // const: looking a key up must not insert it
+    const YAML::Node child = map[name];
+    if (!child.IsDefined()) yaml_strict::failMissing(node, source, where, name, asked.at(walked));
+    if (end == key.size()) return child;
+    walked = yaml_strict::keyPath(walked, name);
+    begin = end + 1;
+    node.reset(child);
+  }
+}
+
+void readValue(const Field& f, const YAML::Node& n, const std::string& source, const std::string& key_path,
+               Lines* lines) {
   const double s = f.to_si;
   std::visit(
       [&](auto&& target) {
@@ -101,8 +123,12 @@ void readValue(const Field& f, const YAML::Node& n, const std::string& source, c
           *target = readVector3(n, source, key_path) * s;
         } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3d>*>) {
           *target = Eigen::Vector3d(readVector3(n, source, key_path) * s);
-        } else {
+        } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
+          *target = yaml_strict::as<int>(n, source, key_path, "an integer");
+        } else if constexpr (std::is_same_v<T, Vector3View>) {
           target.set(readVector3(n, source, key_path) * s);
+        } else {
+          target.load(n, source, key_path, lines);
         }
       },
       f.target);
@@ -127,12 +153,7 @@ std::string keyText(double si, double to_si) {
   return buf;
 }
 
-YAML::Node flowVector(const Eigen::Vector3d& si, double to_si) {
-  YAML::Node seq(YAML::NodeType::Sequence);
-  for (int i = 0; i < 3; ++i) seq.push_back(keyText(si[i], to_si));
-  seq.SetStyle(YAML::EmitterStyle::Flow);
-  return seq;
-}
+YAML::Node flowVector(const Eigen::Vector3d& si, double to_si) { return numberList({si[0], si[1], si[2]}, to_si); }
 
 }  // namespace
 
@@ -166,6 +187,36 @@ Bounds inRange(double min, double max_excluded, std::string note) {
   return Bounds{min, max_excluded, false, true, std::move(note)};
 }
 
+int lineOf(const Lines* lines, const std::string& key_path) {
+  if (lines == nullptr) return 0;
+  const auto it = lines->find(key_path);
+  return it == lines->end() ? 0 : it->second;
+}
+
+std::vector<double> readNumbers(const YAML::Node& node, const std::string& source, const std::string& key_path,
+                                std::size_t min_size, std::size_t max_size) {
+  if (!node.IsSequence() || node.size() < min_size || node.size() > max_size) {
+    const std::string sizes =
+        min_size == max_size ? std::to_string(min_size) : std::to_string(min_size) + " to " + std::to_string(max_size);
+    throw InputError(source, yaml_strict::lineOf(node), key_path, "must be a list of " + sizes + " numbers");
+  }
+  std::vector<double> v;
+  for (std::size_t i = 0; i < node.size(); ++i)
+    v.push_back(yaml_strict::as<double>(node[i], source, key_path, "a number"));
+  return v;
+}
+
+YAML::Node numberList(const std::vector<double>& si, double to_si) {
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (double v : si) seq.push_back(keyText(v, to_si));
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  return seq;
+}
+
+void requireMap(const YAML::Node& node, const std::string& source, const std::string& key_path) {
+  if (!node.IsMap()) yaml_strict::failType(node, source, key_path, "a map");
+}
+
 Table geodeticFields(Geodetic& origin) {
   return {{"lat_deg", &origin.lat, kDegToRad}, {"lon_deg", &origin.lon, kDegToRad}, {"h_m", &origin.h}};
 }
@@ -176,7 +227,7 @@ Table withPrefix(const std::string& section, Table rows) {
 }
 
 void loadFields(const Table& table, const YAML::Node& root, const std::string& source, const std::string& path,
-                const std::set<std::string>& also_known) {
+                const std::set<std::string>& also_known, Lines* lines) {
   if (!root.IsDefined() || root.IsNull()) return;
   std::map<std::string, Section> sections;
   for (std::size_t i = 0; i < table.size(); ++i) addPath(&sections, table[i].key, i);
@@ -190,13 +241,26 @@ void loadFields(const Table& table, const YAML::Node& root, const std::string& s
     return a->second.depth > b->second.depth;
   });
   auto next_check = checks.begin();
+  // For each map, the names the rows so far have asked for: a missing required key's misspelling is looked for
+  // among the others (a key that a later row reads may be it).
+  std::map<std::string, std::set<std::string>> asked;
   for (std::size_t i = 0; i < table.size(); ++i) {
     const Field& f = table[i];
-    const auto [parent, name] = splitKey(f.key);
-    const YAML::Node map = sectionNode(root, parent, source, path);
-    if (map.IsDefined()) {
-      const YAML::Node value = map[name];
-      if (value.IsDefined()) readValue(f, value, source, yaml_strict::keyPath(path, f.key));
+    for (std::string child = f.key; !child.empty();) {
+      const auto [parent, name] = splitKey(child);
+      asked[parent].insert(name);
+      child = parent;
+    }
+    const YAML::Node value = [&] {
+      if (f.need == Need::required) return requiredValue(root, f.key, source, path, asked);
+      const auto [parent, name] = splitKey(f.key);
+      const YAML::Node map = sectionNode(root, parent, source, path);
+      return map.IsDefined() ? map[name] : YAML::Node(YAML::NodeType::Undefined);  // a missing key's node is invalid
+    }();
+    if (value.IsDefined()) {
+      const std::string key_path = yaml_strict::keyPath(path, f.key);
+      if (lines != nullptr) (*lines)[key_path] = yaml_strict::lineOf(value);
+      readValue(f, value, source, key_path, lines);
     }
     for (; next_check != checks.end() && (*next_check)->second.last_row <= i; ++next_check) {
       const auto& [section, s] = **next_check;
@@ -230,19 +294,27 @@ void writeFields(const Table& table, YAML::Node* out) {
             map[name] = flowVector(*target, s);
           } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3d>*>) {
             if (target->has_value()) map[name] = flowVector(**target, s);
-          } else {
+          } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
+            if (target->has_value()) map[name] = **target;
+          } else if constexpr (std::is_same_v<T, Vector3View>) {
             map[name] = flowVector(target.get(), s);
+          } else {
+            const YAML::Node value = target.write();
+            if (value.IsDefined()) map[name] = value;
           }
         },
         f.target);
   }
 }
 
-void validateFields(const Table& table, const std::string& source) {
+void validateFields(const Table& table, const std::string& source, const Lines* lines) {
   for (const Field& f : table) {
-    if (!f.bounds.active()) continue;
     auto check = [&](double v) {
-      if (!f.bounds.admits(v / f.to_si)) throw InputError(source, 0, f.key, f.bounds.message());
+      const double in_key_unit = v / f.to_si;
+      if (!f.bounds.admits(in_key_unit)) throw InputError(source, lineOf(lines, f.key), f.key, f.bounds.message());
+      if (!f.check) return;
+      const std::string message = f.check(v, in_key_unit);
+      if (!message.empty()) throw InputError(source, lineOf(lines, f.key), f.key, message);
     };
     std::visit(
         [&](auto&& target) {
@@ -255,9 +327,13 @@ void validateFields(const Table& table, const std::string& source) {
             for (int i = 0; i < 3; ++i) check((*target)[i]);
           } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3d>*>) {
             if (target->has_value()) for (int i = 0; i < 3; ++i) check((**target)[i]);
+          } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
+            if (target->has_value()) check(static_cast<double>(**target));
           } else if constexpr (std::is_same_v<T, Vector3View>) {
             const Eigen::Vector3d v = target.get();
             for (int i = 0; i < 3; ++i) check(v[i]);
+          } else if constexpr (std::is_same_v<T, Custom>) {
+            if (target.validate) target.validate(source, f.key, lines);
           }
           // bool: nothing to bound.
         },
