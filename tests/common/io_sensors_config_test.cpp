@@ -96,10 +96,11 @@ TEST(SensorsConfig, WriteLoadRoundTrip) {
   writeSensorsConfig(path, c);
   const SensorsConfig d = loadSensorsConfig(path);
   EXPECT_EQ(d.imu.rate_hz, c.imu.rate_hz);
-  EXPECT_NEAR(d.imu.noise.gyro_arw, c.imu.noise.gyro_arw, 1e-16 * c.imu.noise.gyro_arw);
-  EXPECT_NEAR(d.imu.noise.accel_vrw, c.imu.noise.accel_vrw, 1e-16 * c.imu.noise.accel_vrw);
-  EXPECT_NEAR(d.imu.noise.gyro_bias_std, c.imu.noise.gyro_bias_std, 1e-16 * c.imu.noise.gyro_bias_std);
-  EXPECT_NEAR(d.imu.noise.accel_bias_std, c.imu.noise.accel_bias_std, 1e-16 * c.imu.noise.accel_bias_std);
+  // Converted keys too: the writer writes the shortest text that loads back to the same double.
+  EXPECT_EQ(d.imu.noise.gyro_arw, c.imu.noise.gyro_arw);
+  EXPECT_EQ(d.imu.noise.accel_vrw, c.imu.noise.accel_vrw);
+  EXPECT_EQ(d.imu.noise.gyro_bias_std, c.imu.noise.gyro_bias_std);
+  EXPECT_EQ(d.imu.noise.accel_bias_std, c.imu.noise.accel_bias_std);
   EXPECT_EQ(d.imu.noise.bias_corr_time, c.imu.noise.bias_corr_time);
   EXPECT_EQ(d.gps_week, c.gps_week);
   EXPECT_EQ(d.camera->intrinsics.width, c.camera->intrinsics.width);
@@ -113,9 +114,78 @@ TEST(SensorsConfig, WriteLoadRoundTrip) {
   EXPECT_EQ(d.camera->td, c.camera->td);
   EXPECT_EQ(d.gnss->lever_arm_b, c.gnss->lever_arm_b);
   EXPECT_EQ(d.odometer->lever_arm_b, c.odometer->lever_arm_b);
-  EXPECT_NEAR((d.odometer->rpy_v_b - c.odometer->rpy_v_b).norm(), 0.0, 1e-17);
+  EXPECT_EQ(d.odometer->rpy_v_b, c.odometer->rpy_v_b);
   EXPECT_FALSE(d.origin.has_value());
   EXPECT_FALSE(d.odometer->nhc_lever_arm_b.has_value());
+}
+
+/// Every value of a configuration with every optional part set, in a fixed order (a field missing here is missing
+/// from the round-trip test below).
+std::vector<double> allValues(const SensorsConfig& c) {
+  const ImuNoiseModel& n = c.imu.noise;
+  const CameraIntrinsics& k = c.camera->intrinsics;
+  const Eigen::Quaterniond& q = c.camera->q_b_c;
+  std::vector<double> v = {c.imu.rate_hz, n.gyro_arw, n.accel_vrw, n.gyro_bias_std, n.accel_bias_std,
+                           n.bias_corr_time, n.gyro_scale_std, n.gyro_misalignment_std,
+                           static_cast<double>(*c.gps_week), c.origin->lat, c.origin->lon, c.origin->h,
+                           static_cast<double>(k.width), static_cast<double>(k.height), k.fx, k.fy, k.cx, k.cy,
+                           k.k1, k.k2, k.p1, k.p2, k.k3, q.x(), q.y(), q.z(), q.w(), c.camera->td};
+  for (const Eigen::Vector3d& x : {c.camera->t_b_c, c.gnss->lever_arm_b, c.odometer->lever_arm_b,
+                                   c.odometer->rpy_v_b, *c.odometer->nhc_lever_arm_b})
+    v.insert(v.end(), x.data(), x.data() + 3);
+  return v;
+}
+
+TEST(SensorsConfig, EveryFieldRoundTripsExactly) {
+  SensorsConfig c;
+  ImuNoiseModel& n = c.imu.noise;
+  c.imu.rate_hz = 125.5;
+  // Datasheet values as a simulator scenario gives them (decimal × unit): the file holds the decimal.
+  n.gyro_arw = 0.37 * kDegPerSqrtHour;
+  n.accel_vrw = 0.029 * kMPerSPerSqrtHour;
+  n.gyro_bias_std = 3.3 * kDegPerHour;
+  n.accel_bias_std = 71.5 * kMilliGal;
+  n.bias_corr_time = 0.7 * kHour;
+  n.gyro_scale_std = 35.0 * kPpm;
+  n.gyro_misalignment_std = 0.013 * kDegToRad;
+  c.gps_week = 2231;
+  c.origin = Geodetic{30.5276 * kDegToRad, -114.3556 * kDegToRad, 31.0 / 3.0};
+  CameraConfig cam;
+  cam.intrinsics = CameraIntrinsics{.width = 1280, .height = 720, .fx = 800.0 / 3.0, .fy = 801.25, .cx = 640.1,
+                                    .cy = 359.9, .k1 = -0.1 / 3.0, .k2 = 1e-3, .p1 = -2e-5, .p2 = 3e-5, .k3 = 1e-4};
+  // A quaternion of exact unit norm, which the loader's normalization leaves as it is.
+  cam.q_b_c = Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5);
+  cam.t_b_c = Eigen::Vector3d(0.1, -1.0 / 3.0, 2e-3);
+  cam.td = -0.0125;
+  c.camera = cam;
+  c.gnss = GnssConfig{Eigen::Vector3d(-0.073, 0.302, 1.0 / 7.0)};
+  OdometerConfig odo;
+  odo.lever_arm_b = Eigen::Vector3d(-0.64, -0.628, 2.122);
+  odo.rpy_v_b = Eigen::Vector3d(0.2, -0.3, -1.09) * kDegToRad;
+  odo.nhc_lever_arm_b = Eigen::Vector3d(0.5, 1e-9, -0.25);
+  c.odometer = odo;
+
+  // Every field differs from the defaults (a default would round-trip without its key being written).
+  SensorsConfig d;
+  d.gps_week = 0;
+  d.origin = Geodetic{};
+  d.camera = CameraConfig{};
+  d.gnss = GnssConfig{};
+  d.odometer = OdometerConfig{};
+  d.odometer->nhc_lever_arm_b = Eigen::Vector3d::Zero();
+  const std::vector<double> written = allValues(c), defaults = allValues(d);
+  ASSERT_EQ(written.size(), defaults.size());
+  for (std::size_t i = 0; i < written.size(); ++i) EXPECT_NE(written[i], defaults[i]) << "value " << i;
+
+  const std::string text = sensorsConfigToYaml(c);
+  const SensorsConfig back = parseSensorsConfig(text);
+  ASSERT_TRUE(back.gps_week && back.origin && back.camera && back.gnss && back.odometer &&
+              back.odometer->nhc_lever_arm_b)
+      << text;
+  const std::vector<double> read = allValues(back);
+  for (std::size_t i = 0; i < written.size(); ++i) EXPECT_EQ(read[i], written[i]) << "value " << i << "\n" << text;
+  // Written again, the same text: a dataset written from a read-back configuration reads back the same.
+  EXPECT_EQ(sensorsConfigToYaml(back), text);
 }
 
 TEST(SensorsConfig, OriginAndNonHolonomicPointRoundTrip) {
@@ -126,10 +196,9 @@ TEST(SensorsConfig, OriginAndNonHolonomicPointRoundTrip) {
   writeSensorsConfig(path, c);
   const SensorsConfig d = loadSensorsConfig(path);
   ASSERT_TRUE(d.origin.has_value());
-  // 15 decimals of a degree: far below a micrometre.
-  EXPECT_NEAR(d.origin->lat, c.origin->lat, 1e-15);
-  EXPECT_NEAR(d.origin->lon, c.origin->lon, 1e-15);
-  EXPECT_EQ(d.origin->h, c.origin->h);  // SI, 17 digits: exact
+  EXPECT_EQ(d.origin->lat, c.origin->lat);
+  EXPECT_EQ(d.origin->lon, c.origin->lon);
+  EXPECT_EQ(d.origin->h, c.origin->h);
   ASSERT_TRUE(d.odometer->nhc_lever_arm_b.has_value());
   EXPECT_EQ(*d.odometer->nhc_lever_arm_b, *c.odometer->nhc_lever_arm_b);
 

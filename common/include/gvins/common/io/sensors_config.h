@@ -76,9 +76,10 @@ SensorsConfig loadSensorsConfig(const std::string& path);
 /// Parses YAML text; `source` names it in errors.
 SensorsConfig parseSensorsConfig(const std::string& yaml_text, const std::string& source = "sensors.yaml");
 
-/// The YAML text of a configuration (17 significant digits; values in datasheet units load back to ~1e-16
-/// relative, SI values that need no unit conversion bit-exactly). parseSensorsConfig(sensorsConfigToYaml(c)) is
-/// "c as sensors.yaml stores it": what a reader of the written file gets.
+/// The YAML text of a configuration: each number the shortest decimal that loads back to the same double, so the
+/// values load back bit for bit, datasheet units included (17 digits in the rare case that no shorter decimal
+/// does; q_b_c is normalized again on loading). parseSensorsConfig(sensorsConfigToYaml(c)) is "c as sensors.yaml
+/// stores it": what a reader of the written file gets.
 std::string sensorsConfigToYaml(const SensorsConfig& config);
 /// Writes sensorsConfigToYaml(config) to a file. Validates first; throws InputError on bad values or I/O failure.
 void writeSensorsConfig(const std::string& path, const SensorsConfig& config);
