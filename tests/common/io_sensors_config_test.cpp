@@ -188,6 +188,15 @@ TEST(SensorsConfig, EveryFieldRoundTripsExactly) {
   EXPECT_EQ(sensorsConfigToYaml(back), text);
 }
 
+TEST(SensorsConfig, WriterWritesTheDatasheetNumbers) {
+  const std::string text = sensorsConfigToYaml(parseSensorsConfig(kMinimal));
+  // 250 mGal is 250.00000000000003 after × 1e-5 ÷ 1e-5; the shortest exact text is "250", not "2.5e+02".
+  for (const char* line : {"    arw_deg_per_sqrt_hr: 0.24\n", "    accel_bias_std_mgal: 250\n", "    corr_time_hr: 1\n",
+                           "  rate_hz: 100\n"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
+  EXPECT_EQ(text.find("gnss"), std::string::npos) << text;  // absent sections stay absent
+}
+
 TEST(SensorsConfig, OriginAndNonHolonomicPointRoundTrip) {
   SensorsConfig c = parseSensorsConfig(kFull);
   c.origin = Geodetic{30.5276 * kDegToRad, 114.3556 * kDegToRad, 30.25};

@@ -147,9 +147,11 @@ std::string keyText(double si, double to_si) {
     if (std::strtod(buf, nullptr) * to_si == si) break;
   }
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  // %g writes 20 as "2e+01"; a whole number below 2^53 reads better, and as exactly, without the exponent.
-  if (std::strchr(buf, 'e') != nullptr && std::abs(v) >= 1.0 && std::abs(v) < 1e15 && v == std::floor(v))
-    std::snprintf(buf, sizeof buf, "%.0f", v);
+  // %g writes 20 as "2e+01"; a whole number below 2^53 reads better, and as exactly, without the exponent. The
+  // number the text says, not v: 250 mGal is "2.5e+02" for a v of 250.00000000000003.
+  const double t = std::strtod(buf, nullptr);
+  if (std::strchr(buf, 'e') != nullptr && std::abs(t) >= 1.0 && std::abs(t) < 1e15 && t == std::floor(t))
+    std::snprintf(buf, sizeof buf, "%.0f", t);
   return buf;
 }
 
