@@ -57,27 +57,14 @@ def replace_field(rng, line, value):
     return " ".join(fields)
 
 
-def shift_stamps(lines, offset):
+def map_stamps(lines, change):
+    """Applies change(stamp) to the first field of every data line that has a numeric one."""
     out = []
     for line in lines:
         fields = line.split()
         if fields and not line.lstrip().startswith(("#", "%")):
             try:
-                fields[0] = "%.6f" % (float(fields[0]) + offset)
-                line = " ".join(fields)
-            except ValueError:
-                pass
-        out.append(line)
-    return out
-
-
-def jitter_stamps(rng, lines, amplitude):
-    out = []
-    for line in lines:
-        fields = line.split()
-        if fields and not line.lstrip().startswith(("#", "%")):
-            try:
-                fields[0] = "%.6f" % (float(fields[0]) + rng.uniform(-amplitude, amplitude))
+                fields[0] = "%.6f" % change(float(fields[0]))
                 line = " ".join(fields)
             except ValueError:
                 pass
@@ -125,10 +112,11 @@ def mutate_lines(rng, name, lines):
         return lines[:i] + [junk] + lines[i:], "%s: garbage line before %d" % (name, i + 1)
     if kind == "shift" and name != "sensors.yaml":
         offset = rng.choice([-0.000588, 0.004412, 0.5, -1.0, 3600.0, -100.0, 604800.0])
-        return shift_stamps(lines, offset), "%s: stamps %+g s" % (name, offset)
+        return map_stamps(lines, lambda t: t + offset), "%s: stamps %+g s" % (name, offset)
     if kind == "jitter" and name != "sensors.yaml":
         amplitude = rng.choice([0.0002, 0.002, 0.05])
-        return jitter_stamps(rng, lines, amplitude), "%s: stamp jitter +-%g s" % (name, amplitude)
+        jittered = map_stamps(lines, lambda t: t + rng.uniform(-amplitude, amplitude))
+        return jittered, "%s: stamp jitter +-%g s" % (name, amplitude)
     if kind == "glitch" and name != "sensors.yaml":
         fields = lines[i].split()
         fields[0] = rng.choice(["0.000001", "1e9", "-5", "604799.999"])

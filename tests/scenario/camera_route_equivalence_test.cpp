@@ -29,24 +29,20 @@
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/run_config.h"
+#include "../simulator/short_camera_scenario.h"
 #include "require_gl.h"
 
 namespace gvins {
 namespace {
 
 sim::Scenario shortCiCamera() {
-  YAML::Node n = YAML::LoadFile(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_camera.yaml");
+  // The shortened ci_camera of the camera wiring tests, longer and at ci_camera's frame rate and td.
+  YAML::Node n = test::shortCameraScenarioYaml();
   n["route"]["segments"][0]["length_m"] = 30;
   n["route"]["segments"][0]["speed_mps"] = 2.5;
-  n["route"]["static_start_s"] = 10;
   n["route"]["static_end_s"] = 3;
-  YAML::Node cam = n["sensors"]["camera"];
-  cam["width"] = 320;
-  cam["height"] = 256;
-  cam["fx"] = 200;
-  cam["fy"] = 200;
-  cam["cx"] = 159.5;
-  cam["cy"] = 127.5;
+  n["sensors"]["camera"]["rate_hz"] = 10;
+  n["sensors"]["camera"]["td_ms"] = 0;
   YAML::Emitter e;
   e << n;
   return sim::parseScenario(e.c_str(), "ci_camera_short_320.yaml", GVINS_SOURCE_DIR);
