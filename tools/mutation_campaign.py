@@ -299,8 +299,9 @@ def main():
             index, outcome, code, ate, seconds, mutations, err, anomalies = result
             counts[outcome] = counts.get(outcome, 0) + 1
             rows.append(result)
-            table.write("%d\t%s\t%s\t%s\t%.2f\t%s\t%s\t%s\n" % (index, outcome, code, "" if ate is None else "%.4f" % ate,
-                                                               seconds, "; ".join(mutations), err, anomalies))
+            ate_text = "" if ate is None else "%.4f" % ate
+            table.write("%d\t%s\t%s\t%s\t%.2f\t%s\t%s\t%s\n" % (index, outcome, code, ate_text, seconds,
+                                                               "; ".join(mutations), err, anomalies))
             table.flush()
             if outcome not in ("ok", "refused", "flagged"):
                 print("m%05d %s exit %s ATE %s: %s | %s" % (index, outcome, code, ate, "; ".join(mutations), err),

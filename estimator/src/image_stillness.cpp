@@ -14,8 +14,7 @@ void ImageStillness::addFrame(TimeNs t, const std::vector<FeatureObservation>& o
 }
 
 const ImageStillness::Frame* ImageStillness::lastAtOrBefore(TimeNs t) const {
-  const auto it = std::upper_bound(frames_.begin(), frames_.end(), t,
-                                   [](TimeNs x, const Frame& f) { return x < f.t; });
+  const auto it = std::upper_bound(frames_.begin(), frames_.end(), t, [](TimeNs x, const Frame& f) { return x < f.t; });
   return it == frames_.begin() ? nullptr : &*std::prev(it);
 }
 

@@ -23,13 +23,13 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "../simulator/short_camera_scenario.h"
 #include "gvins/common/io/dataset_reader.h"
 #include "gvins/simulator/camera_stream.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/run_config.h"
-#include "../simulator/short_camera_scenario.h"
 #include "require_gl.h"
 
 namespace gvins {
@@ -124,8 +124,8 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
   EXPECT_EQ(a.counters.optimizations, b.counters.optimizations);
   ASSERT_GT(a.trajectory.size(), 300u);
   expectBitIdentical(a, b);
-  std::printf("%s, mode %s: %zu poses, %d keyframes bit-identical in-process and through the PNGs\n",
-              name.c_str(), mode.c_str(), a.trajectory.size(), a.counters.keyframes);
+  std::printf("%s, mode %s: %zu poses, %d keyframes bit-identical in-process and through the PNGs\n", name.c_str(),
+              mode.c_str(), a.trajectory.size(), a.counters.keyframes);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, CameraRouteEquivalence, ::testing::ValuesIn(cameraScenarios()),

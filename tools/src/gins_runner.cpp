@@ -42,8 +42,8 @@ std::string noOutputReason(const GinsRunResult& r, const GinsConfig& config, con
   if (r.gnss_in_imu_span == 0)
     return "no GNSS fix lies within the IMU data (IMU SOW " + sowText(*first_imu) + " to " + sowText(*last_imu) +
            ", GNSS SOW " + sowText(gnss_times.front()) + " to " + sowText(gnss_times.back()) + ")";
-  const int bad = c.gnss_rejected_sigma_zero + c.gnss_rejected_not_finite + c.gnss_rejected_std +
-                  c.gnss_rejected_off_grid;
+  const int bad =
+      c.gnss_rejected_sigma_zero + c.gnss_rejected_not_finite + c.gnss_rejected_std + c.gnss_rejected_off_grid;
   if (bad >= c.gnss_received) return "all " + std::to_string(c.gnss_received) + " GNSS fixes were rejected";
   if (r.gnss_in_imu_span < config.init_min_moving_epochs + 1)
     return "only " + std::to_string(r.gnss_in_imu_span) + " GNSS fixes within the IMU data: initialization needs " +
@@ -100,8 +100,8 @@ void writeStatistics(const std::string& path, const GinsRunResult& r, const Gins
                c.gnss_received, c.gnss_used, c.gnss_rejected_sigma_zero, c.gnss_rejected_not_finite,
                c.gnss_rejected_std, c.gnss_rejected_off_grid, c.gnss_rejected_late, c.gnss_rejected_outlier,
                c.gnss_sigma_floored, c.gnss_downweighted, sigma_zero_read);
-  std::fprintf(f.get(), "# nodes %d nodes_without_gnss %d optimizations %d odometer_samples %d odometer_rejected %d\n", c.nodes,
-               c.nodes_without_gnss, c.optimizations, c.odometer_received, c.odometer_rejected);
+  std::fprintf(f.get(), "# nodes %d nodes_without_gnss %d optimizations %d odometer_samples %d odometer_rejected %d\n",
+               c.nodes, c.nodes_without_gnss, c.optimizations, c.odometer_received, c.odometer_rejected);
   std::fprintf(f.get(), "# imu_gaps %d\n", c.imu_gaps);
   if (config.mode != EstimatorMode::kGins)
     std::fprintf(f.get(),
@@ -110,10 +110,11 @@ void writeStatistics(const std::string& path, const GinsRunResult& r, const Gins
                  c.frames_received, c.frames_processed, c.frames_before_init, c.keyframes, c.keyframes_dropped,
                  c.observation_frames, c.observation_nodes, c.observation_nodes_removed);
   std::fprintf(f.get(),
-               "# imu: rejected_implausible %d duplicates_skipped %d lost_samples %d lost_s %.3f gaps_not_bridged %d reinitializations %d "
+               "# imu: rejected_implausible %d duplicates_skipped %d lost_samples %d lost_s %.3f gaps_not_bridged %d "
+               "reinitializations %d "
                "reinit_gnss_disagreement %d\n",
-               c.imu_samples_rejected, c.imu_duplicates_skipped, c.imu_lost_samples, c.imu_lost_s, c.imu_gaps_not_bridged, c.reinitializations,
-               c.reinit_gnss_disagreement);
+               c.imu_samples_rejected, c.imu_duplicates_skipped, c.imu_lost_samples, c.imu_lost_s,
+               c.imu_gaps_not_bridged, c.reinitializations, c.reinit_gnss_disagreement);
   for (const ImuGap& g : r.imu_gaps)
     std::fprintf(f.get(), "# imu_gap %.6f %.6f bridged_samples %d increments_lost %d lost_s %.3f bridged %d\n",
                  toWeekSow(g.t_begin).sow, toWeekSow(g.t_end).sow, g.bridged_samples, g.increments_lost ? 1 : 0,
@@ -137,7 +138,8 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config) {
   GinsEstimator est(config);
   if (config.mode != EstimatorMode::kGins) {
     if (!run_config.camera)
-      throw InputError("mode " + toString(config.mode) + " needs a camera: the dataset has none (no camera section in "
+      throw InputError("mode " + toString(config.mode) +
+                       " needs a camera: the dataset has none (no camera section in "
                        "sensors.yaml)");
     est.enableCamera(run_config.camera->model, run_config.camera->T_b_c, run_config.camera->td_s, run_config.frontend);
   }
@@ -209,16 +211,16 @@ GinsRunInputs describeDataset(const DatasetReader& reader, const std::optional<s
   in.files.push_back({"imu.txt", std::to_string(imu.size()) + " samples" +
                                      (imu.empty() ? std::string() : span(imu.front().t, imu.back().t))});
   const auto& gnss = reader.gnss();
-  in.files.push_back({"gnss.pos", gnss.empty() ? std::string("absent or no epochs")
-                                               : std::to_string(gnss.size()) + " epochs" +
-                                                     span(gnss.front().t, gnss.back().t)});
+  in.files.push_back({"gnss.pos", gnss.empty()
+                                      ? std::string("absent or no epochs")
+                                      : std::to_string(gnss.size()) + " epochs" + span(gnss.front().t, gnss.back().t)});
   const auto& odo = reader.odometer();
-  in.files.push_back({"odometer.txt", odo.empty() ? std::string("absent or no samples")
-                                                  : std::to_string(odo.size()) + " samples" +
-                                                        span(odo.front().t, odo.back().t)});
+  in.files.push_back(
+      {"odometer.txt", odo.empty() ? std::string("absent or no samples")
+                                   : std::to_string(odo.size()) + " samples" + span(odo.front().t, odo.back().t)});
   const auto& img = reader.images();
-  in.files.push_back({"cam0.txt", img.empty() ? std::string("absent or no frames")
-                                              : std::to_string(img.size()) + " frames"});
+  in.files.push_back(
+      {"cam0.txt", img.empty() ? std::string("absent or no frames") : std::to_string(img.size()) + " frames"});
   in.files.push_back({"sensors.yaml", "read"});
   return in;
 }
@@ -270,10 +272,9 @@ std::string formatRunSummary(const GinsRunResult& r, const GinsConfig& config, c
   line(buf);
   const long long odo_samples = c.odometer_received + r.imu_samples_with_speed;
   if (config.odometer_enabled) {
-    std::snprintf(buf, sizeof buf,
-                  "  odometer %s (odometer.enabled: true; %d odometer samples, %lld IMU samples with speed)",
-                  odo_samples > 0 ? "used" : "NOT used: no odometer data", c.odometer_received,
-                  r.imu_samples_with_speed);
+    std::snprintf(
+        buf, sizeof buf, "  odometer %s (odometer.enabled: true; %d odometer samples, %lld IMU samples with speed)",
+        odo_samples > 0 ? "used" : "NOT used: no odometer data", c.odometer_received, r.imu_samples_with_speed);
   } else {
     std::snprintf(buf, sizeof buf, "  odometer not used (odometer.enabled: false)%s",
                   odo_samples > 0 ? "; WARNING: the input has odometer data that was ignored" : "");
@@ -300,25 +301,27 @@ std::string formatRunSummary(const GinsRunResult& r, const GinsConfig& config, c
                   rejected, culled, removed);
     line(buf);
     if (config.mode == EstimatorMode::kVins)
-      line("  mode vins: GNSS used for the first " + std::to_string(config.visual.vins_gnss_s) + " s after "
-           "initialization; " + std::to_string(c.gnss_unused_vins) + " later fixes not used");
+      line("  mode vins: GNSS used for the first " + std::to_string(config.visual.vins_gnss_s) +
+           " s after "
+           "initialization; " +
+           std::to_string(c.gnss_unused_vins) + " later fixes not used");
   }
-  line("settings: mode " + toString(config.mode) + "; " + (r.inputs.config_source.empty() ? std::string("configuration given by the caller")
-                                                                 : r.inputs.config_source) +
+  line("settings: mode " + toString(config.mode) + "; " +
+       (r.inputs.config_source.empty() ? std::string("configuration given by the caller") : r.inputs.config_source) +
        "; the configuration used is config.yaml beside these outputs");
   std::snprintf(buf, sizeof buf,
                 "  window.size %d, chi2.enabled %s, zupt.enabled %s, gnss.min_std_m %.4g, gnss.outlier_rejection %s, "
                 "init.min_speed_m_per_s %.3g, init.min_moving_epochs %d, earth_rotation %s",
                 config.window_size, config.chi2_enabled ? "true" : "false", config.zupt_enabled ? "true" : "false",
-                config.gnss_min_std_m, config.gnss_outlier_rejection ? "true" : "false",
-                config.init_min_speed_m_per_s, config.init_min_moving_epochs, config.earth_rotation ? "true" : "false");
+                config.gnss_min_std_m, config.gnss_outlier_rejection ? "true" : "false", config.init_min_speed_m_per_s,
+                config.init_min_moving_epochs, config.earth_rotation ? "true" : "false");
   line(buf);
   return o;
 }
 
 const std::vector<std::string>& ginsOutputNames() {
-  static const std::vector<std::string> names = {"gvins.nav", "trajectory.txt", "imu_err.txt",
-                                                 "statistics.txt", "config.yaml", "tracking.txt"};
+  static const std::vector<std::string> names = {"gvins.nav",      "trajectory.txt", "imu_err.txt",
+                                                 "statistics.txt", "config.yaml",    "tracking.txt"};
   return names;
 }
 
