@@ -77,6 +77,11 @@ std::vector<std::string> runAnomalies(const GinsRunResult& r, const GinsConfig& 
   if (!config.odometer_enabled && config.mode != EstimatorMode::kVins &&
       c.odometer_received + r.imu_samples_with_speed > 0)
     out.push_back("odometer data present but not used (odometer.enabled: false)");
+  if (config.mode != EstimatorMode::kGins && c.frames_few_features > 0) {
+    out.push_back("camera: " + std::to_string(c.frames_few_features) + " of " + std::to_string(c.frames_processed) +
+                  " frames with fewer than " + std::to_string(GinsEstimator::kFewFeatures) +
+                  " tracked features (dark, blocked or textureless view)");
+  }
   if (r.images_unreadable > 0) out.push_back(std::to_string(r.images_unreadable) + " unreadable camera frame(s)");
   return out;
 }

@@ -5,6 +5,7 @@
 /// GNSS second (with or without a valid fix); each node triggers one window optimization, after which the
 /// newest node state is fed back and the INS re-mechanizes to the newest IMU sample.
 
+#include <cstddef>
 #include <deque>
 #include <functional>
 #include <map>
@@ -64,6 +65,9 @@ struct GinsCounters {
   int frames_received = 0;
   int frames_processed = 0;          ///< given to the front-end
   int frames_before_init = 0;        ///< dropped: the INS was not running yet
+  /// Processed frames with fewer than GinsEstimator::kFewFeatures tracked features: a dark, blocked or textureless
+  /// view, in which the camera constrains little.
+  int frames_few_features = 0;
   int keyframes = 0;                 ///< keyframe nodes created
   /// Keyframes and observation frames whose time was not after the newest node (negative td): no node.
   int keyframes_dropped = 0;
@@ -77,6 +81,8 @@ struct GinsCounters {
 /// The estimator.
 class GinsEstimator {
  public:
+  /// A frame with fewer tracked features than this is counted in GinsCounters::frames_few_features.
+  static constexpr std::size_t kFewFeatures = 20;
   /// `frame_origin`: the w-frame origin; absent: the first accepted GNSS fix (DESIGN §3).
   explicit GinsEstimator(const GinsConfig& config, std::optional<Geodetic> frame_origin = std::nullopt);
 
