@@ -26,6 +26,12 @@ std::vector<double> valuesOf(const Field& f) {
         } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3d>*>) {
           if (!target->has_value()) return {};
           return {(*target)->x(), (*target)->y(), (*target)->z()};
+        } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
+          if (!target->has_value()) return {};
+          return {static_cast<double>(**target)};
+        } else if constexpr (std::is_same_v<T, config_fields::Custom>) {
+          ADD_FAILURE() << "a custom row: this test cannot read it";  // sensors.yaml's kinds, not the estimator's
+          return {};
         } else {
           return {static_cast<double>(*target)};
         }
@@ -55,6 +61,10 @@ void changeEveryField(const Table& table) {
             for (int i = 0; i < 3; ++i) (*target)[i] = (*target)[i] == 0.0 ? zero_to[i] : moved((*target)[i]);
           } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3d>*>) {
             *target = Eigen::Vector3d(1.5, -0.5, 0.25);
+          } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
+            *target = target->value_or(1) + 2;
+          } else if constexpr (std::is_same_v<T, config_fields::Custom>) {
+            ADD_FAILURE() << "a custom row: this test cannot change it";
           } else {
             target.set(target.get() + Eigen::Vector3d(0.01, -0.02, 0.5));
           }
