@@ -6,6 +6,12 @@ function(gvins_target_defaults target)
     # std::optional<Eigen::Vector3d> member); the release build keeps it as an error, so nothing is lost.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+    # Eigen assumes nothing of malloc's alignment under AddressSanitizer and then allocates with its own aligned
+    # malloc (a pointer offset into the block), while the uninstrumented libceres, compiled with plain malloc/free
+    # for the same Eigen templates, frees what our code allocated: "bad-free" in Eigen's sparse Cholesky. glibc's
+    # and ASan's malloc both align to 16 bytes, which is all Eigen needs here (SSE2, EIGEN_MAX_ALIGN_BYTES 16), so
+    # our code uses plain malloc as libceres does.
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
