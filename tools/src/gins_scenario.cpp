@@ -53,21 +53,30 @@ RunConfig scenarioRunConfig(const sim::Simulator& sim, const GinsConfigAdjust& a
   return rc;
 }
 
+/// Runs `rc` on `stream` and scores it against `sim`'s truth (the configuration is built once, by the caller).
+GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s);
+
 }  // namespace
 
 GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                 const std::optional<std::string>& mode) {
   const sim::Simulator sim(sc);
-  const bool camera = scenarioRunConfig(sim, adjust, mode).estimator.mode != EstimatorMode::kGins;
-  std::unique_ptr<MeasurementStream> stream =
-      camera ? std::make_unique<sim::CameraMeasurementStream>(sim) : sim.stream();
-  return runGinsScenario(sim, *stream, adjust, skip_s, mode);
+  const RunConfig rc = scenarioRunConfig(sim, adjust, mode);
+  std::unique_ptr<MeasurementStream> stream = rc.estimator.mode != EstimatorMode::kGins
+                                                  ? std::make_unique<sim::CameraMeasurementStream>(sim)
+                                                  : sim.stream();
+  return runAndScore(sim, *stream, rc, skip_s);
 }
 
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
                                 double skip_s, const std::optional<std::string>& mode) {
+  return runAndScore(sim, stream, scenarioRunConfig(sim, adjust, mode), skip_s);
+}
+
+namespace {
+
+GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s) {
   const sim::Scenario& sc = sim.scenario();
-  const RunConfig rc = scenarioRunConfig(sim, adjust, mode);
   GinsSeedFigures f;
   f.run = runGins(stream, rc);
   const std::vector<StampedPose>& est = f.run.trajectory;
@@ -121,5 +130,7 @@ GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& st
   f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
   return f;
 }
+
+}  // namespace
 
 }  // namespace gvins::tools
