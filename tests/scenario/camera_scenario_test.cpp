@@ -49,18 +49,12 @@ tools::GinsSeedFigures runMode(const std::string& mode) {
   return tools::runGinsScenario(*rendered().sim, stream, {}, 0.0, mode);
 }
 
-// Seeds 1..10, mode gvins: horizontal RMS 0.0079..0.0142 m (median 0.0094), roll/pitch RMS 0.011..0.068 deg, yaw
-// RMS 0.062..0.190 deg (median 0.125; mode gins on the same seeds before the camera: 0.104..0.387, median 0.190).
-constexpr double kHorizBound = 0.022;      // m
-constexpr double kRollPitchBound = 0.105;  // deg
-constexpr double kYawBound = 0.29;         // deg
-
-TEST(CameraCiScenario, GvinsFusesTheCameraAndMeetsBoundsFromSeedDistribution) {
-  GVINS_REQUIRE_GL();
-  const tools::GinsSeedFigures f = runMode("gvins");
+/// The run covers the data and the camera took part: keyframes became nodes, landmarks and reprojection factors
+/// reached the window, and the chi-square step removed a minority of them (a rendered scene with parked cars and
+/// depth edges, not a majority).
+void expectRunningWithTheCamera(const tools::GinsSeedFigures& f) {
   EXPECT_EQ(f.run.status, GinsStatus::kRunning);
   EXPECT_GT(f.run.trajectory.size(), 600u);
-  // The camera took part: keyframes became nodes, landmarks and reprojection factors reached the window.
   EXPECT_GT(f.run.counters.keyframes, 20);
   int max_landmarks = 0, factors = 0, rejected = 0;
   for (const OptimizationStats& s : f.run.stats) {
@@ -70,8 +64,19 @@ TEST(CameraCiScenario, GvinsFusesTheCameraAndMeetsBoundsFromSeedDistribution) {
   }
   EXPECT_GT(max_landmarks, 40);
   EXPECT_GT(factors, 1000);
-  // The chi-square step removes a minority (a rendered scene with parked cars and depth edges, not a majority).
   EXPECT_LT(rejected, factors / 5);
+}
+
+// Seeds 1..10, mode gvins: horizontal RMS 0.0079..0.0142 m (median 0.0094), roll/pitch RMS 0.011..0.068 deg, yaw
+// RMS 0.062..0.190 deg (median 0.125; mode gins on the same seeds before the camera: 0.104..0.387, median 0.190).
+constexpr double kHorizBound = 0.022;      // m
+constexpr double kRollPitchBound = 0.105;  // deg
+constexpr double kYawBound = 0.29;         // deg
+
+TEST(CameraCiScenario, GvinsFusesTheCameraAndMeetsBoundsFromSeedDistribution) {
+  GVINS_REQUIRE_GL();
+  const tools::GinsSeedFigures f = runMode("gvins");
+  expectRunningWithTheCamera(f);
   EXPECT_LT(f.horiz_rms_m, kHorizBound);
   EXPECT_LT(f.roll_rms_deg, kRollPitchBound);
   EXPECT_LT(f.pitch_rms_deg, kRollPitchBound);
@@ -90,12 +95,10 @@ constexpr double kVinsHorizBound = 2.5;   // m, unaligned (the w frame and headi
 TEST(CameraCiScenario, VinsLeavesGnssAfterFiveSecondsAndMeetsBoundsFromSeedDistribution) {
   GVINS_REQUIRE_GL();
   const tools::GinsSeedFigures f = runMode("vins");
-  EXPECT_EQ(f.run.status, GinsStatus::kRunning);
-  EXPECT_GT(f.run.trajectory.size(), 600u);
+  expectRunningWithTheCamera(f);
   // GNSS only at the start: the fixes after the first 5 s reached the estimator and were left out.
   EXPECT_GT(f.run.counters.gnss_unused_vins, 20);
   EXPECT_LT(f.run.counters.gnss_used, 20);
-  EXPECT_GT(f.run.counters.keyframes, 20);
   EXPECT_LT(f.ate_m, kVinsAteBound);
   EXPECT_LT(f.are_deg, kVinsAreBound);
   EXPECT_LT(f.horiz_rms_m, kVinsHorizBound);
