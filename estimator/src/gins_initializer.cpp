@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "gvins/common/earth.h"
 #include "gvins/common/rotation.h"
 #include "gvins/estimator/zero_velocity_detector.h"
 
@@ -63,14 +64,15 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
   last_rejected_ = false;
   last_restarted_ = false;
   if (!acceptFix(GnssPoint{t, p_ant_w, std_w})) return std::nullopt;
-  if (!last_ || t <= last_->first) {
-    last_ = {t, p_ant_w};
+  if (!last_ || t <= last_->t) {
+    last_ = GnssPoint{t, p_ant_w, std_w};
     status_ = GinsStatus::kWaitingForGnss;
     return std::nullopt;
   }
-  const TimeNs t_prev = last_->first;
-  const Eigen::Vector3d p_prev = last_->second;
-  last_ = {t, p_ant_w};
+  const TimeNs t_prev = last_->t;
+  const Eigen::Vector3d p_prev = last_->p_w;
+  const Eigen::Vector3d std_prev = last_->std_w;
+  last_ = GnssPoint{t, p_ant_w, std_w};
   const std::optional<ImuInterval> interval = imu.extract(t_prev, t);
   if (!interval) {
     status_ = GinsStatus::kWaitingForGnss;  // the IMU does not cover the epoch interval yet
@@ -94,20 +96,17 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
     // of a smooth acceleration, see below).
     if (++static_run_ >= 2) static_epoch_ = {t_prev, p_prev};
     // The last static-looking window before motion may contain the onset of a smooth acceleration: the
-    // attitude is taken from the window before it (lagged by one), or from the only one there is.
-    if (candidate_) {
-      had_static_ = true;
-      roll_ = candidate_->roll;
-      pitch_ = candidate_->pitch;
-      static_mean_gyro_ = candidate_->mean_gyro;
+    // attitude is taken from the windows before it (lagged by one, averaged over the run), or from the only one
+    // there is. A candidate left from an earlier run is not taken: it ended that run, so it may hold the onset.
+    if (static_run_ == 1) {
+      static_average_ = StaticAverage{};
+    } else if (candidate_) {
+      static_average_.add(*candidate_, candidate_samples_);
+      takeStaticAverage();
     }
     candidate_ = zv;
-    if (!had_static_) {
-      had_static_ = true;
-      roll_ = zv.roll;
-      pitch_ = zv.pitch;
-      static_mean_gyro_ = zv.mean_gyro;
-    }
+    candidate_samples_ = static_cast<int>(interval->samples.size());
+    if (!had_static_) takeStatic(zv, candidate_samples_);
     status_ = static_time_ >= config_.init_min_static_s ? GinsStatus::kWaitingForMotion : GinsStatus::kWaitingForStatic;
     return std::nullopt;
   }
@@ -126,7 +125,7 @@ std::optional<GinsInitialState> GinsInitializer::addEpoch(TimeNs t, const Eigen:
   // One fast interval may be a wrong fix the consecutive test could not catch yet (it needs two accepted
   // predecessors): the decision waits for init.min_moving_epochs consistent fast intervals in a row, and then
   // initializes from the first of them, as if it had been decided there.
-  if (++moving_run_ == 1) first_moving_ = MovingInterval{t_prev, t, p_prev, p_ant_w, v_ant_w};
+  if (++moving_run_ == 1) first_moving_ = MovingInterval{t_prev, t, p_prev, p_ant_w, std_prev, std_w, v_ant_w};
   if (moving_run_ < config_.init_min_moving_epochs) {
     status_ = GinsStatus::kWaitingForMotion;
     return std::nullopt;
@@ -156,7 +155,7 @@ std::optional<GinsInitialState> GinsInitializer::initializeFromMotion(const Movi
   const TimeNs t_mid = t_prev + (t - t_prev) / 2;
   if (config_.init_at_last_static && had_static_ && static_epoch_ &&
       nsToSeconds(t - static_epoch_->first) <= config_.init_max_backtrack_s) {
-    std::optional<GinsInitialState> init = initializeAtStaticEpoch(t, yaw_mid, t_mid, frame, imu);
+    std::optional<GinsInitialState> init = initializeAtStaticEpoch(t, yaw_mid, headingStd(m), t_mid, frame, imu);
     if (init) {
       init->decision_t = decision_t;
       status_ = GinsStatus::kRunning;
@@ -187,19 +186,60 @@ std::optional<GinsInitialState> GinsInitializer::initializeFromMotion(const Movi
   init.state.p_w_b = p_ant_w - R * config_.gnss_lever_b;
   init.state.v_w_b = v;
   init.bias.gyro = bias_g;
-  const double gbstd = config_.imu_noise.gyro_bias_std;
   const double att_level = (had_static_ ? 0.5 : 2.0) * kDegToRad;
-  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_rad);
+  const double heading_std = headingStd(m);
+  init.prior.att_std = Eigen::Vector3d(att_level, att_level, heading_std);
   init.prior.pos_std = Eigen::Vector3d::Constant(0.5);
   init.prior.vel_std = Eigen::Vector3d::Constant(v_ant_w ? 0.1 : 0.5);
   init.prior.gyro_bias_std = Eigen::Vector3d::Constant(
-      had_static_ ? 3.0 * gbstd : config_.bias_bound_gyro_rad_per_s);
+      had_static_ ? staticGyroBiasStd(lat, heading_std) : config_.bias_bound_gyro_rad_per_s);
   init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_m_per_s2);
   status_ = GinsStatus::kRunning;
   return init;
 }
 
-std::optional<GinsInitialState> GinsInitializer::initializeAtStaticEpoch(TimeNs t, double yaw_mid, TimeNs t_mid,
+void GinsInitializer::StaticAverage::add(const ZeroVelocityResult& w, int n) {
+  gyro_sum += w.mean_gyro * n;
+  accel_sum += w.mean_accel * n;
+  gyro_var_sum += w.gyro_std.cwiseAbs2() * n;
+  samples += n;
+}
+
+void GinsInitializer::takeStatic(const ZeroVelocityResult& w, int n) {
+  had_static_ = true;
+  roll_ = w.roll;
+  pitch_ = w.pitch;
+  static_mean_gyro_ = w.mean_gyro;
+  static_mean_gyro_std_ = w.gyro_std / std::sqrt(static_cast<double>(std::max(n, 1)));
+}
+
+void GinsInitializer::takeStaticAverage() {
+  // At rest the accelerometer reads f = -R_n_b^T g^n: roll and pitch as in detectZeroVelocity, from the mean.
+  const Eigen::Vector3d f = static_average_.meanAccel();
+  had_static_ = true;
+  roll_ = std::atan2(-f.y(), -f.z());
+  pitch_ = std::atan2(f.x(), std::hypot(f.y(), f.z()));
+  static_mean_gyro_ = static_average_.meanGyro();
+  static_mean_gyro_std_ = static_average_.meanGyroStd();
+}
+
+double GinsInitializer::staticGyroBiasStd(double latitude, double heading_std) const {
+  return std::hypot(static_mean_gyro_std_.maxCoeff(), wgs84::kOmegaIe * std::cos(latitude) * heading_std);
+}
+
+double GinsInitializer::headingStd(const MovingInterval& m) const {
+  // The heading error is the displacement's error across its direction over its length. The two fixes' errors
+  // are taken as independent (their correlated part cancels in the difference, so this errs on the safe side).
+  const Eigen::Vector2d d = (m.p_ant_w - m.p_prev).head<2>();
+  const Eigen::Vector2d across(-d.y(), d.x());
+  const Eigen::Vector2d u = across / across.norm();
+  const Eigen::Vector2d var = m.std_prev.head<2>().cwiseAbs2() + m.std_w.head<2>().cwiseAbs2();
+  const double across_std = std::sqrt(u.cwiseAbs2().dot(var));
+  return std::hypot(across_std / d.norm(), config_.init_heading_std_rad);
+}
+
+std::optional<GinsInitialState> GinsInitializer::initializeAtStaticEpoch(TimeNs t, double yaw_mid, double yaw_std,
+                                                                         TimeNs t_mid,
                                                                          const LocalFrame& frame,
                                                                          const ImuBuffer& imu) const {
   const TimeNs t_s = static_epoch_->first;
@@ -231,10 +271,10 @@ std::optional<GinsInitialState> GinsInitializer::initializeAtStaticEpoch(TimeNs 
   init.state.v_w_b = Eigen::Vector3d::Zero();
   init.bias.gyro = bias_g;
   const double att_level = 0.5 * kDegToRad;
-  init.prior.att_std = Eigen::Vector3d(att_level, att_level, config_.init_heading_std_rad);
+  init.prior.att_std = Eigen::Vector3d(att_level, att_level, yaw_std);
   init.prior.pos_std = Eigen::Vector3d::Constant(0.5);
   init.prior.vel_std = Eigen::Vector3d::Constant(kStaticVelocityStd);
-  init.prior.gyro_bias_std = Eigen::Vector3d::Constant(3.0 * config_.imu_noise.gyro_bias_std);
+  init.prior.gyro_bias_std = Eigen::Vector3d::Constant(staticGyroBiasStd(lat, yaw_std));
   init.prior.accel_bias_std = Eigen::Vector3d::Constant(config_.init_accel_bias_std_m_per_s2);
   return init;
 }

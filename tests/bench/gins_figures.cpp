@@ -2,7 +2,7 @@
 // run, compare the INS output with the truth (no alignment). Not a test: it prints per-seed values and medians.
 //
 //   gvins_gins_figures SCENARIO [--seeds FIRST:LAST] [--odometer 0|1 (default: as the scenario)] [--earth 0|1]
-//                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1]
+//                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1|2]
 //                      [--init-static 0|1] [--accel-prior MGAL] [--truth-calibrated 1] [--mode gins|vins|gvins]
 //                      [--aided 0|1] [--calibration 0|1]
 // --mode vins|gvins renders the scenario's camera in-process and fuses it; the last two columns are ATE / ARE
@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   bool earth = true;
   double out_start = -1, out_len = 0, out_period = 0, skip = 0.0;
   bool nees = false;
+  bool nees_series = false;
   int init_static = -1;     // -1: the config default
   double accel_prior = -1;  // mGal; < 0: the config default
   bool truth_calibrated = false;
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> mode;  // gins (default), vins, gvins (camera rendered in-process)
   int aided = -1;  // -1: the config default; 0: tracking without the INS prediction (ablation)
   int calibration = -1;  // -1: the config default; 0/1: online T_b_c and td estimation off/on
-  std::vector<std::vector<double>> nees_p, nees_a, nees_y;  // per seed, per node
+  std::vector<std::vector<double>> nees_p, nees_a, nees_y, nees_t;  // per seed, per node
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--seeds") std::sscanf(v.c_str(), "%d:%d", &seed_a, &seed_b);
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
     else if (a == "--earth") earth = v == "1";
     else if (a == "--outages") std::sscanf(v.c_str(), "%lf:%lf:%lf", &out_start, &out_len, &out_period);
     else if (a == "--skip") skip = std::atof(v.c_str());
-    else if (a == "--nees") nees = v == "1";
+    else if (a == "--nees") nees = v == "1" || v == "2", nees_series = v == "2";
     else if (a == "--init-static") init_static = v == "1";
     else if (a == "--accel-prior") accel_prior = std::atof(v.c_str());
     else if (a == "--truth-calibrated") truth_calibrated = v == "1";
@@ -123,6 +124,7 @@ int main(int argc, char** argv) {
         nees_p.push_back(f.nees_pos);
         nees_a.push_back(f.nees_att);
         nees_y.push_back(f.nees_yaw);
+        nees_t.push_back(f.nees_time_s);
       }
     } catch (const InputError& e) {
       std::fprintf(stderr, "seed %d: %s\n", seed, e.what());
@@ -165,6 +167,13 @@ int main(int argc, char** argv) {
     my /= N * static_cast<double>(len);
     ma /= N * static_cast<double>(len);
     std::printf("NEES heading (1 DoF): mean %.2f (ideal 1); attitude %.2f (ideal 3)\n", my, ma);
+    // --nees 2: the seed-mean NEES along the run (every third node), to see where it leaves the bounds.
+    if (nees_series)
+      for (size_t i = 0; i < len; i += 3) {
+        double a = 0, b = 0, c = 0;
+        for (size_t s = 0; s < nees_y.size(); ++s) { a += nees_p[s][i]; b += nees_a[s][i]; c += nees_y[s][i]; }
+        std::printf("node %zu t %.1f pos %.2f att %.2f yaw %.2f\n", i, nees_t[0][i], a / N, b / N, c / N);
+      }
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 // option off the first node is the epoch that gave the heading (the previous behaviour).
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -57,11 +58,14 @@ struct InitRun {
   std::optional<TimeNs> first_node_t;  // window's first node when the first output appears
   size_t window_size_at_init = 0;
   NavState first_node;
+  Eigen::Vector3d first_node_gyro_bias = Eigen::Vector3d::Zero();
   double final_yaw_err_deg = 0.0;
   GinsCounters counters;
 };
 
-InitRun runStart(bool at_last_static, double duration_s = 25.0) {
+/// `gyro_offset(t)`: added to the exact gyro rate of the sample ending at t (rad/s).
+InitRun runStart(bool at_last_static, double duration_s = 25.0,
+                 const std::function<Eigen::Vector3d(double)>& gyro_offset = nullptr) {
   const Geodetic origin{30.5 * kDegToRad, 114.3 * kDegToRad, 20.0};
   const LocalFrame frame(origin);
   GinsConfig cfg;
@@ -74,11 +78,14 @@ InitRun runStart(bool at_last_static, double duration_s = 25.0) {
   const TimeNs t_begin = secondsToNs(kT0);
   std::optional<GinsOutput> last;
   for (TimeNs t = t_begin + dt; t <= t_begin + secondsToNs(duration_s); t += dt) {
-    const std::optional<GinsOutput> out = est.addImu(test::exactSample(frame, truth, t - dt, t, 2));
+    ImuSample sample = test::exactSample(frame, truth, t - dt, t, 2);
+    if (gyro_offset) sample.dtheta += gyro_offset(nsToSeconds(t)) * sample.dt;
+    const std::optional<GinsOutput> out = est.addImu(sample);
     if (out && !r.first_node_t) {
       r.first_node_t = est.window().node(0).t;
       r.window_size_at_init = est.window().size();
       r.first_node = est.window().node(0).nav();
+      r.first_node_gyro_bias = est.window().node(0).bias().gyro;
     }
     if (out) last = out;
     if ((t - t_begin) % kNsPerSecond == 0) {
@@ -116,6 +123,18 @@ TEST(GinsInitializer, StartFromRestPutsTheFirstNodeAtTheLastStaticEpoch) {
   // Every GNSS second from the first node on is a node (none lost in the hand-over).
   EXPECT_EQ(r.counters.nodes, r.counters.optimizations + 1);
   EXPECT_EQ(r.counters.nodes_without_gnss, 0);
+}
+
+TEST(GinsInitializer, TheGyroBiasIsTheMeanOverTheWholeStaticRunNotOneWindow) {
+  // A gyro offset that changes sign every second: a one-second window sees +d or -d, the mean over the static
+  // seconds before the motion (100..109 s, nine windows used) sees d/9 at most; the true bias is b.
+  const Eigen::Vector3d b(3e-5, -2e-5, 4e-5), d(2e-4, 2e-4, 2e-4);
+  const InitRun r = runStart(true, 25.0, [&](double t) {
+    const double sign = static_cast<long long>(std::ceil(t)) % 2 == 0 ? 1.0 : -1.0;
+    return t <= kMove ? Eigen::Vector3d(b + sign * d) : b;
+  });
+  ASSERT_TRUE(r.first_node_t.has_value());
+  EXPECT_LT((r.first_node_gyro_bias - b).cwiseAbs().maxCoeff(), 0.2 * d.x());
 }
 
 TEST(GinsInitializer, WithoutTheOptionTheFirstNodeIsTheHeadingEpoch) {

@@ -85,7 +85,9 @@ struct GinsConfig {
   int init_min_moving_epochs = 2;
   double zero_velocity_gyro_std = 0.002;   ///< rad/s
   double zero_velocity_accel_std = 0.1;    ///< m/s^2
-  double init_heading_std_rad = 3.0 * kDegToRad;  ///< prior σ of the GNSS-derived heading (YAML init.heading_std_deg)
+  /// Prior σ of the GNSS-derived heading beyond what the fixes' σ explains (side slip, the turn within the
+  /// interval), combined with it in a root sum of squares (YAML init.heading_std_deg).
+  double init_heading_std_rad = 1.0 * kDegToRad;
   /// Start from rest: put the first node at the last static GNSS epoch (zero velocity) so that the window holds
   /// the whole start-up acceleration (heading observability); false: at the epoch that gave the heading.
   bool init_at_last_static = true;

@@ -77,18 +77,37 @@ class GinsInitializer {
  private:
   GinsConfig config_;
   GinsStatus status_ = GinsStatus::kWaitingForGnss;
-  std::optional<std::pair<TimeNs, Eigen::Vector3d>> last_;
+  std::optional<GnssPoint> last_;  ///< the previous accepted epoch
   double static_time_ = 0.0;
   bool had_static_ = false;
   double roll_ = 0.0, pitch_ = 0.0;
   Eigen::Vector3d static_mean_gyro_ = Eigen::Vector3d::Zero();
   std::optional<ZeroVelocityResult> candidate_;  ///< the newest static window (used once a newer one exists)
+  int candidate_samples_ = 0;
+  /// The windows of the current static run taken so far (all but the newest), averaged: roll, pitch and the gyro
+  /// bias come from the whole run, not from one window, and the spread of the rates gives the σ of the bias.
+  struct StaticAverage {
+    Eigen::Vector3d gyro_sum = Eigen::Vector3d::Zero();   ///< Σ mean rate × samples
+    Eigen::Vector3d accel_sum = Eigen::Vector3d::Zero();  ///< Σ mean specific force × samples
+    Eigen::Vector3d gyro_var_sum = Eigen::Vector3d::Zero();  ///< Σ per-sample rate variance × samples
+    long samples = 0;
+    void add(const ZeroVelocityResult& w, int n);
+    Eigen::Vector3d meanGyro() const { return gyro_sum / static_cast<double>(samples); }
+    Eigen::Vector3d meanAccel() const { return accel_sum / static_cast<double>(samples); }
+    /// σ of meanGyro per axis (rad/s), from the per-sample spread (white noise and vibration).
+    Eigen::Vector3d meanGyroStd() const {
+      return (gyro_var_sum / static_cast<double>(samples)).cwiseSqrt() / std::sqrt(static_cast<double>(samples));
+    }
+  };
+  StaticAverage static_average_;
+  Eigen::Vector3d static_mean_gyro_std_ = Eigen::Vector3d::Zero();  ///< σ of static_mean_gyro_ (rad/s)
   int static_run_ = 0;                           ///< consecutive static epoch intervals up to the newest epoch
   std::optional<std::pair<TimeNs, Eigen::Vector3d>> static_epoch_;  ///< last epoch at rest and its antenna position
   /// The first fast interval of the current moving run: what the initial state is computed from.
   struct MovingInterval {
     TimeNs t_prev = 0, t = 0;
     Eigen::Vector3d p_prev = Eigen::Vector3d::Zero(), p_ant_w = Eigen::Vector3d::Zero();
+    Eigen::Vector3d std_prev = Eigen::Vector3d::Zero(), std_w = Eigen::Vector3d::Zero();  ///< the fixes' σ (m)
     std::optional<Eigen::Vector3d> v_ant_w;
   };
   std::optional<MovingInterval> first_moving_;
@@ -106,7 +125,16 @@ class GinsInitializer {
   /// The initial state from the moving interval `m` (at m.t, or at the last static epoch before it).
   std::optional<GinsInitialState> initializeFromMotion(const MovingInterval& m, TimeNs decision_t,
                                                        const LocalFrame& frame, const ImuBuffer& imu);
-  std::optional<GinsInitialState> initializeAtStaticEpoch(TimeNs t, double yaw_mid, TimeNs t_mid,
+  /// σ of the displacement heading of `m` (rad): the fixes' σ across the displacement over its length, and
+  /// init.heading_std_deg for what they do not explain.
+  double headingStd(const MovingInterval& m) const;
+  /// Prior σ of the gyro bias after a static period (rad/s): the averaging's σ and the Earth rate's horizontal
+  /// part, removed with a heading of σ `heading_std`.
+  double staticGyroBiasStd(double latitude, double heading_std) const;
+  /// roll_, pitch_, static_mean_gyro_ and its σ from one static window of `n` samples or from static_average_.
+  void takeStatic(const ZeroVelocityResult& w, int n);
+  void takeStaticAverage();
+  std::optional<GinsInitialState> initializeAtStaticEpoch(TimeNs t, double yaw_mid, double yaw_std, TimeNs t_mid,
                                                           const LocalFrame& frame, const ImuBuffer& imu) const;
 };
 
