@@ -53,6 +53,7 @@ Table ownFields(GinsConfig& c) {
       {"gnss.snap_s", &c.gnss_snap_s, 1.0, inRange(0.0, 0.5)},
       {"gnss.node_latency_s", &c.node_latency_s, 1.0, inRange(0.0, 1.0)},
       {"gnss.min_std_m", &c.gnss_min_std_m, 1.0, positive()},
+      {"gnss.correlated_variance_fraction", &c.gnss_correlated_variance_fraction, 1.0, inRange(0.0, 1.0)},
       {"gnss.outlier_rejection", &c.gnss_outlier_rejection},
       {"gnss.outlier_chi2", &c.gnss_outlier_chi2, 1.0, positive()},
       {"gnss.outlier_prediction_std_m", &c.gnss_outlier_prediction_std_m, 1.0, positive()},
@@ -147,7 +148,10 @@ GinsConfig ginsConfigFromSensors(const SensorsConfig& sensors) {
   c.imu_rate_hz = sensors.imu.rate_hz;
   c.imu_noise = sensors.imu.noise;
   c.gnss_enabled = sensors.gnss.has_value();
-  if (sensors.gnss) c.gnss_lever_b = sensors.gnss->lever_arm_b;
+  if (sensors.gnss) {
+    c.gnss_lever_b = sensors.gnss->lever_arm_b;
+    c.gnss_correlated_variance_fraction = sensors.gnss->correlated_variance_fraction;
+  }
   c.odometer_enabled = sensors.odometer.has_value();
   if (sensors.odometer) {
     c.odometer.lever_b = sensors.odometer->lever_arm_b;

@@ -263,6 +263,22 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
+void GinsWindow::addCorrelatedGnssVariance(Eigen::Matrix<double, 6, 6>* pose_covariance) const {
+  // The window takes every fix's error as white, so the slowly varying part of the receiver error (multipath,
+  // atmosphere: correlated over tens of seconds, longer than the window) is averaged down as if independent. It
+  // is common to the fixes of the window, so the estimate inherits it whole: its variance, the configured share
+  // of the newest fix's reported variance, is added to the position block.
+  const double share = config_.gnss_correlated_variance_fraction;
+  if (share <= 0.0) return;
+  for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) {
+    if (!(*it)->gnss) continue;
+    const NodeGnss& g = *(*it)->gnss;
+    const Eigen::Vector3d sigma = g.std_reported ? *g.std_reported : g.std_w;
+    pose_covariance->topLeftCorner<3, 3>() += (share * sigma.cwiseAbs2()).asDiagonal();
+    return;
+  }
+}
+
 OptimizationStats GinsWindow::optimize() {
   const double cpu0 = threadCpuMs();
   OptimizationStats st;
@@ -331,7 +347,10 @@ OptimizationStats GinsWindow::optimize() {
       const std::vector<std::pair<const double*, const double*>> blocks = {{pose, pose}};
       if (cov.Compute(blocks, &problem)) {
         Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
-        if (cov.GetCovarianceBlockInTangentSpace(pose, pose, c.data())) st.newest_pose_covariance = c;
+        if (cov.GetCovarianceBlockInTangentSpace(pose, pose, c.data())) {
+          st.newest_pose_covariance = c;
+          addCorrelatedGnssVariance(&*st.newest_pose_covariance);
+        }
       }
     }
   }

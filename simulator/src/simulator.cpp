@@ -1,5 +1,6 @@
 #include "gvins/simulator/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gvins/common/io/gnss_file.h"
@@ -119,6 +120,11 @@ SensorsConfig sensorsConfigOf(const Scenario& sc) {
   if (sc.gnss.enabled) {
     gvins::GnssConfig g;
     g.lever_arm_b = sc.vehicle.antenna_lever_b;
+    // The slowly varying (Gauss-Markov) share of an RTK-fixed fix's horizontal error variance, as the receiver
+    // states it honestly (the reported-σ mode scales both parts alike).
+    const GnssStateError& e = sc.gnss.fixed;
+    const double total = e.white_h * e.white_h + e.gm_h * e.gm_h;
+    g.correlated_variance_fraction = total > 0.0 ? std::min(e.gm_h * e.gm_h / total, 0.99) : 0.0;
     c.gnss = g;
   }
   if (sc.odometer.enabled) {

@@ -210,6 +210,11 @@ TEST(SensorsConfig, OriginAndNonHolonomicPointRoundTrip) {
   EXPECT_EQ(d.origin->h, c.origin->h);
   ASSERT_TRUE(d.odometer->nhc_lever_arm_b.has_value());
   EXPECT_EQ(*d.odometer->nhc_lever_arm_b, *c.odometer->nhc_lever_arm_b);
+  // Optional GNSS key: absent is white (0); given, it round-trips.
+  EXPECT_EQ(parseSensorsConfig(kFull).gnss->correlated_variance_fraction, 0.0);
+  c.gnss->correlated_variance_fraction = 0.5;
+  writeSensorsConfig(path, c);
+  EXPECT_EQ(loadSensorsConfig(path).gnss->correlated_variance_fraction, 0.5);
 
   const std::string text = replaced(sensorsConfigToYaml(c), "lat_deg: 30.", "lat_deg: 130.");
   const std::string msg = test::inputErrorOf([&] { parseSensorsConfig(text); });
@@ -248,6 +253,8 @@ TEST(SensorsConfig, BadInputNamesFileLineAndKey) {
       {replaced(full, "  td: 0.005", "  td: 3"), {"sensors.yaml:21:", "camera.td", "[-1, 1]"}},
       {replaced(full, "gps_week: 2100", "gps_week: -3"), {"sensors.yaml:10:", "gps_week", "[0, 10000]"}},
       {replaced(full, "[-0.073, 0.302, 0.087]", "[-0.073, 0.302]"), {"gnss.lever_arm", "list of 3"}},
+      {replaced(full, "[-0.073, 0.302, 0.087]\n", "[-0.073, 0.302, 0.087]\n  correlated_variance_fraction: 1.5\n"),
+       {"sensors.yaml:24:", "gnss.correlated_variance_fraction", "[0, 1)"}},
       {replaced(full, "imu:\n  rate_hz: 200", "imu:\n  rate_hz: [200"), {"sensors.yaml", "YAML syntax error"}},
       {"camera: {}\n", {"sensors.yaml", "imu", "missing required key"}},
       {"", {"sensors.yaml", "empty file"}},

@@ -148,18 +148,19 @@ TEST(GinsInitializer, WithoutTheOptionTheFirstNodeIsTheHeadingEpoch) {
   EXPECT_GT(r.first_node.v_w_b.norm(), 0.4);
 }
 
-/// Newest-node attitude variance (rad², trace of the δθ block) after `duration_s` of the turning truth of
-/// ins_test_trajectory.h (moving start), with the given unmodelled gyro scale-factor σ.
-double attitudeVarianceOnTurns(double gyro_scale_std, double duration_s = 60.0) {
+/// Newest-node pose covariance [δp, δθ] after `duration_s` of the turning truth of ins_test_trajectory.h (moving
+/// start, 5 mm GNSS), with the given configuration changes; all zero if no covariance came.
+Eigen::Matrix<double, 6, 6> poseCovarianceOnTurns(const std::function<void(GinsConfig&)>& adjust,
+                                                  double duration_s = 60.0) {
   const Geodetic origin{30.5 * kDegToRad, 114.3 * kDegToRad, 20.0};
   const LocalFrame frame(origin);
   GinsConfig cfg;
   cfg.compute_covariance = true;
-  cfg.imu_noise.gyro_scale_std = gyro_scale_std;
+  adjust(cfg);
   GinsEstimator est(cfg, origin);
-  double trace = -1.0;
+  Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
   est.on_optimization = [&](const OptimizationStats& st, const WindowNode&) {
-    if (st.newest_pose_covariance) trace = st.newest_pose_covariance->bottomRightCorner<3, 3>().trace();
+    if (st.newest_pose_covariance) cov = *st.newest_pose_covariance;
   };
   auto truth = [](double t) { return test::movingTruth(t); };
   const TimeNs dt = kNsPerSecond / 200;
@@ -175,7 +176,25 @@ double attitudeVarianceOnTurns(double gyro_scale_std, double duration_s = 60.0) 
       est.addGnss(fix);
     }
   }
-  return trace;
+  return cov;
+}
+
+/// Newest-node attitude variance (rad², trace of the δθ block), with the given unmodelled gyro scale-factor σ.
+double attitudeVarianceOnTurns(double gyro_scale_std) {
+  return poseCovarianceOnTurns([&](GinsConfig& c) { c.imu_noise.gyro_scale_std = gyro_scale_std; })
+      .bottomRightCorner<3, 3>()
+      .trace();
+}
+
+TEST(GinsEstimator, CorrelatedGnssShareIsAddedToThePositionCovarianceOnly) {
+  const Eigen::Matrix<double, 6, 6> white = poseCovarianceOnTurns([](GinsConfig&) {});
+  const Eigen::Matrix<double, 6, 6> half =
+      poseCovarianceOnTurns([](GinsConfig& c) { c.gnss_correlated_variance_fraction = 0.5; });
+  ASSERT_GT(white.trace(), 0.0);
+  // The same solve (the share changes no weight), plus half the newest fix's variance (5 mm) on each position axis.
+  Eigen::Matrix<double, 6, 6> expected = white;
+  expected.topLeftCorner<3, 3>() += Eigen::Matrix3d::Identity() * 0.5 * 0.005 * 0.005;
+  EXPECT_LT((half - expected).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(GinsEstimator, UnmodelledGyroScaleFactorWidensTheAttitudeCovariance) {

@@ -149,7 +149,13 @@ Table cameraFields(CameraConfig& c) {
   };
 }
 
-Table gnssFields(GnssConfig& g) { return {required("lever_arm", &g.lever_arm_b, 1.0, offset())}; }
+Table gnssFields(GnssConfig& g) {
+  const Check fraction = [](double si, double) {
+    return si >= 0.0 && si < 1.0 ? "" : "must be within [0, 1), got " + std::to_string(si);
+  };
+  return {required("lever_arm", &g.lever_arm_b, 1.0, offset()),
+          optional("correlated_variance_fraction", &g.correlated_variance_fraction, 1.0, fraction)};
+}
 
 Table odometerFields(OdometerConfig& o) {
   return {required("lever_arm", &o.lever_arm_b, 1.0, offset()),

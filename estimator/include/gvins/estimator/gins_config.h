@@ -55,6 +55,11 @@ struct GinsConfig {
   /// anything uses it (factor weights, chi-square tests, initialization). 5 mm is below any RTK fix's real
   /// accuracy and keeps the whitened residuals finite. YAML gnss.min_std_m.
   double gnss_min_std_m = 0.005;
+  /// Share of each fix's reported variance that varies slowly (correlated over longer than the window: multipath,
+  /// atmosphere). The window weighs fixes as white either way; the reported position covariance adds this share
+  /// of the newest fix's variance, which the window cannot average down. 0: all white (IC-GVINS). From
+  /// sensors.yaml gnss.correlated_variance_fraction; YAML gnss.correlated_variance_fraction.
+  double gnss_correlated_variance_fraction = 0.0;
   /// GNSS outlier rejection (doc/gins_estimator.md, "GNSS outliers"): a fix is refused when it fails both the
   /// test against the INS prediction and the test against its two predecessors (consecutiveFixChi2). YAML
   /// gnss.outlier_rejection.

@@ -228,6 +228,9 @@ class GinsWindow {
                                          std::vector<std::pair<WindowNode*, ceres::ResidualBlockId>>* gnss_blocks,
                                          std::vector<std::pair<size_t, ceres::ResidualBlockId>>* visual_blocks);
   void marginalizeOldest();
+  /// Adds the slowly varying part of the GNSS error (config gnss_correlated_variance_fraction) to the position
+  /// block of a newest-pose covariance [δp, δθ].
+  void addCorrelatedGnssVariance(Eigen::Matrix<double, 6, 6>* pose_covariance) const;
   /// Removes observation-frame node k by merging pre_[k - 1] and pre_[k] when the guards allow (see addNode).
   bool removeObservationNode(size_t k);
   // Camera part (gins_window_visual.cpp).

@@ -41,6 +41,9 @@ struct CameraConfig {
 /// GNSS section.
 struct GnssConfig {
   Eigen::Vector3d lever_arm_b = Eigen::Vector3d::Zero();  ///< antenna phase centre in body FRD (m)
+  /// Share of a fix's reported variance that is correlated over longer than the estimator's window (optional,
+  /// [0, 1), default 0: white). YAML: `correlated_variance_fraction`.
+  double correlated_variance_fraction = 0.0;
 };
 
 /// Wheel-odometer section.
