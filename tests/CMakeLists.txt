@@ -61,6 +61,10 @@ add_executable(gvins_gins_figures bench/gins_figures.cpp)
 target_link_libraries(gvins_gins_figures PRIVATE gvins_tools)
 target_compile_definitions(gvins_gins_figures PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gvins_target_defaults(gvins_gins_figures)
+# Wrong reprojection factors by the renderer's truth, and how many reach the final solve (a program, not a test).
+add_executable(gvins_reprojection_truth_figures bench/reprojection_truth_figures.cpp)
+target_link_libraries(gvins_reprojection_truth_figures PRIVATE gvins_tools)
+gvins_target_defaults(gvins_reprojection_truth_figures)
 
 # Front-end figures on rendered scenarios (a program, not a test): gvins_frontend_figures SCENARIO [--out DIR] ...
 add_executable(gvins_frontend_figures bench/frontend_figures.cpp)

@@ -177,9 +177,28 @@ void GinsWindow::testReprojections(ceres::Problem& problem, const std::vector<Wi
     double cost = 0.0;
     Eigen::Vector2d r;
     const bool ok = problem.EvaluateResidualBlockAssumingParametersUnchanged(id, false, &cost, r.data(), nullptr);
-    if (ok && r.squaredNorm() <= camera_->config.chi2_threshold) continue;
+    const bool kept = ok && r.squaredNorm() <= camera_->config.chi2_threshold;
+    if (config_.record_reprojections) recordReprojection(factors[k], kept, st);
+    if (kept) continue;
     chi2_rejected_.insert({factors[k].landmark, factors[k].frame});
     ++st->visual_rejected_chi2;
+  }
+}
+
+void GinsWindow::recordReprojection(const WindowFactor& f, bool kept, OptimizationStats* st) const {
+  const WindowNode& anchor = *nodes_[f.node];
+  for (size_t j = f.node + 1; j < nodes_.size(); ++j) {
+    const WindowNode& n = *nodes_[j];
+    if (!n.frame || n.frame->frame_id != f.frame) continue;
+    ReprojectionRecord rec;
+    rec.landmark = f.landmark;
+    rec.anchor_stamp = anchor.t - secondsToNs(anchor.frame->td_s);
+    rec.frame_stamp = n.t - secondsToNs(n.frame->td_s);
+    rec.anchor_bearing = anchor.frame->features.at(f.landmark).bearing;
+    rec.frame_bearing = n.frame->features.at(f.landmark).bearing;
+    rec.in_second_pass = kept;
+    st->reprojections.push_back(rec);
+    return;
   }
 }
 

@@ -160,6 +160,10 @@ struct GinsConfig {
   /// Marginal covariance of the newest pose after each optimization (for consistency checks; costs time).
   /// Not a YAML key: set by tools that evaluate NEES.
   bool compute_covariance = false;
+  /// Every reprojection factor of the first pass in OptimizationStats::reprojections, with whether the chi-square
+  /// test kept it for the second (for checking against ground truth which wrong observations reach the final
+  /// solve). Not a YAML key: set by the tools that measure it.
+  bool record_reprojections = false;
 
   // Camera (modes vins and gvins; the calibration comes from the dataset, see GinsEstimator::enableCamera)
   /// Which sensors are fused. Not a YAML key: `gvins run --mode`, or the scenario's estimator mode.

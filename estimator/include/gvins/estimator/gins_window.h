@@ -79,6 +79,17 @@ struct WindowNode {
   void set(const NavState& s, const ImuBias& b);
 };
 
+/// One reprojection factor of an optimization (GinsConfig::record_reprojections): a landmark seen in its anchor
+/// keyframe and in a later frame.
+struct ReprojectionRecord {
+  uint64_t landmark = 0;
+  TimeNs anchor_stamp = 0;  ///< camera stamp of the anchor keyframe
+  TimeNs frame_stamp = 0;   ///< camera stamp of the observing frame
+  Eigen::Vector3d anchor_bearing = Eigen::Vector3d::UnitZ();  ///< unit bearing in the anchor camera
+  Eigen::Vector3d frame_bearing = Eigen::Vector3d::UnitZ();   ///< unit bearing in the observing camera
+  bool in_second_pass = true;  ///< passed the chi-square test after the first pass
+};
+
 /// What one optimization did (one line of statistics.txt).
 struct OptimizationStats {
   TimeNs t = 0;                 ///< newest node time
@@ -107,6 +118,7 @@ struct OptimizationStats {
   int observations_culled = 0;       ///< observations marked outlier after the second pass
   double reprojection_rms_px = 0.0;  ///< RMS reprojection error of the valid observations after the solve (px)
   std::vector<uint64_t> landmarks_removed;  ///< landmark ids culled from the map (the front-end is told)
+  std::vector<ReprojectionRecord> reprojections;  ///< with GinsConfig::record_reprojections only
 };
 
 /// One residual of the window: the cost function, the parameter blocks it connects and what it is. The window
@@ -237,6 +249,8 @@ class GinsWindow {
   /// Reprojection factors of the landmarks anchored at node i, and the calibration priors when i = 0.
   void addVisualFactors(size_t i, std::vector<WindowFactor>* out) const;
   /// After the first pass: the reprojection factors failing the chi-square test leave the second pass.
+  /// Appends factor `f` (a reprojection factor) to st->reprojections.
+  void recordReprojection(const WindowFactor& f, bool kept, OptimizationStats* st) const;
   void testReprojections(ceres::Problem& problem, const std::vector<WindowFactor>& factors,
                          const std::vector<std::pair<size_t, ceres::ResidualBlockId>>& ids, OptimizationStats* st);
   /// After the second pass: observation and landmark culling (paper §III.E), extrinsic jump guard.
