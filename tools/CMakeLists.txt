@@ -3,6 +3,8 @@
 gvins_add_library(gvins_tools ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
 target_link_libraries(gvins_tools PUBLIC gvins_common gvins_estimator gvins_simulator opencv_imgcodecs)
+# The plotting script `gvins montecarlo` runs (env GVINS_PLOT_SCRIPT overrides it).
+target_compile_definitions(gvins_tools PRIVATE GVINS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_montecarlo.py")
 
 add_executable(gvins src/main.cpp)
 target_link_libraries(gvins PRIVATE gvins_tools)

@@ -23,6 +23,7 @@
 #include "gvins/common/rotation.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/tools/gins_scenario.h"
+#include "gvins/tools/nees_consistency.h"
 
 namespace {
 
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> mode;  // gins (default), vins, gvins (camera rendered in-process)
   int aided = -1;  // -1: the config default; 0: tracking without the INS prediction (ablation)
   int calibration = -1;  // -1: the config default; 0/1: online T_b_c and td estimation off/on
-  std::vector<std::vector<double>> nees_p, nees_a, nees_y;  // per seed, per node
+  std::vector<tools::NeesSeries> nees_p, nees_a, nees_y;  // per seed, per node
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--seeds") std::sscanf(v.c_str(), "%d:%d", &seed_a, &seed_b);
@@ -120,9 +121,9 @@ int main(int argc, char** argv) {
       if (!drifts.empty()) m_drift.push_back(drift);
       m_rtf.push_back(rtf);
       if (nees) {
-        nees_p.push_back(f.nees_pos);
-        nees_a.push_back(f.nees_att);
-        nees_y.push_back(f.nees_yaw);
+        nees_p.push_back({f.nees_time_s, f.nees_pos});
+        nees_a.push_back({f.nees_time_s, f.nees_att});
+        nees_y.push_back({f.nees_time_s, f.nees_yaw});
       }
     } catch (const InputError& e) {
       std::fprintf(stderr, "seed %d: %s\n", seed, e.what());
@@ -132,39 +133,18 @@ int main(int argc, char** argv) {
   std::printf("median %.4f %.4f %.4f %.4f %.3f - %.1f %.4f %.4f\n", median(m_h), median(m_roll), median(m_pitch),
               median(m_yaw), m_drift.empty() ? 0.0 : median(m_drift), median(m_rtf), median(m_ate), median(m_are));
   if (nees && !nees_p.empty()) {
-    // Average NEES over seeds per node index vs the two-sided 95 % bounds of χ²(3N)/N (Wilson-Hilferty).
-    size_t len = nees_p[0].size();
-    for (const auto& v : nees_p) len = std::min(len, v.size());
-    const double N = static_cast<double>(nees_p.size());
-    const double k = 3.0 * N;
-    auto chi2 = [&](double z) { const double a = 2.0 / (9.0 * k); return k * std::pow(1.0 - a + z * std::sqrt(a), 3); };
-    const double lo = chi2(-1.959964) / N, hi = chi2(1.959964) / N;
-    for (int which = 0; which < 2; ++which) {
-      const auto& all = which == 0 ? nees_p : nees_a;
-      int inside = 0, below = 0, above = 0;
-      double mean_all = 0.0;
-      for (size_t i = 0; i < len; ++i) {
-        double m = 0.0;
-        for (const auto& v : all) m += v[i];
-        m /= N;
-        mean_all += m;
-        if (m < lo) ++below; else if (m > hi) ++above; else ++inside;
-      }
-      std::printf("NEES %s: %zu nodes x %.0f seeds, mean %.2f (ideal 3), bounds [%.2f, %.2f]: %.1f%% inside, "
+    // Average NEES over seeds at the epochs all seeds have, against the two-sided 95 % chi-square bounds.
+    const char* names[] = {"position", "attitude", "heading"};
+    const int dofs[] = {3, 3, 1};
+    const std::vector<tools::NeesSeries>* all[] = {&nees_p, &nees_a, &nees_y};
+    for (int which = 0; which < 3; ++which) {
+      const tools::AneesReport r = tools::averageNees(*all[which], dofs[which]);
+      const double len = std::max<double>(1.0, static_cast<double>(r.anees.size()));
+      std::printf("NEES %s: %zu nodes x %d seeds, mean %.2f (ideal %d), bounds [%.2f, %.2f]: %.1f%% inside, "
                   "%.1f%% below, %.1f%% above\n",
-                  which == 0 ? "position" : "attitude", len, N, mean_all / len, lo, hi, 100.0 * inside / len,
-                  100.0 * below / len, 100.0 * above / len);
+                  names[which], r.anees.size(), r.runs, r.mean, dofs[which], r.lower, r.upper, 100.0 * r.inside / len,
+                  100.0 * r.below / len, 100.0 * r.above / len);
     }
-    // Heading alone (1 DoF) and roll/pitch alone (attitude minus heading, approximately 2 DoF): mean over all.
-    double my = 0.0, ma = 0.0;
-    for (size_t s = 0; s < nees_y.size(); ++s)
-      for (size_t i = 0; i < len; ++i) {
-        my += nees_y[s][i];
-        ma += nees_a[s][i];
-      }
-    my /= N * static_cast<double>(len);
-    ma /= N * static_cast<double>(len);
-    std::printf("NEES heading (1 DoF): mean %.2f (ideal 1); attitude %.2f (ideal 3)\n", my, ma);
   }
   return 0;
 }

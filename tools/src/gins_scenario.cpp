@@ -1,6 +1,7 @@
 #include "gvins/tools/gins_scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "gvins/common/rotation.h"
@@ -43,8 +44,9 @@ EvalResult evaluateAgainstTruth(const sim::Simulator& sim, const std::vector<Sta
 namespace {
 
 RunConfig scenarioRunConfig(const sim::Simulator& sim, const GinsConfigAdjust& adjust,
-                            const std::optional<std::string>& mode) {
-  RunConfig rc = runConfigForDataset(sim.sensors());
+                            const std::optional<std::string>& mode,
+                            const std::optional<std::string>& config_file = std::nullopt) {
+  RunConfig rc = runConfigForDataset(sim.sensors(), config_file);
   applyMode(&rc, mode.value_or("gins"), rc.camera.has_value());
   if (adjust) {
     adjust(rc);
@@ -59,9 +61,10 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
 }  // namespace
 
 GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
-                                const std::optional<std::string>& mode) {
+                                const std::optional<std::string>& mode,
+                                const std::optional<std::string>& config_file) {
   const sim::Simulator sim(sc);
-  const RunConfig rc = scenarioRunConfig(sim, adjust, mode);
+  const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
   std::unique_ptr<MeasurementStream> stream = rc.estimator.mode != EstimatorMode::kGins
                                                   ? std::make_unique<sim::CameraMeasurementStream>(sim)
                                                   : sim.stream();
@@ -81,6 +84,15 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
   f.run = runGins(stream, rc);
   const std::vector<StampedPose>& est = f.run.trajectory;
   const std::vector<StampedPose> truth = truthAt(sim, est);
+  for (size_t i = 0; i < est.size(); ++i) {
+    const double e = (est[i].p - truth[i].p).norm();
+    // A NaN compares false with everything: the finite flag, not the maximum, reports it.
+    if (!std::isfinite(e) || !est[i].q.coeffs().allFinite()) f.finite = false;
+    else f.max_position_error_m = std::max(f.max_position_error_m, e);
+  }
+  for (const NavState& n : f.run.node_states) {
+    if (!n.p_w_b.allFinite() || !n.v_w_b.allFinite() || !n.q_w_b.coeffs().allFinite()) f.finite = false;
+  }
   // Absolute errors over the poses outside the outages and after the first skip_s; drift inside the outages.
   const std::vector<OutageInterval> outages = outagesInside(sim, est);
   std::vector<StampedPose> est_scored, truth_scored;

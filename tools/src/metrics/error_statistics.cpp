@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gvins/common/error.h"
+
 namespace gvins::tools {
 
 ErrorStatistics computeStatistics(const std::vector<double>& errors) {
@@ -32,6 +34,16 @@ ErrorStatistics computeStatistics(const std::vector<double>& errors) {
   const std::size_t mid = sorted.size() / 2;
   s.median = sorted.size() % 2 == 1 ? sorted[mid] : 0.5 * (sorted[mid - 1] + sorted[mid]);
   return s;
+}
+
+double percentile(std::vector<double> values, double fraction) {
+  GVINS_ASSERT(!values.empty() && fraction >= 0.0 && fraction <= 1.0, "percentile of an empty list or bad fraction");
+  std::sort(values.begin(), values.end());
+  const double rank = fraction * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(rank));
+  if (below + 1 >= values.size()) return values.back();
+  const double w = rank - static_cast<double>(below);
+  return values[below] + w * (values[below + 1] - values[below]);
 }
 
 }  // namespace gvins::tools

@@ -22,4 +22,8 @@ struct ErrorStatistics {
 /// Computes the statistics of `errors` (may be empty).
 ErrorStatistics computeStatistics(const std::vector<double>& errors);
 
+/// The `fraction` quantile (0..1) of `values` (not empty) by linear interpolation between the order statistics
+/// at rank (n - 1) · fraction: Hyndman & Fan's definition 7, numpy.percentile's default. fraction 0.5 is the median.
+double percentile(std::vector<double> values, double fraction);
+
 }  // namespace gvins::tools

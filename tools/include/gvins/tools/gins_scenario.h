@@ -40,6 +40,11 @@ struct GinsSeedFigures {
   double are_deg = 0.0;
   double outage_drift_rms_m = 0.0;  ///< RMS over outages of the maximum horizontal error inside each
   int outages = 0;                  ///< outages that fell inside the estimator output
+  /// Largest 3D position error (m), unaligned, over every pose of the output (outages and the first skip_s
+  /// included): what a divergence check looks at.
+  double max_position_error_m = 0.0;
+  /// Every output pose and every optimized node state is finite (no NaN or infinity anywhere).
+  bool finite = true;
   double real_time_factor = 0.0;    ///< data seconds per processing second
   /// NEES of the newest node after each optimization (position and attitude, 3 DoF each), when the config
   /// asked for covariances; times in s since the scenario start. Outage nodes included.
@@ -53,11 +58,12 @@ struct GinsSeedFigures {
 /// estimator or of the front-end...).
 using GinsConfigAdjust = std::function<void(RunConfig&)>;
 
-/// Simulates `sc`, configures the estimator by runConfigForDataset(Simulator::sensors()), applyMode(`mode`:
-/// "gins", "vins", "gvins"; absent: gins, the GNSS/INS figures) then `adjust`, runs it in-process (the camera
-/// rendered in-process for vins and gvins) and evaluates it.
+/// Simulates `sc`, configures the estimator by runConfigForDataset(Simulator::sensors(), `config_file`: the
+/// YAML of `gvins scenario --config`), applyMode(`mode`: "gins", "vins", "gvins"; absent: gins, the GNSS/INS
+/// figures) then `adjust`, runs it in-process (the camera rendered in-process for vins and gvins) and evaluates it.
 GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust = {}, double skip_s = 0.0,
-                                const std::optional<std::string>& mode = std::nullopt);
+                                const std::optional<std::string>& mode = std::nullopt,
+                                const std::optional<std::string>& config_file = std::nullopt);
 /// The same on a given stream of `sim`'s measurements: for several modes or variants over one rendering (frames
 /// rendered once, kept in a VectorStream and replayed).
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,

@@ -1,0 +1,55 @@
+#pragma once
+/// The settings of a Monte Carlo study, stored in DIR/study.json when it starts. Every engine's workers read
+/// them from there (`gvins montecarlo --worker DIR --seed S`), a resume compares the command's settings with
+/// them, and the aggregation reports them. Layout of DIR: doc/montecarlo.md.
+
+#include <cstdint>
+#include <string>
+
+#include "gvins/tools/montecarlo/ablation.h"
+
+namespace gvins::tools::montecarlo {
+
+/// What determines the results of a study. Two studies with equal settings give the same per-seed results.
+struct StudySettings {
+  std::string scenario;       ///< absolute path of the scenario file
+  std::string scenario_hash;  ///< fileContentHash of the scenario file
+  std::string mode;           ///< gins, vins or gvins (resolved: never empty)
+  std::string config;         ///< absolute path of the estimator/front-end YAML (`--config`), empty: none
+  std::string config_hash;    ///< fileContentHash of it, empty without one
+  uint64_t first_seed = 1;    ///< sensor seeds first_seed..last_seed (inclusive)
+  uint64_t last_seed = 1;
+  double divergence_bound_m = 10.0;  ///< a seed whose position error exceeds this (m) diverged
+  StudyAblation ablation;
+  /// Per-seed time limit (s). Not a result setting: a resume may change it (with --retry-failed, to rerun the
+  /// seeds that timed out); the value in study.json is the one of the last start.
+  double timeout_s = 0.0;
+
+  uint64_t seedCount() const { return last_seed - first_seed + 1; }
+};
+
+/// The study file of `dir`: dir/study.json.
+std::string studyFile(const std::string& dir);
+
+/// "fnv1a64:" and the 16 hex digits of the 64-bit FNV-1a hash of the file's bytes (Fowler, Noll, Vo; the
+/// IETF draft-eastlake-fnv): detects an edited scenario or configuration, not an adversary. InputError if the
+/// file cannot be read.
+std::string fileContentHash(const std::string& path);
+
+/// JSON text of the settings (fixed key order and number format).
+std::string studyJson(const StudySettings& s);
+
+/// Parses study.json text (InputError "file:line: key: message").
+StudySettings parseStudy(const std::string& text, const std::string& file);
+
+/// Reads dir/study.json (InputError if absent or bad).
+StudySettings readStudy(const std::string& dir);
+
+/// Writes dir/study.json atomically.
+void writeStudy(const std::string& dir, const StudySettings& s);
+
+/// Empty when `requested` may resume the study `stored`, else which setting differs, with both values
+/// ("mode: the study has gins, the command gvins"). timeout_s is not compared.
+std::string studyDifference(const StudySettings& stored, const StudySettings& requested);
+
+}  // namespace gvins::tools::montecarlo

@@ -1,0 +1,278 @@
+#include "gvins/tools/montecarlo/aggregate.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "gvins/common/error.h"
+#include "gvins/tools/error_statistics.h"
+#include "gvins/tools/json_text.h"
+#include "gvins/tools/output_files.h"
+
+namespace gvins::tools::montecarlo {
+
+namespace {
+
+constexpr const char* kSummaryFormat = "gvins-montecarlo-summary 1";
+constexpr SeedStatus kStatuses[] = {SeedStatus::kOk,    SeedStatus::kDiverged, SeedStatus::kNoEstimate,
+                                    SeedStatus::kError, SeedStatus::kCrashed,  SeedStatus::kTimeout};
+
+/// The summary's one number format: 10 significant digits.
+std::string num(double v) { return jsonNumber(v, "%.10g"); }
+std::string fmt(const char* format, double v) { return jsonNumber(v, format); }
+
+std::string seedRange(const StudySettings& st) {
+  return std::to_string(st.first_seed) + ":" + std::to_string(st.last_seed);
+}
+
+std::string aneesJson(const std::optional<AneesReport>& r) {
+  if (!r) return "null";
+  return "{\"dof\": " + std::to_string(r->dof) + ", \"runs\": " + std::to_string(r->runs) +
+         ", \"confidence\": " + num(r->confidence) + ", \"lower\": " + num(r->lower) + ", \"upper\": " +
+         num(r->upper) + ", \"epochs\": " + std::to_string(r->anees.size()) + ", \"mean\": " + num(r->mean) +
+         ", \"inside\": " + std::to_string(r->inside) + ", \"below\": " + std::to_string(r->below) +
+         ", \"above\": " + std::to_string(r->above) + "}";
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  writeFileAtomically(path, [&text](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw InputError(tmp, 0, "", "write error");
+  });
+}
+
+}  // namespace
+
+bool StudySummary::allOk() const {
+  if (!complete()) return false;
+  for (const auto& [seed, r] : results) {
+    if (r.status != SeedStatus::kOk) return false;
+  }
+  return true;
+}
+
+StudySummary aggregateStudy(const std::string& dir) {
+  StudySummary s;
+  s.study = readStudy(dir);
+  s.results = readSeedResults(dir);
+  for (const auto& [seed, r] : s.results) {
+    if (seed < s.study.first_seed || seed > s.study.last_seed) {
+      throw InputError(seedResultPath(dir, seed), 0, "seed",
+                       "seed " + std::to_string(seed) + " is not one of the study's seeds " + seedRange(s.study) +
+                           " (a file from another study?)");
+    }
+  }
+  for (uint64_t seed = s.study.first_seed;; ++seed) {
+    if (!s.results.count(seed)) s.missing.push_back(seed);
+    if (seed == s.study.last_seed) break;
+  }
+  for (SeedStatus st : kStatuses) s.counts[st] = 0;
+  std::vector<NeesSeries> pos, att, heading;
+  for (const auto& [seed, r] : s.results) {
+    ++s.counts[r.status];
+    if (isFailure(r.status)) ++s.failures;
+    if (r.status == SeedStatus::kOk && !r.nees_position.nees.empty()) {
+      pos.push_back(r.nees_position);
+      att.push_back(r.nees_attitude);
+      heading.push_back(r.nees_heading);
+    }
+  }
+  for (const SeedMetric& m : seedMetrics()) {
+    std::vector<double> values;
+    for (const auto& [seed, r] : s.results) {
+      if (r.status != SeedStatus::kOk) continue;
+      const auto it = r.metrics.find(m.name);
+      if (it != r.metrics.end() && std::isfinite(it->second)) values.push_back(it->second);
+    }
+    MetricSummary ms;
+    ms.name = m.name;
+    ms.unit = m.unit;
+    if (!values.empty()) {
+      const ErrorStatistics st = computeStatistics(values);
+      ms.n = st.n;
+      ms.mean = st.mean;
+      ms.median = st.median;
+      ms.max = st.max;
+      ms.p95 = percentile(values, 0.95);
+    }
+    s.metrics.push_back(ms);
+  }
+  if (!pos.empty()) {
+    s.anees_position = averageNees(pos, 3);
+    s.anees_attitude = averageNees(att, 3);
+    s.anees_heading = averageNees(heading, 1);
+  }
+  return s;
+}
+
+std::string summaryJson(const StudySummary& s) {
+  const StudySettings& st = s.study;
+  std::string j = "{\n";
+  j += "  \"format\": " + jsonString(kSummaryFormat) + ",\n";
+  j += "  \"study\": {\"scenario\": " + jsonString(st.scenario) + ", \"scenario_hash\": " +
+       jsonString(st.scenario_hash) + ", \"mode\": " + jsonString(st.mode) + ", \"config\": " + jsonString(st.config) +
+       ", \"config_hash\": " + jsonString(st.config_hash) + ", \"seeds\": " + jsonString(seedRange(st)) +
+       ", \"divergence_bound_m\": " + num(st.divergence_bound_m) + ", \"ablation\": " +
+       jsonString(describeAblation(st.ablation)) + "},\n";
+  j += "  \"seeds\": {\"expected\": " + std::to_string(st.seedCount()) + ", \"finished\": " +
+       std::to_string(s.results.size()) + ", \"missing\": " + std::to_string(s.missing.size());
+  for (const auto& [status, n] : s.counts) j += ", " + jsonString(toString(status)) + ": " + std::to_string(n);
+  j += ", \"failures\": " + std::to_string(s.failures) + "},\n";
+  j += "  \"missing_seeds\": [";
+  for (size_t i = 0; i < s.missing.size(); ++i) j += (i ? ", " : "") + std::to_string(s.missing[i]);
+  j += "],\n";
+  j += "  \"not_ok\": [";
+  bool first = true;
+  for (const auto& [seed, r] : s.results) {
+    if (r.status == SeedStatus::kOk) continue;
+    j += std::string(first ? "" : ",") + "\n    {\"seed\": " + std::to_string(seed) + ", \"status\": " +
+         jsonString(toString(r.status)) + ", \"reason\": " + jsonString(r.reason) + ", \"log\": " +
+         jsonString("seeds/seed_" + std::to_string(seed) + ".log") + "}";
+    first = false;
+  }
+  j += first ? "],\n" : "\n  ],\n";
+  j += "  \"metrics\": {";
+  for (size_t i = 0; i < s.metrics.size(); ++i) {
+    const MetricSummary& m = s.metrics[i];
+    j += std::string(i ? "," : "") + "\n    " + jsonString(m.name) + ": {\"unit\": " + jsonString(m.unit) +
+         ", \"n\": " + std::to_string(m.n) + ", \"mean\": " + num(m.mean) + ", \"median\": " + num(m.median) +
+         ", \"p95\": " + num(m.p95) + ", \"max\": " + num(m.max) + "}";
+  }
+  j += "\n  },\n";
+  j += "  \"anees\": {\n    \"position\": " + aneesJson(s.anees_position) + ",\n    \"attitude\": " +
+       aneesJson(s.anees_attitude) + ",\n    \"heading\": " + aneesJson(s.anees_heading) + "\n  }\n";
+  j += "}\n";
+  return j;
+}
+
+std::string summaryMarkdown(const StudySummary& s) {
+  const StudySettings& st = s.study;
+  std::string m = "# Monte Carlo study\n\n";
+  m += "| setting | value |\n|---|---|\n";
+  m += "| scenario | `" + st.scenario + "` (" + st.scenario_hash + ") |\n";
+  m += "| mode | " + st.mode + " |\n";
+  m += "| config | " + (st.config.empty() ? std::string("none") : "`" + st.config + "` (" + st.config_hash + ")") +
+       " |\n";
+  m += "| sensor seeds | " + seedRange(st) + " (" + std::to_string(st.seedCount()) + ") |\n";
+  m += "| divergence bound | " + fmt("%g", st.divergence_bound_m) + " m position error, or a non-finite state |\n";
+  m += "| ablation | " + describeAblation(st.ablation) + " |\n\n";
+
+  m += "## Seeds\n\n";
+  m += std::to_string(s.results.size()) + " of " + std::to_string(st.seedCount()) + " finished";
+  if (!s.missing.empty()) m += " (**" + std::to_string(s.missing.size()) + " missing**: the study is incomplete)";
+  m += ". ";
+  bool first = true;
+  for (const auto& [status, n] : s.counts) {
+    m += std::string(first ? "" : ", ") + toString(status) + " " + std::to_string(n);
+    first = false;
+  }
+  m += "; failures " + std::to_string(s.failures) + ", diverged " + std::to_string(s.counts.at(SeedStatus::kDiverged)) +
+       ".\n\n";
+  if (s.results.size() > static_cast<size_t>(s.counts.at(SeedStatus::kOk))) {
+    m += "| seed | status | reason | log |\n|---|---|---|---|\n";
+    for (const auto& [seed, r] : s.results) {
+      if (r.status == SeedStatus::kOk) continue;
+      const std::string log = "seeds/seed_" + std::to_string(seed) + ".log";
+      std::string reason = r.reason;
+      for (char& c : reason) {
+        if (c == '|' || c == '\n') c = ' ';
+      }
+      m += "| " + std::to_string(seed) + " | " + toString(r.status) + " | " + reason + " | [" + log + "](" + log +
+           ") |\n";
+    }
+    m += "\n";
+  }
+
+  m += "## Metrics over the ok seeds\n\n";
+  m += "| metric | unit | n | mean | median | p95 | max |\n|---|---|---:|---:|---:|---:|---:|\n";
+  for (const MetricSummary& ms : s.metrics) {
+    if (ms.n == 0) {
+      m += "| " + ms.name + " | " + ms.unit + " | 0 | – | – | – | – |\n";
+      continue;
+    }
+    m += "| " + ms.name + " | " + ms.unit + " | " + std::to_string(ms.n) + " | " + fmt("%.4g", ms.mean) + " | " +
+         fmt("%.4g", ms.median) + " | " + fmt("%.4g", ms.p95) + " | " + fmt("%.4g", ms.max) + " |\n";
+  }
+  m += "\n";
+  for (const SeedMetric& sm : seedMetrics()) m += "- `" + std::string(sm.name) + "`: " + sm.description + "\n";
+  m += "\n![metric distributions](plots/metrics.png)\n\n";
+
+  m += "## Consistency (ANEES over the ok seeds)\n\n";
+  if (!s.anees_position) {
+    m += "No ok seed has a NEES.\n";
+    return m;
+  }
+  m += "At each epoch common to all N runs, ANEES = (1/N) Σ NEES; the estimator is consistent at 95 % when it lies "
+       "in [χ²₀.₀₂₅(N·dof), χ²₀.₉₇₅(N·dof)] / N.\n\n";
+  m += "| quantity | dof | runs N | epochs | mean ANEES | 95 % bounds | inside | below | above |\n"
+       "|---|---:|---:|---:|---:|---|---:|---:|---:|\n";
+  const std::pair<const char*, const std::optional<AneesReport>*> rows[] = {
+      {"position", &s.anees_position}, {"attitude", &s.anees_attitude}, {"heading", &s.anees_heading}};
+  for (const auto& [name, rep] : rows) {
+    const AneesReport& r = **rep;
+    const double e = std::max<double>(1.0, static_cast<double>(r.anees.size()));
+    m += std::string("| ") + name + " | " + std::to_string(r.dof) + " | " + std::to_string(r.runs) + " | " +
+         std::to_string(r.anees.size()) + " | " + fmt("%.3f", r.mean) + " | [" + fmt("%.3f", r.lower) + ", " +
+         fmt("%.3f", r.upper) + "] | " + fmt("%.1f", 100.0 * r.inside / e) + " % | " +
+         fmt("%.1f", 100.0 * r.below / e) + " % | " + fmt("%.1f", 100.0 * r.above / e) + " % |\n";
+  }
+  m += "\n![ANEES against its bounds](plots/anees.png)\n";
+  return m;
+}
+
+std::string metricsCsv(const StudySummary& s) {
+  std::string c = "seed,status";
+  for (const SeedMetric& m : seedMetrics()) c += std::string(",") + m.name;
+  c += "\n";
+  for (const auto& [seed, r] : s.results) {
+    c += std::to_string(seed) + "," + toString(r.status);
+    for (const SeedMetric& m : seedMetrics()) {
+      const auto it = r.metrics.find(m.name);
+      c += ",";
+      if (it != r.metrics.end() && std::isfinite(it->second)) c += jsonNumber(it->second);
+    }
+    c += "\n";
+  }
+  return c;
+}
+
+std::string aneesCsv(const StudySummary& s) {
+  std::string c = "quantity,time_s,anees,lower,upper\n";
+  const std::pair<const char*, const std::optional<AneesReport>*> rows[] = {
+      {"position", &s.anees_position}, {"attitude", &s.anees_attitude}, {"heading", &s.anees_heading}};
+  for (const auto& [name, rep] : rows) {
+    if (!*rep) continue;
+    const AneesReport& r = **rep;
+    for (size_t i = 0; i < r.anees.size(); ++i) {
+      c += std::string(name) + "," + jsonNumber(r.time_s[i], "%.6f") + "," + jsonNumber(r.anees[i]) + "," +
+           jsonNumber(r.lower) + "," + jsonNumber(r.upper) + "\n";
+    }
+  }
+  return c;
+}
+
+std::string timingsJson(const StudySummary& s) {
+  std::vector<double> walls;
+  std::string per_seed;
+  for (const auto& [seed, r] : s.results) {
+    per_seed += std::string(per_seed.empty() ? "" : ", ") + jsonString(std::to_string(seed)) + ": " +
+                jsonNumber(r.wall_s, "%.3f");
+    walls.push_back(r.wall_s);
+  }
+  const ErrorStatistics st = computeStatistics(walls);
+  return "{\n  \"seeds\": " + std::to_string(walls.size()) + ",\n  \"seed_wall_s_sum\": " +
+         jsonNumber(st.mean * static_cast<double>(st.n), "%.3f") + ",\n  \"seed_wall_s_median\": " +
+         jsonNumber(st.median, "%.3f") + ",\n  \"seed_wall_s_max\": " + jsonNumber(st.max, "%.3f") +
+         ",\n  \"seed_wall_s\": {" + per_seed + "}\n}\n";
+}
+
+void writeStudyReport(const std::string& dir, const StudySummary& s) {
+  writeText(dir + "/metrics.csv", metricsCsv(s));
+  writeText(dir + "/anees.csv", aneesCsv(s));
+  writeText(dir + "/timings.json", timingsJson(s));
+  writeText(dir + "/summary.md", summaryMarkdown(s));
+  writeText(dir + "/summary.json", summaryJson(s));
+}
+
+}  // namespace gvins::tools::montecarlo
