@@ -16,6 +16,7 @@ packages=(
   libyaml-cpp-dev          # configuration and scenario files
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev         # benchmarks
+  python3-matplotlib       # Monte Carlo report plots (tools/plot_montecarlo.py)
 )
 
 missing=()

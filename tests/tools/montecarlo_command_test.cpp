@@ -1,0 +1,97 @@
+// `gvins montecarlo` refuses bad usage with exit code 2 and a message naming the problem, before any seed runs.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli_capture.h"
+#include "gvins/tools/montecarlo/seed_result.h"
+#include "gvins/tools/montecarlo/study.h"
+
+namespace gvins::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenario = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
+
+std::string freshDir(const std::string& name) {
+  const std::string dir = (fs::path(testing::TempDir()) / ("gvins_mc_cmd_" + name)).string();
+  fs::remove_all(dir);
+  return dir;
+}
+
+void expectUsageError(const Args& args, const std::string& message) {
+  const test::CliResult r = test::runSubcommand("montecarlo", args);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << "stderr: " << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(MontecarloCommand, BadUsageIsExitTwoWithAClearMessage) {
+  const std::string out = freshDir("usage");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--frobnicate"}, "unknown option '--frobnicate'");
+  expectUsageError({kScenario, "--runs", "0", "--out", out}, "--runs: expected a positive integer, got '0'");
+  expectUsageError({kScenario, "--runs", "-4", "--out", out}, "--runs: expected a positive integer");
+  expectUsageError({kScenario, "--seeds", "5:3", "--out", out}, "--seeds 5:3: the last seed is below the first");
+  expectUsageError({kScenario, "--seeds", "5", "--out", out}, "--seeds: expected A:B");
+  expectUsageError({kScenario, "--runs", "4", "--seeds", "1:3", "--out", out}, "--runs 4 disagrees with --seeds 1:3");
+  expectUsageError({kScenario, "--runs", "3"}, "--out DIR is required");
+  expectUsageError({kScenario, "--out", out}, "give the seeds: --runs N or --seeds A:B");
+  expectUsageError({"--runs", "3", "--out", out}, "no scenario file given");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--jobs", "0"}, "--jobs: expected an integer in 1..1024");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--engine", "slurm"}, "issue #15");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--odometer", "maybe"}, "--odometer: expected on or off");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--outages", "10:0:0"}, "--outages: expected none or");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--mode", "fast"}, "fast");
+  expectUsageError({"/nonexistent/scenario.yaml", "--runs", "3", "--out", out},
+                   "/nonexistent/scenario.yaml: cannot read the scenario file");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--config", "/nonexistent/c.yaml"},
+                   "/nonexistent/c.yaml: cannot read the configuration file");
+  expectUsageError({"--aggregate", out}, "study.json: cannot read the study file");
+  EXPECT_FALSE(fs::exists(out + "/study.json"));  // nothing was started
+}
+
+TEST(MontecarloCommand, ResumeWithOtherSettingsIsRefused) {
+  const std::string out = freshDir("resume");
+  fs::create_directories(out);
+  // A study started with 3 seeds of ci_gins in mode gins (the settings the command below would also record).
+  montecarlo::StudySettings s;
+  s.scenario = fs::weakly_canonical(kScenario).string();
+  s.scenario_hash = montecarlo::fileContentHash(kScenario);
+  s.mode = "gins";
+  s.first_seed = 1;
+  s.last_seed = 3;
+  s.timeout_s = 100;
+  montecarlo::writeStudy(out, s);
+  expectUsageError({kScenario, "--runs", "4", "--out", out},
+                   "this study was started with other settings (seeds: the study has 1:3, the command 1:4)");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--divergence-m", "5"},
+                   "(--divergence-m: the study has 10, the command 5)");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--earth-rotation", "off"},
+                   "(ablation: the study has none, the command Earth rotation off)");
+  const std::string other = freshDir("other_scenario");
+  fs::create_directories(other);
+  fs::copy_file(kScenario, other + "/edited.yaml");
+  std::ofstream(other + "/edited.yaml", std::ios::app) << "# an edit\n";
+  expectUsageError({other + "/edited.yaml", "--runs", "3", "--out", out}, "scenario content");
+  // The refusals left the study as it was.
+  EXPECT_EQ(montecarlo::studyDifference(montecarlo::readStudy(out), s), "");
+  EXPECT_TRUE(montecarlo::readSeedResults(out).empty());
+}
+
+TEST(MontecarloCommand, AFolderThatIsNotAStudyIsNotUsed) {
+  const std::string out = freshDir("not_a_study");
+  fs::create_directories(out);
+  std::ofstream(out + "/thesis.tex") << "precious\n";
+  expectUsageError({kScenario, "--runs", "3", "--out", out}, "is not a Monte Carlo study folder (no study.json)");
+  EXPECT_FALSE(fs::exists(out + "/study.json"));
+}
+
+TEST(MontecarloCommand, WorkerNeedsASeed) {
+  expectUsageError({"--worker", freshDir("worker")}, "--worker DIR needs --seed S");
+}
+
+}  // namespace
+}  // namespace gvins::tools
