@@ -82,6 +82,16 @@ target_compile_definitions(gvins_camera_scenario_tests PRIVATE GVINS_SOURCE_DIR=
 gvins_target_defaults(gvins_camera_scenario_tests)
 gtest_discover_tests(gvins_camera_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
+# Monte Carlo studies through the real `gvins` program (label "scenario"): kill -9 and resume, crashed and hung
+# workers (tests/scenario/montecarlo_study_test.cpp).
+add_executable(gvins_montecarlo_scenario_tests scenario/montecarlo_study_test.cpp)
+target_link_libraries(gvins_montecarlo_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(gvins_montecarlo_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GVINS_PROGRAM="$<TARGET_FILE:gvins>")
+add_dependencies(gvins_montecarlo_scenario_tests gvins)
+gvins_target_defaults(gvins_montecarlo_scenario_tests)
+gtest_discover_tests(gvins_montecarlo_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+
 # Fuzz targets of the readers (GVINS_FUZZ=ON with clang) and the replay of their corpus (label unit).
 add_subdirectory(fuzz)
 
