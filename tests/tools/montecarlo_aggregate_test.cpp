@@ -13,6 +13,7 @@
 #include "gvins/tools/chi_square.h"
 #include "gvins/tools/error_statistics.h"
 #include "gvins/tools/montecarlo/aggregate.h"
+#include "gvins/tools/montecarlo/compare.h"
 #include "gvins/tools/montecarlo/seed_result.h"
 #include "gvins/tools/montecarlo/study.h"
 
@@ -234,6 +235,50 @@ TEST(MontecarloStudy, ContentHashIsFnv1a) {
     }
     EXPECT_EQ(montecarlo::fileContentHash(path), "fnv1a64:" + hash);
   }
+}
+
+}  // namespace
+}  // namespace gvins::tools
+
+namespace gvins::tools {
+namespace {
+
+TEST(MontecarloCompare, PairedDifferencesOverTheSeedsOkInBoth) {
+  const std::string dir = (fs::path(testing::TempDir()) / "gvins_mc_compare").string();
+  fs::remove_all(dir);
+  // a: seeds 1..3 ok with ATE 1, 2, 3; b: seeds 1, 3 ok with ATE 0.5, 4, seed 2 crashed.
+  for (const char* sub : {"a", "b"}) {
+    fs::create_directories(dir + "/" + sub);
+    StudySettings s = handMadeStudy(3);
+    s.config = std::string("/x/") + sub + ".yaml";
+    s.config_hash = sub[0] == 'a' ? "fnv1a64:000000000000000a" : "fnv1a64:000000000000000b";
+    montecarlo::writeStudy(dir + "/" + sub, s);
+  }
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    montecarlo::writeSeedResult(dir + "/a", okSeed(seed, static_cast<double>(seed), {}, {}));
+  }
+  montecarlo::writeSeedResult(dir + "/b", okSeed(1, 0.5, {}, {}));
+  montecarlo::writeSeedResult(dir + "/b", okSeed(3, 4.0, {}, {}));
+  SeedResult crashed;
+  crashed.seed = 2;
+  crashed.status = SeedStatus::kCrashed;
+  montecarlo::writeSeedResult(dir + "/b", crashed);
+  const montecarlo::StudyComparison c = montecarlo::compareStudies(dir);
+  const montecarlo::PairedDifference& ate = c.metrics.at(0);
+  ASSERT_EQ(ate.name, "ate_m");
+  EXPECT_EQ(ate.n, 2u);  // seed 2 is not ok in b
+  EXPECT_DOUBLE_EQ(ate.mean_a, 2.0);
+  EXPECT_DOUBLE_EQ(ate.mean_b, 2.25);
+  EXPECT_DOUBLE_EQ(ate.mean, 0.25);  // (-0.5 + 1) / 2
+  EXPECT_DOUBLE_EQ(ate.min, -0.5);
+  EXPECT_DOUBLE_EQ(ate.max, 1.0);
+  EXPECT_DOUBLE_EQ(ate.std, 0.75);
+  EXPECT_EQ(ate.b_lower, 1u);
+  // Studies that differ in more than the configuration are not paired.
+  StudySettings other = handMadeStudy(3);
+  other.mode = "gvins";
+  montecarlo::writeStudy(dir + "/b", other);
+  EXPECT_THROW(montecarlo::compareStudies(dir), InputError);
 }
 
 }  // namespace
