@@ -87,12 +87,14 @@ bool isFailure(SeedStatus s) { return s != SeedStatus::kOk && s != SeedStatus::k
 
 const std::vector<SeedMetric>& seedMetrics() {
   static const std::vector<SeedMetric> kMetrics = {
-      {"ate_m", "m", "ATE RMSE (position, after the mode's alignment: posyaw for vins, none otherwise)"},
-      {"are_deg", "deg", "ARE RMSE (attitude, same alignment)"},
-      {"horiz_rms_m", "m", "horizontal position error RMS, unaligned"},
-      {"roll_rms_deg", "deg", "roll error RMS"},
-      {"pitch_rms_deg", "deg", "pitch error RMS"},
-      {"yaw_rms_deg", "deg", "yaw error RMS"},
+      {"ate_m", "m",
+       "ATE RMSE of position over the poses outside GNSS outages, after the mode's alignment (posyaw for vins, "
+       "none otherwise)"},
+      {"are_deg", "deg", "ARE RMSE of attitude, same poses and alignment"},
+      {"horiz_rms_m", "m", "horizontal position error RMS, unaligned, outside GNSS outages"},
+      {"roll_rms_deg", "deg", "roll error RMS (Euler angles of R_truth^-1 R_est), outside GNSS outages"},
+      {"pitch_rms_deg", "deg", "pitch error RMS, outside GNSS outages"},
+      {"yaw_rms_deg", "deg", "yaw error RMS, outside GNSS outages"},
       {"max_position_error_m", "m", "largest 3D position error, unaligned, every pose (outages included)"},
       {"outage_drift_rms_m", "m", "RMS over the GNSS outages of the largest horizontal error inside each"},
   };
