@@ -192,5 +192,22 @@ TEST(MontecarloProgram, CrashedAndTimedOutWorkersAreRecordedWithTheirLogs) {
   EXPECT_NE(log3.find("no result after the time limit"), std::string::npos) << log3;
 }
 
+TEST(MontecarloProgram, ADivergedSeedIsRecordedAsSuch) {
+  // ci_gins' largest position error is a few cm: a 1 cm bound makes the real run a divergence.
+  const std::string dir = freshDir("diverged");
+  EXPECT_EQ(runGvins({kScenario, "--seeds", "4:4", "--divergence-m", "0.01", "--no-plots", "--out", dir}, dir + ".log"),
+            1)
+      << readFile(dir + ".log");
+  const mc::SeedResult r = mc::readSeedResults(dir).at(4);
+  EXPECT_EQ(r.status, mc::SeedStatus::kDiverged);
+  EXPECT_NE(r.reason.find("above the divergence bound 0.01 m"), std::string::npos) << r.reason;
+  EXPECT_GT(r.metrics.at("max_position_error_m"), 0.01);
+  EXPECT_LT(r.metrics.at("max_position_error_m"), 0.2);  // a real estimate, not garbage
+  const std::string summary = readFile(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"diverged\": 1"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"failures\": 0"), std::string::npos) << summary;
+  EXPECT_NE(readFile(mc::seedLogPath(dir, 4)).find("seed 4: diverged"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gvins

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "cli_capture.h"
+#include "gvins/common/error.h"
 #include "gvins/tools/montecarlo/seed_result.h"
+#include "gvins/tools/montecarlo/seed_worker.h"
 #include "gvins/tools/montecarlo/study.h"
 
 namespace gvins::tools {
@@ -81,12 +83,54 @@ TEST(MontecarloCommand, ResumeWithOtherSettingsIsRefused) {
   EXPECT_TRUE(montecarlo::readSeedResults(out).empty());
 }
 
+TEST(MontecarloCommand, AStudyRunningElsewhereIsNotRunTwice) {
+  const std::string out = freshDir("locked");
+  fs::create_directories(out);
+  montecarlo::StudySettings s;
+  s.scenario = fs::weakly_canonical(kScenario).string();
+  s.scenario_hash = montecarlo::fileContentHash(kScenario);
+  s.mode = "gins";
+  s.first_seed = 1;
+  s.last_seed = 3;
+  s.timeout_s = 100;
+  montecarlo::writeStudy(out, s);
+  const montecarlo::StudyLock engine(out);  // as an engine running this study holds it
+  expectUsageError({kScenario, "--runs", "3", "--out", out}, "another gvins montecarlo is running this study");
+  EXPECT_THROW(montecarlo::StudyLock second(out), InputError);
+}
+
 TEST(MontecarloCommand, AFolderThatIsNotAStudyIsNotUsed) {
   const std::string out = freshDir("not_a_study");
   fs::create_directories(out);
   std::ofstream(out + "/thesis.tex") << "precious\n";
   expectUsageError({kScenario, "--runs", "3", "--out", out}, "is not a Monte Carlo study folder (no study.json)");
   EXPECT_FALSE(fs::exists(out + "/study.json"));
+}
+
+TEST(MontecarloCommand, WorkerRefusesAnEditedScenarioAndRecordsIt) {
+  const std::string out = freshDir("edited");
+  fs::create_directories(out);
+  montecarlo::StudySettings s;
+  s.scenario = fs::weakly_canonical(kScenario).string();
+  s.scenario_hash = "fnv1a64:0123456789abcdef";  // what the file held when the study started
+  s.mode = "gins";
+  s.first_seed = 1;
+  s.last_seed = 3;
+  montecarlo::writeStudy(out, s);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(montecarlo::runWorker(out, 2), 2);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("the scenario changed since the study started (fnv1a64:0123456789abcdef, now fnv1a64:"),
+            std::string::npos)
+      << err;
+  const std::optional<montecarlo::SeedResult> r = montecarlo::readSeedResult(out, 2);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->status, montecarlo::SeedStatus::kError);
+  EXPECT_NE(r->reason.find("changed since the study started"), std::string::npos) << r->reason;
+  // A seed outside the study is refused too.
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(montecarlo::runWorker(out, 4), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("seed 4 is not one of the study's seeds 1:3"), std::string::npos);
 }
 
 TEST(MontecarloCommand, WorkerNeedsASeed) {

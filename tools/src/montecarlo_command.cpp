@@ -141,6 +141,7 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
       if (arg == "--runs") {
         a->runs = sim::parseSeed(*v);
         if (!a->runs || *a->runs == 0) return usageError("--runs: expected a positive integer, got '" + *v + "'");
+        if (*a->runs > 10000000) return usageError("--runs " + *v + ": more than 10^7 seeds");
       } else if (arg == "--seeds" || arg == "--seed") {
         if (arg == "--seed") {
           a->worker_seed = sim::parseSeed(*v);
@@ -312,6 +313,7 @@ int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::s
   }
   fs::create_directories(mc::seedsDir(dir), ec);
   if (ec) throw InputError(dir, 0, "", "cannot create the study folder: " + ec.message());
+  const mc::StudyLock lock(dir);
   mc::writeStudy(dir, req);
   mc::removePartialFiles(dir);
 

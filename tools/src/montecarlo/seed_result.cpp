@@ -220,17 +220,19 @@ std::map<uint64_t, SeedResult> readSeedResults(const std::string& dir) {
 }
 
 void removePartialFiles(const std::string& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(seedsDir(dir), ec)) return;
   const std::string suffix = kPartialSuffix;
-  std::vector<fs::path> stale;
-  for (const fs::directory_entry& e : fs::directory_iterator(seedsDir(dir), ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-      stale.push_back(e.path());
+  for (const std::string& folder : {dir, seedsDir(dir)}) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) continue;
+    std::vector<fs::path> stale;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        stale.push_back(e.path());
+      }
     }
+    for (const fs::path& p : stale) fs::remove(p, ec);
   }
-  for (const fs::path& p : stale) fs::remove(p, ec);
 }
 
 }  // namespace gvins::tools::montecarlo

@@ -1,6 +1,12 @@
 #include "gvins/tools/montecarlo/study.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -126,6 +132,21 @@ void writeStudy(const std::string& dir, const StudySettings& s) {
     out << text;
     if (!out.flush()) throw InputError(tmp, 0, "", "write error");
   });
+}
+
+StudyLock::StudyLock(const std::string& dir) {
+  const std::string path = dir + "/lock";
+  fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path, 0, "", std::string("cannot open the study's lock file: ") + std::strerror(errno));
+  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    close(fd_);
+    fd_ = -1;
+    throw InputError(dir, 0, "", "another gvins montecarlo is running this study (it holds " + path + ")");
+  }
+}
+
+StudyLock::~StudyLock() {
+  if (fd_ >= 0) close(fd_);  // releases the lock
 }
 
 std::string studyDifference(const StudySettings& a, const StudySettings& b) {

@@ -73,7 +73,7 @@ std::optional<SeedResult> readSeedResult(const std::string& dir, uint64_t seed);
 /// does not parse or whose seed differs from its name.
 std::map<uint64_t, SeedResult> readSeedResults(const std::string& dir);
 
-/// Removes the temporary files a killed process may have left in dir/seeds (NAME.partial).
+/// Removes the temporary files a killed process may have left in dir and dir/seeds (NAME.partial).
 void removePartialFiles(const std::string& dir);
 
 }  // namespace gvins::tools::montecarlo

@@ -48,6 +48,20 @@ StudySettings readStudy(const std::string& dir);
 /// Writes dir/study.json atomically.
 void writeStudy(const std::string& dir, const StudySettings& s);
 
+/// An exclusive lock on a study folder (flock of dir/lock) for the lifetime of the object, so that two engines
+/// never run the same study at once (both would run the same seeds). The kernel releases it when the process
+/// ends, however it ends. Throws InputError when another process holds it.
+class StudyLock {
+ public:
+  explicit StudyLock(const std::string& dir);
+  ~StudyLock();
+  StudyLock(const StudyLock&) = delete;
+  StudyLock& operator=(const StudyLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 /// Empty when `requested` may resume the study `stored`, else which setting differs, with both values
 /// ("mode: the study has gins, the command gvins"). timeout_s is not compared.
 std::string studyDifference(const StudySettings& stored, const StudySettings& requested);
