@@ -93,10 +93,18 @@ std::string makeStudy(const std::string& name, const std::vector<uint64_t>& orde
   for (uint64_t seed : order) {
     SeedResult r;
     switch (seed) {
-      case 1: r = okSeed(1, 1.0, {2.0, 4.0, 6.0}, {21, 22, 23}); break;
-      case 2: r = okSeed(2, 2.0, {3.0, 5.0, 7.0}, {21, 22, 23}); break;
-      case 3: r = okSeed(3, 3.0, {4.0, 6.0, 8.0}, {21, 22, 23}); break;
-      case 4: r = okSeed(4, 10.0, {3.0, 1.0}, {21, 22}); break;  // one epoch fewer: epoch 23 is not common
+      case 1:
+        r = okSeed(1, 1.0, {2.0, 4.0, 6.0}, {21, 22, 23});
+        break;
+      case 2:
+        r = okSeed(2, 2.0, {3.0, 5.0, 7.0}, {21, 22, 23});
+        break;
+      case 3:
+        r = okSeed(3, 3.0, {4.0, 6.0, 8.0}, {21, 22, 23});
+        break;
+      case 4:
+        r = okSeed(4, 10.0, {3.0, 1.0}, {21, 22});
+        break;  // one epoch fewer: epoch 23 is not common
       case 5:
         r.seed = 5;
         r.status = SeedStatus::kCrashed;
@@ -147,8 +155,9 @@ TEST(MontecarloAggregate, ExactStatisticsCountsAndAnees) {
   EXPECT_NE(json.find("\"seed\": 5, \"status\": \"crashed\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"seed\": 6, \"status\": \"diverged\""), std::string::npos) << json;
   EXPECT_NE(json.find("seeds/seed_5.log"), std::string::npos);
-  EXPECT_NE(json.find("\"ate_m\": {\"unit\": \"m\", \"n\": 4, \"mean\": 4, \"median\": 2.5, \"p95\": 8.95, \"max\": 10}"),
-            std::string::npos)
+  EXPECT_NE(
+      json.find("\"ate_m\": {\"unit\": \"m\", \"n\": 4, \"mean\": 4, \"median\": 2.5, \"p95\": 8.95, \"max\": 10}"),
+      std::string::npos)
       << json;
 }
 
@@ -228,11 +237,10 @@ TEST(MontecarloStudy, DifferencesNameTheSetting) {
 TEST(MontecarloStudy, ContentHashIsFnv1a) {
   // FNV-1a 64 test vectors (draft-eastlake-fnv): "" -> cbf29ce484222325, "a" -> af63dc4c8601ec8c.
   const std::string dir = testing::TempDir();
-  for (const auto& [text, hash] : {std::pair<std::string, std::string>{"", "cbf29ce484222325"}, {"a", "af63dc4c8601ec8c"}}) {
+  for (const auto& [text, hash] :
+       {std::pair<std::string, std::string>{"", "cbf29ce484222325"}, {"a", "af63dc4c8601ec8c"}}) {
     const std::string path = dir + "/gvins_mc_hash.txt";
-    {
-      std::ofstream(path, std::ios::binary) << text;
-    }
+    { std::ofstream(path, std::ios::binary) << text; }
     EXPECT_EQ(montecarlo::fileContentHash(path), "fnv1a64:" + hash);
   }
 }

@@ -130,7 +130,8 @@ TEST(MontecarloCommand, WorkerRefusesAnEditedScenarioAndRecordsIt) {
   // A seed outside the study is refused too.
   testing::internal::CaptureStderr();
   EXPECT_EQ(montecarlo::runWorker(out, 4), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("seed 4 is not one of the study's seeds 1:3"), std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("seed 4 is not one of the study's seeds 1:3"),
+            std::string::npos);
 }
 
 TEST(MontecarloCommand, WorkerNeedsASeed) {

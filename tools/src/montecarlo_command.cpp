@@ -131,10 +131,12 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
       continue;
     }
     if (!arg.empty() && arg[0] == '-') {
-      static const std::vector<std::string> kValued = {
-          "--runs",     "--seeds",     "--out",      "--mode",     "--config",         "--aggregate",
-          "--worker",   "--seed",      "--jobs",     "--divergence-m", "--timeout",   "--engine",
-          "--outages",  "--odometer",  "--earth-rotation", "--ins-aiding", "--noise-scale", "--truth-noise-scale"};
+      static const std::vector<std::string> kValued = {"--runs",         "--seeds",       "--out",
+                                                       "--mode",         "--config",      "--aggregate",
+                                                       "--worker",       "--seed",        "--jobs",
+                                                       "--divergence-m", "--timeout",     "--engine",
+                                                       "--outages",      "--odometer",    "--earth-rotation",
+                                                       "--ins-aiding",   "--noise-scale", "--truth-noise-scale"};
       if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
         return usageError("unknown option '" + arg + "'");
       }
@@ -151,8 +153,10 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
           continue;
         }
         const size_t colon = v->find(':');
-        const std::optional<uint64_t> lo = colon == std::string::npos ? std::nullopt : sim::parseSeed(v->substr(0, colon));
-        const std::optional<uint64_t> hi = colon == std::string::npos ? std::nullopt : sim::parseSeed(v->substr(colon + 1));
+        const std::optional<uint64_t> lo =
+            colon == std::string::npos ? std::nullopt : sim::parseSeed(v->substr(0, colon));
+        const std::optional<uint64_t> hi =
+            colon == std::string::npos ? std::nullopt : sim::parseSeed(v->substr(colon + 1));
         if (!lo || !hi) return usageError("--seeds: expected A:B with unsigned integers A <= B, got '" + *v + "'");
         if (*hi < *lo) return usageError("--seeds " + *v + ": the last seed is below the first");
         if (*hi - *lo >= 10000000) return usageError("--seeds " + *v + ": more than 10^7 seeds");
@@ -173,7 +177,8 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
         a->jobs = static_cast<int>(*j);
       } else if (arg == "--divergence-m") {
         const std::optional<double> x = parseNumber(*v);
-        if (!x || *x <= 0.0) return usageError("--divergence-m: expected a positive number of metres, got '" + *v + "'");
+        if (!x || *x <= 0.0)
+          return usageError("--divergence-m: expected a positive number of metres, got '" + *v + "'");
         a->divergence_m = *x;
       } else if (arg == "--timeout") {
         const std::optional<double> x = parseNumber(*v);
@@ -191,8 +196,9 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
       } else {
         const std::optional<bool> b = parseOnOff(*v);
         if (!b) return usageError(arg + ": expected on or off, got '" + *v + "'");
-        (arg == "--odometer" ? a->ablation.odometer
-                             : arg == "--earth-rotation" ? a->ablation.earth_rotation : a->ablation.ins_aiding) = *b;
+        (arg == "--odometer"         ? a->ablation.odometer
+         : arg == "--earth-rotation" ? a->ablation.earth_rotation
+                                     : a->ablation.ins_aiding) = *b;
       }
       continue;
     }
@@ -246,7 +252,9 @@ mc::StudySettings requestedSettings(const McArgs& a, const std::optional<std::st
   applyMode(&rc, a.mode, rc.camera.has_value());
   mc::applyAblation(s.ablation, &rc);
   rc.estimator.validate("command line");
-  s.mode = rc.estimator.mode == EstimatorMode::kGins ? "gins" : rc.estimator.mode == EstimatorMode::kVins ? "vins" : "gvins";
+  s.mode = rc.estimator.mode == EstimatorMode::kGins   ? "gins"
+           : rc.estimator.mode == EstimatorMode::kVins ? "vins"
+                                                       : "gvins";
   s.timeout_s = a.timeout_s.value_or(60.0 + 20.0 * simulator.truth().duration());
   return s;
 }
@@ -324,8 +332,10 @@ int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::s
   std::size_t kept = 0;
   for (uint64_t seed = req.first_seed;; ++seed) {
     const auto it = done.find(seed);
-    if (it == done.end() || (a.retry_failed && mc::isFailure(it->second.status))) todo.push_back(seed);
-    else ++kept;
+    if (it == done.end() || (a.retry_failed && mc::isFailure(it->second.status)))
+      todo.push_back(seed);
+    else
+      ++kept;
     if (seed == req.last_seed) break;
   }
   mc::LocalEngineOptions o;
@@ -336,8 +346,9 @@ int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::s
   o.terminal = isatty(STDERR_FILENO) == 1;
   o.total_seeds = req.seedCount();
   o.done_before = kept;
-  std::fprintf(stderr, "gvins montecarlo: %s, mode %s, seeds %llu:%llu: %zu to run, %zu finished before; %d jobs x %d "
-                       "threads, timeout %g s\n",
+  std::fprintf(stderr,
+               "gvins montecarlo: %s, mode %s, seeds %llu:%llu: %zu to run, %zu finished before; %d jobs x %d "
+               "threads, timeout %g s\n",
                req.scenario.c_str(), req.mode.c_str(), static_cast<unsigned long long>(req.first_seed),
                static_cast<unsigned long long>(req.last_seed), todo.size(), kept, o.jobs, o.threads_per_job,
                o.timeout_s);

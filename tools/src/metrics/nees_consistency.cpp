@@ -34,9 +34,12 @@ AneesReport averageNees(const std::vector<NeesSeries>& runs, int dof, double con
     r.time_s.push_back(static_cast<double>(key) * 1e-6);
     r.anees.push_back(anees);
     sum += anees;
-    if (anees < r.lower) ++r.below;
-    else if (anees > r.upper) ++r.above;
-    else ++r.inside;
+    if (anees < r.lower)
+      ++r.below;
+    else if (anees > r.upper)
+      ++r.above;
+    else
+      ++r.inside;
   }
   r.mean = r.anees.empty() ? 0.0 : sum / static_cast<double>(r.anees.size());
   return r;

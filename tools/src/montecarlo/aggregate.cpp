@@ -28,8 +28,8 @@ std::string seedRange(const StudySettings& st) {
 std::string aneesJson(const std::optional<AneesReport>& r) {
   if (!r) return "null";
   return "{\"dof\": " + std::to_string(r->dof) + ", \"runs\": " + std::to_string(r->runs) +
-         ", \"confidence\": " + num(r->confidence) + ", \"lower\": " + num(r->lower) + ", \"upper\": " +
-         num(r->upper) + ", \"epochs\": " + std::to_string(r->anees.size()) + ", \"mean\": " + num(r->mean) +
+         ", \"confidence\": " + num(r->confidence) + ", \"lower\": " + num(r->lower) + ", \"upper\": " + num(r->upper) +
+         ", \"epochs\": " + std::to_string(r->anees.size()) + ", \"mean\": " + num(r->mean) +
          ", \"inside\": " + std::to_string(r->inside) + ", \"below\": " + std::to_string(r->below) +
          ", \"above\": " + std::to_string(r->above) + "}";
 }
@@ -110,13 +110,13 @@ std::string summaryJson(const StudySummary& s) {
   const StudySettings& st = s.study;
   std::string j = "{\n";
   j += "  \"format\": " + jsonString(kSummaryFormat) + ",\n";
-  j += "  \"study\": {\"scenario\": " + jsonString(st.scenario) + ", \"scenario_hash\": " +
-       jsonString(st.scenario_hash) + ", \"mode\": " + jsonString(st.mode) + ", \"config\": " + jsonString(st.config) +
-       ", \"config_hash\": " + jsonString(st.config_hash) + ", \"seeds\": " + jsonString(seedRange(st)) +
-       ", \"divergence_bound_m\": " + num(st.divergence_bound_m) + ", \"ablation\": " +
-       jsonString(describeAblation(st.ablation)) + "},\n";
-  j += "  \"seeds\": {\"expected\": " + std::to_string(st.seedCount()) + ", \"finished\": " +
-       std::to_string(s.results.size()) + ", \"missing\": " + std::to_string(s.missing.size());
+  j += "  \"study\": {\"scenario\": " + jsonString(st.scenario) +
+       ", \"scenario_hash\": " + jsonString(st.scenario_hash) + ", \"mode\": " + jsonString(st.mode) +
+       ", \"config\": " + jsonString(st.config) + ", \"config_hash\": " + jsonString(st.config_hash) +
+       ", \"seeds\": " + jsonString(seedRange(st)) + ", \"divergence_bound_m\": " + num(st.divergence_bound_m) +
+       ", \"ablation\": " + jsonString(describeAblation(st.ablation)) + "},\n";
+  j += "  \"seeds\": {\"expected\": " + std::to_string(st.seedCount()) +
+       ", \"finished\": " + std::to_string(s.results.size()) + ", \"missing\": " + std::to_string(s.missing.size());
   for (const auto& [status, n] : s.counts) j += ", " + jsonString(toString(status)) + ": " + std::to_string(n);
   j += ", \"failures\": " + std::to_string(s.failures) + "},\n";
   j += "  \"missing_seeds\": [";
@@ -126,9 +126,9 @@ std::string summaryJson(const StudySummary& s) {
   bool first = true;
   for (const auto& [seed, r] : s.results) {
     if (r.status == SeedStatus::kOk) continue;
-    j += std::string(first ? "" : ",") + "\n    {\"seed\": " + std::to_string(seed) + ", \"status\": " +
-         jsonString(toString(r.status)) + ", \"reason\": " + jsonString(r.reason) + ", \"log\": " +
-         jsonString("seeds/seed_" + std::to_string(seed) + ".log") + "}";
+    j += std::string(first ? "" : ",") + "\n    {\"seed\": " + std::to_string(seed) +
+         ", \"status\": " + jsonString(toString(r.status)) + ", \"reason\": " + jsonString(r.reason) +
+         ", \"log\": " + jsonString("seeds/seed_" + std::to_string(seed) + ".log") + "}";
     first = false;
   }
   j += first ? "],\n" : "\n  ],\n";
@@ -140,8 +140,9 @@ std::string summaryJson(const StudySummary& s) {
          ", \"p95\": " + num(m.p95) + ", \"max\": " + num(m.max) + "}";
   }
   j += "\n  },\n";
-  j += "  \"anees\": {\n    \"position\": " + aneesJson(s.anees_position) + ",\n    \"attitude\": " +
-       aneesJson(s.anees_attitude) + ",\n    \"heading\": " + aneesJson(s.anees_heading) + "\n  }\n";
+  j += "  \"anees\": {\n    \"position\": " + aneesJson(s.anees_position) +
+       ",\n    \"attitude\": " + aneesJson(s.anees_attitude) + ",\n    \"heading\": " + aneesJson(s.anees_heading) +
+       "\n  }\n";
   j += "}\n";
   return j;
 }
@@ -261,10 +262,10 @@ std::string timingsJson(const StudySummary& s) {
     walls.push_back(r.wall_s);
   }
   const ErrorStatistics st = computeStatistics(walls);
-  return "{\n  \"seeds\": " + std::to_string(walls.size()) + ",\n  \"seed_wall_s_sum\": " +
-         jsonNumber(st.mean * static_cast<double>(st.n), "%.3f") + ",\n  \"seed_wall_s_median\": " +
-         jsonNumber(st.median, "%.3f") + ",\n  \"seed_wall_s_max\": " + jsonNumber(st.max, "%.3f") +
-         ",\n  \"seed_wall_s\": {" + per_seed + "}\n}\n";
+  return "{\n  \"seeds\": " + std::to_string(walls.size()) +
+         ",\n  \"seed_wall_s_sum\": " + jsonNumber(st.mean * static_cast<double>(st.n), "%.3f") +
+         ",\n  \"seed_wall_s_median\": " + jsonNumber(st.median, "%.3f") +
+         ",\n  \"seed_wall_s_max\": " + jsonNumber(st.max, "%.3f") + ",\n  \"seed_wall_s\": {" + per_seed + "}\n}\n";
 }
 
 void writeStudyReport(const std::string& dir, const StudySummary& s) {

@@ -71,10 +71,12 @@ StudyComparison compareStudies(const std::string& dir) {
 
 std::string comparisonJson(const StudyComparison& c) {
   std::string j = "{\n  \"format\": \"gvins-montecarlo-compare 1\",\n";
-  j += "  \"a\": {\"config\": " + jsonString(c.a.study.config) + ", \"config_hash\": " +
-       jsonString(c.a.study.config_hash) + ", \"ok\": " + std::to_string(c.a.counts.at(SeedStatus::kOk)) + "},\n";
-  j += "  \"b\": {\"config\": " + jsonString(c.b.study.config) + ", \"config_hash\": " +
-       jsonString(c.b.study.config_hash) + ", \"ok\": " + std::to_string(c.b.counts.at(SeedStatus::kOk)) + "},\n";
+  j += "  \"a\": {\"config\": " + jsonString(c.a.study.config) +
+       ", \"config_hash\": " + jsonString(c.a.study.config_hash) +
+       ", \"ok\": " + std::to_string(c.a.counts.at(SeedStatus::kOk)) + "},\n";
+  j += "  \"b\": {\"config\": " + jsonString(c.b.study.config) +
+       ", \"config_hash\": " + jsonString(c.b.study.config_hash) +
+       ", \"ok\": " + std::to_string(c.b.counts.at(SeedStatus::kOk)) + "},\n";
   j += "  \"paired_differences_b_minus_a\": {";
   for (size_t i = 0; i < c.metrics.size(); ++i) {
     const PairedDifference& p = c.metrics[i];

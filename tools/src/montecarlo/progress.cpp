@@ -25,7 +25,8 @@ void StudyProgress::finished(uint64_t seed, const std::string& status, bool fail
     // Failures get a line of their own above the bar, so they stay visible.
     if (failed || diverged) {
       std::fprintf(stderr, "\r\033[Kseed %llu: %s (%.1f s), see seeds/seed_%llu.log\n",
-                   static_cast<unsigned long long>(seed), status.c_str(), wall_s, static_cast<unsigned long long>(seed));
+                   static_cast<unsigned long long>(seed), status.c_str(), wall_s,
+                   static_cast<unsigned long long>(seed));
     }
     draw(running_);
     return;

@@ -73,12 +73,18 @@ std::optional<uint64_t> seedOfName(const std::string& name) {
 
 const char* toString(SeedStatus s) {
   switch (s) {
-    case SeedStatus::kOk: return "ok";
-    case SeedStatus::kDiverged: return "diverged";
-    case SeedStatus::kNoEstimate: return "no_estimate";
-    case SeedStatus::kError: return "error";
-    case SeedStatus::kCrashed: return "crashed";
-    case SeedStatus::kTimeout: return "timeout";
+    case SeedStatus::kOk:
+      return "ok";
+    case SeedStatus::kDiverged:
+      return "diverged";
+    case SeedStatus::kNoEstimate:
+      return "no_estimate";
+    case SeedStatus::kError:
+      return "error";
+    case SeedStatus::kCrashed:
+      return "crashed";
+    case SeedStatus::kTimeout:
+      return "timeout";
   }
   return "?";
 }
@@ -210,8 +216,9 @@ std::map<uint64_t, SeedResult> readSeedResults(const std::string& dir) {
     const std::string file = e.path().string();
     SeedResult r = readResultFile(file);
     if (r.seed != *seed) {
-      throw InputError(file, 0, "seed", "the file is named for seed " + std::to_string(*seed) + " but holds seed " +
-                                            std::to_string(r.seed));
+      throw InputError(
+          file, 0, "seed",
+          "the file is named for seed " + std::to_string(*seed) + " but holds seed " + std::to_string(r.seed));
     }
     results.emplace(*seed, std::move(r));
   }

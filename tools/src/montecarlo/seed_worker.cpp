@@ -62,9 +62,8 @@ SeedResult runSeed(const StudySettings& study, uint64_t seed) {
 
   SeedResult r;
   r.seed = seed;
-  std::printf("estimator: %s, %zu poses, %zu optimizations, %.1f s of data in %.2f s\n",
-              toString(f.run.status).c_str(), f.run.trajectory.size(), f.run.stats.size(), f.run.data_seconds,
-              f.run.wall_seconds);
+  std::printf("estimator: %s, %zu poses, %zu optimizations, %.1f s of data in %.2f s\n", toString(f.run.status).c_str(),
+              f.run.trajectory.size(), f.run.stats.size(), f.run.data_seconds, f.run.wall_seconds);
   std::printf("ATE %.4f m, ARE %.4f deg, max position error %.4f m\n", f.ate_m, f.are_deg, f.max_position_error_m);
   if (!f.run.failure.empty()) {
     r.status = SeedStatus::kNoEstimate;
@@ -104,9 +103,9 @@ int runWorker(const std::string& dir, uint64_t seed) {
   try {
     study = readStudy(dir);
     if (seed < study->first_seed || seed > study->last_seed) {
-      throw InputError(studyFile(dir), 0, "", "seed " + std::to_string(seed) + " is not one of the study's seeds " +
-                                                  std::to_string(study->first_seed) + ":" +
-                                                  std::to_string(study->last_seed));
+      throw InputError(studyFile(dir), 0, "",
+                       "seed " + std::to_string(seed) + " is not one of the study's seeds " +
+                           std::to_string(study->first_seed) + ":" + std::to_string(study->last_seed));
     }
     checkHash(study->scenario, study->scenario_hash, "the scenario");
     if (!study->config.empty()) checkHash(study->config, study->config_hash, "the --config file");

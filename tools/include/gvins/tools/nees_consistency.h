@@ -16,14 +16,14 @@ struct NeesSeries {
 
 /// ANEES at the epochs every run has, with its bounds.
 struct AneesReport {
-  int dof = 0;                  ///< dimension of the error (3 for position, 3 for attitude, 1 for heading)
-  int runs = 0;                 ///< runs averaged
-  double confidence = 0.95;     ///< two-sided probability of the bounds
-  double lower = 0.0;           ///< acceptance interval of the ANEES at one epoch (aneesBounds)
+  int dof = 0;               ///< dimension of the error (3 for position, 3 for attitude, 1 for heading)
+  int runs = 0;              ///< runs averaged
+  double confidence = 0.95;  ///< two-sided probability of the bounds
+  double lower = 0.0;        ///< acceptance interval of the ANEES at one epoch (aneesBounds)
   double upper = 0.0;
-  std::vector<double> time_s;   ///< the epochs common to all runs
-  std::vector<double> anees;    ///< (1 / runs) Σ NEES at each epoch
-  double mean = 0.0;            ///< mean of `anees` over the epochs (ideal: dof)
+  std::vector<double> time_s;            ///< the epochs common to all runs
+  std::vector<double> anees;             ///< (1 / runs) Σ NEES at each epoch
+  double mean = 0.0;                     ///< mean of `anees` over the epochs (ideal: dof)
   int inside = 0, below = 0, above = 0;  ///< epochs inside, below and above the bounds
 };
 

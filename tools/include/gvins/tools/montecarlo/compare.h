@@ -14,11 +14,11 @@ namespace gvins::tools::montecarlo {
 struct PairedDifference {
   std::string name;
   std::string unit;
-  std::size_t n = 0;      ///< seeds ok in both that have the metric (0: the fields below are 0)
-  double mean_a = 0.0;    ///< mean of a over those seeds
+  std::size_t n = 0;    ///< seeds ok in both that have the metric (0: the fields below are 0)
+  double mean_a = 0.0;  ///< mean of a over those seeds
   double mean_b = 0.0;
-  double mean = 0.0;      ///< mean of d
-  double std = 0.0;       ///< population standard deviation of d
+  double mean = 0.0;  ///< mean of d
+  double std = 0.0;   ///< population standard deviation of d
   double median = 0.0;
   double min = 0.0;
   double max = 0.0;
