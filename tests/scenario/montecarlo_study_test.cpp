@@ -74,18 +74,18 @@ std::vector<std::string> filesIn(const std::string& dir) {
 }
 
 TEST(MontecarloProgram, KillNineHalfwayThenResumeGivesTheUninterruptedSummary) {
-  const std::vector<std::string> common = {kScenario, "--runs", "20", "--jobs", "2", "--no-plots"};
-  // A: uninterrupted.
+  const std::vector<std::string> common = {kScenario, "--runs", "20", "--no-plots"};
+  // A: uninterrupted, one worker at a time (B runs two: the summary must not depend on how the seeds ran).
   const std::string a = freshDir("uninterrupted");
   std::vector<std::string> args_a = common;
-  args_a.insert(args_a.end(), {"--out", a});
+  args_a.insert(args_a.end(), {"--jobs", "1", "--out", a});
   ASSERT_EQ(runGvins(args_a, a + ".log"), 0) << readFile(a + ".log");
   ASSERT_EQ(finishedSeeds(a).size(), 20u);
 
   // B: started in a process group of its own, killed with SIGKILL (the engine and its workers) halfway.
   const std::string b = freshDir("killed");
   std::vector<std::string> args_b = common;
-  args_b.insert(args_b.end(), {"--out", b});
+  args_b.insert(args_b.end(), {"--jobs", "2", "--out", b});
   const pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
