@@ -28,6 +28,7 @@ void StudyProgress::finished(uint64_t seed, const std::string& status, bool fail
                    static_cast<unsigned long long>(seed), status.c_str(), wall_s,
                    static_cast<unsigned long long>(seed));
     }
+    if (running_ > 0) --running_;  // the seed that finished was counted at the last tick
     draw(running_);
     return;
   }
