@@ -513,6 +513,7 @@ void GinsEstimator::processFrames() {
 void GinsEstimator::processFrame(const ImageFrame& frame) {
   const FrameResult r = frontend_->processFrame(frame, ins_poses_);
   ++counters_.frames_processed;
+  if (on_frame) on_frame(r);
   if (r.observations.size() < kFewFeatures) ++counters_.frames_few_features;
   image_stillness_.addFrame(frame.t + td_ns_, r.observations);
   if (r.type == FrameType::kObservation) ++counters_.observation_frames;

@@ -10,6 +10,8 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/tools/eval_report.h"
+#include "gvins/tools/report_data.h"
+#include "gvins/tools/report_figures.h"
 #include "gvins/tools/trajectory_metrics.h"
 
 namespace gvins::tools {
@@ -38,6 +40,8 @@ const char* const kUsage =
     "  --evo-rpe             also report evo's default RPE (consecutive pairs along the estimate path,\n"
     "                        what evo < 1.22 gives without --all_pairs --pairs_from_reference)\n"
     "  --json                machine-readable JSON instead of the table\n"
+    "  --report DIR          also write a report into DIR: report.html (self-contained, with the figures: top\n"
+    "                        view, position and attitude errors, outages marked), report.md, report.json, CSVs\n"
     "  --help                this text\n"
     "\n"
     "ATE (m) / ARE (deg) after alignment; roll/pitch/yaw errors from R_truth^-1 R_est; horizontal and\n"
@@ -128,6 +132,7 @@ struct EvalArgs {
   std::vector<std::pair<double, double>> outage_args;  // (start SOW, duration s)
   int week = 0;
   bool json = false;
+  std::string report_dir;  ///< --report DIR (empty: none)
   bool help = false;
   EvalOptions options;
 };
@@ -185,6 +190,9 @@ EvalArgs parseArgs(const Args& args) {
         if (colon == std::string::npos) throw InputError(opt + ": expected START:LEN, got '" + item + "'");
         a.outage_args.emplace_back(parseNumber(item.substr(0, colon), opt), parseNumber(item.substr(colon + 1), opt));
       }
+    } else if (opt == "--report") {
+      if (value.empty()) throw InputError(opt + ": empty folder name");
+      a.report_dir = value;
     } else if (opt == "--week") {
       const double w = parseNumber(value, opt);
       if (w < 0.0 || w != std::floor(w)) throw InputError(opt + ": must be a non-negative integer");
@@ -196,6 +204,28 @@ EvalArgs parseArgs(const Args& args) {
   if (a.truth.empty()) throw InputError("--truth: required");
   if (a.est.empty()) throw InputError("--est: required");
   return a;
+}
+
+/// The report of `gvins eval --report DIR` (the data, then the figures; a figure failure is one line, not an error).
+void writeEvalReport(const EvalArgs& a, const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est,
+                     const EvalResult& result) {
+  ReportInput in;
+  in.title = "gvins eval " + a.est;
+  in.facts = {{"estimate", a.est + " (" + std::to_string(est.size()) + " poses)"},
+              {"truth", a.truth + " (" + std::to_string(truth.size()) + " poses)"},
+              {"alignment", alignmentModeName(a.options.alignment)},
+              {"outages", std::to_string(a.options.outages.size()) + " given (--outage, --outages)"}};
+  in.truth = truth;
+  in.est = est;
+  in.options = a.options;
+  in.result = result;
+  writeReportData(a.report_dir, in);
+  const FiguresOutcome fig = drawReportFigures(a.report_dir);
+  if (!fig.ok) writeReportMarkdown(a.report_dir, in, "The figures were not drawn: " + fig.message + ".");
+  // stdout may carry the JSON: the report line goes to stderr then.
+  std::FILE* where = a.json ? stderr : stdout;
+  std::fprintf(where, "%s\n",
+               fig.ok ? fig.message.c_str() : ("report: " + a.report_dir + "/report.md (" + fig.message + ")").c_str());
 }
 
 }  // namespace
@@ -253,6 +283,7 @@ int runEvalCommand(const Args& args) {
     const std::string text = a.json ? formatEvalJson(result) : formatEvalTable(result);
     std::fputs(text.c_str(), stdout);
     std::fflush(stdout);
+    if (!a.report_dir.empty()) writeEvalReport(a, truth, est, result);
     return kExitOk;
   } catch (const InputError& e) {
     std::fprintf(stderr, "gvins eval: %s\n", e.what());

@@ -151,6 +151,9 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config) {
     e.bias = node.bias();
     res.imu_errors.push_back(e);
   };
+  est.on_frame = [&](const FrameResult& fr) {
+    res.frames.push_back({fr.t, fr.type, static_cast<int>(fr.observations.size()), fr.landmarks});
+  };
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<TimeNs> first_imu, last_imu;
   std::vector<TimeNs> gnss_times;

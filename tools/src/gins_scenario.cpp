@@ -5,6 +5,7 @@
 
 #include "gvins/common/rotation.h"
 #include "gvins/simulator/camera_stream.h"
+#include "gvins/tools/pose_nees.h"
 #include "gvins/tools/run_config.h"
 
 namespace gvins::tools {
@@ -32,12 +33,17 @@ std::vector<OutageInterval> outagesInside(const sim::Simulator& sim, const std::
   return out;
 }
 
-EvalResult evaluateAgainstTruth(const sim::Simulator& sim, const std::vector<StampedPose>& est,
+EvalOptions scenarioEvalOptions(const sim::Simulator& sim, const std::vector<StampedPose>& est,
                                 AlignmentMode alignment) {
   EvalOptions options;
   options.alignment = alignment;
   options.outages = outagesInside(sim, est);
-  return evaluateTrajectories(truthAt(sim, est), est, options);
+  return options;
+}
+
+EvalResult evaluateAgainstTruth(const sim::Simulator& sim, const std::vector<StampedPose>& est,
+                                AlignmentMode alignment) {
+  return evaluateTrajectories(truthAt(sim, est), est, scenarioEvalOptions(sim, est, alignment));
 }
 
 namespace {
@@ -116,16 +122,11 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
     if (!cov) continue;
     const NavState& est_node = f.run.node_states[i];
     const sim::TruthState tr = sim.truth().atTime(est_node.t);
-    const Eigen::Vector3d ep = est_node.p_w_b - tr.p_w;
-    const Eigen::Vector3d et = so3Log(tr.R_w_b.transpose() * est_node.q_w_b.toRotationMatrix());
+    const PoseNees n = poseNees({est_node.t, est_node.p_w_b, est_node.q_w_b}, {tr.t, tr.p_w, tr.q_w_b()}, *cov);
     f.nees_time_s.push_back(tr.time);
-    f.nees_pos.push_back(ep.dot(cov->topLeftCorner<3, 3>().ldlt().solve(ep)));
-    const Eigen::Matrix3d C = cov->bottomRightCorner<3, 3>();
-    f.nees_att.push_back(et.dot(C.ldlt().solve(et)));
-    // Right perturbation in body: the w-frame rotation error is R_est δθ; its vertical part is the heading.
-    const Eigen::Vector3d up_b = est_node.q_w_b.toRotationMatrix().transpose().col(2);
-    const double e_yaw = up_b.dot(et);
-    f.nees_yaw.push_back(e_yaw * e_yaw / up_b.dot(C * up_b));
+    f.nees_pos.push_back(n.position);
+    f.nees_att.push_back(n.attitude);
+    f.nees_yaw.push_back(n.yaw);
   }
   f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
   return f;

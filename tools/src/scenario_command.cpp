@@ -19,7 +19,10 @@
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
 #include "gvins/tools/run_anomalies.h"
+#include "gvins/tools/report_data.h"
+#include "gvins/tools/report_figures.h"
 #include "gvins/tools/run_config.h"
+#include "gvins/tools/scenario_report.h"
 #include "gvins/tools/subcommands.h"
 #include "gvins/tools/trajectory_metrics.h"
 
@@ -28,6 +31,7 @@ namespace gvins::tools {
 namespace {
 const char* const kUsage =
     "usage: gvins scenario SCENARIO [--seed N] [--mode gvins|vins|gins] [--config FILE] [--out DIR] [--json]\n"
+    "                      [--no-report] [--no-sigma]\n"
     "\n"
     "Simulates SCENARIO in-process (no disk), runs the estimator on it, evaluates the estimate against the\n"
     "truth without alignment and checks the scenario's expect: bounds.\n"
@@ -38,7 +42,10 @@ const char* const kUsage =
     "  --mode MODE     gvins, vins or gins (default: gvins for a scenario with a camera, rendered in-process\n"
     "                  (needs OSMesa or EGL); else gins)\n"
     "  --config FILE   YAML (sections estimator, frontend) over what the scenario's dataset implies\n"
-    "  --out DIR       also write the dataset (DIR/dataset) and the estimator output (DIR/estimate)\n"
+    "  --out DIR       also write the dataset (DIR/dataset), the estimator output (DIR/estimate) and the\n"
+    "                  report (DIR/report: report.html with the figures, report.md, report.json, CSVs)\n"
+    "  --no-report     with --out: no DIR/report\n"
+    "  --no-sigma      no covariances (no ±3σ bands or NEES in the report; the estimate is the same)\n"
     "  --json          print the evaluation as JSON instead of the table\n"
     "  --help          this text\n"
     "exit codes: 0 all bounds hold, 1 an accuracy bound missed, 2 bad input or usage, or no estimate\n"
@@ -51,18 +58,13 @@ struct ScenarioArgs {
   std::optional<std::string> out;
   std::optional<std::string> mode;
   bool json = false;
+  bool report = true;  ///< with --out: write DIR/report
+  bool sigma = true;   ///< the report's σ bands: the window computes the newest pose's covariance
 };
 
-/// One `expect:` bound and the measured value it is checked against.
-struct BoundCheck {
-  std::string name;
-  double measured = 0.0;
-  double bound = 0.0;
-  bool ok() const { return measured <= bound; }
-};
-
-std::vector<BoundCheck> checkBounds(const sim::ExpectConfig& expect, const EvalResult& r) {
-  std::vector<BoundCheck> checks;
+/// Each `expect:` bound and the measured value it is checked against.
+std::vector<ReportCheck> checkBounds(const sim::ExpectConfig& expect, const EvalResult& r) {
+  std::vector<ReportCheck> checks;
   if (expect.ate_position >= 0.0) checks.push_back({"ATE position RMSE (m)", r.ate_m.rmse, expect.ate_position});
   if (expect.ate_attitude >= 0.0) {
     checks.push_back({"ARE RMSE (deg)", r.are_deg.rmse, expect.ate_attitude * kRadToDeg});
@@ -83,6 +85,40 @@ std::vector<BoundCheck> checkBounds(const sim::ExpectConfig& expect, const EvalR
   return checks;
 }
 
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+/// The lines under the report's title: what was run, on what, how fast, and what the estimator met.
+std::vector<std::pair<std::string, std::string>> scenarioFacts(const ScenarioArgs& a, const sim::Scenario& sc,
+                                                               const sim::Simulator& sim, const GinsRunResult& run,
+                                                               const RunConfig& cfg) {
+  std::vector<std::pair<std::string, std::string>> f;
+  f.push_back({"scenario", a.scenario + " (" + sc.name + "), sensor seed " + std::to_string(sc.seed)});
+  f.push_back({"run", fmt("%.1f s of data", run.data_seconds) + fmt(", %.1f m travelled", sim.truth().totalDistance()) +
+                          fmt("; processed in %.2f s", run.wall_seconds) +
+                          fmt(" (%.0fx real time)", run.wall_seconds > 0 ? run.data_seconds / run.wall_seconds : 0.0)});
+  f.push_back({"estimator", "mode " + toString(cfg.estimator.mode) + ", " + toString(run.status) + "; " +
+                                (a.config ? "--config " + *a.config : std::string("the scenario's settings"))});
+  f.push_back({"anomalies", formatAnomalies(runAnomalies(run, cfg.estimator))});
+  f.push_back({"σ", cfg.estimator.compute_covariance
+                        ? std::string("the sliding window's covariance of the newest pose after each optimization")
+                        : std::string("not computed (--no-sigma)")});
+  if (cfg.estimator.mode == EstimatorMode::kVins)
+    f.push_back({"alignment", "position + yaw (posyaw), as the paper scores IC-VINS"});
+  return f;
+}
+
+/// Writes the report folder and draws its figures; a figure failure is said in one line, never an error.
+void writeReport(const std::string& dir, const ReportInput& in) {
+  writeReportData(dir, in);
+  const FiguresOutcome fig = drawReportFigures(dir);
+  if (!fig.ok) writeReportMarkdown(dir, in, "The figures were not drawn: " + fig.message + ".");
+  std::printf("\n%s\n", fig.ok ? fig.message.c_str() : ("report: " + dir + "/report.md (" + fig.message + ")").c_str());
+}
+
 int runScenario(const ScenarioArgs& a) {
   sim::Scenario sc = sim::loadScenario(a.scenario);
   if (a.seed) sc.seed = *a.seed;
@@ -91,6 +127,10 @@ int runScenario(const ScenarioArgs& a) {
   // The configuration a run on the written dataset would get (the same sensors.yaml, the same route).
   RunConfig cfg = runConfigForDataset(simulator.sensors(), a.config);
   applyMode(&cfg, a.mode, cfg.camera.has_value());
+  // The report's ±3σ bands need the window's covariance; computing it leaves the estimate bit for bit unchanged
+  // (tests/scenario/report_sigma_test.cpp) and costs time (doc/reports.md).
+  const bool report = a.out && a.report;
+  if (report && a.sigma) cfg.estimator.compute_covariance = true;
 
   // With a camera fused, the frames are rendered in-process and streamed with the other measurements.
   std::unique_ptr<MeasurementStream> stream;
@@ -116,9 +156,10 @@ int runScenario(const ScenarioArgs& a) {
     return kExitUsage;
   }
 
-  const EvalResult result = evaluateAgainstTruth(
+  const EvalOptions eval_options = scenarioEvalOptions(
       simulator, run.trajectory,
       cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw : AlignmentMode::kNone);
+  const EvalResult result = evaluateTrajectories(truthAt(simulator, run.trajectory), run.trajectory, eval_options);
 
   if (a.out) {
     const std::filesystem::path dir(*a.out);
@@ -134,12 +175,20 @@ int runScenario(const ScenarioArgs& a) {
               formatAnomalies(runAnomalies(run, cfg.estimator)).c_str());
   std::fputs(a.json ? formatEvalJson(result).c_str() : formatEvalTable(result).c_str(), stdout);
 
-  const std::vector<BoundCheck> checks = checkBounds(sc.expect, result);
+  const std::vector<ReportCheck> checks = checkBounds(sc.expect, result);
   bool all_ok = true;
   if (!checks.empty()) std::printf("\nexpect:\n");
-  for (const BoundCheck& c : checks) {
+  for (const ReportCheck& c : checks) {
     std::printf("  %-28s %10.4f <= %-10.4f %s\n", c.name.c_str(), c.measured, c.bound, c.ok() ? "ok" : "MISSED");
     all_ok = all_ok && c.ok();
+  }
+  if (report) {
+    ReportInput in = scenarioReportInput(simulator, run, eval_options, result);
+    in.title = "gvins scenario " + sc.name + ", seed " + std::to_string(sc.seed) + ", mode " +
+               toString(cfg.estimator.mode);
+    in.facts = scenarioFacts(a, sc, simulator, run, cfg);
+    in.checks = checks;
+    writeReport((std::filesystem::path(*a.out) / "report").string(), in);
   }
   return all_ok ? kExitOk : kExitAccuracy;
 }
@@ -155,6 +204,10 @@ int runScenarioCommand(const Args& args) {
     }
     if (arg == "--json") {
       a.json = true;
+      continue;
+    }
+    if (arg == "--no-report" || arg == "--no-sigma") {
+      (arg == "--no-report" ? a.report : a.sigma) = false;
       continue;
     }
     if (arg == "--seed" || arg == "--config" || arg == "--out" || arg == "--mode") {

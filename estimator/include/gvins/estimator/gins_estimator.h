@@ -110,6 +110,9 @@ class GinsEstimator {
 
   /// Called after every optimization with its statistics and the newest node.
   std::function<void(const OptimizationStats&, const WindowNode&)> on_optimization;
+  /// Called with the front-end's result for every frame it processed (modes vins and gvins): features tracked and
+  /// landmarks per frame, for reports (the paper's Fig. 11 counts the landmarks of the latest keyframe).
+  std::function<void(const FrameResult&)> on_frame;
 
  private:
   /// One accepted fix waiting for the IMU to reach its epoch before it goes to the initializer.

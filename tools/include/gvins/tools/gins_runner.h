@@ -29,6 +29,14 @@ struct GinsRunInputs {
   std::map<std::string, ReadReport> reports;  ///< reader warnings per file (records dropped at reading)
 };
 
+/// What the front-end made of one camera frame (modes vins and gvins), for reports.
+struct FrameRecord {
+  TimeNs t = 0;                        ///< camera stamp (ns)
+  FrameType type = FrameType::kNone;   ///< tracked only, keyframe or observation frame
+  int features = 0;                    ///< features tracked or detected in the frame
+  int landmarks = 0;                   ///< of which with a landmark (the paper's Fig. 11 at keyframes)
+};
+
 /// Everything one run produced.
 struct GinsRunResult {
   GinsRunInputs inputs;                     ///< set by the caller (empty: a stream of unknown origin)
@@ -45,6 +53,7 @@ struct GinsRunResult {
   std::vector<ImuErrorRecord> imu_errors;   ///< newest-node biases after each optimization
   std::vector<OptimizationStats> stats;     ///< per optimization
   std::vector<NavState> node_states;        ///< newest node after each optimization (same order as stats)
+  std::vector<FrameRecord> frames;          ///< every frame the front-end processed (empty in mode gins)
   GinsCounters counters;
   std::vector<ImuGap> imu_gaps;
   double wall_seconds = 0.0;                ///< processing time (s)

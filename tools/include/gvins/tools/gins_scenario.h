@@ -22,6 +22,10 @@ std::vector<StampedPose> truthAt(const sim::Simulator& sim, const std::vector<St
 /// The scenario's GNSS outages that start inside the estimator output `est`, clipped to the end of the run.
 std::vector<OutageInterval> outagesInside(const sim::Simulator& sim, const std::vector<StampedPose>& est);
 
+/// The evaluation options of evaluateAgainstTruth: `alignment` and the outages inside `est` (default association).
+EvalOptions scenarioEvalOptions(const sim::Simulator& sim, const std::vector<StampedPose>& est,
+                                AlignmentMode alignment = AlignmentMode::kNone);
+
 /// `est` scored against the simulator truth as `gvins eval` does it, by default without alignment: absolute errors
 /// over every pose, relative errors, and the drift in the outages (outagesInside). Mode vins is scored after a
 /// position + yaw alignment, as the paper scores IC-VINS.

@@ -1,0 +1,89 @@
+#pragma once
+/// The data of a run report (doc/reports.md), written once, in one place, for `gvins scenario --out` and
+/// `gvins eval --report`: report.json (the metrics, as `gvins eval --json`, plus what the figures need), CSV time
+/// series and report.md. The figures and report.html are drawn from these files by tools/report/ (report_figures.h).
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gvins/common/gps_time.h"
+#include "gvins/common/io/tum_trajectory.h"
+#include "gvins/common/measurements.h"
+#include "gvins/estimator/frontend/keyframe_selector.h"
+#include "gvins/tools/trajectory_metrics.h"
+
+namespace gvins::tools {
+
+/// One estimator time node (the newest node after an optimization) with the truth at its time and, when the run
+/// computed it, the covariance of its pose tangent [δp (w, m), δθ (body, rad)] (OptimizationStats).
+struct ReportNode {
+  TimeNs t = 0;
+  StampedPose est;
+  StampedPose truth;
+  std::optional<Eigen::Matrix<double, 6, 6>> covariance;
+};
+
+/// One GNSS epoch and its fix state (kNone during an outage).
+struct ReportGnssEpoch {
+  TimeNs t = 0;
+  GnssFixState state = GnssFixState::kFixed;
+};
+
+/// One camera frame as the front-end saw it.
+struct ReportFrame {
+  TimeNs t = 0;
+  FrameType type = FrameType::kNone;
+  int features = 0;
+  int landmarks = 0;
+};
+
+/// An accuracy bound checked against the run (a scenario's `expect:`).
+struct ReportCheck {
+  std::string name;
+  double measured = 0.0;
+  double bound = 0.0;
+  bool ok() const { return measured <= bound; }
+};
+
+/// Everything a report shows. `truth` and `est` are the trajectories given to evaluateTrajectories with `options`,
+/// and `result` is what it returned (the caller prints the same numbers).
+struct ReportInput {
+  std::string title;                                      ///< first line of report.md
+  std::vector<std::pair<std::string, std::string>> facts;  ///< "what: value" lines under the title
+  std::vector<StampedPose> truth;
+  std::vector<StampedPose> est;
+  std::optional<TimeNs> t0;  ///< time zero of the plots and tables (default: the first truth pose)
+  EvalOptions options;
+  EvalResult result;
+  std::vector<ReportCheck> checks;       ///< may be empty
+  std::vector<ReportNode> nodes;         ///< may be empty (no estimator at hand, e.g. gvins eval)
+  std::vector<ReportGnssEpoch> gnss;     ///< may be empty
+  std::vector<ReportFrame> frames;       ///< empty without a camera
+};
+
+/// A figure of the report: its PNG file name and its caption.
+struct ReportFigure {
+  std::string file;
+  std::string caption;
+};
+
+/// The figures the data of `in` supports, in report order: top view, position and attitude errors (with ±3σ bands
+/// when the nodes carry covariances), NEES, GNSS fix state, landmarks and features per frame (with a camera).
+std::vector<ReportFigure> reportFigures(const ReportInput& in);
+
+/// Writes into `dir` (created): report.json, trajectory.csv (every associated pose), nodes.csv (when there are
+/// nodes), gnss.csv (when there are epochs), frames.csv (when there are frames) and report.md, each whole or not at
+/// all (writeFileAtomically). Column layouts: doc/reports.md. `figures_note`, when set, replaces the figures in
+/// report.md by that text (the figures could not be drawn). Throws InputError on I/O failure.
+void writeReportData(const std::string& dir, const ReportInput& in,
+                     const std::optional<std::string>& figures_note = std::nullopt);
+
+/// Only report.md (as writeReportData writes it): to replace the figures by a note when they could not be drawn.
+void writeReportMarkdown(const std::string& dir, const ReportInput& in,
+                         const std::optional<std::string>& figures_note);
+
+}  // namespace gvins::tools
