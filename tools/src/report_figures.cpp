@@ -41,7 +41,8 @@ std::optional<std::string> findReportTools(const std::string& exe_path) {
   std::vector<std::filesystem::path> candidates;
   if (const char* env = std::getenv("GVINS_REPORT_TOOLS"); env && *env) candidates.emplace_back(env);
   if (!exe_path.empty())
-    candidates.push_back(std::filesystem::path(exe_path).parent_path() / ".." / "share" / "gvins" / "report");
+    candidates.push_back(
+        (std::filesystem::path(exe_path).parent_path() / ".." / "share" / "gvins" / "report").lexically_normal());
 #ifdef GVINS_REPORT_SOURCE_DIR
   candidates.emplace_back(GVINS_REPORT_SOURCE_DIR);
 #endif
