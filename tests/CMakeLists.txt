@@ -82,6 +82,14 @@ target_compile_definitions(gvins_camera_scenario_tests PRIVATE GVINS_SOURCE_DIR=
 gvins_target_defaults(gvins_camera_scenario_tests)
 gtest_discover_tests(gvins_camera_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
+# Report scenario tests (label "scenario"): the σ read-out leaves the estimate unchanged; the report of ci_gins seen in
+# headless Chromium (skipped without chromium).
+add_executable(gvins_report_scenario_tests scenario/report_sigma_test.cpp scenario/report_browser_test.cpp)
+target_link_libraries(gvins_report_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(gvins_report_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gvins_target_defaults(gvins_report_scenario_tests)
+gtest_discover_tests(gvins_report_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+
 # Fuzz targets of the readers (GVINS_FUZZ=ON with clang) and the replay of their corpus (label unit).
 add_subdirectory(fuzz)
 
