@@ -16,6 +16,8 @@ packages=(
   libyaml-cpp-dev          # configuration and scenario files
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev         # benchmarks
+  python3-matplotlib python3-markdown  # report figures and report.html (tools/report/; brings python3-numpy)
+  chromium                 # the report test looks at report.html in a real browser (headless screenshot)
 )
 
 missing=()

@@ -1,8 +1,10 @@
 // The report's σ bands come from GinsConfig::compute_covariance, which `gvins scenario --out` switches on: the
 // covariance must be a pure read-out of the window, leaving the estimate bit for bit as it is without it.
-// GVINS_SIGMA_SCENARIO=scenarios/default.yaml runs the same check on another scenario (by hand).
+// GVINS_SIGMA_SCENARIO=scenarios/default.yaml (and GVINS_SIGMA_MODE=gvins for a camera scenario) runs the same check
+// on another scenario, by hand.
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -22,8 +24,12 @@ TEST(ReportSigma, CovarianceLeavesTheEstimateBitForBitUnchanged) {
   const char* env = std::getenv("GVINS_SIGMA_SCENARIO");
   const std::string file = std::string(GVINS_SOURCE_DIR) + "/" + (env && *env ? env : "scenarios/ci_gins.yaml");
   const sim::Scenario sc = sim::loadScenario(file, GVINS_SOURCE_DIR);
-  const GinsSeedFigures with = runGinsScenario(sc, [](RunConfig& rc) { rc.estimator.compute_covariance = true; });
-  const GinsSeedFigures without = runGinsScenario(sc, [](RunConfig& rc) { rc.estimator.compute_covariance = false; });
+  const char* mode_env = std::getenv("GVINS_SIGMA_MODE");
+  const std::optional<std::string> mode = mode_env && *mode_env ? std::optional<std::string>(mode_env) : std::nullopt;
+  const GinsSeedFigures with =
+      runGinsScenario(sc, [](RunConfig& rc) { rc.estimator.compute_covariance = true; }, 0.0, mode);
+  const GinsSeedFigures without =
+      runGinsScenario(sc, [](RunConfig& rc) { rc.estimator.compute_covariance = false; }, 0.0, mode);
 
   // The covariance was really computed in one run and not in the other.
   std::size_t with_cov = 0, without_cov = 0;

@@ -42,7 +42,7 @@ def main(argv):
         "attitude_error.png": lambda out: run_figures.attitude_error(report, traj, nodes, out),
         "nees.png": lambda out: run_figures.nees(report, nodes, out),
         "gnss_fix.png": lambda out: run_figures.gnss_fix(report, gnss, out),
-        "camera_tracking.png": lambda out: run_figures.camera_tracking(report, frames, out),
+        "camera_tracking.png": lambda out: run_figures.camera_tracking(report, traj, frames, out),
     }
     for fig in report["figures"]:
         name = fig["file"]

@@ -8,6 +8,7 @@ import math
 import matplotlib
 
 matplotlib.use("Agg")  # files only: no display needed (CI, headless machines)
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -51,9 +52,33 @@ def _stats_text(metrics, key, unit):
     return f"RMSE {s['rmse']:.3g} {unit}, max {s['max']:.3g} {unit}"
 
 
+def _worst_error_zoom(ax, zoom, traj, in_out):
+    """A zoom (its own axes beside the route) on the pose with the largest horizontal error, so that centimetre
+    errors on a 100 m route can be seen; the zoomed square is marked on the route."""
+    err = traj["err_horizontal_m"]
+    k = int(np.argmax(err))
+    half = max(4.0 * float(err[k]), 0.05)  # m: the error spans an eighth of the zoom
+    east, north = traj["truth_y_m"][k], traj["truth_x_m"][k]
+    near = (np.abs(traj["truth_y_m"] - east) < 3 * half) & (np.abs(traj["truth_x_m"] - north) < 3 * half)
+    zoom.plot(traj["truth_y_m"][near], traj["truth_x_m"][near], "-", lw=2.0, color=TRUTH, label="truth")
+    zoom.plot(traj["est_y_m"][near], traj["est_x_m"][near], "-", lw=1.3, color=OUTAGE if in_out[k] else ESTIMATE,
+              label="estimate")
+    zoom.plot([east, traj["est_y_m"][k]], [north, traj["est_x_m"][k]], color="black", lw=1.0, ls=":",
+              label="largest error")
+    zoom.set_xlim(east - half, east + half)
+    zoom.set_ylim(north - half, north + half)
+    zoom.set_aspect("equal")
+    zoom.set_xlabel("east (m)")
+    zoom.set_title(f"zoom: largest horizontal error\n{err[k]:.3g} m at {traj['t_s'][k]:.0f} s", fontsize=10)
+    zoom.legend(loc="upper left", fontsize=8)
+    ax.add_patch(matplotlib.patches.Rectangle((east - half, north - half), 2 * half, 2 * half, fill=False,
+                                              ec="black", lw=1.0))
+    ax.annotate("zoom", (east + half, north + half), xytext=(4, 4), textcoords="offset points", fontsize=9)
+
+
 def top_view(report, traj, out):
     """Estimate vs truth seen from above (east right, north up), start marked, outage stretches coloured."""
-    fig, ax = plt.subplots(figsize=(9.5, 7.5))
+    fig, (ax, zoom) = plt.subplots(1, 2, figsize=(12, 7.2), gridspec_kw={"width_ratios": [2.6, 1]})
     north_t, east_t = traj["truth_x_m"], traj["truth_y_m"]
     north_e, east_e = traj["est_x_m"], traj["est_y_m"]
     ax.plot(east_t, north_t, color=TRUTH, lw=2.4, label="truth", zorder=2)
@@ -65,14 +90,15 @@ def top_view(report, traj, out):
         for o in report["outages"]:
             k = int(np.searchsorted(traj["t_s"], o["start_s"]))
             if k < len(east_e):
-                ax.annotate(f"outage {o['duration_s']:.0f} s", (east_e[k], north_e[k]), xytext=(8, 8),
-                            textcoords="offset points", color=OUTAGE, fontsize=9)
+                ax.annotate(f"outage {o['duration_s']:.0f} s", (east_e[k], north_e[k]), xytext=(-8, 8),
+                            textcoords="offset points", color=OUTAGE, fontsize=9, ha="right")
     ax.plot(east_t[0], north_t[0], marker="^", ms=13, color="#2ca02c", mec="black", ls="none", label="start",
             zorder=5)
     ax.plot(east_t[-1], north_t[-1], marker="s", ms=10, color="white", mec="black", ls="none", label="end", zorder=5)
     ax.set_xlabel("east (m)")
     ax.set_ylabel("north (m)")
     ax.set_aspect("equal", adjustable="datalim")
+    _worst_error_zoom(ax, zoom, traj, in_out)
     metrics = report["metrics"]
     ax.set_title(f"Top view — ATE {_stats_text(metrics, 'ate_m', 'm')} (alignment {report['alignment']})")
     ax.legend(loc="best")
@@ -181,7 +207,14 @@ def gnss_fix(report, gnss, out):
     plt.close(fig)
 
 
-def camera_tracking(report, frames, out):
+def truth_speed(traj):
+    """Speed of the truth (m/s) between consecutive poses, at the later pose."""
+    t = traj["t_s"]
+    d = np.hypot(np.hypot(np.diff(traj["truth_x_m"]), np.diff(traj["truth_y_m"])), np.diff(traj["truth_z_m"]))
+    return t[1:], d / np.maximum(np.diff(t), 1e-9)
+
+
+def camera_tracking(report, traj, frames, out):
     fig, axes = plt.subplots(2, 1, figsize=(11, 6.0), sharex=True)
     t, kind = frames["t_s"], np.array(frames["type"])
     key = kind == "K"
@@ -192,7 +225,16 @@ def camera_tracking(report, frames, out):
     n_key = int(key.sum())
     ax.set_title(f"Landmarks in the latest keyframe ({n_key} keyframes) — cf. the paper's Fig. 11")
     ax.set_ylim(bottom=0)
-    ax.legend(loc="upper right")
+    # The speed explains the gaps: no parallax, no new keyframe while the vehicle stands.
+    speed_ax = ax.twinx()
+    speed_ax.grid(False)
+    ts, v = truth_speed(traj)
+    speed_ax.plot(ts, v, color="#7f7f7f", lw=0.9, ls="--", label="speed (truth)")
+    speed_ax.set_ylabel("speed (m/s)", color="#555555")
+    speed_ax.set_ylim(bottom=0)
+    lines = ax.get_legend_handles_labels()
+    lines2 = speed_ax.get_legend_handles_labels()
+    ax.legend(lines[0] + lines2[0], lines[1] + lines2[1], loc="upper right")
     ax = axes[1]
     ax.plot(t, frames["features"], lw=0.9, color="#9467bd", label="features tracked per frame")
     ax.plot(t, frames["landmarks"], lw=0.9, color=ESTIMATE, alpha=0.7, label="of which with a landmark")

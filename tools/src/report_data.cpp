@@ -319,7 +319,7 @@ std::string reportJson(const ReportInput& in, const std::vector<ReportFigure>& f
 
 void statsRow(std::string& s, const std::string& name, const ErrorStatistics& st) {
   s += "| " + name + " | " + std::to_string(st.n) + " | " + fixed("%.4f", st.rmse) + " | " + fixed("%.4f", st.mean) +
-       " | " + fixed("%.4f", st.median) + " | " + fixed("%.4f", st.max) + " |\n";
+       " | " + fixed("%.4f", st.median) + " | " + fixed("%.4f", st.min) + " | " + fixed("%.4f", st.max) + " |\n";
 }
 
 std::string reportMarkdown(const ReportInput& in, const std::vector<ReportFigure>& figures,
@@ -340,7 +340,7 @@ std::string reportMarkdown(const ReportInput& in, const std::vector<ReportFigure
   }
   s += std::string("## Accuracy (") + std::to_string(r.n_matched) + " poses; alignment " +
        alignmentModeName(r.alignment) + ")\n\n";
-  s += "| error | n | RMSE | mean | median | max |\n|---|---:|---:|---:|---:|---:|\n";
+  s += "| error | n | RMSE | mean | median | min | max |\n|---|---:|---:|---:|---:|---:|---:|\n";
   statsRow(s, "ATE position (m)", r.ate_m);
   statsRow(s, "ARE attitude (deg)", r.are_deg);
   statsRow(s, "roll (deg)", r.attitude.roll);
@@ -348,8 +348,8 @@ std::string reportMarkdown(const ReportInput& in, const std::vector<ReportFigure
   statsRow(s, "yaw (deg)", r.attitude.yaw);
   statsRow(s, "horizontal, unaligned (m)", r.position_unaligned.horizontal);
   statsRow(s, "vertical, unaligned (m)", r.position_unaligned.vertical);
-  s += "\nRoll, pitch, yaw: ZYX angles of R_truth⁻¹ R_est (signed; their RMSE is the RMS). Definitions: "
-       "doc/evaluation.md.\n\n";
+  s += "\nRoll, pitch, yaw: ZYX angles of R_truth⁻¹ R_est, signed (their RMSE is the RMS, min and max are signed). "
+       "Definitions: doc/evaluation.md.\n\n";
   bool any_relative = false;
   for (const RelativeErrorAtDistance& d : r.relative) any_relative = any_relative || !d.pairs.empty();
   if (any_relative) {

@@ -102,7 +102,10 @@ std::vector<std::pair<std::string, std::string>> scenarioFacts(const ScenarioArg
                           fmt(" (%.0fx real time)", run.wall_seconds > 0 ? run.data_seconds / run.wall_seconds : 0.0)});
   f.push_back({"estimator", "mode " + toString(cfg.estimator.mode) + ", " + toString(run.status) + "; " +
                                 (a.config ? "--config " + *a.config : std::string("the scenario's settings"))});
-  f.push_back({"anomalies", formatAnomalies(runAnomalies(run, cfg.estimator))});
+  std::string anomalies = formatAnomalies(runAnomalies(run, cfg.estimator));
+  const std::string prefix = "anomalies: ";
+  if (anomalies.rfind(prefix, 0) == 0) anomalies.erase(0, prefix.size());
+  f.push_back({"anomalies", anomalies});
   f.push_back({"σ", cfg.estimator.compute_covariance
                         ? std::string("the sliding window's covariance of the newest pose after each optimization")
                         : std::string("not computed (--no-sigma)")});
