@@ -2,7 +2,8 @@
 # The README's main command: set up, build, and run the main job — the default scenario simulated, estimated
 # and evaluated in one process, printing its accuracy table; then the camera scenario ci_camera through the whole
 # GNSS-visual-inertial system. The dataset and the estimator output are kept in
-# out/default/{dataset,estimate} for a look (or for `gvins eval` with other options).
+# out/default/{dataset,estimate} for a look (or for `gvins eval` with other options), and the report of the run in
+# out/default/report/report.html (figures: doc/reports.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${GVINS_JOBS:-2}"

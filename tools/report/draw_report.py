@@ -24,7 +24,7 @@ def main(argv):
         import run_figures  # matplotlib and numpy: Debian python3-matplotlib
         import make_html
     except ImportError as e:
-        print(f"report: {e.name or e} is not installed (Debian: apt-get install python3-matplotlib python3-markdown, "
+        print(f"{e.name or e} is not installed (Debian: apt-get install python3-matplotlib python3-markdown, "
               "or tools/setup_debian.sh)")
         return 3
     try:
@@ -57,7 +57,7 @@ def main(argv):
     try:
         print(f"wrote {make_html.make_html(folder)}")
     except ImportError as e:
-        print(f"report: {e.name or e} is not installed (Debian: apt-get install python3-markdown, or "
+        print(f"{e.name or e} is not installed (Debian: apt-get install python3-markdown, or "
               "tools/setup_debian.sh)")
         return 3
     except make_html.ReportError as e:

@@ -105,7 +105,7 @@ def main(argv=None):
     try:
         print(make_html(args.dir, args.markdown, args.html))
     except ImportError as e:
-        print(f"report: python3-markdown is not installed ({e}; Debian: apt-get install python3-markdown, "
+        print(f"python3-markdown is not installed ({e}; Debian: apt-get install python3-markdown, "
               "or tools/setup_debian.sh)", file=sys.stderr)
         return 3
     except ReportError as e:

@@ -63,8 +63,8 @@ def _worst_error_zoom(ax, zoom, traj, in_out):
     zoom.plot(traj["truth_y_m"][near], traj["truth_x_m"][near], "-", lw=2.0, color=TRUTH, label="truth")
     zoom.plot(traj["est_y_m"][near], traj["est_x_m"][near], "-", lw=1.3, color=OUTAGE if in_out[k] else ESTIMATE,
               label="estimate")
-    zoom.plot([east, traj["est_y_m"][k]], [north, traj["est_x_m"][k]], color="black", lw=1.0, ls=":",
-              label="largest error")
+    zoom.plot([east, traj["est_y_m"][k]], [north, traj["est_x_m"][k]], color="black", lw=1.2, ls=":", marker="o",
+              ms=5, mfc="white", zorder=5, label="truth → estimate at that time")
     zoom.set_xlim(east - half, east + half)
     zoom.set_ylim(north - half, north + half)
     zoom.set_aspect("equal")
