@@ -13,8 +13,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "gvins/tools/subcommands.h"
 
@@ -48,8 +48,8 @@ int runChromium(const std::string& chromium, const fs::path& html, const std::st
                 const fs::path& out_file) {
   const std::string cmd = "timeout 120 " + chromium + " --headless --no-sandbox --disable-gpu --hide-scrollbars" +
                           " --user-data-dir=" + (work / "profile").string() + " " + mode +
-                          " --window-size=1280,6000 file://" + fs::absolute(html).string() + " > " +
-                          out_file.string() + " 2> " + (work / "chromium.log").string();
+                          " --window-size=1280,6000 file://" + fs::absolute(html).string() + " > " + out_file.string() +
+                          " 2> " + (work / "chromium.log").string();
   return std::system(cmd.c_str());
 }
 
@@ -132,8 +132,8 @@ TEST(ReportBrowser, ScenarioReportShowsItsPlotsInChromium) {
   // One Chromium run per page gives both the screenshot and the DOM after loading (the probe's count of decoded
   // images in the title). The report shows its plots, and the browser decoded every image.
   writeProbe(readText(html), report / "probe.html");
-  ASSERT_EQ(runChromium(*chromium, report / "probe.html", "--screenshot=" + (work / "report.png").string() + " --dump-dom",
-                        work, work / "dom.html"),
+  ASSERT_EQ(runChromium(*chromium, report / "probe.html",
+                        "--screenshot=" + (work / "report.png").string() + " --dump-dom", work, work / "dom.html"),
             0)
       << readText(work / "chromium.log");
   const ScreenshotCounts good = countPixels(work / "report.png");
@@ -144,9 +144,10 @@ TEST(ReportBrowser, ScenarioReportShowsItsPlotsInChromium) {
 
   // The same page with its images broken fails both checks: they see the pictures, not the text around them.
   writeProbe(breakImages(readText(html), 0), report / "probe_broken.html");
-  ASSERT_EQ(runChromium(*chromium, report / "probe_broken.html",
-                        "--screenshot=" + (work / "broken.png").string() + " --dump-dom", work, work / "dom_broken.html"),
-            0);
+  ASSERT_EQ(
+      runChromium(*chromium, report / "probe_broken.html",
+                  "--screenshot=" + (work / "broken.png").string() + " --dump-dom", work, work / "dom_broken.html"),
+      0);
   const ScreenshotCounts bad = countPixels(work / "broken.png");
   EXPECT_FALSE(plotsVisible(bad)) << "non-white " << bad.non_white << ", estimate-blue pixels " << bad.estimate_blue;
   EXPECT_GT(bad.non_white, 0.0) << "the broken page still shows its text";

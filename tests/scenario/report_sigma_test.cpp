@@ -26,10 +26,10 @@ TEST(ReportSigma, CovarianceLeavesTheEstimateBitForBitUnchanged) {
   const sim::Scenario sc = sim::loadScenario(file, GVINS_SOURCE_DIR);
   const char* mode_env = std::getenv("GVINS_SIGMA_MODE");
   const std::optional<std::string> mode = mode_env && *mode_env ? std::optional<std::string>(mode_env) : std::nullopt;
-  const GinsSeedFigures with =
-      runGinsScenario(sc, [](RunConfig& rc) { rc.estimator.compute_covariance = true; }, 0.0, mode);
-  const GinsSeedFigures without =
-      runGinsScenario(sc, [](RunConfig& rc) { rc.estimator.compute_covariance = false; }, 0.0, mode);
+  const GinsSeedFigures with = runGinsScenario(
+      sc, [](RunConfig& rc) { rc.estimator.compute_covariance = true; }, 0.0, mode);
+  const GinsSeedFigures without = runGinsScenario(
+      sc, [](RunConfig& rc) { rc.estimator.compute_covariance = false; }, 0.0, mode);
 
   // The covariance was really computed in one run and not in the other.
   std::size_t with_cov = 0, without_cov = 0;
@@ -51,8 +51,7 @@ TEST(ReportSigma, CovarianceLeavesTheEstimateBitForBitUnchanged) {
   for (std::size_t i = 0; i < with.run.node_states.size(); ++i) {
     const NavState& a = with.run.node_states[i];
     const NavState& b = without.run.node_states[i];
-    EXPECT_TRUE(sameBits(a.p_w_b, b.p_w_b) && sameBits(a.v_w_b, b.v_w_b) && sameBits(a.q_w_b, b.q_w_b))
-        << "node " << i;
+    EXPECT_TRUE(sameBits(a.p_w_b, b.p_w_b) && sameBits(a.v_w_b, b.v_w_b) && sameBits(a.q_w_b, b.q_w_b)) << "node " << i;
   }
 }
 

@@ -64,7 +64,9 @@ const double kYawErrorDeg = 10.0;
 
 TimeNs at(double s) { return fromWeekSow(0, kT0Sow + s); }
 
-Eigen::Quaterniond yawBy(double deg) { return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kDegToRad, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond yawBy(double deg) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kDegToRad, Eigen::Vector3d::UnitZ()));
+}
 
 /// Truth along x at 1 m/s; the estimate 0.5 m north, 0.25 m east and 1 m up (down −1) of it, turned 10° in yaw.
 /// One GNSS outage from 1 s to 3 s.
@@ -83,8 +85,11 @@ ReportInput handMadeReport() {
   cov.diagonal() << 0.01, 0.04, 0.09, d * d, 4 * d * d, 9 * d * d;  // σ 0.1, 0.2, 0.3 m and 1, 2, 3 deg
   in.nodes.push_back({at(2.0), in.est[2], in.truth[2], cov});
   in.nodes.push_back({at(3.0), in.est[3], in.truth[3], std::nullopt});
-  in.gnss = {{at(0), GnssFixState::kFixed}, {at(1), GnssFixState::kNone}, {at(2), GnssFixState::kNone},
-             {at(3), GnssFixState::kFloat}, {at(4), GnssFixState::kSingle}};
+  in.gnss = {{at(0), GnssFixState::kFixed},
+             {at(1), GnssFixState::kNone},
+             {at(2), GnssFixState::kNone},
+             {at(3), GnssFixState::kFloat},
+             {at(4), GnssFixState::kSingle}};
   in.frames = {{at(0.5), FrameType::kKeyframe, 120, 40},
                {at(0.6), FrameType::kNone, 118, 39},
                {at(0.7), FrameType::kObservation, 110, 35}};
@@ -103,11 +108,30 @@ TEST(ReportData, TrajectoryCsvHoldsTheExactErrorsOfEveryAssociatedPose) {
   writeReportData(dir.string(), handMadeReport());
   std::vector<std::string> header;
   const auto c = readCsv(dir / "trajectory.csv", &header);
-  const std::vector<std::string> expected_header = {
-      "sow",          "t_s",          "truth_x_m",       "truth_y_m",        "truth_z_m",      "est_x_m",
-      "est_y_m",      "est_z_m",      "err_x_m",         "err_y_m",          "err_z_m",        "err_horizontal_m",
-      "err_3d_m",     "truth_roll_deg", "truth_pitch_deg", "truth_yaw_deg",  "est_roll_deg",   "est_pitch_deg",
-      "est_yaw_deg",  "err_roll_deg", "err_pitch_deg",   "err_yaw_deg",      "err_angle_deg",  "in_outage"};
+  const std::vector<std::string> expected_header = {"sow",
+                                                    "t_s",
+                                                    "truth_x_m",
+                                                    "truth_y_m",
+                                                    "truth_z_m",
+                                                    "est_x_m",
+                                                    "est_y_m",
+                                                    "est_z_m",
+                                                    "err_x_m",
+                                                    "err_y_m",
+                                                    "err_z_m",
+                                                    "err_horizontal_m",
+                                                    "err_3d_m",
+                                                    "truth_roll_deg",
+                                                    "truth_pitch_deg",
+                                                    "truth_yaw_deg",
+                                                    "est_roll_deg",
+                                                    "est_pitch_deg",
+                                                    "est_yaw_deg",
+                                                    "err_roll_deg",
+                                                    "err_pitch_deg",
+                                                    "err_yaw_deg",
+                                                    "err_angle_deg",
+                                                    "in_outage"};
   EXPECT_EQ(header, expected_header);
   ASSERT_EQ(c.at("sow").size(), 5u);
   EXPECT_EQ(c.at("sow")[0], "1000.000000");
@@ -212,8 +236,8 @@ TEST(ReportData, ReportMarkdownShowsBoundsMetricsAndFigures) {
   EXPECT_NE(md.find("| ARE RMSE (deg) | 10.0000 | 5.0000 | **MISSED** |"), std::string::npos) << md;
   EXPECT_NE(md.find("| ATE position (m) | 5 | 1.1456 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1.0 | 2.0 |"), std::string::npos) << "outage row\n" << md;
-  for (const char* png : {"top_view.png", "position_error.png", "attitude_error.png", "nees.png", "gnss_fix.png",
-                          "camera_tracking.png"})
+  for (const char* png :
+       {"top_view.png", "position_error.png", "attitude_error.png", "nees.png", "gnss_fix.png", "camera_tracking.png"})
     EXPECT_NE(md.find(std::string("](") + png + ")"), std::string::npos) << png;
 
   // Figures that could not be drawn: a note instead of broken image links; the data stays.

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "cli_capture.h"
 #include "gvins/common/rotation.h"
@@ -72,8 +72,10 @@ class ScopedEnv {
     setenv(name, value.c_str(), 1);
   }
   ~ScopedEnv() {
-    if (old_) setenv(name_, old_->c_str(), 1);
-    else unsetenv(name_);
+    if (old_)
+      setenv(name_, old_->c_str(), 1);
+    else
+      unsetenv(name_);
   }
   ScopedEnv(const ScopedEnv&) = delete;
   ScopedEnv& operator=(const ScopedEnv&) = delete;
@@ -144,7 +146,8 @@ TEST(ReportFigures, EveryFigureDrawnAndEmbeddedInASelfContainedPage) {
     // Nothing the page would load: no src or href other than a data URI.
     EXPECT_EQ(value.rfind("data:", 0), 0u) << "external reference " << attr << "=" << value.substr(0, 80);
     const std::string png_prefix = "data:image/png;base64,";
-    if (attr == "src" && value.rfind(png_prefix, 0) == 0) embedded.push_back(base64Decode(value.substr(png_prefix.size())));
+    if (attr == "src" && value.rfind(png_prefix, 0) == 0)
+      embedded.push_back(base64Decode(value.substr(png_prefix.size())));
   }
   ASSERT_EQ(embedded.size(), figures.size());
   for (std::size_t k = 0; k < figures.size(); ++k)
@@ -162,8 +165,8 @@ TEST(ReportFigures, MakeHtmlRefusesAMissingImage) {
   std::ofstream(dir / "report.md") << "# t\n\n![a figure](absent.png)\n";
   const std::optional<std::string> tools = findReportTools("");
   ASSERT_TRUE(tools);
-  const std::string cmd = reportPython() + " " + *tools + "/make_html.py " + dir.string() + " > " +
-                          (dir / "log").string() + " 2>&1";
+  const std::string cmd =
+      reportPython() + " " + *tools + "/make_html.py " + dir.string() + " > " + (dir / "log").string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << readBytes(dir / "log");
   EXPECT_NE(readBytes(dir / "log").find("absent.png: no such file"), std::string::npos) << readBytes(dir / "log");
@@ -220,8 +223,8 @@ const std::string kEst = std::string(GVINS_TEST_DATA_DIR) + "/eval/estimate.txt"
 
 TEST(ReportFigures, EvalWritesTheReportOfTwoTumFiles) {
   const fs::path dir = freshDir("eval");
-  const test::CliResult r =
-      test::runSubcommand("eval", {"--truth", kTruth, "--est", kEst, "--outage", "357100:20", "--report", dir.string()});
+  const test::CliResult r = test::runSubcommand(
+      "eval", {"--truth", kTruth, "--est", kEst, "--outage", "357100:20", "--report", dir.string()});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("report: " + dir.string() + "/report.html"), std::string::npos) << r.out;
   for (const char* f : {"report.html", "report.md", "report.json", "trajectory.csv", "top_view.png",
@@ -233,8 +236,8 @@ TEST(ReportFigures, EvalWritesTheReportOfTwoTumFiles) {
   EXPECT_EQ(j["figures"].size(), 3u);
 
   // --json keeps stdout pure JSON: the report line goes to stderr.
-  const test::CliResult js = test::runSubcommand("eval", {"--truth", kTruth, "--est", kEst, "--json", "--report",
-                                                          dir.string()});
+  const test::CliResult js =
+      test::runSubcommand("eval", {"--truth", kTruth, "--est", kEst, "--json", "--report", dir.string()});
   ASSERT_EQ(js.code, kExitOk);
   EXPECT_EQ(js.out.find("report:"), std::string::npos);
   EXPECT_NE(js.err.find("report: "), std::string::npos);

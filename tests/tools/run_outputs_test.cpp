@@ -157,9 +157,13 @@ TEST(RunOutputs, ScenarioWithoutEstimateExitsTwo) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/never.yaml") << "estimator:\n  init: {min_speed_m_per_s: 50}\n";
+  // A report of an earlier run in the same folder must not stay looking current.
+  std::filesystem::create_directories(dir + "/out/report");
+  std::ofstream(dir + "/out/report/report.html") << "an earlier run's report";
   const CliResult r = runSubcommand("scenario", {std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml", "--config",
                                               dir + "/never.yaml", "--out", dir + "/out"});
   EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/report/report.html"));
   EXPECT_NE(r.err.find("never initialized"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/estimate/trajectory.txt"));
   EXPECT_NE(readText(dir + "/out/estimate/statistics.txt").find("NO OUTPUT"), std::string::npos);

@@ -3,8 +3,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "gvins/tools/subcommands.h"
 
@@ -37,6 +39,29 @@ TEST(ScenarioCommand, MissedBoundExitsWith1) {
   EXPECT_EQ(runGvins({"scenario", file, "--seed", "3"}), kExitAccuracy);
   const std::string loose = ciGinsWithExpect("expect: {ate_position_m: 0.5, rte_percent: 5.0}", "loose");
   EXPECT_EQ(runGvins({"scenario", loose, "--seed", "3"}), kExitOk);
+}
+
+TEST(ScenarioCommand, OutWritesTheReportUnlessToldNot) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gvins_scenario_command_test" / "report";
+  std::filesystem::remove_all(dir);
+  // --no-sigma: the report without covariances (no σ, no NEES figure).
+  EXPECT_EQ(runGvins({"scenario", kCiGins, "--out", (dir / "a").string(), "--no-sigma"}), kExitOk);
+  const YAML::Node j = YAML::LoadFile((dir / "a" / "report" / "report.json").string());
+  EXPECT_FALSE(j["sigma"].as<bool>());
+  std::vector<std::string> figures;
+  for (const YAML::Node& f : j["figures"]) figures.push_back(f["file"].as<std::string>());
+  EXPECT_EQ(figures, (std::vector<std::string>{"top_view.png", "position_error.png", "attitude_error.png",
+                                               "gnss_fix.png"}));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a" / "report" / "report.html"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a" / "report" / "nodes.csv"));
+  // The expect: bounds and the metrics of the printed table.
+  EXPECT_EQ(j["checks"][0]["name"].as<std::string>(), "ATE position RMSE (m)");
+  EXPECT_TRUE(j["checks"][0]["ok"].as<bool>());
+  EXPECT_EQ(j["checks"][0]["measured"].as<double>(), j["metrics"]["ate_m"]["rmse"].as<double>());
+  // --no-report: the dataset and the estimate only.
+  EXPECT_EQ(runGvins({"scenario", kCiGins, "--out", (dir / "b").string(), "--no-report"}), kExitOk);
+  EXPECT_TRUE(std::filesystem::exists(dir / "b" / "estimate" / "trajectory.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b" / "report"));
 }
 
 TEST(ScenarioCommand, BadInputAndUsageExitWith2) {

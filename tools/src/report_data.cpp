@@ -396,9 +396,8 @@ std::string reportMarkdown(const ReportInput& in, const std::vector<ReportFigure
 std::vector<ReportFigure> reportFigures(const ReportInput& in) {
   const bool sigma = hasCovariance(in);
   std::vector<ReportFigure> f;
-  f.push_back({"top_view.png",
-               "Top view: estimate and truth, start marked" +
-                   std::string(in.options.outages.empty() ? "" : ", GNSS outages coloured") + "."});
+  f.push_back({"top_view.png", "Top view: estimate and truth, start marked" +
+                                   std::string(in.options.outages.empty() ? "" : ", GNSS outages coloured") + "."});
   f.push_back({"position_error.png", std::string("Position error (estimate − truth) north, east, down") +
                                          (sigma ? " with the estimator's ±3σ" : "") + "."});
   f.push_back({"attitude_error.png",
@@ -410,6 +409,12 @@ std::vector<ReportFigure> reportFigures(const ReportInput& in) {
     f.push_back({"camera_tracking.png",
                  "Landmarks in the latest keyframe (the paper's Fig. 11) and features tracked per frame."});
   return f;
+}
+
+void clearReport(const std::string& dir) {
+  clearOutputFiles(dir, {"report.html", "report.md", "report.json", "trajectory.csv", "nodes.csv", "gnss.csv",
+                         "frames.csv", "top_view.png", "position_error.png", "attitude_error.png", "nees.png",
+                         "gnss_fix.png", "camera_tracking.png", "figures.log"});
 }
 
 void writeReportMarkdown(const std::string& dir, const ReportInput& in,
@@ -424,8 +429,7 @@ void writeReportData(const std::string& dir, const ReportInput& in, const std::o
   const AssociatedPoses poses = associatedPoses(in);
   const std::vector<ReportFigure> figures = reportFigures(in);
   // A reused folder keeps no figure or table of an earlier report that this one does not write.
-  clearOutputFiles(dir, {"report.html", "top_view.png", "position_error.png", "attitude_error.png", "nees.png",
-                         "gnss_fix.png", "camera_tracking.png", "nodes.csv", "gnss.csv", "frames.csv"});
+  clearReport(dir);
   writeText(dir, "trajectory.csv", trajectoryCsv(in, poses));
   if (!in.nodes.empty()) writeText(dir, "nodes.csv", nodesCsv(in));
   if (!in.gnss.empty()) writeText(dir, "gnss.csv", gnssCsv(in));

@@ -57,7 +57,8 @@ std::string reportPython() {
   return "python3";
 }
 
-FiguresOutcome drawReportFigures(const std::string& dir, double timeout_s) {
+FiguresOutcome runReportScript(const std::string& script_name, const std::vector<std::string>& script_args,
+                               const std::string& log, double timeout_s) {
   std::error_code ec;
   const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
   const std::optional<std::string> tools = findReportTools(exe);
@@ -65,15 +66,16 @@ FiguresOutcome drawReportFigures(const std::string& dir, double timeout_s) {
     return {false, std::string("figures not drawn: the report scripts (tools/report/") + kReportScript +
                        ") were not found; set GVINS_REPORT_TOOLS to that folder"};
   const std::string python = reportPython();
-  const std::string script = *tools + "/" + kReportScript;
-  const std::string log = dir + "/figures.log";
+  const std::string script = *tools + "/" + script_name;
+  if (!std::filesystem::is_regular_file(script, ec)) return {false, "figures not drawn: no script " + script};
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  std::vector<std::string> args = {python, script, dir};
+  std::vector<std::string> args = {python, script};
+  args.insert(args.end(), script_args.begin(), script_args.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -81,8 +83,9 @@ FiguresOutcome drawReportFigures(const std::string& dir, double timeout_s) {
   const int err = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (err != 0)
-    return {false, "figures not drawn: cannot run " + python + " (" + std::strerror(err) +
-                       "; Debian: apt-get install python3 python3-matplotlib python3-markdown, or tools/setup_debian.sh)"};
+    return {false,
+            "figures not drawn: cannot run " + python + " (" + std::strerror(err) +
+                "; Debian: apt-get install python3 python3-matplotlib python3-markdown, or tools/setup_debian.sh)"};
 
   // Wait with a deadline: a hung interpreter must not hang the command.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
@@ -99,12 +102,19 @@ FiguresOutcome drawReportFigures(const std::string& dir, double timeout_s) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {true, "report: " + dir + "/report.html"};
-  const std::string why = lastLine(log);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {true, "ran " + script};
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    return {false, "figures not drawn: " + python + " not found (Debian: apt-get install python3 python3-matplotlib "
-                                                    "python3-markdown, or tools/setup_debian.sh)"};
+    return {false, "figures not drawn: " + python +
+                       " not found (Debian: apt-get install python3 python3-matplotlib python3-markdown, or "
+                       "tools/setup_debian.sh)"};
+  const std::string why = lastLine(log);
   return {false, "figures not drawn: " + (why.empty() ? script + " failed" : why) + " (log: " + log + ")"};
+}
+
+FiguresOutcome drawReportFigures(const std::string& dir, double timeout_s) {
+  FiguresOutcome out = runReportScript(kReportScript, {dir}, dir + "/figures.log", timeout_s);
+  if (out.ok) out.message = "report: " + dir + "/report.html";
+  return out;
 }
 
 }  // namespace gvins::tools

@@ -151,6 +151,7 @@ int runScenario(const ScenarioArgs& a) {
       const std::filesystem::path dir(*a.out);
       sim::writeDataset(simulator, (dir / "dataset").string());
       writeGinsOutputs((dir / "estimate").string(), run, cfg);
+      if (a.report) clearReport((dir / "report").string());  // no estimate, no report: none of an earlier run
     }
     std::printf("scenario %s (seed %llu): no estimate\n%s", sc.name.c_str(),
                 static_cast<unsigned long long>(sc.seed), formatRunSummary(run, cfg.estimator, "  ").c_str());
@@ -192,6 +193,8 @@ int runScenario(const ScenarioArgs& a) {
     in.facts = scenarioFacts(a, sc, simulator, run, cfg);
     in.checks = checks;
     writeReport((std::filesystem::path(*a.out) / "report").string(), in);
+  } else if (a.out && std::filesystem::exists(std::filesystem::path(*a.out) / "report")) {
+    clearReport((std::filesystem::path(*a.out) / "report").string());  // --no-report: none of an earlier run either
   }
   return all_ok ? kExitOk : kExitAccuracy;
 }

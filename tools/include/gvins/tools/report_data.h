@@ -52,17 +52,17 @@ struct ReportCheck {
 /// Everything a report shows. `truth` and `est` are the trajectories given to evaluateTrajectories with `options`,
 /// and `result` is what it returned (the caller prints the same numbers).
 struct ReportInput {
-  std::string title;                                      ///< first line of report.md
+  std::string title;                                       ///< first line of report.md
   std::vector<std::pair<std::string, std::string>> facts;  ///< "what: value" lines under the title
   std::vector<StampedPose> truth;
   std::vector<StampedPose> est;
   std::optional<TimeNs> t0;  ///< time zero of the plots and tables (default: the first truth pose)
   EvalOptions options;
   EvalResult result;
-  std::vector<ReportCheck> checks;       ///< may be empty
-  std::vector<ReportNode> nodes;         ///< may be empty (no estimator at hand, e.g. gvins eval)
-  std::vector<ReportGnssEpoch> gnss;     ///< may be empty
-  std::vector<ReportFrame> frames;       ///< empty without a camera
+  std::vector<ReportCheck> checks;    ///< may be empty
+  std::vector<ReportNode> nodes;      ///< may be empty (no estimator at hand, e.g. gvins eval)
+  std::vector<ReportGnssEpoch> gnss;  ///< may be empty
+  std::vector<ReportFrame> frames;    ///< empty without a camera
 };
 
 /// A figure of the report: its PNG file name and its caption.
@@ -82,8 +82,11 @@ std::vector<ReportFigure> reportFigures(const ReportInput& in);
 void writeReportData(const std::string& dir, const ReportInput& in,
                      const std::optional<std::string>& figures_note = std::nullopt);
 
+/// Removes every file a report writes from `dir` (created if absent): a run that ends without a report leaves no
+/// earlier one looking current.
+void clearReport(const std::string& dir);
+
 /// Only report.md (as writeReportData writes it): to replace the figures by a note when they could not be drawn.
-void writeReportMarkdown(const std::string& dir, const ReportInput& in,
-                         const std::optional<std::string>& figures_note);
+void writeReportMarkdown(const std::string& dir, const ReportInput& in, const std::optional<std::string>& figures_note);
 
 }  // namespace gvins::tools

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace gvins::tools {
 
@@ -25,6 +26,13 @@ struct FiguresOutcome {
   bool ok = false;
   std::string message;  ///< one line: where report.html is, or why the figures are missing
 };
+
+/// Runs `python3 <report tools>/<script> <args...>` (findReportTools, reportPython) with its stdout and stderr to
+/// `log`, for at most `timeout_s` (then it is killed). ok when it exits 0; otherwise the message says why in one line
+/// (interpreter missing, script missing, or the last line the script printed). For any report script: a study's
+/// plots as well as a run's.
+FiguresOutcome runReportScript(const std::string& script, const std::vector<std::string>& args, const std::string& log,
+                               double timeout_s = 300.0);
 
 /// Runs the report script on `dir` (which holds report.json, the CSVs and report.md), its output going to
 /// dir/figures.log; at most `timeout_s`, then the script is killed. Never throws for a missing interpreter, library
