@@ -175,7 +175,8 @@ def nees(report, nodes, out):
     axes[-1].set_xlabel("time since start (s)")
     axes[0].set_title("Consistency: normalized estimation error squared at the estimator nodes")
     # Below the axes: NEES points fill the whole height, a legend inside would hide some.
-    axes[-1].legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4)
+    handles, labels = axes[0].get_legend_handles_labels()
+    axes[-1].legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4)
     fig.tight_layout()
     fig.savefig(out, dpi=DPI)
     plt.close(fig)
@@ -186,7 +187,7 @@ FIX_COLOURS = ["#d62728", "#ff7f0e", "#bcbd22", "#2ca02c"]
 
 
 def gnss_fix(report, gnss, out):
-    fig, ax = plt.subplots(figsize=(11, 2.8))
+    fig, ax = plt.subplots(figsize=(11, 3.3))
     t, state = gnss["t_s"], gnss["state"].astype(int)
     _outage_spans(ax, report["outages"])
     ax.step(t, state, where="post", color="#7f7f7f", lw=0.8)
@@ -201,7 +202,8 @@ def gnss_fix(report, gnss, out):
     ax.set_xlabel("time since start (s)")
     ax.set_ylabel("fix state")
     ax.set_title("GNSS fix state per epoch")
-    ax.legend(loc="lower right", ncol=5)
+    # Below the axes: the markers fill every row that has epochs.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), ncol=5)
     fig.tight_layout()
     fig.savefig(out, dpi=DPI)
     plt.close(fig)
