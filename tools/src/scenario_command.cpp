@@ -115,11 +115,13 @@ std::vector<std::pair<std::string, std::string>> scenarioFacts(const ScenarioArg
 }
 
 /// Writes the report folder and draws its figures; a figure failure is said in one line, never an error.
-void writeReport(const std::string& dir, const ReportInput& in) {
+/// With --json the line goes to stderr, so that stdout stays one JSON object.
+void writeReport(const std::string& dir, const ReportInput& in, bool json) {
   writeReportData(dir, in);
   const FiguresOutcome fig = drawReportFigures(dir);
   if (!fig.ok) writeReportMarkdown(dir, in, "The figures were not drawn: " + fig.message + ".");
-  std::printf("\n%s\n", fig.ok ? fig.message.c_str() : ("report: " + dir + "/report.md (" + fig.message + ")").c_str());
+  const std::string line = fig.ok ? fig.message : "report: " + dir + "/report.md (" + fig.message + ")";
+  std::fprintf(json ? stderr : stdout, "%s%s\n", json ? "" : "\n", line.c_str());
 }
 
 int runScenario(const ScenarioArgs& a) {
@@ -192,7 +194,7 @@ int runScenario(const ScenarioArgs& a) {
                toString(cfg.estimator.mode);
     in.facts = scenarioFacts(a, sc, simulator, run, cfg);
     in.checks = checks;
-    writeReport((std::filesystem::path(*a.out) / "report").string(), in);
+    writeReport((std::filesystem::path(*a.out) / "report").string(), in, a.json);
   } else if (a.out && std::filesystem::exists(std::filesystem::path(*a.out) / "report")) {
     clearReport((std::filesystem::path(*a.out) / "report").string());  // --no-report: none of an earlier run either
   }
