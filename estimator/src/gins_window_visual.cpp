@@ -178,14 +178,14 @@ void GinsWindow::testReprojections(ceres::Problem& problem, const std::vector<Wi
     Eigen::Vector2d r;
     const bool ok = problem.EvaluateResidualBlockAssumingParametersUnchanged(id, false, &cost, r.data(), nullptr);
     const bool kept = ok && r.squaredNorm() <= camera_->config.chi2_threshold;
-    if (config_.record_reprojections) recordReprojection(factors[k], kept, st);
+    if (config_.record_reprojections) recordReprojection(factors[k], kept, r.squaredNorm(), st);
     if (kept) continue;
     chi2_rejected_.insert({factors[k].landmark, factors[k].frame});
     ++st->visual_rejected_chi2;
   }
 }
 
-void GinsWindow::recordReprojection(const WindowFactor& f, bool kept, OptimizationStats* st) const {
+void GinsWindow::recordReprojection(const WindowFactor& f, bool kept, double chi2, OptimizationStats* st) const {
   const WindowNode& anchor = *nodes_[f.node];
   for (size_t j = f.node + 1; j < nodes_.size(); ++j) {
     const WindowNode& n = *nodes_[j];
@@ -197,6 +197,7 @@ void GinsWindow::recordReprojection(const WindowFactor& f, bool kept, Optimizati
     rec.anchor_bearing = anchor.frame->features.at(f.landmark).bearing;
     rec.frame_bearing = n.frame->features.at(f.landmark).bearing;
     rec.in_second_pass = kept;
+    rec.chi2 = chi2;
     st->reprojections.push_back(rec);
     return;
   }

@@ -2,7 +2,7 @@
 // run, compare the INS output with the truth (no alignment). Not a test: it prints per-seed values and medians.
 //
 //   gvins_gins_figures SCENARIO [--seeds FIRST:LAST] [--odometer 0|1 (default: as the scenario)] [--earth 0|1]
-//                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1]
+//                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1|2]
 //                      [--init-static 0|1] [--accel-prior MGAL] [--truth-calibrated 1] [--mode gins|vins|gvins]
 //                      [--aided 0|1] [--calibration 0|1]
 // --mode vins|gvins renders the scenario's camera in-process and fuses it; the last two columns are ATE / ARE
@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   bool earth = true;
   double out_start = -1, out_len = 0, out_period = 0, skip = 0.0;
   bool nees = false;
+  bool nees_series = false;
   int init_static = -1;     // -1: the config default
   double accel_prior = -1;  // mGal; < 0: the config default
   bool truth_calibrated = false;
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
     else if (a == "--earth") earth = v == "1";
     else if (a == "--outages") std::sscanf(v.c_str(), "%lf:%lf:%lf", &out_start, &out_len, &out_period);
     else if (a == "--skip") skip = std::atof(v.c_str());
-    else if (a == "--nees") nees = v == "1";
+    else if (a == "--nees") nees = v == "1" || v == "2", nees_series = v == "2";
     else if (a == "--init-static") init_static = v == "1";
     else if (a == "--accel-prior") accel_prior = std::atof(v.c_str());
     else if (a == "--truth-calibrated") truth_calibrated = v == "1";
@@ -144,6 +145,10 @@ int main(int argc, char** argv) {
                   "%.1f%% below, %.1f%% above\n",
                   names[which], r.anees.size(), r.runs, r.mean, dofs[which], r.lower, r.upper, 100.0 * r.inside / len,
                   100.0 * r.below / len, 100.0 * r.above / len);
+      // --nees 2: the seed-mean NEES along the run (every third epoch), to see where it leaves the bounds.
+      if (nees_series)
+        for (size_t i = 0; i < r.anees.size(); i += 3)
+          std::printf("  %s t %.1f s: %.2f\n", names[which], r.time_s[i], r.anees[i]);
     }
   }
   return 0;

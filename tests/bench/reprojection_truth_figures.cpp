@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   }
   tools::ReprojectionTruthFigures total;
   std::printf("seed factors wrong wrong_kept kept right_rejected unknown wrong%% wrong_reaching_final%% "
-              "wrong_share_of_final%% median_err_px ATE_m\n");
+              "wrong_share_of_final%% median_err_px on_moving wrong_on_moving ATE_m\n");
   try {
     for (int seed = seed_a; seed <= seed_b; ++seed) {
       sim::Scenario sc = sim::loadScenario(scenario_file);
@@ -46,18 +46,26 @@ int main(int argc, char** argv) {
       const sim::Simulator simulator(sc);
       sim::render::CameraSimConfig cam = sim::scenarioCameraConfig(sc);
       cam.output_depth = true;
+      cam.output_mask = true;
       sim::CameraMeasurementStream frames(simulator, cam);
       tools::FrameTruthRecorder recorder(frames);
       const auto adjust = [](tools::RunConfig& rc) { rc.estimator.record_reprojections = true; };
       const tools::GinsSeedFigures f = tools::runGinsScenario(simulator, recorder, adjust, 0.0, mode);
       tools::ReprojectionTruthFigures r =
           tools::checkReprojections(f.run.stats, recorder, frames.camera().camera(), threshold);
+      if (const char* dump = std::getenv("GVINS_REPROJECTION_DUMP")) {
+        // One line per factor: truth error (px) and the chi-square statistic, for a scatter plot.
+        FILE* out = std::fopen((std::string(dump) + "_seed" + std::to_string(seed) + ".txt").c_str(), "w");
+        for (size_t k = 0; out && k < r.error_px.size(); ++k) std::fprintf(out, "%.4f %.4f\n", r.error_px[k], r.chi2[k]);
+        if (out) std::fclose(out);
+      }
       std::vector<double> e = r.error_px;
       std::sort(e.begin(), e.end());
-      std::printf("%d %lld %lld %lld %lld %lld %lld %.2f %.2f %.2f %.3f %.4f\n", seed, r.factors, r.wrong,
+      std::printf("%d %lld %lld %lld %lld %lld %lld %.2f %.2f %.2f %.3f %lld %lld %.4f\n", seed, r.factors, r.wrong,
                   r.wrong_kept, r.kept, r.right_rejected, r.unknown,
                   r.factors ? 100.0 * r.wrong / r.factors : 0.0, 100.0 * r.wrongReachingFinal(),
-                  100.0 * r.wrongShareOfFinal(), e.empty() ? 0.0 : e[e.size() / 2], f.ate_m);
+                  100.0 * r.wrongShareOfFinal(), e.empty() ? 0.0 : e[e.size() / 2], r.on_moving, r.wrong_on_moving,
+                  f.ate_m);
       std::fflush(stdout);
       total.factors += r.factors;
       total.wrong += r.wrong;
@@ -65,14 +73,16 @@ int main(int argc, char** argv) {
       total.kept += r.kept;
       total.right_rejected += r.right_rejected;
       total.unknown += r.unknown;
+      total.on_moving += r.on_moving;
+      total.wrong_on_moving += r.wrong_on_moving;
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  std::printf("total %lld %lld %lld %lld %lld %lld %.2f %.2f %.2f (threshold %.1f px)\n", total.factors, total.wrong,
-              total.wrong_kept, total.kept, total.right_rejected, total.unknown,
+  std::printf("total %lld %lld %lld %lld %lld %lld %.2f %.2f %.2f - %lld %lld (threshold %.1f px)\n", total.factors,
+              total.wrong, total.wrong_kept, total.kept, total.right_rejected, total.unknown,
               total.factors ? 100.0 * total.wrong / total.factors : 0.0, 100.0 * total.wrongReachingFinal(),
-              100.0 * total.wrongShareOfFinal(), threshold);
+              100.0 * total.wrongShareOfFinal(), total.on_moving, total.wrong_on_moving, threshold);
   return 0;
 }

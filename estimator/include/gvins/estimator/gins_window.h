@@ -88,6 +88,7 @@ struct ReprojectionRecord {
   Eigen::Vector3d anchor_bearing = Eigen::Vector3d::UnitZ();  ///< unit bearing in the anchor camera
   Eigen::Vector3d frame_bearing = Eigen::Vector3d::UnitZ();   ///< unit bearing in the observing camera
   bool in_second_pass = true;  ///< passed the chi-square test after the first pass
+  double chi2 = 0.0;           ///< squared whitened residual after the first pass (the test's statistic)
 };
 
 /// What one optimization did (one line of statistics.txt).
@@ -250,7 +251,7 @@ class GinsWindow {
   void addVisualFactors(size_t i, std::vector<WindowFactor>* out) const;
   /// After the first pass: the reprojection factors failing the chi-square test leave the second pass.
   /// Appends factor `f` (a reprojection factor) to st->reprojections.
-  void recordReprojection(const WindowFactor& f, bool kept, OptimizationStats* st) const;
+  void recordReprojection(const WindowFactor& f, bool kept, double chi2, OptimizationStats* st) const;
   void testReprojections(ceres::Problem& problem, const std::vector<WindowFactor>& factors,
                          const std::vector<std::pair<size_t, ceres::ResidualBlockId>>& ids, OptimizationStats* st);
   /// After the second pass: observation and landmark culling (paper §III.E), extrinsic jump guard.

@@ -22,7 +22,7 @@
 namespace gvins::tools {
 
 /// Passes a CameraMeasurementStream's measurements on and keeps, per frame, the true camera pose and the depth
-/// image (the stream's config must have output_depth on).
+/// image (the stream's config must have output_depth on; output_mask too for the moving-object counts).
 class FrameTruthRecorder final : public MeasurementStream {
  public:
   explicit FrameTruthRecorder(sim::CameraMeasurementStream& stream) : stream_(stream) {}
@@ -31,6 +31,7 @@ class FrameTruthRecorder final : public MeasurementStream {
   struct FrameTruth {
     Eigen::Isometry3d T_w_c = Eigen::Isometry3d::Identity();  ///< scene frame, at the exposure
     std::vector<float> depth;                                 ///< camera z (m), 0 = sky
+    std::vector<uint16_t> mask;                               ///< moving-object id per pixel (output_mask)
   };
   /// The frame stamped within 1 ms of `stamp`, or nullptr.
   const FrameTruth* at(TimeNs stamp) const;
@@ -48,7 +49,10 @@ struct ReprojectionTruthFigures {
   long long wrong_kept = 0;       ///< wrong ones the chi-square test kept for the second (final) pass
   long long right_rejected = 0;   ///< right ones it left out
   long long kept = 0;             ///< of `factors`, in the second pass
+  long long on_moving = 0;        ///< of `factors`, anchored on a moving object (renderer's mask)
+  long long wrong_on_moving = 0;  ///< of `wrong`, anchored on a moving object
   std::vector<double> error_px;   ///< truth error of every factor with a known true point
+  std::vector<double> chi2;       ///< the chi-square statistic of the same factors (ReprojectionRecord::chi2)
   /// Share of the factors in the final solve that are wrong.
   double wrongShareOfFinal() const { return kept > 0 ? static_cast<double>(wrong_kept) / kept : 0.0; }
   /// Share of the wrong factors that reached the final solve.
