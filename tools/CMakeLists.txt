@@ -3,8 +3,6 @@
 gvins_add_library(gvins_tools ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
 target_link_libraries(gvins_tools PUBLIC gvins_common gvins_estimator gvins_simulator opencv_imgcodecs)
-# The plotting script `gvins montecarlo` runs (env GVINS_PLOT_SCRIPT overrides it).
-target_compile_definitions(gvins_tools PRIVATE GVINS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_montecarlo.py")
 # The report scripts (tools/report/) in this source tree: where a build-tree gvins finds them (report_figures.h).
 target_compile_definitions(gvins_tools PRIVATE GVINS_REPORT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/report")
 

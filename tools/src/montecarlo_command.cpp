@@ -25,6 +25,7 @@
 #include "gvins/tools/montecarlo/seed_worker.h"
 #include "gvins/tools/montecarlo/study.h"
 #include "gvins/tools/run_config.h"
+#include "gvins/tools/report_figures.h"
 #include "gvins/tools/subcommands.h"
 
 namespace gvins::tools {
@@ -56,7 +57,7 @@ const char* const kUsage =
     "  --divergence-m X      a seed whose position error exceeds X m diverged (default 10)\n"
     "  --timeout S           per-seed time limit in s (default 60 + 20 x the scenario's duration)\n"
     "  --retry-failed        rerun seeds recorded as crashed, timed out, error or no estimate (default: kept)\n"
-    "  --no-plots            do not draw DIR/plots (tools/plot_montecarlo.py, python3-matplotlib)\n"
+    "  --no-plots            do not draw DIR/plots and DIR/report.html (tools/report/, matplotlib)\n"
     "  --engine local        the engine (only local so far)\n"
     "ablations (recorded in the study; every seed gets them):\n"
     "  --outages SPEC        GNSS outages replacing the scenario's: none, or START:LENGTH:PERIOD in s (PERIOD 0:\n"
@@ -259,28 +260,18 @@ mc::StudySettings requestedSettings(const McArgs& a, const std::optional<std::st
   return s;
 }
 
-/// Draws DIR/plots with tools/plot_montecarlo.py (Debian's python3 with python3-matplotlib); a missing
-/// interpreter or library leaves the plots out with a note, it never fails the study.
+/// Draws DIR/plots with tools/report/plot_montecarlo.py and turns summary.md and its plots into one
+/// self-contained DIR/report.html (tools/report/make_html.py), both through runReportScript, as the run reports are.
+/// A missing interpreter or library leaves them out with a one-line note; it never fails the study.
 void drawPlots(const std::string& dir) {
-  const char* env = std::getenv("GVINS_PLOT_SCRIPT");
-  const std::string script = env ? env : GVINS_PLOT_SCRIPT;
-  const std::string python = "/usr/bin/python3";
-  if (!fs::exists(script) || access(python.c_str(), X_OK) != 0) {
-    std::fprintf(stderr, "gvins montecarlo: plots skipped (%s or %s not found)\n", python.c_str(), script.c_str());
-    return;
-  }
   std::fflush(stdout);
   std::fflush(stderr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const char* argv[] = {python.c_str(), script.c_str(), dir.c_str(), nullptr};
-    execv(python.c_str(), const_cast<char* const*>(argv));
-    _exit(127);
+  const std::string log = (fs::path(dir) / "plots.log").string();
+  FiguresOutcome plots = runReportScript("plot_montecarlo.py", {dir}, log);
+  if (plots.ok) {
+    plots = runReportScript("make_html.py", {dir, "--markdown", "summary.md", "--html", "report.html"}, log);
   }
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::fprintf(stderr, "gvins montecarlo: plots not drawn (needs python3-matplotlib: tools/setup_debian.sh)\n");
-  }
+  if (!plots.ok) std::fprintf(stderr, "gvins montecarlo: plots not drawn: %s\n", plots.message.c_str());
 }
 
 void printSummary(const mc::StudySummary& s, const std::string& dir) {

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plots of a Monte Carlo study folder written by `gvins montecarlo` (doc/montecarlo.md).
 
-    /usr/bin/python3 tools/plot_montecarlo.py DIR
+    /usr/bin/python3 tools/report/plot_montecarlo.py DIR
 
 Reads DIR/metrics.csv (one row per seed) and DIR/anees.csv (ANEES per epoch with its chi-square bounds) and
 writes DIR/plots/metrics.png (per metric over the ok seeds: a histogram and a box plot, with the mean, median
