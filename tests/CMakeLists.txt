@@ -19,6 +19,10 @@ endfunction()
 gvins_add_unit_tests(common gvins_common)
 gvins_add_unit_tests(estimator gvins_estimator)
 gvins_add_unit_tests(simulator gvins_simulator)
+# The camera tests compare against the former OpenCV sensor chain (reference_camera_pipeline.h).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+target_include_directories(gvins_simulator_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(gvins_simulator_tests PRIVATE ${OpenCV_LIBS})
 # Cross-module tests (simulator feeding the estimator, CLI tools) live here.
 gvins_add_unit_tests(tools gvins_tools)
 

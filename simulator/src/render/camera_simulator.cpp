@@ -1,7 +1,6 @@
 #include "gvins/simulator/render/camera_simulator.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -9,31 +8,11 @@
 #include "gvins/common/error.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/render/scene_renderer.h"
+#include "sensor_pipeline.h"
 
 namespace gvins::sim::render {
 
 namespace {
-
-// Standard-normal quantiles at (i + 0.5) / 65536: a sensor-noise sample is one table entry picked by 16 bits of a
-// counter-based hash. A full-resolution frame needs a million normal draws; Box-Muller costs ~20 ns each, the table
-// ~1 ns, and its tails (|x| <= 4.3) are more than a camera's noise model resolves.
-const std::array<float, 65536>& normalQuantiles() {
-  static const std::array<float, 65536> table = [] {
-    std::array<float, 65536> t{};
-    for (size_t i = 0; i < t.size(); ++i) {
-      const double p = (static_cast<double>(i) + 0.5) / 65536.0;
-      double lo = -9.0;
-      double hi = 9.0;
-      for (int k = 0; k < 60; ++k) {  // bisection on Φ(x) = erfc(-x/√2)/2
-        const double mid = 0.5 * (lo + hi);
-        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
-      }
-      t[i] = static_cast<float>(0.5 * (lo + hi));
-    }
-    return t;
-  }();
-  return table;
-}
 
 bool inAny(const std::vector<TimeInterval>& intervals, double t) {
   for (const TimeInterval& i : intervals) {
@@ -54,13 +33,11 @@ struct CameraSimulator::Impl {
   // Ideal render: origin (u0, v0) in ideal pixel coordinates of the output camera, size render_w x render_h.
   int u0 = 0, v0 = 0, render_w = 0, render_h = 0;
   bool identity_warp = false;
-  cv::Mat map_x, map_y;          // CV_32FC1: output pixel -> render pixel
-  cv::Mat map_fixed1, map_fixed2;  // fixed-point form of the same maps for the bilinear warp
-  cv::Mat exposure_scale;        // CV_32FC1: vignetting per output pixel
+  cv::Mat map_x, map_y;          // CV_32FC1: output pixel -> render pixel (nearest-neighbour warp of depth, mask)
+  SensorPipeline sensor;
   double exposure_ms = 8.0;
   double gain = 1.0;
   RawFrame raw;
-  cv::Mat accumulator;
 
   void setUpWarp() {
     const CameraIntrinsics& k = camera.intrinsics();
@@ -95,22 +72,30 @@ struct CameraSimulator::Impl {
       v0 = 0;
       render_w = W;
       render_h = H;
+      for (int v = 0; v < H; ++v) {
+        for (int u = 0; u < W; ++u) {
+          map_x.at<float>(v, u) = static_cast<float>(u);
+          map_y.at<float>(v, u) = static_cast<float>(v);
+        }
+      }
     }
     map_x -= static_cast<float>(u0);
     map_y -= static_cast<float>(v0);
-    cv::convertMaps(map_x, map_y, map_fixed1, map_fixed2, CV_16SC2);
 
-    exposure_scale.create(H, W, CV_32FC1);
+    std::vector<float> vignette(static_cast<size_t>(W) * H);
     const double r_corner2 = std::max({k.cx * k.cx + k.cy * k.cy, (W - 1 - k.cx) * (W - 1 - k.cx) + k.cy * k.cy,
                                        k.cx * k.cx + (H - 1 - k.cy) * (H - 1 - k.cy),
                                        (W - 1 - k.cx) * (W - 1 - k.cx) + (H - 1 - k.cy) * (H - 1 - k.cy)});
     for (int v = 0; v < H; ++v) {
-      float* e = exposure_scale.ptr<float>(v);
       for (int u = 0; u < W; ++u) {
         const double r2 = ((u - k.cx) * (u - k.cx) + (v - k.cy) * (v - k.cy)) / r_corner2;
-        e[u] = static_cast<float>(1.0 - config.photometric.vignetting * r2);
+        vignette[static_cast<size_t>(v) * W + u] = static_cast<float>(1.0 - config.photometric.vignetting * r2);
       }
     }
+    const size_t count = static_cast<size_t>(W) * H;
+    sensor = SensorPipeline(W, H, std::vector<float>(map_x.ptr<float>(0), map_x.ptr<float>(0) + count),
+                            std::vector<float>(map_y.ptr<float>(0), map_y.ptr<float>(0) + count), std::move(vignette),
+                            render_w, render_h, config.photometric);
   }
 
   PinholeView baseView() const {
@@ -189,7 +174,7 @@ struct CameraSimulator::Impl {
 
     // Motion blur: sub-frames at the centres of N equal slices of the exposure, averaged.
     const int n = config.blur.subframes;
-    const double radiance_scale = RawFrame::kRadianceRange / 65535.0;
+    sensor.begin(n);
     std::vector<float> depth_render;
     std::vector<uint16_t> mask_render;
     for (int i = 0; i < n; ++i) {
@@ -197,27 +182,21 @@ struct CameraSimulator::Impl {
       const TimeNs t = t_mid + static_cast<TimeNs>(std::llround(offset_ms * 1e6));
       const bool ground_truth = i == n / 2;
       renderSubframe(t, T_w_c, ground_truth);
-      const cv::Mat radiance(render_h, render_w, CV_16UC1, raw.radiance.data());
-      if (i == 0) {
-        radiance.convertTo(accumulator, CV_32F, radiance_scale / n);
-      } else {
-        cv::Mat scaled;
-        radiance.convertTo(scaled, CV_32F, radiance_scale / n);
-        accumulator += scaled;
-      }
+      sensor.add(raw.radiance);
       if (ground_truth) {
         depth_render.swap(raw.depth);
         mask_render.swap(raw.instance);
       }
     }
 
-    // Lens: each output pixel samples the ideal render where its ray lands.
-    cv::Mat radiance_out;
-    if (identity_warp) {
-      radiance_out = accumulator;
-    } else {
-      cv::remap(accumulator, radiance_out, map_fixed1, map_fixed2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-    }
+    // Lens, vignetting, electrons, noise, gain, quantization (sensor_pipeline.h).
+    SensorFrameParams params;
+    params.exposure_ms = exposure_ms;
+    params.gain = gain;
+    params.noise_key = splitMix64(noise_key ^ static_cast<uint64_t>(t_cam));
+    const double mean = sensor.develop(params, &image->pixels);
+
+    // Ground truth: each output pixel takes the render pixel nearest to where its ray lands.
     if (config.output_depth) {
       out.depth.resize(image->pixels.size());
       cv::Mat src(render_h, render_w, CV_32FC1, depth_render.data());
@@ -239,43 +218,7 @@ struct CameraSimulator::Impl {
       }
     }
 
-    // Sensor: electrons, noise, gain, quantization.
-    const PhotometricConfig& p = config.photometric;
-    const double e_per_dn = p.full_well / 255.0;
-    const auto electrons_per_radiance = static_cast<float>(exposure_ms * p.responsivity * e_per_dn);
-    const auto dn_per_electron = static_cast<float>(gain / e_per_dn);
-    const auto read_var = static_cast<float>(p.read_noise * p.read_noise);
-    const std::array<float, 65536>& quantiles = normalQuantiles();
-    const uint64_t frame_key = splitMix64(noise_key ^ static_cast<uint64_t>(t_cam));
-    // Rows in parallel (OpenCV's pool): each pixel's noise depends only on its index, so the result does not depend
-    // on the thread count; the row sums are added in row order for the same reason.
-    std::vector<double> row_sums(static_cast<size_t>(k.height), 0.0);
-    cv::parallel_for_(cv::Range(0, k.height), [&](const cv::Range& rows) {
-      for (int v = rows.start; v < rows.end; ++v) {
-        const float* L = radiance_out.ptr<float>(v);
-        const float* vignette = exposure_scale.ptr<float>(v);
-        uint8_t* dst = image->pixels.data() + static_cast<size_t>(v) * k.width;
-        size_t index = static_cast<size_t>(v) * k.width;
-        uint64_t bits = splitMix64(frame_key + (index >> 2)) >> (16 * (index & 3));
-        double sum = 0.0;
-        for (int u = 0; u < k.width; ++u, ++index) {
-          float s = L[u] * vignette[u] * electrons_per_radiance;
-          if (p.noise) {
-            if ((index & 3) == 0) bits = splitMix64(frame_key + (index >> 2));  // 4 draws of 16 bits per hash
-            const float z = quantiles[bits & 0xffff];
-            bits >>= 16;
-            s += std::sqrt(std::max(s, 0.0f) + read_var) * z;
-          }
-          const float dn = std::clamp(s * dn_per_electron + 0.5f, 0.0f, 255.0f);
-          dst[u] = static_cast<uint8_t>(dn);
-          sum += dst[u];
-        }
-        row_sums[static_cast<size_t>(v)] = sum;
-      }
-    });
-    double sum = 0.0;
-    for (double r : row_sums) sum += r;
-    if (p.auto_exposure) updateExposure(sum / static_cast<double>(image->pixels.size()));
+    if (config.photometric.auto_exposure) updateExposure(mean);
     out.image = std::move(image);
     return out;
   }

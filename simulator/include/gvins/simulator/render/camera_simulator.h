@@ -3,10 +3,11 @@
 /// deliver, with ground truth (pose, depth, instance mask).
 ///
 /// Pipeline per frame: for each motion-blur sub-frame (and rolling-shutter band) the ideal pinhole image is rendered
-/// over the distorted image's field of view plus a margin (SceneRenderer); the sub-frames are averaged; the average
-/// is warped by cv::remap through the camera model's undistortion (each output pixel samples the ideal image where
-/// its ray lands), so the frame obeys the radtan model exactly; then exposure x gain x vignetting, shot and read
-/// noise, 8-bit quantization; auto-exposure updates for the next frame; scheduled faults drop or black out frames.
+/// over the distorted image's field of view plus a margin (SceneRenderer); the sub-frames are averaged; then one fused
+/// pass per output pixel (sensor_pipeline.h) samples the average bilinearly where the pixel's ray lands (the camera
+/// model's undistortion, so the frame obeys the radtan model exactly) and applies exposure x gain x vignetting, shot
+/// and read noise and 8-bit quantization; auto-exposure updates for the next frame; scheduled faults drop or black
+/// out frames.
 ///
 /// Timing (DESIGN §3): a frame stamped t_cam is exposed at IMU time t_cam + td. That instant is the centre of the
 /// exposure (of row 0 with rolling shutter; row r is r x line_time later). Moving objects and illumination use scene
