@@ -39,7 +39,8 @@ CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim, const ren
   if (sc.scene.empty())
     throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "a rendered camera needs a scene file");
   auto scene = std::make_shared<const render::Scene>(render::loadScene(sc.scene));
-  camera_ = std::make_unique<render::CameraSimulator>(scene, config, sc.seed, sim.truth().startTime());
+  camera_ = std::make_unique<render::CameraSimulator>(scene, config, sc.camera_seed, sim.truth().startTime());
+  if (!sc.render_cache.empty()) camera_->setRenderCache(std::make_shared<render::RenderCache>(sc.render_cache));
   frame_times_ = camera_->frameTimes(std::max(first_frame, sim.truth().startTime()), sim.truth().endTime());
   base_next_ = base_->next();
 }

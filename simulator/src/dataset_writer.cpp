@@ -118,7 +118,8 @@ std::vector<ImageFrame> renderCamera(const Simulator& sim, const render::CameraS
   const Scenario& sc = sim.scenario();
   const TruthTrajectory& truth = sim.truth();
   auto scene = std::make_shared<const render::Scene>(render::loadScene(sc.scene));
-  render::CameraSimulator camera(scene, config, sc.seed, truth.startTime());
+  render::CameraSimulator camera(scene, config, sc.camera_seed, truth.startTime());
+  if (!sc.render_cache.empty()) camera.setRenderCache(std::make_shared<render::RenderCache>(sc.render_cache));
   const TimeNs t0 = truth.startTime();
   const TimeNs t1 = truth.endTime();
   // The exposure reaches slightly beyond the run at its ends: the pose function holds the end poses there.
@@ -225,7 +226,8 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
     e << YAML::Key << "scenario_file" << YAML::Value << sc.file;
     // The world seed drives the truth (route stream: vibration phases); the sensor seed every sensor's noise.
     e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "world" << YAML::Value
-      << sc.world_seed << YAML::Key << "sensors" << YAML::Value << sc.seed << YAML::EndMap;
+      << sc.world_seed << YAML::Key << "sensors" << YAML::Value << sc.seed << YAML::Key << "camera" << YAML::Value
+      << sc.camera_seed << YAML::EndMap;
     e << YAML::Key << "streams" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "world" << YAML::Value << YAML::Flow << YAML::BeginSeq << "route" << YAML::EndSeq;
     e << YAML::Key << "sensors" << YAML::Value << YAML::Flow << YAML::BeginSeq << "imu.constants"

@@ -443,6 +443,7 @@ Scenario readScenario(const YAML::Node& root, const std::string& file, const std
     const YamlMap seeds = top.getMap("seeds");
     sc.world_seed = seeds.getSeed("scenario", 1);
     sc.seed = seeds.getSeed("sensors", sc.world_seed);
+    sc.camera_seed = seeds.getSeed("camera", sc.world_seed);
     seeds.finish();
 
     readRoute(top.getMap("route", true), repo_root, sc.route);

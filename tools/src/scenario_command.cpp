@@ -18,6 +18,7 @@
 #include "gvins/tools/eval_report.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
+#include "gvins/tools/render_cache_option.h"
 #include "gvins/tools/run_anomalies.h"
 #include "gvins/tools/run_config.h"
 #include "gvins/tools/subcommands.h"
@@ -28,6 +29,7 @@ namespace gvins::tools {
 namespace {
 const char* const kUsage =
     "usage: gvins scenario SCENARIO [--seed N] [--mode gvins|vins|gins] [--config FILE] [--out DIR] [--json]\n"
+    "                       [--render-cache DIR]\n"
     "\n"
     "Simulates SCENARIO in-process (no disk), runs the estimator on it, evaluates the estimate against the\n"
     "truth without alignment and checks the scenario's expect: bounds.\n"
@@ -40,6 +42,9 @@ const char* const kUsage =
     "  --config FILE   YAML (sections estimator, frontend) over what the scenario's dataset implies\n"
     "  --out DIR       also write the dataset (DIR/dataset) and the estimator output (DIR/estimate)\n"
     "  --json          print the evaluation as JSON instead of the table\n"
+    "  --render-cache DIR  read rendered camera frames from DIR and store new ones there (default:\n"
+    "                  $GVINS_RENDER_CACHE, else off); frames depend on the scene, truth, camera and\n"
+    "                  seeds.camera, not on --seed, so a study over --seed renders each frame once\n"
     "  --help          this text\n"
     "exit codes: 0 all bounds hold, 1 an accuracy bound missed, 2 bad input or usage, or no estimate\n"
     "(the estimator never initialized: the reason is printed)\n";
@@ -50,6 +55,7 @@ struct ScenarioArgs {
   std::optional<std::string> config;
   std::optional<std::string> out;
   std::optional<std::string> mode;
+  std::optional<std::string> render_cache;
   bool json = false;
 };
 
@@ -86,6 +92,7 @@ std::vector<BoundCheck> checkBounds(const sim::ExpectConfig& expect, const EvalR
 int runScenario(const ScenarioArgs& a) {
   sim::Scenario sc = sim::loadScenario(a.scenario);
   if (a.seed) sc.seed = *a.seed;
+  sc.render_cache = renderCacheFolder(a.render_cache);
   sim::Simulator simulator(sc);
 
   // The configuration a run on the written dataset would get (the same sensors.yaml, the same route).
@@ -94,11 +101,18 @@ int runScenario(const ScenarioArgs& a) {
 
   // With a camera fused, the frames are rendered in-process and streamed with the other measurements.
   std::unique_ptr<MeasurementStream> stream;
-  if (cfg.estimator.mode != EstimatorMode::kGins && cfg.camera)
-    stream = std::make_unique<sim::CameraMeasurementStream>(simulator);
-  else
+  const sim::CameraMeasurementStream* camera_stream = nullptr;
+  if (cfg.estimator.mode != EstimatorMode::kGins && cfg.camera) {
+    auto s = std::make_unique<sim::CameraMeasurementStream>(simulator);
+    camera_stream = s.get();
+    stream = std::move(s);
+  } else {
     stream = simulator.stream();
+  }
   GinsRunResult run = runGins(*stream, cfg);
+  if (camera_stream != nullptr && !sc.render_cache.empty()) {
+    std::printf("%s\n", formatRenderCacheStats(sc.render_cache, camera_stream->camera().cacheStats()).c_str());
+  }
   run.inputs.source = "scenario " + sc.name + " seed " + std::to_string(sc.seed) + ", simulated in-process";
   run.inputs.config_source = a.config ? "estimator YAML " + *a.config + " over the scenario's settings"
                                       : "the settings the scenario implies (no --config)";
@@ -157,7 +171,7 @@ int runScenarioCommand(const Args& args) {
       a.json = true;
       continue;
     }
-    if (arg == "--seed" || arg == "--config" || arg == "--out" || arg == "--mode") {
+    if (arg == "--seed" || arg == "--config" || arg == "--out" || arg == "--mode" || arg == "--render-cache") {
       if (i + 1 >= args.size()) {
         std::fprintf(stderr, "gvins scenario: %s needs a value\n%s", arg.c_str(), kUsage);
         return kExitUsage;
@@ -174,6 +188,8 @@ int runScenarioCommand(const Args& args) {
         a.config = v;
       } else if (arg == "--mode") {
         a.mode = v;
+      } else if (arg == "--render-cache") {
+        a.render_cache = v;
       } else {
         a.out = v;
       }

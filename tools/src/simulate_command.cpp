@@ -9,6 +9,7 @@
 #include "gvins/common/error.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/simulator.h"
+#include "gvins/tools/render_cache_option.h"
 #include "gvins/tools/subcommands.h"
 
 namespace gvins::tools {
@@ -16,7 +17,7 @@ namespace gvins::tools {
 namespace {
 void printHelp(FILE* out) {
   std::fprintf(out,
-               "usage: gvins simulate SCENARIO [--seed N] --out DIR\n\n"
+               "usage: gvins simulate SCENARIO [--seed N] [--render-cache DIR] --out DIR\n\n"
                "Simulates the scenario (truth, IMU, GNSS, odometer) and writes the dataset folder DIR:\n"
                "imu.txt, gnss.pos, odometer.txt, sensors.yaml, truth.nav, truth.txt, truth_imu_err.txt,\n"
                "gnss_truth.txt, manifest.yaml; with a camera in the scenario also cam0.txt and the rendered\n"
@@ -25,6 +26,8 @@ void printHelp(FILE* out) {
                "             (default seeds.scenario); the world (route, terrain, vibration) keeps\n"
                "             seeds.scenario, so every sensor seed sees the same truth\n"
                "  --out DIR  output folder (created)\n"
+               "  --render-cache DIR  read rendered frames from DIR, store new ones there (default:\n"
+               "             $GVINS_RENDER_CACHE, else off; doc/camera_pipeline.md)\n"
                "  --quiet    no progress bar\n");
 }
 
@@ -46,6 +49,7 @@ void progressBar(double fraction, const char* phase) {
 int runSimulate(const Args& args) {
   std::string scenario_path, out_dir;
   std::optional<uint64_t> seed;
+  std::optional<std::string> render_cache;
   bool quiet = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -62,6 +66,8 @@ int runSimulate(const Args& args) {
       }
     } else if (a == "--out" && i + 1 < args.size()) {
       out_dir = args[++i];
+    } else if (a == "--render-cache" && i + 1 < args.size()) {
+      render_cache = args[++i];
     } else if (a == "--quiet") {
       quiet = true;
     } else if (!a.empty() && a[0] != '-' && scenario_path.empty()) {
@@ -79,6 +85,7 @@ int runSimulate(const Args& args) {
   try {
     sim::Scenario sc = sim::loadScenario(scenario_path);
     if (seed) sc.seed = *seed;
+    sc.render_cache = renderCacheFolder(render_cache);
     const bool bar = !quiet && isatty(fileno(stderr));
     sim::ProgressCallback cb;
     if (bar) cb = [](double f, const char* phase) { progressBar(0.8 * f, phase); };

@@ -35,6 +35,8 @@ struct CameraSimulator::Impl {
   bool identity_warp = false;
   cv::Mat map_x, map_y;          // CV_32FC1: output pixel -> render pixel (nearest-neighbour warp of depth, mask)
   SensorPipeline sensor;
+  std::shared_ptr<RenderCache> cache;
+  RenderKey static_key;  // what every frame's key starts with (setRenderCache)
   double exposure_ms = 8.0;
   double gain = 1.0;
   RawFrame raw;
@@ -122,6 +124,48 @@ struct CameraSimulator::Impl {
     view->illumination.cloud_offset_w = -config.clouds.wind_ne * ts;  // the pattern drifts with the wind
   }
 
+  // Exposure centre of motion-blur sub-frame i of the frame exposed around t_mid.
+  TimeNs subframeTime(TimeNs t_mid, int i) const {
+    const int n = config.blur.subframes;
+    const double offset_ms = ((i + 0.5) / n - 0.5) * exposure_ms;
+    return t_mid + static_cast<TimeNs>(std::llround(offset_ms * 1e6));
+  }
+
+  // Rolling shutter: time of band b of a sub-frame centred at t_center (the band centre's output row; render rows
+  // are offset by v0, rows above/below the image clamp).
+  TimeNs bandTime(TimeNs t_center, int b) const {
+    const int bands = config.rolling_shutter.bands;
+    const int row_begin = b * render_h / bands;
+    const int row_end = (b + 1) * render_h / bands;
+    const double row = std::clamp(0.5 * (row_begin + row_end) + v0, 0.0, static_cast<double>(camera.height() - 1));
+    return t_center + static_cast<TimeNs>(std::llround(row * config.rolling_shutter.line_time_us * 1e3));
+  }
+
+  // Cache key of a frame: the camera's fixed key, then what varies per frame — stamp, exposure state and the pose
+  // at every instant the renderer will query (so any change of the truth or the extrinsic changes the key).
+  RenderKey frameKey(TimeNs t_cam, TimeNs t_mid, const PoseFunction& T_w_c) const {
+    KeyHasher h;
+    h.key(static_key);
+    h.value(t_cam);
+    h.value(t_mid);
+    h.value(exposure_ms);
+    h.value(gain);
+    auto pose = [&](TimeNs t) {
+      h.value(t);
+      h.matrix(T_w_c(t).matrix());
+    };
+    h.matrix(T_w_c(t_mid).matrix());
+    for (int i = 0; i < config.blur.subframes; ++i) {
+      const TimeNs t = subframeTime(t_mid, i);
+      if (!config.rolling_shutter.enabled) {
+        pose(t);
+      } else {
+        for (int b = 0; b < config.rolling_shutter.bands; ++b) pose(bandTime(t, b));
+      }
+    }
+    return h.key();
+  }
+
   // Renders one sub-frame (all rolling-shutter bands) into `raw`.
   void renderSubframe(TimeNs t_center, const PoseFunction& T_w_c, bool ground_truth) {
     PinholeView view = baseView();
@@ -134,15 +178,11 @@ struct CameraSimulator::Impl {
       return;
     }
     const int bands = config.rolling_shutter.bands;
-    const double line_time_ns = config.rolling_shutter.line_time_us * 1e3;
     for (int b = 0; b < bands; ++b) {
       view.row_begin = b * render_h / bands;
       view.row_end = (b + 1) * render_h / bands;
       view.clear = b == 0;
-      // Output row of the band centre (render rows are offset by v0; rows above/below the image clamp).
-      const double row = std::clamp(0.5 * (view.row_begin + view.row_end) + v0, 0.0,
-                                    static_cast<double>(camera.height() - 1));
-      const TimeNs t = t_center + static_cast<TimeNs>(std::llround(row * line_time_ns));
+      const TimeNs t = bandTime(t_center, b);
       setTimeDependent(&view, t);
       view.T_w_c = T_w_c(t);
       renderer->draw(view);
@@ -172,14 +212,31 @@ struct CameraSimulator::Impl {
       return out;
     }
 
+    std::optional<RenderKey> key;
+    if (cache) {
+      key = frameKey(t_cam, t_mid, T_w_c);
+      if (std::optional<CachedFrame> hit = cache->load(*key)) {
+        image->pixels = std::move(hit->image);
+        out.depth = std::move(hit->depth);
+        out.mask = std::move(hit->mask);
+        if (config.photometric.auto_exposure) {
+          // The mean as the sensor pipeline computes it: a sum of integers, exact in any order.
+          uint64_t sum = 0;
+          for (uint8_t dn : image->pixels) sum += dn;
+          updateExposure(static_cast<double>(sum) / static_cast<double>(image->pixels.size()));
+        }
+        out.image = std::move(image);
+        return out;
+      }
+    }
+
     // Motion blur: sub-frames at the centres of N equal slices of the exposure, averaged.
     const int n = config.blur.subframes;
     sensor.begin(n);
     std::vector<float> depth_render;
     std::vector<uint16_t> mask_render;
     for (int i = 0; i < n; ++i) {
-      const double offset_ms = ((i + 0.5) / n - 0.5) * exposure_ms;
-      const TimeNs t = t_mid + static_cast<TimeNs>(std::llround(offset_ms * 1e6));
+      const TimeNs t = subframeTime(t_mid, i);
       const bool ground_truth = i == n / 2;
       renderSubframe(t, T_w_c, ground_truth);
       sensor.add(raw.radiance);
@@ -219,6 +276,7 @@ struct CameraSimulator::Impl {
     }
 
     if (config.photometric.auto_exposure) updateExposure(mean);
+    if (key) cache->store(*key, CachedFrame{k.width, k.height, image->pixels, out.depth, out.mask});
     out.image = std::move(image);
     return out;
   }
@@ -281,6 +339,24 @@ void CameraSimulator::run(TimeNs t_begin, TimeNs t_end, const PoseFunction& T_w_
 
 std::optional<CameraFrame> CameraSimulator::renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c) {
   return impl_->frame(t_cam, T_w_c);
+}
+
+void CameraSimulator::setRenderCache(std::shared_ptr<RenderCache> cache) {
+  Impl& m = *impl_;
+  m.cache = std::move(cache);
+  if (!m.cache) return;
+  KeyHasher h;
+  h.text("gvins camera frame v1");  // bump when the renderer or the sensor pipeline changes what they produce
+  h.text(m.renderer->description());  // another GL implementation may rasterize differently
+  h.key(sceneKey(*m.scene));
+  h.key(cameraConfigKey(m.config));
+  h.value(m.noise_key);
+  h.value(m.time_origin);
+  m.static_key = h.key();
+}
+
+RenderCache::Stats CameraSimulator::cacheStats() const {
+  return impl_->cache ? impl_->cache->stats() : RenderCache::Stats{};
 }
 
 const CameraModel& CameraSimulator::camera() const { return impl_->camera; }

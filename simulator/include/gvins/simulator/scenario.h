@@ -196,9 +196,15 @@ struct Scenario {
   int start_week = 2200;   ///< GPS week
   double start_sow = 0.0;  ///< s, integer recommended
   TimeNs start_time = 0;   ///< derived
-  /// Seed of the sensors' random streams (IMU, GNSS, odometer, camera noise and the IMU clock artefacts):
+  /// Seed of the sensors' random streams (IMU, GNSS, odometer and the IMU clock artefacts):
   /// `seeds.sensors`, else `seeds.scenario`; `--seed N` replaces it. Changing it never changes the truth.
   uint64_t seed = 1;
+  /// Seed of the rendered camera's image noise: `seeds.camera`, else `seeds.scenario`; not replaced by `--seed`, so
+  /// a Monte Carlo over `--seed` (IMU/GNSS noise) sees the same frames and reuses them from a render cache.
+  uint64_t camera_seed = 1;
+  /// Render cache folder for this run (not a scenario key: set by `--render-cache DIR` or GVINS_RENDER_CACHE in the
+  /// tools); empty = frames are always rendered. render/render_cache.h.
+  std::string render_cache;
   /// Seed of the world's random streams (route, terrain, vibration, movers): `seeds.scenario`. A Monte Carlo over
   /// `seed` keeps one truth.
   uint64_t world_seed = 1;

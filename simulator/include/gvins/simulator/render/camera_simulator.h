@@ -14,7 +14,9 @@
 /// time = (IMU time - time_origin) in seconds.
 ///
 /// Determinism: the noise of a frame is drawn from the seeded "camera" RandomStream keyed by the frame's stamp, so it
-/// does not depend on which other frames were rendered. Rendering itself is deterministic on OSMesa.
+/// does not depend on which other frames were rendered. Rendering itself is deterministic on OSMesa. The seed is
+/// the scenario's camera seed (`seeds.camera`, default `seeds.scenario`), not the IMU/GNSS sensor seed, so a study
+/// over `--seed` renders the same frames and a render cache (setRenderCache) serves them.
 
 #include <functional>
 #include <memory>
@@ -25,6 +27,7 @@
 #include "gvins/common/gps_time.h"
 #include "gvins/common/measurements.h"
 #include "gvins/simulator/render/camera_config.h"
+#include "gvins/simulator/render/render_cache.h"
 #include "gvins/simulator/render/scene.h"
 
 namespace gvins::sim::render {
@@ -52,7 +55,7 @@ struct CameraFrame {
 class CameraSimulator {
  public:
   /// Creates the renderer (throws InputError if the GL context cannot be created or the config is invalid).
-  /// `scenario_seed` seeds the "camera" random stream; `time_origin` is the IMU time of scene time 0.
+  /// `scenario_seed` seeds the "camera" random stream (image noise); `time_origin` is the IMU time of scene time 0.
   CameraSimulator(std::shared_ptr<const Scene> scene, const CameraSimConfig& config, uint64_t scenario_seed,
                   TimeNs time_origin);
   ~CameraSimulator();
@@ -72,6 +75,12 @@ class CameraSimulator {
 
   /// Same as render(), with the camera pose directly: T_w_c(t_imu).
   std::optional<CameraFrame> renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c);
+
+  /// Reads frames from and writes them to `cache` (render_cache.h: keyed by everything that determines a frame);
+  /// nullptr switches caching off. A cached frame is byte-identical to the rendered one.
+  void setRenderCache(std::shared_ptr<RenderCache> cache);
+  /// Lookup counts of the cache (all zero without one).
+  RenderCache::Stats cacheStats() const;
 
   const CameraModel& camera() const;
   const CameraSimConfig& config() const;
