@@ -112,7 +112,15 @@ struct GpuMesh {
   GLsizei index_count = 0;
   GLuint texture = 0;
   float height = 0.0f;  // vertical extent (m) of the batch, for the draw order
+  Eigen::Vector3f min_w = Eigen::Vector3f::Zero();  // world bounding box, for culling and the draw order
+  Eigen::Vector3f max_w = Eigen::Vector3f::Zero();
 };
+
+// Edge of the square ground cells the static world is cut into (m): small enough that a view culls most cells and
+// draws the rest near to far (llvmpipe's early depth test then skips hidden fragments), large enough to keep the
+// draw calls few (about a hundred on the shipped scenes). 10, 25 and 50 m measured: 25 m best on the campus
+// (doc/camera_pipeline.md).
+constexpr double kStaticCellSize = 25.0;
 
 }  // namespace
 
@@ -129,6 +137,7 @@ struct SceneRenderer::Impl {
   GLuint cloud_texture = 0;
   std::map<const TextureImage*, GLuint> textures;
   std::vector<GpuMesh> static_meshes;
+  std::vector<std::pair<double, size_t>> order;  // per draw: distance, index into static_meshes
   std::map<const Model*, std::vector<GpuMesh>> object_meshes;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
   TextureFilter filter = TextureFilter::kTrilinear;
@@ -251,7 +260,7 @@ struct SceneRenderer::Impl {
   }
 
   void uploadScene(const Scene& scene) {
-    // Static world: one batch per texture, in world coordinates.
+    // Static world: one batch per texture and ground cell, in world coordinates.
     std::map<const TextureImage*, std::pair<std::vector<Vertex>, std::vector<uint32_t>>> batches;
     std::map<const TextureImage*, std::shared_ptr<const TextureImage>> owners;
     for (const StaticInstance& instance : scene.statics) {
@@ -262,15 +271,45 @@ struct SceneRenderer::Impl {
         append(mesh, material, instance.T_w_m, &batch.first, &batch.second);
       }
     }
+    const double cell = kStaticCellSize;
     for (auto& [key, batch] : batches) {
-      GpuMesh mesh = upload(batch.first, batch.second, textureFor(owners[key]));
-      float zmin = 1e30f, zmax = -1e30f;
-      for (const Vertex& v : batch.first) {
-        zmin = std::min(zmin, v.position[2]);
-        zmax = std::max(zmax, v.position[2]);
+      // Triangles by the ground cell of their centroid.
+      std::map<std::pair<int64_t, int64_t>, std::vector<uint32_t>> cells;
+      const std::vector<Vertex>& vertices = batch.first;
+      const std::vector<uint32_t>& indices = batch.second;
+      for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+        double cxy[2] = {0.0, 0.0};
+        for (int k = 0; k < 3; ++k) {
+          for (int a = 0; a < 2; ++a) cxy[a] += vertices[indices[t + static_cast<size_t>(k)]].position[a] / 3.0;
+        }
+        const std::pair<int64_t, int64_t> c{static_cast<int64_t>(std::floor(cxy[0] / cell)),
+                                            static_cast<int64_t>(std::floor(cxy[1] / cell))};
+        std::vector<uint32_t>& list = cells[c];
+        list.insert(list.end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
+                    indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
       }
-      mesh.height = zmax - zmin;
-      static_meshes.push_back(mesh);
+      for (auto& [c, cell_indices] : cells) {
+        // Each cell gets its own compact vertex list.
+        std::map<uint32_t, uint32_t> remap;
+        std::vector<Vertex> cell_vertices;
+        std::vector<uint32_t> local;
+        local.reserve(cell_indices.size());
+        for (uint32_t i : cell_indices) {
+          auto [it, inserted] = remap.emplace(i, static_cast<uint32_t>(cell_vertices.size()));
+          if (inserted) cell_vertices.push_back(vertices[i]);
+          local.push_back(it->second);
+        }
+        GpuMesh mesh = upload(cell_vertices, local, textureFor(owners[key]));
+        mesh.min_w = Eigen::Vector3f::Constant(1e30f);
+        mesh.max_w = Eigen::Vector3f::Constant(-1e30f);
+        for (const Vertex& v : cell_vertices) {
+          const Eigen::Vector3f p(v.position[0], v.position[1], v.position[2]);
+          mesh.min_w = mesh.min_w.cwiseMin(p);
+          mesh.max_w = mesh.max_w.cwiseMax(p);
+        }
+        mesh.height = mesh.max_w.z() - mesh.min_w.z();
+        static_meshes.push_back(mesh);
+      }
     }
     std::stable_sort(static_meshes.begin(), static_meshes.end(),
                      [](const GpuMesh& a, const GpuMesh& b) { return a.height > b.height; });
@@ -337,7 +376,7 @@ struct SceneRenderer::Impl {
     color_rb = renderbuffer(GL_R16, GL_COLOR_ATTACHMENT0);
     depth_attachment_rb = renderbuffer(GL_R32F, GL_COLOR_ATTACHMENT1);
     instance_rb = renderbuffer(GL_R16UI, GL_COLOR_ATTACHMENT2);
-    zbuffer_rb = renderbuffer(GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
+    zbuffer_rb = renderbuffer(GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);  // 16 and 32F measured no faster
     const GLenum status = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       throw InputError(std::string(glBackendName(context->backend())) + ": framebuffer incomplete (status " +
@@ -345,6 +384,40 @@ struct SceneRenderer::Impl {
     }
     fb_width = width;
     fb_height = height;
+  }
+
+  // The static cells in the view (bounding box against the frustum's side and near planes), nearest first: hidden
+  // fragments then fail llvmpipe's early depth test instead of being shaded and overwritten.
+  void drawStatic(const PinholeView& view, const Eigen::Matrix4d& cam_from_world) {
+    const Eigen::Matrix3d R = cam_from_world.topLeftCorner<3, 3>();
+    const Eigen::Vector3d t = cam_from_world.topRightCorner<3, 1>();
+    const Eigen::Vector3d centre_w = -R.transpose() * t;
+    // Side planes through the camera centre at the outer pixel edges, as n·p_c >= 0 inside.
+    const double W = view.width, H = view.height;
+    const Eigen::Vector3d planes[4] = {{view.fx, 0.0, view.cx + 0.5}, {-view.fx, 0.0, W - 0.5 - view.cx},
+                                       {0.0, view.fy, view.cy + 0.5}, {0.0, -view.fy, H - 0.5 - view.cy}};
+    order.clear();
+    for (size_t i = 0; i < static_meshes.size(); ++i) {
+      const GpuMesh& mesh = static_meshes[i];
+      Eigen::Vector3d corners[8];
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d p((k & 1) ? mesh.max_w.x() : mesh.min_w.x(), (k & 2) ? mesh.max_w.y() : mesh.min_w.y(),
+                                (k & 4) ? mesh.max_w.z() : mesh.min_w.z());
+        corners[k] = R * p + t;
+      }
+      bool outside = true;
+      for (const Eigen::Vector3d& c : corners) outside = outside && c.z() < view.near;
+      for (const Eigen::Vector3d& n : planes) {
+        bool all_out = true;
+        for (const Eigen::Vector3d& c : corners) all_out = all_out && n.dot(c) < 0.0;
+        outside = outside || all_out;
+      }
+      if (outside) continue;
+      const Eigen::Vector3d nearest = centre_w.cwiseMax(mesh.min_w.cast<double>()).cwiseMin(mesh.max_w.cast<double>());
+      order.emplace_back((nearest - centre_w).norm(), i);  // ties (camera inside boxes): the tallest batch first
+    }
+    std::stable_sort(order.begin(), order.end());
+    for (const auto& [key, i] : order) drawMesh(static_meshes[i]);
   }
 
   void drawMesh(const GpuMesh& m) {
@@ -457,8 +530,8 @@ void SceneRenderer::draw(const PinholeView& view) {
     gl.Uniform4fv(m.uniform("u_zone_max"), m.zone_count, zmax.data());
   }
 
-  // Moving objects first, then the static batches tallest first and ground last: llvmpipe's early depth test then
-  // skips the shading of most hidden fragments (overdraw is what costs on a CPU rasterizer).
+  // Moving objects first, then the static cells in view nearest first: llvmpipe's early depth test then skips the
+  // shading of most hidden fragments (overdraw is what costs on a CPU rasterizer).
   for (const MovingObject& object : scene_->moving) {
     if (static_cast<int>(object.level) > static_cast<int>(view.dynamic_level)) continue;
     const Eigen::Matrix4f world_from_model = object.path.poseAt(view.scene_time).matrix().cast<float>();
@@ -469,7 +542,7 @@ void SceneRenderer::draw(const PinholeView& view) {
   const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
   gl.UniformMatrix4fv(m.uniform("u_world_from_model"), 1, GL_FALSE, identity.data());
   if (ground_truth) gl.Uniform1ui(m.uniform("u_instance"), 0u);
-  for (const GpuMesh& mesh : m.static_meshes) m.drawMesh(mesh);
+  m.drawStatic(view, cam_from_world);
   gl.BindVertexArray(0);
 }
 

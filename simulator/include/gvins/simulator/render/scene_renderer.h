@@ -72,7 +72,7 @@ struct SceneRendererOptions {
 class SceneRenderer {
  public:
   /// Creates the context, compiles the shaders and uploads the scene (static instances are baked into world-frame
-  /// buffers, one per texture, so the static world costs a few indexed draw calls). Throws InputError when the
+  /// buffers, one per texture and 25 m ground cell, so a view draws only the cells in its frustum, nearest first). Throws InputError when the
   /// context cannot be created or a shader fails (naming the backend / the GL log).
   SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRendererOptions& options);
   ~SceneRenderer();
