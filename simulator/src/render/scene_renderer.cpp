@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "gl_functions.h"
 #include "lsan_exemption.h"
@@ -121,6 +122,8 @@ struct GpuMesh {
 // draw calls few (about a hundred on the shipped scenes). 10, 25 and 50 m measured: 25 m best on the campus
 // (doc/camera_pipeline.md).
 constexpr double kStaticCellSize = 25.0;
+// A batch whose vertical extent is below this (m) is a ground layer (road, grass, a sidewalk slab).
+constexpr float kFlatHeight = 0.5f;
 
 }  // namespace
 
@@ -137,7 +140,13 @@ struct SceneRenderer::Impl {
   GLuint cloud_texture = 0;
   std::map<const TextureImage*, GLuint> textures;
   std::vector<GpuMesh> static_meshes;
-  std::vector<std::pair<double, size_t>> order;  // per draw: distance, index into static_meshes
+  struct DrawKey {
+    int group;        // 0: batches with height, 1: flat ground layers
+    double layer;     // flat batches: top surface z (NED: smaller is higher, drawn first)
+    double distance;  // m, camera centre to the batch's bounding box
+    size_t index;     // into static_meshes
+  };
+  std::vector<DrawKey> order;  // per draw
   std::map<const Model*, std::vector<GpuMesh>> object_meshes;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
   TextureFilter filter = TextureFilter::kTrilinear;
@@ -386,8 +395,9 @@ struct SceneRenderer::Impl {
     fb_height = height;
   }
 
-  // The static cells in the view (bounding box against the frustum's side and near planes), nearest first: hidden
-  // fragments then fail llvmpipe's early depth test instead of being shaded and overwritten.
+  // The static cells in the view (bounding box against the frustum's side and near planes), nearest first and the
+  // ground layers last, top layer first: hidden fragments then fail llvmpipe's early depth test instead of being
+  // shaded and overwritten.
   void drawStatic(const PinholeView& view, const Eigen::Matrix4d& cam_from_world) {
     const Eigen::Matrix3d R = cam_from_world.topLeftCorner<3, 3>();
     const Eigen::Vector3d t = cam_from_world.topRightCorner<3, 1>();
@@ -414,10 +424,15 @@ struct SceneRenderer::Impl {
       }
       if (outside) continue;
       const Eigen::Vector3d nearest = centre_w.cwiseMax(mesh.min_w.cast<double>()).cwiseMin(mesh.max_w.cast<double>());
-      order.emplace_back((nearest - centre_w).norm(), i);  // ties (camera inside boxes): the tallest batch first
+      // Flat batches (ground layers: grass under road under sidewalk) after the rest and upper layer first, so a
+      // layer below fails the depth test where one above covers it; everything else nearest first.
+      const bool flat = mesh.height < kFlatHeight;
+      order.push_back({flat ? 1 : 0, flat ? mesh.min_w.z() : 0.0, (nearest - centre_w).norm(), i});
     }
-    std::stable_sort(order.begin(), order.end());
-    for (const auto& [key, i] : order) drawMesh(static_meshes[i]);
+    std::stable_sort(order.begin(), order.end(), [](const DrawKey& a, const DrawKey& b) {
+      return std::tie(a.group, a.layer, a.distance) < std::tie(b.group, b.layer, b.distance);
+    });
+    for (const DrawKey& k : order) drawMesh(static_meshes[k.index]);
   }
 
   void drawMesh(const GpuMesh& m) {
