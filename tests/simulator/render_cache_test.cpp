@@ -92,9 +92,11 @@ class RenderCacheTest : public ::testing::Test {
  protected:
   void SetUp() override {
     GVINS_REQUIRE_GL();
-    scene_dir_ = testing::freshDir("cache_scene");
+    // Folders of their own per test: CTest runs the tests of this fixture in parallel processes.
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    scene_dir_ = testing::freshDir("cache_scene_" + name);
     setup_.scene = std::make_shared<Scene>(loadScene(testing::writeMarkerScene(scene_dir_).string()));
-    cache_dir_ = testing::freshDir("cache");
+    cache_dir_ = testing::freshDir("cache_" + name);
   }
   fs::path scene_dir_, cache_dir_;
   FrameSetup setup_;
