@@ -3,17 +3,20 @@
 /// deliver, with ground truth (pose, depth, instance mask).
 ///
 /// Pipeline per frame: for each motion-blur sub-frame (and rolling-shutter band) the ideal pinhole image is rendered
-/// over the distorted image's field of view plus a margin (SceneRenderer); the sub-frames are averaged; the average
-/// is warped by cv::remap through the camera model's undistortion (each output pixel samples the ideal image where
-/// its ray lands), so the frame obeys the radtan model exactly; then exposure x gain x vignetting, shot and read
-/// noise, 8-bit quantization; auto-exposure updates for the next frame; scheduled faults drop or black out frames.
+/// over the distorted image's field of view plus a margin (SceneRenderer); the sub-frames are averaged; then one fused
+/// pass per output pixel (sensor_pipeline.h) samples the average bilinearly where the pixel's ray lands (the camera
+/// model's undistortion, so the frame obeys the radtan model exactly) and applies exposure x gain x vignetting, shot
+/// and read noise and 8-bit quantization; auto-exposure updates for the next frame; scheduled faults drop or black
+/// out frames.
 ///
 /// Timing (DESIGN §3): a frame stamped t_cam is exposed at IMU time t_cam + td. That instant is the centre of the
 /// exposure (of row 0 with rolling shutter; row r is r x line_time later). Moving objects and illumination use scene
 /// time = (IMU time - time_origin) in seconds.
 ///
 /// Determinism: the noise of a frame is drawn from the seeded "camera" RandomStream keyed by the frame's stamp, so it
-/// does not depend on which other frames were rendered. Rendering itself is deterministic on OSMesa.
+/// does not depend on which other frames were rendered. Rendering itself is deterministic on OSMesa. The seed is
+/// the scenario's camera seed (`seeds.camera`, default `seeds.scenario`), not the IMU/GNSS sensor seed, so a study
+/// over `--seed` renders the same frames and a render cache (setRenderCache) serves them.
 
 #include <functional>
 #include <memory>
@@ -24,6 +27,7 @@
 #include "gvins/common/gps_time.h"
 #include "gvins/common/measurements.h"
 #include "gvins/simulator/render/camera_config.h"
+#include "gvins/simulator/render/render_cache.h"
 #include "gvins/simulator/render/scene.h"
 
 namespace gvins::sim::render {
@@ -51,7 +55,7 @@ struct CameraFrame {
 class CameraSimulator {
  public:
   /// Creates the renderer (throws InputError if the GL context cannot be created or the config is invalid).
-  /// `scenario_seed` seeds the "camera" random stream; `time_origin` is the IMU time of scene time 0.
+  /// `scenario_seed` seeds the "camera" random stream (image noise); `time_origin` is the IMU time of scene time 0.
   CameraSimulator(std::shared_ptr<const Scene> scene, const CameraSimConfig& config, uint64_t scenario_seed,
                   TimeNs time_origin);
   ~CameraSimulator();
@@ -71,6 +75,12 @@ class CameraSimulator {
 
   /// Same as render(), with the camera pose directly: T_w_c(t_imu).
   std::optional<CameraFrame> renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c);
+
+  /// Reads frames from and writes them to `cache` (render_cache.h: keyed by everything that determines a frame);
+  /// nullptr switches caching off. A cached frame is byte-identical to the rendered one.
+  void setRenderCache(std::shared_ptr<RenderCache> cache);
+  /// Lookup counts of the cache (all zero without one).
+  RenderCache::Stats cacheStats() const;
 
   const CameraModel& camera() const;
   const CameraSimConfig& config() const;
