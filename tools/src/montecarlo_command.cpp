@@ -25,6 +25,7 @@
 #include "gvins/tools/montecarlo/seed_worker.h"
 #include "gvins/tools/montecarlo/study.h"
 #include "gvins/tools/run_config.h"
+#include "gvins/tools/render_cache_option.h"
 #include "gvins/tools/report_figures.h"
 #include "gvins/tools/subcommands.h"
 
@@ -58,6 +59,9 @@ const char* const kUsage =
     "  --timeout S           per-seed time limit in s (default 60 + 20 x the scenario's duration)\n"
     "  --retry-failed        rerun seeds recorded as crashed, timed out, error or no estimate (default: kept)\n"
     "  --no-plots            do not draw DIR/plots and DIR/report.html (tools/report/, matplotlib)\n"
+    "  --render-cache DIR    camera frames cache shared by the seeds (default: $GVINS_RENDER_CACHE, else\n"
+    "                        DIR/render_cache of the study): frames do not depend on the sensor seed, so each is\n"
+    "                        rendered once (doc/camera_pipeline.md)\n"
     "  --engine local        the engine (only local so far)\n"
     "ablations (recorded in the study; every seed gets them):\n"
     "  --outages SPEC        GNSS outages replacing the scenario's: none, or START:LENGTH:PERIOD in s (PERIOD 0:\n"
@@ -137,7 +141,8 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
                                                        "--worker",       "--seed",        "--jobs",
                                                        "--divergence-m", "--timeout",     "--engine",
                                                        "--outages",      "--odometer",    "--earth-rotation",
-                                                       "--ins-aiding",   "--noise-scale", "--truth-noise-scale"};
+                                                       "--ins-aiding",   "--noise-scale", "--truth-noise-scale",
+                                                       "--render-cache"};
       if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
         return usageError("unknown option '" + arg + "'");
       }
@@ -190,6 +195,11 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
         if (*v != "local") return usageError("--engine: expected local, got '" + *v + "'");
       } else if (arg == "--outages") {
         a->ablation.outages = *v;
+      } else if (arg == "--render-cache") {
+        // The workers read it from the environment; the frames are the same with or without it, so it is not
+        // a setting of the study.
+        if (v->empty()) return usageError("--render-cache: expected a folder");
+        setenv(kRenderCacheEnv, v->c_str(), 1);
       } else if (arg == "--noise-scale" || arg == "--truth-noise-scale") {
         const std::optional<double> x = parseNumber(*v);
         if (!x) return usageError(arg + ": expected a number, got '" + *v + "'");

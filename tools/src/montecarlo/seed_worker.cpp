@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <optional>
 
@@ -13,6 +14,7 @@
 #include "gvins/simulator/scenario.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
+#include "gvins/tools/render_cache_option.h"
 
 namespace gvins::tools::montecarlo {
 
@@ -47,10 +49,11 @@ void checkHash(const std::string& path, const std::string& expected, const std::
 
 }  // namespace
 
-SeedResult runSeed(const StudySettings& study, uint64_t seed) {
+SeedResult runSeed(const StudySettings& study, uint64_t seed, const std::string& render_cache) {
   const auto t0 = std::chrono::steady_clock::now();
   sim::Scenario sc = sim::loadScenario(study.scenario);
   sc.seed = seed;
+  sc.render_cache = render_cache;
   applyAblation(study.ablation, &sc);
   const auto adjust = [&study](RunConfig& rc) {
     rc.estimator.compute_covariance = true;  // the NEES needs the newest node's covariance
@@ -113,7 +116,10 @@ int runWorker(const std::string& dir, uint64_t seed) {
                 study->scenario.c_str(), study->mode.c_str());
     std::fflush(stdout);
     testFault(seed);
-    const SeedResult r = runSeed(*study, seed);
+    // $GVINS_RENDER_CACHE (the engine's --render-cache), else the study's own cache folder.
+    std::string cache = renderCacheFolder(std::nullopt);
+    if (cache.empty()) cache = (std::filesystem::path(dir) / "render_cache").string();
+    const SeedResult r = runSeed(*study, seed, cache);
     std::printf("seed %llu: %s%s%s (%.2f s)\n", static_cast<unsigned long long>(seed), toString(r.status),
                 r.reason.empty() ? "" : ": ", r.reason.c_str(), r.wall_s);
     std::fflush(stdout);

@@ -14,7 +14,9 @@ namespace gvins::tools::montecarlo {
 /// ablation, configures the estimator as `gvins scenario --config --mode` does with covariances on (for the
 /// NEES), runs and scores it (runGinsScenario), and classifies the outcome: no_estimate, diverged (a non-finite
 /// state, or a position error above divergence_bound_m), else ok. Throws InputError for bad input.
-SeedResult runSeed(const StudySettings& study, uint64_t seed);
+/// Camera frames come from the render cache `render_cache` ("" = off): the frames do not depend on the sensor seed,
+/// so a study renders each of them once.
+SeedResult runSeed(const StudySettings& study, uint64_t seed, const std::string& render_cache = "");
 
 /// Name of the environment variable of the test hook: "abort:S" makes the worker of seed S abort, "hang:S"
 /// makes it sleep forever (tests of crash and timeout handling). Not for users.
