@@ -1,6 +1,7 @@
 #include "gvins/tools/output_files.h"
 
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "gvins/common/error.h"
@@ -22,6 +23,14 @@ void writeFileAtomically(const std::string& path, const std::function<void(const
     std::filesystem::remove(partial, ec);
     throw InputError(path, 0, "", "cannot rename the finished output into place: " + ec.message());
   }
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& text) {
+  writeFileAtomically(path, [&text](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw InputError(tmp, 0, "", "write error");
+  });
 }
 
 void clearOutputFiles(const std::string& dir, const std::vector<std::string>& names) {

@@ -9,6 +9,7 @@
 #include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
 #include "gvins/tools/eval_report.h"
+#include "gvins/tools/json_text.h"
 #include "gvins/tools/output_files.h"
 #include "gvins/tools/pose_nees.h"
 
@@ -37,30 +38,6 @@ std::string csvTime(double s) {
   return buf;
 }
 
-/// JSON numbers as `gvins eval --json` writes them (%.17g: they parse back to the same bits).
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
 
 /// Markdown table cells must not break the row.
 std::string mdCell(const std::string& s) {
@@ -133,13 +110,7 @@ bool hasCovariance(const ReportInput& in) {
 
 /// Writes `text` to `dir/name` whole or not at all.
 void writeText(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  writeFileAtomically(path, [&](const std::string& p) {
-    std::ofstream o(p, std::ios::binary);
-    o << text;
-    o.close();
-    if (!o) throw InputError(p, 0, "", "cannot write");
-  });
+  writeTextFileAtomically(dir + "/" + name, text);
 }
 
 std::string trajectoryCsv(const ReportInput& in, const AssociatedPoses& p) {

@@ -34,14 +34,6 @@ std::string aneesJson(const std::optional<AneesReport>& r) {
          ", \"above\": " + std::to_string(r->above) + "}";
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  writeFileAtomically(path, [&text](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw InputError(tmp, 0, "", "write error");
-  });
-}
-
 }  // namespace
 
 bool StudySummary::allOk() const {
@@ -269,11 +261,11 @@ std::string timingsJson(const StudySummary& s) {
 }
 
 void writeStudyReport(const std::string& dir, const StudySummary& s) {
-  writeText(dir + "/metrics.csv", metricsCsv(s));
-  writeText(dir + "/anees.csv", aneesCsv(s));
-  writeText(dir + "/timings.json", timingsJson(s));
-  writeText(dir + "/summary.md", summaryMarkdown(s));
-  writeText(dir + "/summary.json", summaryJson(s));
+  writeTextFileAtomically(dir + "/metrics.csv", metricsCsv(s));
+  writeTextFileAtomically(dir + "/anees.csv", aneesCsv(s));
+  writeTextFileAtomically(dir + "/timings.json", timingsJson(s));
+  writeTextFileAtomically(dir + "/summary.md", summaryMarkdown(s));
+  writeTextFileAtomically(dir + "/summary.json", summaryJson(s));
 }
 
 }  // namespace gvins::tools::montecarlo

@@ -14,14 +14,6 @@ namespace {
 
 std::string num(double v) { return jsonNumber(v, "%.10g"); }
 
-void writeText(const std::string& path, const std::string& text) {
-  writeFileAtomically(path, [&text](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw InputError(tmp, 0, "", "write error");
-  });
-}
-
 }  // namespace
 
 std::string compareDirA(const std::string& dir) { return dir + "/a"; }
@@ -114,8 +106,8 @@ std::string comparisonMarkdown(const StudyComparison& c) {
 void writeComparisonReport(const std::string& dir, const StudyComparison& c) {
   writeStudyReport(compareDirA(dir), c.a);
   writeStudyReport(compareDirB(dir), c.b);
-  writeText(dir + "/compare.md", comparisonMarkdown(c));
-  writeText(dir + "/compare.json", comparisonJson(c));
+  writeTextFileAtomically(dir + "/compare.md", comparisonMarkdown(c));
+  writeTextFileAtomically(dir + "/compare.json", comparisonJson(c));
 }
 
 }  // namespace gvins::tools::montecarlo

@@ -17,6 +17,8 @@ inline constexpr const char* kPartialSuffix = ".partial";
 /// temporary file is removed and the exception passes on; `path` is then absent. Throws InputError when the
 /// rename fails.
 void writeFileAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
+/// Writes `text` to `path` whole or not at all (writeFileAtomically); InputError naming the file on a write error.
+void writeTextFileAtomically(const std::string& path, const std::string& text);
 
 /// Creates `dir` and removes every file of `names` in it, and their partial files. Throws InputError naming
 /// the folder or the file that could not be removed.
