@@ -16,4 +16,6 @@ gvins=build/release/tools/gvins
 "$gvins" scenario scenarios/default.yaml --out out/default
 # The complete system on a camera scenario: GNSS + rendered camera + IMU (mode gvins), frames rendered in-process.
 echo
-"$gvins" scenario scenarios/ci_camera.yaml --mode gvins
+# Its report (with the landmarks per keyframe, the paper's Fig. 11) is out/ci_camera/report/report.html; the frames
+# are kept in out/render_cache, so a second run of this script does not render them again.
+"$gvins" scenario scenarios/ci_camera.yaml --mode gvins --out out/ci_camera --render-cache out/render_cache
