@@ -65,7 +65,10 @@ int main(int argc, char** argv) {
     else if (a == "--earth") earth = v == "1";
     else if (a == "--outages") std::sscanf(v.c_str(), "%lf:%lf:%lf", &out_start, &out_len, &out_period);
     else if (a == "--skip") skip = std::atof(v.c_str());
-    else if (a == "--nees") nees = v == "1" || v == "2", nees_series = v == "2";
+    else if (a == "--nees") {
+      nees = v == "1" || v == "2";
+      nees_series = v == "2";
+    }
     else if (a == "--init-static") init_static = v == "1";
     else if (a == "--accel-prior") accel_prior = std::atof(v.c_str());
     else if (a == "--truth-calibrated") truth_calibrated = v == "1";

@@ -22,14 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Eigen::Isometry3d lookNorth(const Eigen::Vector3d& p_w, const Eigen::Vector3d& rpy_c) {
-  Eigen::Matrix3d R_w_c0;
-  R_w_c0 << 0, 0, 1, 1, 0, 0, 0, 1, 0;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R_w_c0 * rotationFromEuler(rpy_c);
-  T.translation() = p_w;
-  return T;
-}
+using testing::lookNorth;
 
 // Body pose moving along the wall; with T_b_c the camera looks at the markers.
 PoseFunction bodyPose(double dx = 0.0) {

@@ -13,14 +13,7 @@
 namespace gvins::sim::render {
 namespace {
 
-Eigen::Isometry3d lookNorth(const Eigen::Vector3d& p_w, const Eigen::Vector3d& rpy_c = Eigen::Vector3d::Zero()) {
-  Eigen::Matrix3d R_w_c0;
-  R_w_c0 << 0, 0, 1, 1, 0, 0, 0, 1, 0;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R_w_c0 * rotationFromEuler(rpy_c);
-  T.translation() = p_w;
-  return T;
-}
+using testing::lookNorth;
 
 // A 320x256 camera with clear barrel distortion and tangential terms; noise, vignetting and blur off.
 CameraSimConfig cleanConfig() {

@@ -12,14 +12,7 @@ namespace gvins::sim::render {
 namespace {
 
 // Camera looking north (camera z = NED x), camera x = east, camera y = down.
-Eigen::Isometry3d lookNorth(const Eigen::Vector3d& p_w, const Eigen::Vector3d& rpy_c = Eigen::Vector3d::Zero()) {
-  Eigen::Matrix3d R_w_c0;
-  R_w_c0 << 0, 0, 1, 1, 0, 0, 0, 1, 0;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R_w_c0 * rotationFromEuler(rpy_c);
-  T.translation() = p_w;
-  return T;
-}
+using testing::lookNorth;
 
 // Weighted centroid of bright pixels in a window around a predicted pixel.
 Eigen::Vector2d brightCentroid(const std::vector<uint16_t>& image, int width, int height, const Eigen::Vector2d& guess,

@@ -9,10 +9,24 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "gvins/common/rotation.h"
 
 #include "gvins/simulator/render/image_io.h"
 
 namespace gvins::sim::render::testing {
+
+/// Camera pose in the test scenes' w frame: at `p_w`, looking north (camera z = w x, camera x = w y, camera y = w
+/// z), then rotated by the ZYX angles `rpy_c` in the camera frame.
+inline Eigen::Isometry3d lookNorth(const Eigen::Vector3d& p_w, const Eigen::Vector3d& rpy_c = Eigen::Vector3d::Zero()) {
+  Eigen::Matrix3d R_w_c0;
+  R_w_c0 << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R_w_c0 * rotationFromEuler(rpy_c);
+  T.translation() = p_w;
+  return T;
+}
 
 /// A fresh, empty temporary folder for one test.
 inline std::filesystem::path freshDir(const std::string& name) {
