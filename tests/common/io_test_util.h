@@ -2,7 +2,6 @@
 // Helpers of the dataset I/O tests: fresh temporary folders, text files, and checks of InputError messages.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,17 +10,12 @@
 #include <string>
 
 #include "gvins/common/error.h"
+#include "scratch_dir.h"
 
 namespace gvins::test {
 
 /// An empty folder unique to this test process and name.
-inline std::string freshDir(const std::string& name) {
-  const std::filesystem::path p =
-      std::filesystem::path(::testing::TempDir()) / ("gvins_io_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p.string();
-}
+inline std::string freshDir(const std::string& name) { return freshScratchDir("io_" + name); }
 
 /// Writes `content` verbatim (binary, so CRLF stays CRLF) to dir/name and returns the path.
 inline std::string writeText(const std::string& dir, const std::string& name, const std::string& content) {

@@ -10,6 +10,7 @@
 #include "gvins/estimator/frontend/keyframe_selector.h"
 #include "gvins/estimator/frontend/tracking_log.h"
 #include "gvins/estimator/frontend/triangulator.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {
@@ -158,7 +159,7 @@ TEST(FrontendConfig, YamlLoaderFillsValidatesAndRejectsUnknownKeys) {
 }
 
 TEST(TrackingLogWriter, WritesOneLinePerKeyframe) {
-  const std::string path = ::testing::TempDir() + "/tracking.txt";
+  const std::string path = test::freshScratchDir("tracking_log") + "/tracking.txt";
   {
     TrackingLogWriter w(path);
     FrameResult r;

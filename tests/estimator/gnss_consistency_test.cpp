@@ -8,6 +8,7 @@
 
 #include "gvins/common/error.h"
 #include "gvins/estimator/gins_config.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {
@@ -71,7 +72,7 @@ TEST(GnssConfigKeys, RoundTripAndValidation) {
 }
 
 TEST(GnssConfigKeys, ConfigurationPathNamingAFolderIsAnError) {
-  const std::string dir = ::testing::TempDir() + "/gvins_config_is_a_folder";
+  const std::string dir = test::freshScratchDir("config_is_a_folder");
   std::filesystem::create_directories(dir);
   try {
     loadGinsConfig(dir);

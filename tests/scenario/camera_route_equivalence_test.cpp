@@ -31,6 +31,7 @@
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/run_config.h"
 #include "require_gl.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {
@@ -99,7 +100,7 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
   const tools::GinsRunResult a = tools::runGins(mem, config_mem);
 
   // Through the disk (gvins simulate + gvins run).
-  const std::string dir = ::testing::TempDir() + "/gvins_camera_route_" + name;
+  const std::string dir = test::scratchPath("camera_route_" + name);
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
   DatasetReader reader(dir);

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "gvins/tools/montecarlo/seed_result.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {
@@ -31,7 +32,7 @@ namespace mc = tools::montecarlo;
 const std::string kScenario = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
 
 std::string freshDir(const std::string& name) {
-  const std::string dir = (fs::path(testing::TempDir()) / ("gvins_mc_study_" + name)).string();
+  const std::string dir = test::scratchPath("mc_study_" + name);
   fs::remove_all(dir);
   return dir;
 }

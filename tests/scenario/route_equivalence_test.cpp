@@ -21,6 +21,7 @@
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/run_config.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {
@@ -74,7 +75,7 @@ TEST_P(RouteEquivalence, InProcessAndThroughTheDiskGiveBitIdenticalTrajectories)
   const tools::GinsRunResult a = tools::runGins(mem, config_mem.estimator);
 
   // Through the disk.
-  const std::string dir = ::testing::TempDir() + "/gvins_route_" + name;
+  const std::string dir = test::scratchPath("route_" + name);
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
   DatasetReader reader(dir);

@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -14,6 +15,7 @@
 #include "eval_test_trajectories.h"
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/tools/trajectory_metrics.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins::tools {
 namespace {
@@ -98,7 +100,9 @@ class FlatJson {
 std::string dataFile(const char* name) { return std::string(GVINS_TEST_DATA_DIR) + "/eval/" + name; }
 
 std::string writeTemp(const std::string& name, const std::string& content) {
-  const std::string path = testing::TempDir() + name;
+  const std::string dir = test::scratchPath("eval_command");  // kept, so one test's files stay side by side
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
   std::ofstream(path) << content;
   return path;
 }

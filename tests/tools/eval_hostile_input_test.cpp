@@ -10,6 +10,7 @@
 
 #include "cli_capture.h"
 #include "gvins/tools/eval_command.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins::tools {
 namespace {
@@ -20,7 +21,7 @@ CliResult runEval(const Args& args) { return test::runCapturing(runEvalCommand, 
 
 /// A TUM file of a 1 Hz straight drive at `speed` m/s along x (0: standing still), positions shifted by `offset`.
 std::string writeTum(const std::string& name, int poses, double speed, double offset = 0.0) {
-  const std::string dir = ::testing::TempDir() + "/gvins_eval_hostile";
+  const std::string dir = test::scratchPath("eval_hostile");
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/" + name;
   std::FILE* f = std::fopen(path.c_str(), "w");

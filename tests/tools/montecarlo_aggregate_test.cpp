@@ -16,6 +16,7 @@
 #include "gvins/tools/montecarlo/compare.h"
 #include "gvins/tools/montecarlo/seed_result.h"
 #include "gvins/tools/montecarlo/study.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins::tools {
 namespace {
@@ -86,7 +87,7 @@ SeedResult okSeed(uint64_t seed, double ate, std::vector<double> nees_pos, std::
 /// A study folder of hand-made files: seeds 1..4 ok (ATE 1, 2, 3, 10 m), 5 crashed, 6 diverged (ATE 100 m),
 /// written in the order `order`.
 std::string makeStudy(const std::string& name, const std::vector<uint64_t>& order, uint64_t last_seed = 6) {
-  const std::string dir = (fs::path(testing::TempDir()) / ("gvins_mc_agg_" + name)).string();
+  const std::string dir = test::scratchPath("mc_agg_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   montecarlo::writeStudy(dir, handMadeStudy(last_seed));
@@ -236,7 +237,7 @@ TEST(MontecarloStudy, DifferencesNameTheSetting) {
 
 TEST(MontecarloStudy, ContentHashIsFnv1a) {
   // FNV-1a 64 test vectors (draft-eastlake-fnv): "" -> cbf29ce484222325, "a" -> af63dc4c8601ec8c.
-  const std::string dir = testing::TempDir();
+  const std::string dir = test::freshScratchDir("mc_hash");
   for (const auto& [text, hash] :
        {std::pair<std::string, std::string>{"", "cbf29ce484222325"}, {"a", "af63dc4c8601ec8c"}}) {
     const std::string path = dir + "/gvins_mc_hash.txt";
@@ -252,7 +253,7 @@ namespace gvins::tools {
 namespace {
 
 TEST(MontecarloCompare, PairedDifferencesOverTheSeedsOkInBoth) {
-  const std::string dir = (fs::path(testing::TempDir()) / "gvins_mc_compare").string();
+  const std::string dir = test::scratchPath("mc_compare");
   fs::remove_all(dir);
   // a: seeds 1..3 ok with ATE 1, 2, 3; b: seeds 1, 3 ok with ATE 0.5, 4, seed 2 crashed.
   for (const char* sub : {"a", "b"}) {

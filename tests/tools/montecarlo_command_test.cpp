@@ -10,6 +10,7 @@
 #include "gvins/tools/montecarlo/seed_result.h"
 #include "gvins/tools/montecarlo/seed_worker.h"
 #include "gvins/tools/montecarlo/study.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins::tools {
 namespace {
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 const std::string kScenario = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
 
 std::string freshDir(const std::string& name) {
-  const std::string dir = (fs::path(testing::TempDir()) / ("gvins_mc_cmd_" + name)).string();
+  const std::string dir = test::scratchPath("mc_cmd_" + name);
   fs::remove_all(dir);
   return dir;
 }

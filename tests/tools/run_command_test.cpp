@@ -11,6 +11,7 @@
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/subcommands.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {
@@ -37,7 +38,7 @@ std::string makeDataset(const std::string& name, bool corrupt_gnss) {
     d.gnss[45].std_ned = Eigen::Vector3d::Constant(30);  // above the 20 m threshold
     d.gnss[50].position.h += 3.0;                        // a jump
   }
-  const std::string dir = ::testing::TempDir() + "/gvins_run_" + name;
+  const std::string dir = test::scratchPath("run_" + name);
   std::filesystem::remove_all(dir);
   writeDataset(dir, d);
   std::vector<StampedPose> truth;

@@ -21,6 +21,7 @@
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/tools/output_files.h"
 #include "gvins/tools/subcommands.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {
@@ -51,7 +52,7 @@ std::string makeDataset(const std::string& name, double seconds, double gnss_shi
   }
   for (const OdometerSample& o : data.odometer)
     if (o.t <= end) d.odometer.push_back(o);
-  const std::string dir = ::testing::TempDir() + "/gvins_outputs_" + name;
+  const std::string dir = test::scratchPath("outputs_" + name);
   std::filesystem::remove_all(dir);
   writeDataset(dir, d);
   return dir;
@@ -153,7 +154,7 @@ TEST(RunOutputs, ConfigNamingAFolderIsAnError) {
 TEST(RunOutputs, ScenarioWithoutEstimateExitsTwo) {
   // A scenario the estimator cannot initialize on (it never reaches the configured speed): no estimate is not
   // "ok" and not a missed bound either.
-  const std::string dir = ::testing::TempDir() + "/gvins_outputs_scenario";
+  const std::string dir = test::scratchPath("outputs_scenario");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/never.yaml") << "estimator:\n  init: {min_speed_m_per_s: 50}\n";
@@ -170,7 +171,7 @@ TEST(RunOutputs, ScenarioWithoutEstimateExitsTwo) {
 }
 
 TEST(OutputFiles, AKilledWriteNeverLeavesAHalfFileUnderTheFinalName) {
-  const std::string dir = ::testing::TempDir() + "/gvins_outputs_atomic";
+  const std::string dir = test::scratchPath("outputs_atomic");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/trajectory.txt";
