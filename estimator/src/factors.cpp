@@ -56,21 +56,26 @@ PreintegrationFactor::PreintegrationFactor(std::shared_ptr<const Preintegration>
   set_num_residuals(pre_->residualSize());
   mutable_parameter_block_sizes()->assign({kPoseAmbientSize, kSpeedBiasSize, kPoseAmbientSize, kSpeedBiasSize});
   if (pre_->params().use_odometer) mutable_parameter_block_sizes()->push_back(1);
+  if (pre_->params().gyro_errors) mutable_parameter_block_sizes()->push_back(9);
 }
 
 bool PreintegrationFactor::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const int n = pre_->residualSize();
   const bool odo = pre_->params().use_odometer;
+  const bool gyro = pre_->params().gyro_errors;
+  const int k_block = odo ? 5 : 4;  // the gyro error block follows the scale block when there is one
   if (!allFinite(parameters[0], 7) || !allFinite(parameters[1], 9) || !allFinite(parameters[2], 7) ||
-      !allFinite(parameters[3], 9) || (odo && !allFinite(parameters[4], 1)))
+      !allFinite(parameters[3], 9) || (odo && !allFinite(parameters[4], 1)) ||
+      (gyro && !allFinite(parameters[k_block], 9)))
     return false;
   const NavState si = navFromBlocks(parameters[0], parameters[1]);
   const NavState sj = navFromBlocks(parameters[2], parameters[3]);
   const double scale = odo ? parameters[4][0] : 0.0;
+  const GyroErrors k = gyro ? GyroErrors(Eigen::Map<const GyroErrors>(parameters[k_block])) : GyroErrors::Zero();
   PreintegrationJacobians J;
   const Preintegration::Residual r = pre_->residual(si, biasFromBlock(parameters[1]), sj,
                                                     biasFromBlock(parameters[3]), scale,
-                                                    jacobians != nullptr ? &J : nullptr);
+                                                    jacobians != nullptr ? &J : nullptr, k);
   Eigen::Map<Eigen::VectorXd> res(residuals, n);
   res = sqrt_info_ * r.head(n);
   if (!res.allFinite()) return false;
@@ -80,6 +85,7 @@ bool PreintegrationFactor::Evaluate(double const* const* parameters, double* res
   if (jacobians[2] != nullptr) writePoseJacobian(sqrt_info_, J.d_r_d_pose_j, sj.q_w_b, n, jacobians[2]);
   if (jacobians[3] != nullptr) writeJacobian<9>(sqrt_info_, J.d_r_d_sb_j, n, jacobians[3]);
   if (odo && jacobians[4] != nullptr) writeJacobian<1>(sqrt_info_, J.d_r_d_odo_scale, n, jacobians[4]);
+  if (gyro && jacobians[k_block] != nullptr) writeJacobian<9>(sqrt_info_, J.d_r_d_gyro_errors, n, jacobians[k_block]);
   return true;
 }
 

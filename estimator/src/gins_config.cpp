@@ -38,6 +38,7 @@ Table ownFields(GinsConfig& c) {
       {"imu_noise.corr_time_hr", &n.bias_corr_time, kHour, positive()},
       {"imu_noise.gyro_scale_ppm", &n.gyro_scale_std, kPpm},
       {"imu_noise.gyro_misalignment_deg", &n.gyro_misalignment_std, kDegToRad},
+      {"imu_noise.estimate_gyro_errors", &c.estimate_gyro_errors},
       {"imu_rate_hz", &c.imu_rate_hz, 1.0, positive()},
       {"earth_rotation", &c.earth_rotation},
       {"window.size", &c.window_size, 1.0, atLeast(2)},
@@ -137,6 +138,9 @@ void GinsConfig::validate(const std::string& source) const {
   config_fields::validateFields(ownFields(copy), source);
   if (!(imu_noise.gyro_scale_std >= 0.0) || !(imu_noise.gyro_misalignment_std >= 0.0))
     throw InputError(source, 0, "imu_noise.gyro_scale_ppm", "scale factor and misalignment σ must be >= 0");
+  if (estimate_gyro_errors && !(imu_noise.gyro_scale_std > 0.0 && imu_noise.gyro_misalignment_std > 0.0))
+    throw InputError(source, 0, "imu_noise.estimate_gyro_errors",
+                     "needs the prior σ of both: imu_noise.gyro_scale_ppm and imu_noise.gyro_misalignment_deg > 0");
   if (!(gnss_min_std_m < gnss_max_std_m))
     throw InputError(source, 0, "gnss.min_std_m", "must be below gnss.max_std_m");
   if (!(imu_max_gap_s > 1.5 / imu_rate_hz) || !std::isfinite(imu_max_gap_s))

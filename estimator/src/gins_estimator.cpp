@@ -42,6 +42,7 @@ PreintegrationParams GinsEstimator::preintegrationParams(const Eigen::Vector3d& 
   p.earth_rate_w = config_.earth_rotation ? frame_->earthRateW() : Eigen::Vector3d::Zero();
   p.use_odometer = odometer;
   p.odometer = config_.odometer;
+  p.gyro_errors = config_.estimate_gyro_errors;
   return p;
 }
 
@@ -360,14 +361,15 @@ void GinsEstimator::createNode(TimeNs t, const FrameResult* frame) {
   for (const ImuSample& s : iv->samples)
     if (!s.odometer_speed) odo = false;  // without speed over the whole interval the term is left out
   auto pre = std::make_shared<Preintegration>(preintegrationParams(last.nav().p_w_b, odo), last.nav(), last.bias(),
-                                              window_.odoScale(), iv->previous.dt > 0.0 ? &iv->previous : nullptr);
+                                              window_.odoScale(), iv->previous.dt > 0.0 ? &iv->previous : nullptr,
+                                              window_.gyroErrors());
   for (const ImuSample& s : iv->samples) pre->integrate(s, s.odometer_speed);
   // An interval across a bridged IMU gap is de-weighted by what the bridge does not know (see gapUncertainty).
   const bool across_gap = addGapUncertainty(pre.get(), last.t, t);
   // Unmodelled gyro scale factor and misalignment: a rotation error proportional to the interval's rotation.
   const ImuNoiseModel& noise = config_.imu_noise;
   const double k2 = noise.gyro_scale_std * noise.gyro_scale_std + noise.gyro_misalignment_std * noise.gyro_misalignment_std;
-  if (k2 > 0.0) {
+  if (k2 > 0.0 && !config_.estimate_gyro_errors) {
     const double angle = so3Log(pre->deltaQ().toRotationMatrix()).norm();
     pre->addUncertainty(0.0, 0.0, k2 * angle * angle);
   }

@@ -61,6 +61,7 @@ void GinsWindow::start(TimeNs t, const NavState& state, const ImuBias& bias, con
   estimating_calibration_ = false;
   newest_optimized_ = false;
   observation_nodes_removed_ = 0;
+  gyro_k_.fill(0.0);  // a new start has a new prior on it
   auto n = std::make_unique<WindowNode>();
   NavState s = state;
   s.t = t;
@@ -77,7 +78,7 @@ bool GinsWindow::addNode(std::shared_ptr<Preintegration> pre, std::optional<Node
   GVINS_ASSERT(!nodes_.empty(), "addNode before start");
   GVINS_ASSERT(pre->startTime() == nodes_.back()->t, "preintegration does not start at the newest node");
   auto n = std::make_unique<WindowNode>();
-  n->set(pre->predict(nodes_.back()->nav(), nodes_.back()->bias(), odoScale()), nodes_.back()->bias());
+  n->set(pre->predict(nodes_.back()->nav(), nodes_.back()->bias(), odoScale(), gyroErrors()), nodes_.back()->bias());
   n->t = pre->endTime();
   n->scale = nodes_.back()->scale;
   n->gnss = gnss;
@@ -113,6 +114,13 @@ std::vector<WindowFactor> GinsWindow::nodeFactors(size_t i) const {
     if (odo)
       add(WindowFactor::Kind::kInitialScale, makeScalarPriorFactor(initial_scale_, config_.odometer_scale_prior_std),
           {n.scale.data()});
+    if (config_.estimate_gyro_errors) {
+      Eigen::Matrix<double, 9, 1> sd;
+      const double s = config_.imu_noise.gyro_scale_std, m = config_.imu_noise.gyro_misalignment_std;
+      sd << s, m, m, m, s, m, m, m, s;
+      add(WindowFactor::Kind::kGyroErrorPrior, makeSpeedBiasPriorFactor(Eigen::Matrix<double, 9, 1>::Zero(), sd),
+          {const_cast<double*>(gyro_k_.data())});  // the factor list points at the window's blocks
+    }
   }
   if (n.gnss)
     add(WindowFactor::Kind::kGnss, makeGnssFactor(n.gnss->p_ant_w, n.gnss->std_w, config_.gnss_lever_b),
@@ -128,6 +136,7 @@ std::vector<WindowFactor> GinsWindow::nodeFactors(size_t i) const {
     }
     std::vector<double*> blocks = {n.pose.data(), n.sb.data(), next.pose.data(), next.sb.data()};
     if (pre_[i]->params().use_odometer) blocks.push_back(n.scale.data());
+    if (pre_[i]->params().gyro_errors) blocks.push_back(const_cast<double*>(gyro_k_.data()));
     out.push_back({WindowFactor::Kind::kPreintegration, std::make_shared<PreintegrationFactor>(pre_[i]),
                    std::move(blocks), i});
     if (odo)
@@ -154,7 +163,8 @@ int problemGroup(WindowFactor::Kind k) {
     case WindowFactor::Kind::kInitialSpeedBias:
     case WindowFactor::Kind::kInitialScale:
     case WindowFactor::Kind::kExtrinsicPrior:
-    case WindowFactor::Kind::kTimeOffsetPrior: return 0;
+    case WindowFactor::Kind::kTimeOffsetPrior:
+    case WindowFactor::Kind::kGyroErrorPrior: return 0;
     case WindowFactor::Kind::kPreintegration:
     case WindowFactor::Kind::kScaleRandomWalk: return 1;
     case WindowFactor::Kind::kZeroVelocity:
@@ -207,6 +217,7 @@ std::vector<WindowFactor> GinsWindow::buildProblem(
     problem->AddParameterBlock(n->scale.data(), 1);
     if (!odo) problem->SetParameterBlockConstant(n->scale.data());
   }
+  if (config_.estimate_gyro_errors) problem->AddParameterBlock(gyro_k_.data(), 9);
   if (camera_) {
     problem->AddParameterBlock(ext_.data(), 7, &manifold_);
     problem->AddParameterBlock(td_.data(), 1);
@@ -354,19 +365,26 @@ OptimizationStats GinsWindow::optimize() {
       }
     }
   }
+  if (config_.estimate_gyro_errors) st.gyro_errors = gyroErrors();
   if (camera_) {
     guardCalibration(ext_before);
     cullLandmarks(&st);
   }
-  // Re-integrate where a bias estimate moved far from its linearization point.
+  // Re-integrate where a bias estimate moved far from its linearization point, or the gyro error matrix by more
+  // than its smaller prior σ (its first-order correction is then still exact to ~1e-7 rad per rad turned).
   const double thr_g = config_.reintegration_sigmas * config_.imu_noise.gyro_bias_std;
   const double thr_a = config_.reintegration_sigmas * config_.imu_noise.accel_bias_std;
+  const double thr_k = std::min(config_.imu_noise.gyro_scale_std, config_.imu_noise.gyro_misalignment_std);
+  const GyroErrors k = gyroErrors();
   for (size_t i = 0; i < pre_.size(); ++i) {
     const ImuBias b = nodes_[i]->bias();
     const ImuBias& lin = pre_[i]->linearizationBias();
-    if ((b.gyro - lin.gyro).cwiseAbs().maxCoeff() > thr_g || (b.accel - lin.accel).cwiseAbs().maxCoeff() > thr_a) {
+    const bool k_moved =
+        config_.estimate_gyro_errors && (k - pre_[i]->linearizationGyroErrors()).cwiseAbs().maxCoeff() > thr_k;
+    if ((b.gyro - lin.gyro).cwiseAbs().maxCoeff() > thr_g || (b.accel - lin.accel).cwiseAbs().maxCoeff() > thr_a ||
+        k_moved) {
       auto copy = std::make_shared<Preintegration>(*pre_[i]);
-      copy->reintegrate(b, nodes_[i]->scale[0], nodes_[i]->nav().q_w_b);
+      copy->reintegrate(b, nodes_[i]->scale[0], nodes_[i]->nav().q_w_b, k);
       pre_[i] = std::move(copy);
       ++st.reintegrations;
     }
@@ -400,9 +418,11 @@ void GinsWindow::marginalizeOldest() {
   for (WindowFactor& f : nodeFactors(0)) {
     // A reprojection the latest chi-square test left out of the solve stays out of the prior as well.
     if (f.kind == WindowFactor::Kind::kReprojection && chi2_rejected_.count({f.landmark, f.frame}) > 0) continue;
-    if (f.kind == WindowFactor::Kind::kReprojection && std::find(drop.begin(), drop.end(), f.blocks[3]) == drop.end())
+    const bool visual = f.kind == WindowFactor::Kind::kReprojection;
+    if (visual && std::find(drop.begin(), drop.end(), f.blocks[3]) == drop.end())
       drop.push_back(f.blocks[3]);  // the inverse depth of a landmark anchored here
-    res.push_back({std::move(f.cost), std::move(f.blocks)});
+    // The reprojections carry their Huber loss in both passes (buildProblem), so also into the prior.
+    res.push_back({std::move(f.cost), std::move(f.blocks), visual ? camera_->config.huber_delta : 0.0});
   }
   std::vector<double*> poses;
   for (auto& n : nodes_) poses.push_back(n->pose.data());

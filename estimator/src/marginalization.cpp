@@ -143,6 +143,15 @@ bool MarginalizationPrior::compute(const std::vector<MarginalizationResidual>& r
     Eigen::VectorXd rv(nr);
     std::vector<const double*> params(res.blocks.begin(), res.blocks.end());
     if (!res.cost->Evaluate(params.data(), rv.data(), jptr.data())) return false;
+    if (res.huber_delta > 0.0) {
+      const double s = rv.squaredNorm();
+      if (s > res.huber_delta * res.huber_delta) {
+        const double w = std::sqrt(res.huber_delta / std::sqrt(s));  // √ρ'(s), ρ'(s) = δ/√s beyond δ
+        rv *= w;
+        for (auto& j : jac)
+          for (double& x : j) x *= w;
+      }
+    }
     std::vector<Eigen::MatrixXd> jt(res.blocks.size());
     for (size_t i = 0; i < res.blocks.size(); ++i) {
       const BlockInfo& bi = info[res.blocks[i]];

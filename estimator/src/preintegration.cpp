@@ -20,15 +20,28 @@ constexpr int kJBg = 0, kJBa = 3, kJSc = 6;
 constexpr TimeNs kContiguityToleranceNs = 1000;  // 1 µs
 }  // namespace
 
+Eigen::Matrix3d gyroErrorMatrix(const GyroErrors& k) {
+  Eigen::Matrix3d K;
+  K << k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7], k[8];
+  return K;
+}
+
 Preintegration::Preintegration(const PreintegrationParams& params, const NavState& start, const ImuBias& bias,
-                               double odo_scale, const ImuSample* previous)
+                               double odo_scale, const ImuSample* previous, const GyroErrors& gyro_errors)
     : params_(params), start_(start), bias_lin_(bias), odo_scale_lin_(odo_scale) {
   if (previous != nullptr) previous_ = *previous;
+  if (params_.gyro_errors) gyro_errors_lin_ = gyro_errors;
   t_start_ = start.t;
   resetIncrements();
 }
 
+Eigen::Vector3d Preintegration::compensatedRotation(const ImuSample& sample) const {
+  const Eigen::Vector3d phi = sample.dtheta - sample.dt * bias_lin_.gyro;
+  return params_.gyro_errors ? Eigen::Vector3d(gyro_correction_ * phi) : phi;
+}
+
 void Preintegration::resetIncrements() {
+  gyro_correction_ = Eigen::Matrix3d::Identity() - gyroErrorMatrix(gyro_errors_lin_);
   omega_b_ = start_.q_w_b.conjugate() * params_.earth_rate_w;
   t_end_ = t_start_;
   dt_sum_ = 0.0;
@@ -39,11 +52,12 @@ void Preintegration::resetIncrements() {
   dq_.setIdentity();
   covariance_.setZero();
   jac_.setZero();
+  jac_k_.setZero();
   jac_.block<3, 3>(kBg, kJBg).setIdentity();
   jac_.block<3, 3>(kBa, kJBa).setIdentity();
   jac_(kSc, kJSc) = 1.0;
   if (previous_) {
-    prev_phi_ = previous_->dtheta - previous_->dt * bias_lin_.gyro;
+    prev_phi_ = compensatedRotation(*previous_);
     prev_u_ = previous_->dvel - previous_->dt * bias_lin_.accel;
   } else {
     prev_phi_.setZero();
@@ -77,9 +91,11 @@ void Preintegration::addVarianceToCovariance(const Eigen::Vector3d& variance) {
   }
 }
 
-void Preintegration::reintegrate(const ImuBias& bias, double odo_scale, const Eigen::Quaterniond& q_w_b_start) {
+void Preintegration::reintegrate(const ImuBias& bias, double odo_scale, const Eigen::Quaterniond& q_w_b_start,
+                                 const GyroErrors& gyro_errors) {
   bias_lin_ = bias;
   odo_scale_lin_ = odo_scale;
+  if (params_.gyro_errors) gyro_errors_lin_ = gyro_errors;
   start_.q_w_b = q_w_b_start;
   resetIncrements();
   // Each added variance goes back where it was added (as their sum, one term per place), so the samples after
@@ -94,6 +110,7 @@ void Preintegration::reintegrate(const ImuBias& bias, double odo_scale, const Ei
 
 std::optional<Preintegration> Preintegration::merge(const Preintegration& first, const Preintegration& second) {
   if (first.t_end_ != second.t_start_ || second.samples_.empty()) return std::nullopt;
+  if (first.params_.gyro_errors != second.params_.gyro_errors) return std::nullopt;
   PreintegrationParams params = first.params_;
   params.use_odometer = first.params_.use_odometer && second.params_.use_odometer;
   // The samples of the whole interval, with the two parts of a sample split at the joint put back together.
@@ -118,7 +135,8 @@ std::optional<Preintegration> Preintegration::merge(const Preintegration& first,
   for (const AddedVariance& a : second.added_)
     terms.push_back({std::max(n_first, offset + a.after_samples), a.variance});
 
-  Preintegration out(params, first.start_, first.bias_lin_, first.odo_scale_lin_, first.previous_ptr());
+  Preintegration out(params, first.start_, first.bias_lin_, first.odo_scale_lin_, first.previous_ptr(),
+                     first.gyro_errors_lin_);
   auto term = terms.cbegin();
   auto addDue = [&](size_t integrated) {
     for (; term != terms.cend() && term->after_samples == integrated; ++term)
@@ -135,7 +153,7 @@ std::optional<Preintegration> Preintegration::merge(const Preintegration& first,
 
 void Preintegration::propagate(const ImuSample& sample, double odometer_speed) {
   const double dt = sample.dt;
-  const Eigen::Vector3d phi = sample.dtheta - dt * bias_lin_.gyro;
+  const Eigen::Vector3d phi = compensatedRotation(sample);
   const Eigen::Vector3d u = sample.dvel - dt * bias_lin_.accel;
   // Coning and sculling corrections from the previous increments (Savage's two-sample forms, as used by the
   // i2Nav mechanization).
@@ -201,6 +219,16 @@ void Preintegration::propagate(const ImuSample& sample, double odometer_speed) {
   q.segment<3>(12) = params_.odometer.velocity_noise.cwiseProduct(params_.odometer.velocity_noise) * dt;
   covariance_ = A * covariance_ * A.transpose() + B * q.asDiagonal() * B.transpose();
   jac_ = A * jac_;
+  if (params_.gyro_errors) {
+    // φ = (I − K)(φ_meas − b_g dt): ∂φ/∂vec(K) = −[uᵀ 0 0; 0 uᵀ 0; 0 0 uᵀ] with u = φ_meas − b_g dt, entering
+    // the error state where φ does (as b_g does through ∂φ/∂b_g = −dt I: the θ rows by Jr, the Δs rows by C M).
+    const Eigen::Vector3d u_g = sample.dtheta - dt * bias_lin_.gyro;
+    Eigen::Matrix<double, 3, 9> D = Eigen::Matrix<double, 3, 9>::Zero();
+    for (int r = 0; r < 3; ++r) D.block<1, 3>(r, 3 * r) = -u_g.transpose();
+    jac_k_ = A * jac_k_;
+    jac_k_.block<3, 9>(kTh, 0) += Jr * D;
+    if (params_.use_odometer) jac_k_.block<3, 9>(kS, 0) += C * M_lever * D;
+  }
 
   // Increments (trapezoidal position, exact cubic for ΔP).
   dP_ += dp_ * dt + 0.5 * dv_ * dt * dt + c_dv * dt * dt / 6.0;
@@ -236,7 +264,8 @@ Eigen::MatrixXd Preintegration::sqrtInformation() const {
 
 Preintegration::Residual Preintegration::residual(const NavState& si, const ImuBias& bi, const NavState& sj,
                                                   const ImuBias& bj, double odo_scale,
-                                                  PreintegrationJacobians* jacobians) const {
+                                                  PreintegrationJacobians* jacobians,
+                                                  const GyroErrors& gyro_errors) const {
   const double T = dt_sum_;
   const Eigen::Vector3d& g = params_.gravity_w;
   const Eigen::Vector3d& w = params_.earth_rate_w;
@@ -247,9 +276,16 @@ Preintegration::Residual Preintegration::residual(const NavState& si, const ImuB
   const Eigen::Vector3d dba = bi.accel - bias_lin_.accel;
   const double dsc = odo_scale - odo_scale_lin_;
 
-  const Eigen::Vector3d dp_c = dp_ + dPdBg() * dbg + dPdBa() * dba;
-  const Eigen::Vector3d dv_c = dv_ + dVdBg() * dbg + dVdBa() * dba;
-  const Eigen::Vector3d th_corr = dThetadBg() * dbg;
+  Eigen::Vector3d dp_c = dp_ + dPdBg() * dbg + dPdBa() * dba;
+  Eigen::Vector3d dv_c = dv_ + dVdBg() * dbg + dVdBa() * dba;
+  Eigen::Vector3d th_corr = dThetadBg() * dbg;
+  GyroErrors dk = GyroErrors::Zero();
+  if (params_.gyro_errors) {
+    dk = gyro_errors - gyro_errors_lin_;
+    dp_c += dPdK() * dk;
+    dv_c += dVdK() * dk;
+    th_corr += dThetadK() * dk;
+  }
   // Coriolis position term of the preintegrated part, at the linearization attitude (held constant).
   const Eigen::Vector3d c_P = 2.0 * omega_b_.cross(dP_);
 
@@ -268,7 +304,8 @@ Preintegration::Residual Preintegration::residual(const NavState& si, const ImuB
   r.segment<3>(kBg) = bj.gyro - bi.gyro;
   r.segment<3>(kBa) = bj.accel - bi.accel;
   if (params_.use_odometer) {
-    const Eigen::Vector3d ds_c = ds_ + dSdBg() * dbg + dSdScale() * dsc;
+    Eigen::Vector3d ds_c = ds_ + dSdBg() * dbg + dSdScale() * dsc;
+    if (params_.gyro_errors) ds_c += dSdK() * dk;
     r.segment<3>(kS) = RiT * (sj.p_w_b - si.p_w_b) - ds_c;
   }
   if (jacobians == nullptr) return r;
@@ -279,6 +316,7 @@ Preintegration::Residual Preintegration::residual(const NavState& si, const ImuB
   J.d_r_d_pose_j.setZero();
   J.d_r_d_sb_j.setZero();
   J.d_r_d_odo_scale.setZero();
+  J.d_r_d_gyro_errors.setZero();
   const Eigen::Matrix3d I3 = Eigen::Matrix3d::Identity();
   const Eigen::Vector3d r_th = r.segment<3>(kTh);
   const Eigen::Matrix3d Jr_inv = rightJacobianInverse(r_th);
@@ -299,7 +337,8 @@ Preintegration::Residual Preintegration::residual(const NavState& si, const ImuB
   J.d_r_d_sb_j.block<3, 3>(kV, 0) = RiT;
   // r_θ = Log(R̂ⱼᵀ Rⱼ), R̂ⱼ = E Rᵢ ΔR Exp(J δb_g)
   J.d_r_d_pose_i.block<3, 3>(kTh, 3) = -Jr_inv * Rj.transpose() * E * Ri;
-  J.d_r_d_sb_i.block<3, 3>(kTh, 3) = -Jr_inv * so3Exp(r_th).transpose() * rightJacobian(th_corr) * dThetadBg();
+  const Eigen::Matrix3d d_r_th_d_corr = -Jr_inv * so3Exp(r_th).transpose() * rightJacobian(th_corr);
+  J.d_r_d_sb_i.block<3, 3>(kTh, 3) = d_r_th_d_corr * dThetadBg();
   J.d_r_d_pose_j.block<3, 3>(kTh, 3) = Jr_inv;
   // biases
   J.d_r_d_sb_i.block<3, 3>(kBg, 3) = -I3;
@@ -313,10 +352,17 @@ Preintegration::Residual Preintegration::residual(const NavState& si, const ImuB
     J.d_r_d_pose_j.block<3, 3>(kS, 0) = RiT;
     J.d_r_d_odo_scale.segment<3>(kS) = -dSdScale();
   }
+  if (params_.gyro_errors) {
+    J.d_r_d_gyro_errors.block<3, 9>(kP, 0) = -dPdK();
+    J.d_r_d_gyro_errors.block<3, 9>(kV, 0) = -dVdK();
+    J.d_r_d_gyro_errors.block<3, 9>(kTh, 0) = d_r_th_d_corr * dThetadK();
+    if (params_.use_odometer) J.d_r_d_gyro_errors.block<3, 9>(kS, 0) = -dSdK();
+  }
   return r;
 }
 
-NavState Preintegration::predict(const NavState& si, const ImuBias& bi, double odo_scale) const {
+NavState Preintegration::predict(const NavState& si, const ImuBias& bi, double odo_scale,
+                                 const GyroErrors& gyro_errors) const {
   (void)odo_scale;
   const double T = dt_sum_;
   const Eigen::Vector3d& g = params_.gravity_w;
@@ -324,15 +370,22 @@ NavState Preintegration::predict(const NavState& si, const ImuBias& bi, double o
   const Eigen::Vector3d dbg = bi.gyro - bias_lin_.gyro;
   const Eigen::Vector3d dba = bi.accel - bias_lin_.accel;
   const Eigen::Matrix3d Ri = si.q_w_b.toRotationMatrix();
-  const Eigen::Vector3d dp_c = dp_ + dPdBg() * dbg + dPdBa() * dba;
-  const Eigen::Vector3d dv_c = dv_ + dVdBg() * dbg + dVdBa() * dba;
+  Eigen::Vector3d dp_c = dp_ + dPdBg() * dbg + dPdBa() * dba;
+  Eigen::Vector3d dv_c = dv_ + dVdBg() * dbg + dVdBa() * dba;
+  Eigen::Vector3d th_corr = dThetadBg() * dbg;
+  if (params_.gyro_errors) {
+    const GyroErrors dk = gyro_errors - gyro_errors_lin_;
+    dp_c += dPdK() * dk;
+    dv_c += dVdK() * dk;
+    th_corr += dThetadK() * dk;
+  }
   const Eigen::Vector3d c_P = 2.0 * omega_b_.cross(dP_);
   NavState sj;
   sj.t = t_end_;
   sj.p_w_b = si.p_w_b + si.v_w_b * T + 0.5 * g * T * T - w.cross(si.v_w_b * T * T + g * T * T * T / 3.0) +
              Ri * (dp_c - c_P);
   sj.v_w_b = si.v_w_b + g * T - 2.0 * w.cross(sj.p_w_b - si.p_w_b) + Ri * dv_c;
-  sj.q_w_b = Eigen::Quaterniond(so3Exp(-w * T) * Ri * dq_.toRotationMatrix() * so3Exp(dThetadBg() * dbg));
+  sj.q_w_b = Eigen::Quaterniond(so3Exp(-w * T) * Ri * dq_.toRotationMatrix() * so3Exp(th_corr));
   sj.q_w_b.normalize();
   return sj;
 }

@@ -4,6 +4,7 @@
 //   gvins_gins_figures SCENARIO [--seeds FIRST:LAST] [--odometer 0|1 (default: as the scenario)] [--earth 0|1]
 //                      [--outages START_S:LENGTH_S:PERIOD_S] [--skip S] [--nees 0|1|2]
 //                      [--init-static 0|1] [--accel-prior MGAL] [--truth-calibrated 1] [--mode gins|vins|gvins]
+//                      [--assume-truth-calibration 1] [--estimate-gyro-errors 1]
 //                      [--aided 0|1] [--calibration 0|1]
 // --mode vins|gvins renders the scenario's camera in-process and fuses it; the last two columns are ATE / ARE
 // RMSE after the mode's alignment (posyaw for vins, as the paper scores IC-VINS; none otherwise). --aided 0 tracks
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   double accel_prior = -1;  // mGal; < 0: the config default
   bool truth_calibrated = false;
   bool assume_truth_cal = false;  // the estimator is told the truth's gyro scale-factor / misalignment σ
+  bool estimate_gyro = false;     // ... and estimates them (imu_noise.estimate_gyro_errors)
   std::optional<std::string> mode;  // gins (default), vins, gvins (camera rendered in-process)
   int aided = -1;  // -1: the config default; 0: tracking without the INS prediction (ablation)
   int calibration = -1;  // -1: the config default; 0/1: online T_b_c and td estimation off/on
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
     else if (a == "--accel-prior") accel_prior = std::atof(v.c_str());
     else if (a == "--truth-calibrated") truth_calibrated = v == "1";
     else if (a == "--assume-truth-calibration") assume_truth_cal = v == "1";
+    else if (a == "--estimate-gyro-errors") assume_truth_cal = estimate_gyro = v == "1";
     else if (a == "--mode") mode = v;
     else if (a == "--aided") aided = v == "1";
     else if (a == "--calibration") calibration = v == "1";
@@ -107,6 +110,7 @@ int main(int argc, char** argv) {
         if (assume_truth_cal) {
           cfg.imu_noise.gyro_scale_std = sc.imu.truth.noise.gyro_scale_std;
           cfg.imu_noise.gyro_misalignment_std = sc.imu.truth.noise.gyro_misalignment_std;
+          cfg.estimate_gyro_errors = estimate_gyro;
         }
       };
       const tools::GinsSeedFigures f = tools::runGinsScenario(sc, adjust, skip, mode);

@@ -3,6 +3,7 @@
 // tangent, tolerance 1e-6 relative to the Jacobian's largest entry (plus 1e-7 absolute).
 #include <memory>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -27,10 +28,11 @@ std::vector<double> sbBlock(const NavState& s, const ImuBias& b) {
           b.accel.x(), b.accel.y(), b.accel.z()};
 }
 
-class PreintegrationFactorJacobians : public ::testing::TestWithParam<bool> {};
+/// Parameters: with the odometer, with the gyro error matrix K.
+class PreintegrationFactorJacobians : public ::testing::TestWithParam<std::tuple<bool, bool>> {};
 
 TEST_P(PreintegrationFactorJacobians, MatchCentralDifferences) {
-  const bool odometer = GetParam();
+  const auto [odometer, gyro_errors] = GetParam();
   const LocalFrame frame(Geodetic{30.5 * kDegToRad, 114.0 * kDegToRad, 20.0});
   test::MotionParams m;
   m.omega_ie_w = frame.earthRateW();
@@ -42,10 +44,13 @@ TEST_P(PreintegrationFactorJacobians, MatchCentralDifferences) {
   params.use_odometer = odometer;
   params.odometer.lever_b = m.lever_b;
   params.odometer.R_b_v = quaternionFromEuler(Eigen::Vector3d(0.0, -0.005, 0.02)).toRotationMatrix();
+  params.gyro_errors = gyro_errors;
+  GyroErrors k_lin;
+  k_lin << 3e-4, -2e-4, 1e-4, 2.5e-4, -4e-4, 3e-4, -1e-4, 2e-4, 5e-4;
   ImuBias b_lin;
   b_lin.gyro = Eigen::Vector3d(2e-4, -1e-4, 3e-4);
   b_lin.accel = Eigen::Vector3d(0.02, 0.01, -0.03);
-  auto pre = std::make_shared<Preintegration>(params, run.states[0], b_lin, 0.01);
+  auto pre = std::make_shared<Preintegration>(params, run.states[0], b_lin, 0.01, nullptr, k_lin);
   for (int k = 0; k < 200; ++k) pre->integrate(run.samples[k], run.odo_speeds[k]);
   const PreintegrationFactor factor(pre);
 
@@ -62,10 +67,12 @@ TEST_P(PreintegrationFactorJacobians, MatchCentralDifferences) {
   bj.accel += Eigen::Vector3d(-0.01, 0.03, 0.01);
   std::vector<std::vector<double>> blocks = {poseBlock(si), sbBlock(si, bi), poseBlock(sj), sbBlock(sj, bj)};
   if (odometer) blocks.push_back({0.015});
+  if (gyro_errors) blocks.push_back({-2e-4, 1e-4, 3e-4, 4e-4, 1e-4, -2e-4, 3e-4, -1e-4, 2e-4});  // off k_lin
   checkJacobians(factor, blocks);
 }
 
-INSTANTIATE_TEST_SUITE_P(WithAndWithoutOdometer, PreintegrationFactorJacobians, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(OdometerAndGyroErrors, PreintegrationFactorJacobians,
+                         ::testing::Combine(::testing::Bool(), ::testing::Bool()));
 
 TEST(FactorJacobians, GnssAndPriorsMatchCentralDifferences) {
   const NavState s = [] {

@@ -48,6 +48,21 @@ TEST(GinsConfig, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_THROW(parseGinsConfig("imu_noise: {gyro_scale_ppm: -1}\n", "t.yaml"), InputError);
 }
 
+TEST(GinsConfig, EstimatingGyroErrorsNeedsTheirPriorSigma) {
+  // Without σ the K block would have an infinitely tight (or no) prior: refused, naming the key.
+  try {
+    parseGinsConfig("imu_noise: {estimate_gyro_errors: true, gyro_scale_ppm: 300}\n", "t.yaml");
+    FAIL() << "accepted without a misalignment σ";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("imu_noise.estimate_gyro_errors"), std::string::npos) << e.what();
+  }
+  const GinsConfig c =
+      parseGinsConfig("imu_noise: {estimate_gyro_errors: true, gyro_scale_ppm: 300, gyro_misalignment_deg: 0.02}\n",
+                      "t.yaml");
+  EXPECT_TRUE(c.estimate_gyro_errors);
+  EXPECT_NEAR(c.imu_noise.gyro_scale_std, 300e-6, 1e-15);
+}
+
 TEST(GinsConfig, WrittenYamlLoadsBack) {
   GinsConfig c;
   c.window_size = 17;

@@ -73,6 +73,19 @@ TEST(RunConfig, TheFileSwitchesSensorsOffButNotOn) {
   EXPECT_NE(e.find("no odometer"), std::string::npos) << e;
 }
 
+TEST(RunConfig, ModeVinsLeavesTheOdometerOutUnlessTheFileAsksForIt) {
+  RunConfig plain = runConfigForDataset(sensorsWith(true, true));
+  applyMode(&plain, "vins", true);
+  EXPECT_FALSE(plain.estimator.odometer_enabled);  // IC-VINS: visual-inertial
+  RunConfig asked = runConfigForDataset(sensorsWith(true, true), writeFile("vins_odo.yaml",
+                                                                           "estimator:\n  odometer: {enabled: true}\n"));
+  applyMode(&asked, "vins", true);
+  EXPECT_TRUE(asked.estimator.odometer_enabled);   // IC-VINS with the wheel odometer
+  RunConfig gvins = runConfigForDataset(sensorsWith(true, true));
+  applyMode(&gvins, "gvins", true);
+  EXPECT_TRUE(gvins.estimator.odometer_enabled);
+}
+
 TEST(RunConfig, AssumedImuNoiseReachesTheEstimatorWhole) {
   const SensorsConfig s = sensorsWith(true, false);
   // Through sensors.yaml: the same struct, field for field.

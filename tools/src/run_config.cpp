@@ -31,7 +31,11 @@ RunConfig loadRunConfig(const std::string& path, const RunConfig& base) {
     if (key != "estimator" && key != "frontend")
       throw InputError(path, kv.first.Mark().line + 1, key, "unknown section (known: estimator, frontend)");
   }
-  if (root["estimator"]) c.estimator = ginsConfigFromYaml(root["estimator"], path, base.estimator, "estimator");
+  if (root["estimator"]) {
+    c.estimator = ginsConfigFromYaml(root["estimator"], path, base.estimator, "estimator");
+    const YAML::Node odometer = root["estimator"]["odometer"];
+    c.odometer_set_by_file = odometer && odometer.IsMap() && odometer["enabled"];
+  }
   if (root["frontend"]) c.frontend = loadFrontendConfig(root["frontend"], path);
   return c;
 }
@@ -79,7 +83,11 @@ RunConfig runConfigForDataset(const DatasetReader& reader, const std::optional<s
 void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, bool has_frames) {
   config->estimator.mode = mode_text ? parseEstimatorMode(*mode_text, "--mode")
                                      : config->camera && has_frames ? EstimatorMode::kGvins : EstimatorMode::kGins;
-  if (config->estimator.mode == EstimatorMode::kVins) config->estimator.odometer_enabled = false;
+  // IC-VINS is visual-inertial: the odometer stays out unless the user's file asks for it. At constant speed on a
+  // straight line a monocular camera and an IMU do not observe the speed (the accelerometer sees no change of
+  // it), so a wheeled robot without the odometer drifts along track (doc/visual_estimator.md).
+  if (config->estimator.mode == EstimatorMode::kVins && !config->odometer_set_by_file)
+    config->estimator.odometer_enabled = false;
 }
 
 std::string runConfigToYaml(const RunConfig& config) {

@@ -2,7 +2,8 @@
 /// Ceres cost functions of the GNSS/INS factor graph. Parameter blocks:
 ///   pose  (7)  [p_w_b (m), q_w_b (x, y, z, w)] with PoseManifold;
 ///   sb    (9)  [v_w_b (m/s), b_g (rad/s), b_a (m/s^2)];
-///   scale (1)  odometer scale factor s (true speed = (1 + s) · measured).
+///   scale (1)  odometer scale factor s (true speed = (1 + s) · measured);
+///   gyro errors (9)  the gyro scale-factor and misalignment matrix K, row-major (preintegration.h).
 /// Every cost function holds whitened data and returns false on non-finite input or output.
 
 #include <memory>
@@ -17,7 +18,8 @@ namespace gvins {
 inline constexpr int kSpeedBiasSize = 9;
 
 /// IMU (+ odometer) preintegration factor, paper eq. (4), analytic Jacobians. Blocks: pose_i, sb_i, pose_j,
-/// sb_j [, scale when the preintegration uses the odometer]. Residual whitened by sqrtInformation().
+/// sb_j [, scale when the preintegration uses the odometer] [, gyro errors when it corrects them]. Residual whitened
+/// by sqrtInformation().
 class PreintegrationFactor final : public ceres::CostFunction {
  public:
   explicit PreintegrationFactor(std::shared_ptr<const Preintegration> preintegration);

@@ -28,11 +28,16 @@ struct GinsConfig {
 
   // IMU
   /// Assumed noise (IC-GVINS default; a dataset's sensors.yaml replaces it). Its gyro scale-factor and
-  /// misalignment σ (unitless; rad) are errors the states do not model: each preintegration interval gets their
-  /// rotation variance (σ_sf² + σ_mis²)·|θ|² (θ: the interval's rotation), isotropic, so that turns do not make
-  /// the attitude covariance over-confident. 0 (default, as IC-GVINS): off. YAML: imu_noise.gyro_scale_ppm,
-  /// imu_noise.gyro_misalignment_deg.
+  /// misalignment σ (unitless; rad; YAML imu_noise.gyro_scale_ppm, imu_noise.gyro_misalignment_deg; 0 by
+  /// default, as IC-GVINS) are used in one of two ways, by estimate_gyro_errors.
   ImuNoiseModel imu_noise = ImuNoiseModel::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
+  /// true: the gyro scale factors and misalignments are estimated, as one constant 3×3 matrix K for the whole run
+  /// (a window block with the prior σ above: scale on the diagonal, misalignment off it; preintegration.h).
+  /// false: not modelled; each preintegration interval gets their rotation variance (σ_sf² + σ_mis²)·|θ|² (θ: the
+  /// interval's rotation), isotropic, which keeps a single turn from making the attitude over-confident but
+  /// treats the error of consecutive intervals as independent while a scale error adds up over a turn. YAML:
+  /// imu_noise.estimate_gyro_errors.
+  bool estimate_gyro_errors = false;
   double imu_rate_hz = 200.0;          ///< nominal IMU rate (Hz), for gap detection
   bool earth_rotation = true;          ///< Earth rotation in INS and preintegration
 

@@ -108,6 +108,8 @@ struct OptimizationStats {
   bool converged = true;
   /// Covariance of the newest pose in its tangent [δp, δθ] (m², rad²), when config.compute_covariance.
   std::optional<Eigen::Matrix<double, 6, 6>> newest_pose_covariance;
+  /// The estimated gyro scale-factor and misalignment matrix K after the solve, row-major (estimate_gyro_errors).
+  std::optional<GyroErrors> gyro_errors;
   // Camera (zero without one)
   int keyframes = 0;                 ///< keyframe nodes in the window (observation frames not counted)
   int observation_nodes = 0;         ///< observation-frame nodes in the window (after the marginalization)
@@ -141,6 +143,8 @@ struct WindowFactor {
     kTimeOffsetPrior,
     kReprojection,      ///< camera: reprojection of a landmark anchored at this node into a later keyframe or
                         ///< observation frame (eq. 6)
+    kGyroErrorPrior,    ///< prior on the gyro scale/misalignment matrix (estimate_gyro_errors; until the first
+                        ///< marginalization, then part of its prior)
   };
   Kind kind = Kind::kGnss;
   std::shared_ptr<ceres::CostFunction> cost;
@@ -226,6 +230,8 @@ class GinsWindow {
   const Preintegration& interval(size_t i) const { return *pre_[i]; }
   /// Odometer scale factor of the newest node.
   double odoScale() const { return nodes_.empty() ? initial_scale_ : nodes_.back()->scale[0]; }
+  /// The gyro scale-factor and misalignment matrix K, row-major (zero unless config estimate_gyro_errors).
+  GyroErrors gyroErrors() const { return Eigen::Map<const GyroErrors>(gyro_k_.data()); }
 
  private:
   /// The factors whose oldest node is nodes_[i], in this order: the initial priors (i = 0), GNSS, zero velocity,
@@ -282,6 +288,7 @@ class GinsWindow {
   std::optional<WindowCameraSetup> camera_;
   std::array<double, 7> ext_{};   ///< T_b_c as a pose block [t_b_c, q_b_c]
   std::array<double, 1> td_{};    ///< td (s)
+  std::array<double, 9> gyro_k_{};  ///< gyro error matrix K, row-major: one block for the whole window
   bool estimating_calibration_ = false;
   std::map<uint64_t, WindowLandmark> landmarks_;
   std::set<std::pair<uint64_t, uint64_t>> chi2_rejected_;  ///< (landmark, frame) left out of the second pass

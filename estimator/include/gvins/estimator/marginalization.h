@@ -22,6 +22,11 @@ namespace gvins {
 struct MarginalizationResidual {
   std::shared_ptr<ceres::CostFunction> cost;
   std::vector<double*> blocks;
+  /// > 0: the block had a Huber loss of this δ (whitened units) in the solve, so it enters the prior with the
+  /// weight the solve gave it: residual and Jacobian scaled by √ρ'(|r|²) (Ceres' corrector for ρ'' = 0; the
+  /// Huber ρ'' is 0 beyond δ and ρ' = 1 inside), as IC-GVINS and VINS-Mono marginalize their robust factors.
+  /// Without it, an outlier the solve had down-weighted would enter the prior at full weight.
+  double huber_delta = 0.0;
 };
 
 /// The linear prior left by a marginalization.

@@ -16,6 +16,13 @@
 ///
 /// Error state of the preintegration (19): [δΔp, δΔv, δΔθ, δb_g, δb_a, δΔs, δs_odo]; residual rows (15 or 18):
 /// [r_p, r_v, r_θ, r_bg, r_ba, (r_s)].
+///
+/// Gyro scale factor and misalignment (optional, PreintegrationParams::gyro_errors): the gyro measures
+/// φ_meas = (I + K) φ_true + b_g dt with K a small constant 3×3 matrix (scale factors on the diagonal, axis
+/// misalignments off it), so φ_true ≈ (I − K)(φ_meas − b_g dt) to first order in K. The increments are integrated
+/// with a linearization K₀ and corrected to first order in δK = K − K₀ (9 parameters, row-major), like the biases.
+/// Unmodelled, K makes an attitude error proportional to the rotation, coherent over a turn; an inflated noise
+/// cannot stand for it (doc/gins_estimator.md, consistency).
 
 #include <optional>
 #include <vector>
@@ -50,7 +57,15 @@ struct PreintegrationParams {
   Eigen::Vector3d earth_rate_w = Eigen::Vector3d::Zero();
   bool use_odometer = false;                               ///< adds the Δs term and residual rows 15..17
   OdometerParams odometer;
+  /// Corrects the gyro increments by K (file comment) and gives the Jacobians for it (the factor gets a 9-vector
+  /// block). Off: K is zero and not estimated, bit-identical to a preintegration without the option.
+  bool gyro_errors = false;
 };
+
+/// The gyro error matrix K (scale factors and misalignment, see the file comment) as 9 numbers, row-major.
+using GyroErrors = Eigen::Matrix<double, 9, 1>;
+/// K from its 9 row-major numbers.
+Eigen::Matrix3d gyroErrorMatrix(const GyroErrors& k);
 
 /// Tangent-space Jacobians of the (unwhitened) residual, 18 rows (rows 15..17 zero without odometer).
 /// Pose tangent [δp, δθ]; speed-bias block [v, b_g, b_a] (additive).
@@ -60,6 +75,7 @@ struct PreintegrationJacobians {
   Eigen::Matrix<double, 18, 6> d_r_d_pose_j;
   Eigen::Matrix<double, 18, 9> d_r_d_sb_j;
   Eigen::Matrix<double, 18, 1> d_r_d_odo_scale;
+  Eigen::Matrix<double, 18, 9> d_r_d_gyro_errors;  ///< zero unless params().gyro_errors
 };
 
 /// Preintegrated IMU (and odometer) increments between two time nodes.
@@ -72,8 +88,10 @@ class Preintegration {
   /// Starts an interval at state `start` (its attitude fixes ω_b = R_iᵀ ω) with linearization biases `bias`
   /// and odometer scale factor `odo_scale`. `previous` is the IMU sample ending at start.t, used only for the
   /// coning and sculling corrections of the first sample (may be null).
+  /// `gyro_errors` is the linearization K₀ (used only with params.gyro_errors).
   Preintegration(const PreintegrationParams& params, const NavState& start, const ImuBias& bias,
-                 double odo_scale = 0.0, const ImuSample* previous = nullptr);
+                 double odo_scale = 0.0, const ImuSample* previous = nullptr,
+                 const GyroErrors& gyro_errors = GyroErrors::Zero());
 
   /// Adds one IMU sample (must start where the last one ended: sample.t − dt == end time within 1 µs).
   /// `odometer_speed` is the forward wheel speed (m/s) over the sample; required when use_odometer.
@@ -86,7 +104,8 @@ class Preintegration {
   void addUncertainty(double var_p, double var_v, double var_theta);
 
   /// Re-integrates all stored samples with new linearization biases, scale and start attitude.
-  void reintegrate(const ImuBias& bias, double odo_scale, const Eigen::Quaterniond& q_w_b_start);
+  void reintegrate(const ImuBias& bias, double odo_scale, const Eigen::Quaterniond& q_w_b_start,
+                   const GyroErrors& gyro_errors = GyroErrors::Zero());
 
   /// Merges two consecutive intervals (first ends where second starts) into one, as when the node between them
   /// is removed (an observation frame's node, doc/observation_frames.md). The result is the preintegration built
@@ -110,11 +129,14 @@ class Preintegration {
   const std::vector<double>& odometerSpeeds() const { return odometer_speeds_; }
 
   /// Unwhitened residual (see file comment) for node states i and j; fills tangent Jacobians when asked.
+  /// `gyro_errors` is the current estimate of K (ignored without params().gyro_errors).
   Residual residual(const NavState& state_i, const ImuBias& bias_i, const NavState& state_j, const ImuBias& bias_j,
-                    double odo_scale, PreintegrationJacobians* jacobians = nullptr) const;
+                    double odo_scale, PreintegrationJacobians* jacobians = nullptr,
+                    const GyroErrors& gyro_errors = GyroErrors::Zero()) const;
 
   /// The state at the end of the interval predicted from state_i and bias_i (first-order bias correction).
-  NavState predict(const NavState& state_i, const ImuBias& bias_i, double odo_scale = 0.0) const;
+  NavState predict(const NavState& state_i, const ImuBias& bias_i, double odo_scale = 0.0,
+                   const GyroErrors& gyro_errors = GyroErrors::Zero()) const;
 
   /// Number of residual rows: 15, or 18 with odometer.
   int residualSize() const { return params_.use_odometer ? 18 : 15; }
@@ -134,6 +156,7 @@ class Preintegration {
   const Eigen::Vector3d& deltaS() const { return ds_; }       ///< odometer displacement (m), frame b_i
   const ImuBias& linearizationBias() const { return bias_lin_; }
   double linearizationOdoScale() const { return odo_scale_lin_; }
+  const GyroErrors& linearizationGyroErrors() const { return gyro_errors_lin_; }
   const PreintegrationParams& params() const { return params_; }
   const std::vector<ImuSample>& samples() const { return samples_; }
   /// The last integrated sample (for the coning correction of the next interval), or null.
@@ -146,10 +169,17 @@ class Preintegration {
   Eigen::Matrix<double, 3, 3> dThetadBg() const { return jac_.block<3, 3>(6, 0); }
   Eigen::Matrix<double, 3, 3> dSdBg() const { return jac_.block<3, 3>(15, 0); }
   Eigen::Matrix<double, 3, 1> dSdScale() const { return jac_.block<3, 1>(15, 6); }
+  /// Jacobians of the increments by the gyro error matrix K (9 row-major columns; zero without the option).
+  Eigen::Matrix<double, 3, 9> dPdK() const { return jac_k_.block<3, 9>(0, 0); }
+  Eigen::Matrix<double, 3, 9> dVdK() const { return jac_k_.block<3, 9>(3, 0); }
+  Eigen::Matrix<double, 3, 9> dThetadK() const { return jac_k_.block<3, 9>(6, 0); }
+  Eigen::Matrix<double, 3, 9> dSdK() const { return jac_k_.block<3, 9>(15, 0); }
 
  private:
   void resetIncrements();
   void propagate(const ImuSample& sample, double odometer_speed);
+  /// The sample's rotation increment with the linearization bias (and K₀) removed.
+  Eigen::Vector3d compensatedRotation(const ImuSample& sample) const;
   void addVarianceToCovariance(const Eigen::Vector3d& variance);
   const ImuSample* previous_ptr() const { return previous_ ? &*previous_ : nullptr; }
 
@@ -157,6 +187,8 @@ class Preintegration {
   NavState start_;
   ImuBias bias_lin_;
   double odo_scale_lin_ = 0.0;
+  GyroErrors gyro_errors_lin_ = GyroErrors::Zero();
+  Eigen::Matrix3d gyro_correction_ = Eigen::Matrix3d::Identity();  ///< I − K₀
   std::optional<ImuSample> previous_;
   std::vector<ImuSample> samples_;
   std::vector<double> odometer_speeds_;
@@ -171,6 +203,7 @@ class Preintegration {
   ErrorMatrix covariance_;
   std::vector<AddedVariance> added_;                    ///< addUncertainty() terms, by place
   Eigen::Matrix<double, kErrorSize, 7> jac_;            ///< d(error state)/d[b_g, b_a, s_odo]
+  Eigen::Matrix<double, kErrorSize, 9> jac_k_;          ///< d(error state)/d vec(K) (row-major)
 };
 
 }  // namespace gvins

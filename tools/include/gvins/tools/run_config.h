@@ -34,6 +34,8 @@ struct RunConfig {
   FrontendConfig frontend;
   /// The dataset's camera (absent: none); fused in modes vins and gvins (estimator.mode).
   std::optional<RunCamera> camera;
+  /// The user's file set estimator.odometer.enabled: mode vins then keeps that choice (see applyMode).
+  bool odometer_set_by_file = false;
 };
 
 /// The configuration of a run on a dataset: built-in defaults, then what the dataset says (`sensors`: IMU rate,
@@ -51,7 +53,9 @@ RunConfig runConfigForDataset(const DatasetReader& reader, const std::optional<s
 
 /// Sets the mode of a run (`--mode`): `mode_text` ("gvins", "vins", "gins"; InputError otherwise), or when absent
 /// gvins if the dataset has a camera and frames (`has_frames`), else gins. Mode vins is visual-inertial after its
-/// initial GNSS period, so it also leaves the odometer out.
+/// initial GNSS period, so it also leaves the odometer out, unless the user's file set
+/// estimator.odometer.enabled (RunConfig::odometer_set_by_file): IC-VINS with the wheel odometer, as the paper
+/// allows for wheeled robots.
 void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, bool has_frames);
 
 /// The YAML text of a configuration (both sections), as written to config.yaml.
