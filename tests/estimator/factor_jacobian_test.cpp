@@ -10,6 +10,7 @@
 #include <ceres/cost_function.h>
 
 #include "exact_imu.h"
+#include "jacobian_test_run.h"
 #include "jacobian_check.h"
 #include "gvins/common/earth.h"
 #include "gvins/estimator/factors.h"
@@ -33,23 +34,13 @@ class PreintegrationFactorJacobians : public ::testing::TestWithParam<std::tuple
 
 TEST_P(PreintegrationFactorJacobians, MatchCentralDifferences) {
   const auto [odometer, gyro_errors] = GetParam();
-  const LocalFrame frame(Geodetic{30.5 * kDegToRad, 114.0 * kDegToRad, 20.0});
-  test::MotionParams m;
-  m.omega_ie_w = frame.earthRateW();
-  const test::ExactRun run = test::generateExactRun(m, 1.05);
-  PreintegrationParams params;
-  params.noise = ImuNoiseModel::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
-  params.gravity_w = m.gravity_w;
-  params.earth_rate_w = m.omega_ie_w;
+  const test::JacobianTestRun t = test::jacobianTestRun();
+  const test::ExactRun& run = t.run;
+  PreintegrationParams params = t.params;
   params.use_odometer = odometer;
-  params.odometer.lever_b = m.lever_b;
-  params.odometer.R_b_v = quaternionFromEuler(Eigen::Vector3d(0.0, -0.005, 0.02)).toRotationMatrix();
   params.gyro_errors = gyro_errors;
-  GyroErrors k_lin;
-  k_lin << 3e-4, -2e-4, 1e-4, 2.5e-4, -4e-4, 3e-4, -1e-4, 2e-4, 5e-4;
-  ImuBias b_lin;
-  b_lin.gyro = Eigen::Vector3d(2e-4, -1e-4, 3e-4);
-  b_lin.accel = Eigen::Vector3d(0.02, 0.01, -0.03);
+  const GyroErrors& k_lin = t.gyro_errors;
+  const ImuBias& b_lin = t.bias;
   auto pre = std::make_shared<Preintegration>(params, run.states[0], b_lin, 0.01, nullptr, k_lin);
   for (int k = 0; k < 200; ++k) pre->integrate(run.samples[k], run.odo_speeds[k]);
   const PreintegrationFactor factor(pre);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -42,42 +43,35 @@ TEST(Marginalization, ScalarChainGivesTheExactMarginal) {
   EXPECT_NEAR(J * J, 1.0 / (0.01 + 0.04), 1e-9);
 }
 
+/// The prior on x left by eliminating y from {y − x ~ N(0, 1), y ~ N(10, 1) with a Huber loss of δ (0: none)},
+/// linearized at x = y = at: its Jacobian J and residual r at x = at.
+std::pair<double, double> priorOfHuberChain(double at, double delta) {
+  double x[1] = {at}, y[1] = {at};
+  std::vector<MarginalizationResidual> res = {
+      {std::shared_ptr<ceres::CostFunction>(makeScalarRandomWalkFactor(1.0)), {x, y}, 0.0},
+      {std::shared_ptr<ceres::CostFunction>(makeScalarPriorFactor(10.0, 1.0)), {y}, delta}};
+  MarginalizationPrior prior;
+  EXPECT_TRUE(prior.compute(res, {y}, {}));
+  std::unique_ptr<ceres::CostFunction> f(prior.makeCostFunction());
+  double r = 0.0, J = 0.0;
+  const double* p[] = {x};
+  double* j[] = {&J};
+  EXPECT_TRUE(f->Evaluate(p, &r, j));
+  return {J, r};
+}
+
 TEST(Marginalization, HuberLossGivesTheWeightOfTheSolve) {
-  // y − x ~ N(0, 1) and an outlier y ~ "10 ± 1" with a Huber loss of δ = 1, linearized at x = y = 0, where
-  // |r| = 10: Huber's ρ'(100) = δ/|r| = 0.1, so the outlier's information is 0.1 and eliminating y leaves
-  // 0.1 / 1.1 on x (the weight the solve gives it). Without the loss it would be 1 / 2.
+  // At x = y = 0 the outlier's |r| = 10: Huber's ρ'(100) = δ/|r| = 0.1, so its information is 0.1 and
+  // eliminating y leaves 0.1 / 1.1 on x (the weight the solve gives it). Without the loss it would be 1 / 2.
   for (const double delta : {0.0, 1.0}) {
-    double x[1] = {0.0}, y[1] = {0.0};
-    std::vector<MarginalizationResidual> res = {
-        {std::shared_ptr<ceres::CostFunction>(makeScalarRandomWalkFactor(1.0)), {x, y}, 0.0},
-        {std::shared_ptr<ceres::CostFunction>(makeScalarPriorFactor(10.0, 1.0)), {y}, delta}};
-    MarginalizationPrior prior;
-    ASSERT_TRUE(prior.compute(res, {y}, {}));
-    std::unique_ptr<ceres::CostFunction> f(prior.makeCostFunction());
-    double r = 0.0, J = 0.0;
-    const double* p[] = {x};
-    double* j[] = {&J};
-    ASSERT_TRUE(f->Evaluate(p, &r, j));
+    const auto [J, r] = priorOfHuberChain(0.0, delta);
     const double w2 = delta > 0.0 ? 0.1 : 1.0;
     EXPECT_NEAR(J * J, w2 / (1.0 + w2), 1e-9) << "delta " << delta;
     // The gradient at the linearization point is the weighted one too: Jᵀ r = −w² · 10 / (1 + w²).
     EXPECT_NEAR(J * r, -w2 * 10.0 / (1.0 + w2), 1e-9) << "delta " << delta;
   }
-  // Inside δ the loss is quadratic: the same prior as without it.
-  double x[1] = {9.5}, y[1] = {9.5};
-  for (const double delta : {0.0, 1.0}) {
-    std::vector<MarginalizationResidual> res = {
-        {std::shared_ptr<ceres::CostFunction>(makeScalarRandomWalkFactor(1.0)), {x, y}, 0.0},
-        {std::shared_ptr<ceres::CostFunction>(makeScalarPriorFactor(10.0, 1.0)), {y}, delta}};
-    MarginalizationPrior prior;
-    ASSERT_TRUE(prior.compute(res, {y}, {}));
-    std::unique_ptr<ceres::CostFunction> f(prior.makeCostFunction());
-    double r = 0.0, J = 0.0;
-    const double* p[] = {x};
-    double* j[] = {&J};
-    ASSERT_TRUE(f->Evaluate(p, &r, j));
-    EXPECT_NEAR(J * J, 0.5, 1e-9);
-  }
+  // Inside δ (|r| = 0.5) the loss is quadratic: the same prior as without it.
+  for (const double delta : {0.0, 1.0}) EXPECT_NEAR(std::pow(priorOfHuberChain(9.5, delta).first, 2), 0.5, 1e-9);
 }
 
 TEST(Marginalization, PoseBlockPriorMatchesDirectPrior) {

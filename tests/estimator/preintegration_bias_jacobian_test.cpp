@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "exact_imu.h"
+#include "jacobian_test_run.h"
 #include "gvins/common/earth.h"
 #include "gvins/common/rotation.h"
 #include "gvins/estimator/preintegration.h"
@@ -31,17 +32,10 @@ struct Increments {
 class BiasJacobians : public ::testing::Test {
  protected:
   void SetUp() override {
-    const LocalFrame frame(Geodetic{30.5 * kDegToRad, 114.0 * kDegToRad, 20.0});
-    m_.omega_ie_w = frame.earthRateW();
-    run_ = test::generateExactRun(m_, 1.05);
-    params_.noise = ImuNoiseModel::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
-    params_.gravity_w = m_.gravity_w;
-    params_.earth_rate_w = m_.omega_ie_w;
-    params_.use_odometer = true;
-    params_.odometer.lever_b = m_.lever_b;
-    params_.odometer.R_b_v = quaternionFromEuler(Eigen::Vector3d(0.0, -0.005, 0.02)).toRotationMatrix();
-    bias_.gyro = Eigen::Vector3d(2e-4, -1e-4, 3e-4);
-    bias_.accel = Eigen::Vector3d(0.02, 0.01, -0.03);
+    const test::JacobianTestRun t = test::jacobianTestRun();
+    run_ = t.run;
+    params_ = t.params;
+    bias_ = t.bias;
     pre_ = std::make_unique<Preintegration>(params_, run_.states[0], bias_, kScale);
     for (int k = 0; k < 200; ++k) pre_->integrate(run_.samples[k], run_.odo_speeds[k]);
   }
@@ -84,7 +78,6 @@ class BiasJacobians : public ::testing::Test {
   }
 
   static constexpr double kScale = 0.01;
-  test::MotionParams m_;
   test::ExactRun run_;
   PreintegrationParams params_;
   ImuBias bias_;

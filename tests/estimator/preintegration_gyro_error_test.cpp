@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "exact_imu.h"
+#include "jacobian_test_run.h"
 #include "gvins/common/earth.h"
 #include "gvins/common/rotation.h"
 #include "gvins/estimator/preintegration.h"
@@ -22,19 +23,13 @@ namespace {
 class GyroErrorJacobians : public ::testing::Test {
  protected:
   void SetUp() override {
-    const LocalFrame frame(Geodetic{30.5 * kDegToRad, 114.0 * kDegToRad, 20.0});
-    m_.omega_ie_w = frame.earthRateW();
-    run_ = test::generateExactRun(m_, 1.05);
-    params_.noise = ImuNoiseModel::fromDatasheet(0.1, 0.1, 50.0, 50.0, 1.0);
-    params_.gravity_w = m_.gravity_w;
-    params_.earth_rate_w = m_.omega_ie_w;
-    params_.use_odometer = true;
-    params_.odometer.lever_b = m_.lever_b;
+    const test::JacobianTestRun t = test::jacobianTestRun();
+    run_ = t.run;
+    params_ = t.params;
     params_.odometer.nhc_lever_b = Eigen::Vector3d(-0.2, 0.0, 0.3);  // d ≠ 0: the lever term depends on φ
     params_.gyro_errors = true;
-    bias_.gyro = Eigen::Vector3d(2e-4, -1e-4, 3e-4);
-    bias_.accel = Eigen::Vector3d(0.02, 0.01, -0.03);
-    k0_ << 3e-4, -2e-4, 1e-4, 2.5e-4, -4e-4, 3e-4, -1e-4, 2e-4, 5e-4;
+    bias_ = t.bias;
+    k0_ = t.gyro_errors;
     pre_ = std::make_unique<Preintegration>(params_, run_.states[0], bias_, 0.01, nullptr, k0_);
     for (int k = 0; k < 200; ++k) pre_->integrate(run_.samples[k], run_.odo_speeds[k]);
   }
@@ -47,7 +42,6 @@ class GyroErrorJacobians : public ::testing::Test {
     EXPECT_LT(err, rel_tol * scale + 1e-9) << what << "\nanalytic\n" << analytic << "\nnumeric\n" << numeric;
   }
 
-  test::MotionParams m_;
   test::ExactRun run_;
   PreintegrationParams params_;
   ImuBias bias_;
