@@ -126,7 +126,7 @@ std::optional<GinsOutput> GinsEstimator::addImu(const ImuSample& s_in) {
   if (iv) {
     ImuSample prev = ins_prev_;
     for (const ImuSample& x : iv->samples) {
-      ins_ = ins_mech_->propagate(ins_, prev, x, ins_bias_);
+      ins_ = ins_mech_->propagate(ins_, forMechanization(prev), forMechanization(x), ins_bias_);
       if (frontend_) ins_poses_.add(ins_);
       prev = x;
     }
@@ -541,6 +541,14 @@ void GinsEstimator::feedBackToFrontend(const OptimizationStats& st) {
   }
 }
 
+ImuSample GinsEstimator::forMechanization(const ImuSample& x) const {
+  if (!config_.estimate_gyro_errors || !(x.dt > 0.0)) return x;
+  ImuSample y = x;
+  const Eigen::Vector3d bias_part = x.dt * ins_bias_.gyro;
+  y.dtheta = (Eigen::Matrix3d::Identity() - gyroErrorMatrix(window_.gyroErrors())) * (x.dtheta - bias_part) + bias_part;
+  return y;
+}
+
 void GinsEstimator::remechanizeFrom(const NavState& s, const ImuBias& b) {
   ins_ = s;
   ins_bias_ = b;
@@ -552,7 +560,7 @@ void GinsEstimator::remechanizeFrom(const NavState& s, const ImuBias& b) {
   if (iv) {
     prev = iv->previous;
     for (const ImuSample& x : iv->samples) {
-      ins_ = ins_mech_->propagate(ins_, prev, x, ins_bias_);
+      ins_ = ins_mech_->propagate(ins_, forMechanization(prev), forMechanization(x), ins_bias_);
       prev = x;
     }
     if (frontend_) ins_poses_.add(ins_);  // replaces the pose of the newest sample with the corrected one

@@ -145,6 +145,10 @@ class GinsEstimator {
   /// Finite and within odometer.max_speed_m_per_s.
   bool plausibleOdometerSpeed(double speed) const;
   void remechanizeFrom(const NavState& s, const ImuBias& b);
+  /// The sample as the INS mechanizes it: with estimate_gyro_errors, its rotation corrected by the window's
+  /// gyro error matrix K (dθ = (I − K)(dθ_meas − b_g dt) + b_g dt, the bias removed later by the mechanization,
+  /// as the preintegration does); otherwise unchanged. A sample with dt <= 0 (no previous sample) is unchanged.
+  ImuSample forMechanization(const ImuSample& x) const;
   /// Outlier gate of a running estimator: false when `g` at `t_node` fails both the INS-prediction test and
   /// the consecutive-fix test (doc/gins_estimator.md, "GNSS outliers").
   bool passesOutlierGate(TimeNs t_node, const NodeGnss& g);
