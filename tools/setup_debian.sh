@@ -18,6 +18,7 @@ packages=(
   libbenchmark-dev         # benchmarks
   python3-matplotlib python3-markdown  # report figures and report.html (tools/report/; brings python3-numpy)
   chromium                 # the report test looks at report.html in a real browser (headless screenshot)
+  slurm-wlm munge          # a throw-away local Slurm for the slurm engine's test (tools/slurm_local.sh)
 )
 
 missing=()
@@ -36,5 +37,15 @@ echo "setup: installing ${missing[*]}"
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 export DEBIAN_FRONTEND=noninteractive
+# munge's and slurm's postinst would start their system daemons (init.d script or systemd unit). The tests start
+# their own (tools/slurm_local.sh) and nothing here should keep running: a policy-rc.d that denies every start
+# (Debian's invoke-rc.d interface, exit 101) for the duration of the install, unless the machine has one already.
+policy=/usr/sbin/policy-rc.d
+if [ ! -e "$policy" ]; then
+  printf '#!/bin/sh\n# temporary, tools/setup_debian.sh: no service starts during its install\nexit 101\n' |
+    "${sudo_cmd[@]}" tee "$policy" >/dev/null
+  "${sudo_cmd[@]}" chmod 755 "$policy"
+  trap '"${sudo_cmd[@]}" rm -f "$policy"' EXIT
+fi
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
