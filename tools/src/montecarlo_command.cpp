@@ -1,6 +1,7 @@
-// `gvins montecarlo`: a study over sensor seeds with the local engine (one child process per seed), resumable,
-// aggregated into summary.json / summary.md with plots (doc/montecarlo.md). The parts live in tools/montecarlo/:
-// the study settings, the per-seed worker, the engine, the aggregation and the comparison.
+// `gvins montecarlo`: a study over sensor seeds with the local engine (one child process per seed) or submitted
+// to Slurm as a job array, resumable, aggregated into summary.json / summary.md with plots (doc/montecarlo.md,
+// doc/slurm.md). The parts live in tools/montecarlo/: the study settings, the per-seed worker, the engines, the
+// aggregation and the comparison.
 #include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,8 +25,10 @@
 #include "gvins/tools/montecarlo/compare.h"
 #include "gvins/tools/montecarlo/local_engine.h"
 #include "gvins/tools/montecarlo/seed_worker.h"
+#include "gvins/tools/montecarlo/slurm_engine.h"
 #include "gvins/tools/montecarlo/study.h"
 #include "gvins/tools/run_config.h"
+#include "gvins/tools/json_text.h"
 #include "gvins/tools/render_cache_option.h"
 #include "gvins/tools/report_figures.h"
 #include "gvins/tools/subcommands.h"
@@ -62,7 +66,19 @@ const char* const kUsage =
     "  --render-cache DIR    camera frames cache shared by the seeds (default: $GVINS_RENDER_CACHE, else\n"
     "                        DIR/render_cache of the study): frames do not depend on the sensor seed, so each is\n"
     "                        rendered once (doc/camera_pipeline.md)\n"
-    "  --engine local        the engine (only local so far)\n"
+    "  --engine local|slurm  local (default): worker processes on this machine; slurm: submit a job array and an\n"
+    "                        aggregation job with sbatch instead (doc/slurm.md). Slurm options:\n"
+    "  --partition P         sbatch --partition of every job (default: the cluster's default partition)\n"
+    "  --time T              sbatch --time of every job, Slurm's format (30, 2:00:00, 1-0; default: the partition's)\n"
+    "  --array-chunk K       seeds per array task, run one after the other (default 1)\n"
+    "  --cpus-per-task C     sbatch --cpus-per-task; a task runs C of its seeds at once (default 1)\n"
+    "  --mem M               sbatch --mem of every job (e.g. 2G; default: the cluster's)\n"
+    "  --sbatch-arg OPT      one more sbatch option for every job (--account=x, --qos=y); repeatable\n"
+    "  --slurm-bin DIR       folder of sbatch, squeue, sacct, scontrol (default: $GVINS_SLURM_BIN, else PATH)\n"
+    "  --dry-run             print the batch scripts and the sbatch commands; write and submit nothing\n"
+    "  --wait                block until the aggregation job has ended, then print the summary (exit code as a\n"
+    "                        local study: 0 every seed ok, 1 not); 3 when --wait-timeout S passes first\n"
+    "  --wait-timeout S      at most S seconds of --wait (default: no limit)\n"
     "ablations (recorded in the study; every seed gets them):\n"
     "  --outages SPEC        GNSS outages replacing the scenario's: none, or START:LENGTH:PERIOD in s (PERIOD 0:\n"
     "                        one outage)\n"
@@ -74,7 +90,8 @@ const char* const kUsage =
     "  --aggregate DIR       recompute the reports of a study (or comparison) folder from its files alone\n"
     "  --help                this text\n"
     "exit codes: 0 every seed ok; 1 the study finished but some seeds failed or diverged (or, --aggregate, are\n"
-    "missing); 2 bad input or usage; 128 + signal when interrupted (rerun the same command to resume)\n";
+    "missing); 2 bad input or usage (sbatch missing or refusing); 3 --wait timed out (the jobs go on); 128 +\n"
+    "signal when interrupted (rerun the same command to resume). --engine slurm without --wait: 0 once submitted\n";
 
 struct McArgs {
   std::string scenario;
@@ -89,6 +106,12 @@ struct McArgs {
   bool retry_failed = false;
   bool plots = true;
   mc::StudyAblation ablation;
+  bool slurm = false;  ///< --engine slurm
+  mc::SlurmOptions slurm_options;
+  bool dry_run = false, wait = false;
+  double wait_timeout_s = 0.0;
+  std::optional<std::string> task;  ///< --task DIR: the entry point of an array task
+  std::optional<uint64_t> task_index, array_chunk, cpus_per_task;
 };
 
 int usageError(const std::string& message) {
@@ -129,6 +152,10 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
       a->plots = false;
       continue;
     }
+    if (arg == "--dry-run" || arg == "--wait") {
+      (arg == "--wait" ? a->wait : a->dry_run) = true;
+      continue;
+    }
     if (arg == "--compare") {
       if (i + 2 >= args.size()) return usageError("--compare needs two configuration files");
       a->compare = {args[i + 1], args[i + 2]};
@@ -142,7 +169,10 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
                                                        "--divergence-m", "--timeout",     "--engine",
                                                        "--outages",      "--odometer",    "--earth-rotation",
                                                        "--ins-aiding",   "--noise-scale", "--truth-noise-scale",
-                                                       "--render-cache"};
+                                                       "--render-cache", "--partition",   "--time",
+                                                       "--array-chunk",  "--cpus-per-task", "--mem",
+                                                       "--sbatch-arg",   "--slurm-bin",   "--wait-timeout",
+                                                       "--task",         "--task-index"};
       if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
         return usageError("unknown option '" + arg + "'");
       }
@@ -191,8 +221,31 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
         if (!x || *x <= 0.0) return usageError("--timeout: expected a positive number of seconds, got '" + *v + "'");
         a->timeout_s = *x;
       } else if (arg == "--engine") {
-        if (*v == "slurm") return usageError("--engine slurm is not available yet (issue #15); use --engine local");
-        if (*v != "local") return usageError("--engine: expected local, got '" + *v + "'");
+        if (*v != "local" && *v != "slurm") return usageError("--engine: expected local or slurm, got '" + *v + "'");
+        a->slurm = *v == "slurm";
+      } else if (arg == "--partition") {
+        a->slurm_options.partition = *v;
+      } else if (arg == "--time") {
+        a->slurm_options.time = *v;
+      } else if (arg == "--mem") {
+        a->slurm_options.mem = *v;
+      } else if (arg == "--sbatch-arg") {
+        a->slurm_options.sbatch_args.push_back(*v);
+      } else if (arg == "--slurm-bin") {
+        a->slurm_options.slurm_bin = *v;
+      } else if (arg == "--task") {
+        a->task = *v;
+      } else if (arg == "--array-chunk" || arg == "--cpus-per-task" || arg == "--task-index") {
+        const std::optional<uint64_t> n = sim::parseSeed(*v);
+        if (!n || (arg != "--task-index" && *n == 0) || (arg == "--cpus-per-task" && *n > 1024)) {
+          return usageError(arg + ": expected " + (arg == "--task-index" ? "an unsigned integer" : "a positive integer") +
+                            ", got '" + *v + "'");
+        }
+        (arg == "--array-chunk" ? a->array_chunk : arg == "--cpus-per-task" ? a->cpus_per_task : a->task_index) = *n;
+      } else if (arg == "--wait-timeout") {
+        const std::optional<double> x = parseNumber(*v);
+        if (!x || *x <= 0.0) return usageError("--wait-timeout: expected a positive number of seconds, got '" + *v + "'");
+        a->wait_timeout_s = *x;
       } else if (arg == "--outages") {
         a->ablation.outages = *v;
       } else if (arg == "--render-cache") {
@@ -307,9 +360,8 @@ void printSummary(const mc::StudySummary& s, const std::string& dir) {
   std::printf("report: %s/summary.md\n", dir.c_str());
 }
 
-/// Starts or resumes one study in `dir` and aggregates it. Returns the exit code.
-int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::string>& config, bool plots) {
-  const mc::StudySettings req = requestedSettings(a, config);
+/// Refuses `dir` when it holds a study with other settings, or is a non-empty folder that is not a study.
+void checkResumable(const std::string& dir, const mc::StudySettings& req) {
   std::error_code ec;
   if (fs::exists(mc::studyFile(dir), ec)) {
     const mc::StudySettings stored = mc::readStudy(dir);
@@ -322,23 +374,121 @@ int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::s
   } else if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
     throw InputError(dir, 0, "", "exists and is not a Monte Carlo study folder (no study.json): choose a new --out");
   }
-  fs::create_directories(mc::seedsDir(dir), ec);
-  if (ec) throw InputError(dir, 0, "", "cannot create the study folder: " + ec.message());
-  const mc::StudyLock lock(dir);
-  mc::writeStudy(dir, req);
-  mc::removePartialFiles(dir);
+}
 
-  const std::map<uint64_t, mc::SeedResult> done = mc::readSeedResults(dir);
+/// The seeds of `req` still to run in `dir`: without a result, or (retry_failed) recorded as failures.
+std::vector<uint64_t> seedsToRun(const std::string& dir, const mc::StudySettings& req, bool retry_failed,
+                                 std::size_t* kept) {
+  std::error_code ec;
+  const std::map<uint64_t, mc::SeedResult> done =
+      fs::is_directory(mc::seedsDir(dir), ec) ? mc::readSeedResults(dir) : std::map<uint64_t, mc::SeedResult>{};
   std::vector<uint64_t> todo;
-  std::size_t kept = 0;
+  *kept = 0;
   for (uint64_t seed = req.first_seed;; ++seed) {
     const auto it = done.find(seed);
-    if (it == done.end() || (a.retry_failed && mc::isFailure(it->second.status)))
+    if (it == done.end() || (retry_failed && mc::isFailure(it->second.status)))
       todo.push_back(seed);
     else
-      ++kept;
+      ++*kept;
     if (seed == req.last_seed) break;
   }
+  return todo;
+}
+
+/// Creates the study folder, takes its lock and writes study.json (removing what a killed process left).
+std::unique_ptr<mc::StudyLock> openStudy(const std::string& dir, const mc::StudySettings& req) {
+  std::error_code ec;
+  fs::create_directories(mc::seedsDir(dir), ec);
+  if (ec) throw InputError(dir, 0, "", "cannot create the study folder: " + ec.message());
+  auto lock = std::make_unique<mc::StudyLock>(dir);
+  mc::writeStudy(dir, req);
+  mc::removePartialFiles(dir);
+  return lock;
+}
+
+/// Prints the Slurm listing's sections about trouble (tasks that did not complete, seeds not ok or missing).
+void printSlurmTrouble(const std::string& status, const std::string& dir) {
+  const size_t tasks = status.find("## Tasks that did not complete");
+  if (tasks == std::string::npos) return;
+  std::printf("%s", status.substr(tasks).c_str());
+  std::printf("Slurm listing: %s/slurm/status.md\n", dir.c_str());
+}
+
+/// `--engine slurm`: writes the scripts, submits the seeds still to run, waits when asked. Returns the exit code.
+int submitToSlurm(const McArgs& a, const std::string& dir_arg, const mc::StudySettings& req, bool plots) {
+  const std::string dir = absolutePath(dir_arg);
+  if (dir.find_first_of(" \t\r\n'\"\\") != std::string::npos) {
+    throw InputError(dir, 0, "", "--engine slurm needs a study folder path without white space or quotes (it goes "
+                                 "on #SBATCH lines)");
+  }
+  mc::SlurmOptions o = a.slurm_options;
+  o.array_chunk = a.array_chunk.value_or(1);
+  o.cpus_per_task = static_cast<int>(a.cpus_per_task.value_or(1));
+  o.retry_failed = a.retry_failed;
+  o.plots = plots;
+  std::error_code ec;
+  o.program = fs::read_symlink("/proc/self/exe", ec).string();
+  if (ec) throw InputError("/proc/self/exe", 0, "", "cannot find the gvins program's own path: " + ec.message());
+  if (const std::string cache = renderCacheFolder(std::nullopt); !cache.empty()) o.render_cache = absolutePath(cache);
+  if (!o.slurm_bin.empty()) o.slurm_bin = absolutePath(o.slurm_bin);
+  o.validate();
+  const mc::SlurmClient client(o.slurm_bin);
+  if (!a.dry_run && client.find("sbatch").empty()) {
+    throw InputError("sbatch", 0, "", "not found " + client.searchedWhere() + ": --engine slurm submits with sbatch");
+  }
+  std::size_t kept = 0;
+  if (a.dry_run) {
+    const std::vector<uint64_t> todo = seedsToRun(dir, req, a.retry_failed, &kept);
+    if (todo.empty()) std::printf("every seed has a result: nothing would be submitted\n");
+    mc::submitStudy(dir, req, todo, o, client, true);
+    return kExitOk;
+  }
+  mc::SlurmSubmitOutcome outcome;
+  {
+    const std::unique_ptr<mc::StudyLock> lock = openStudy(dir, req);
+    mc::checkNoQueuedJobs(dir, client);
+    const std::vector<uint64_t> todo = seedsToRun(dir, req, a.retry_failed, &kept);
+    std::fprintf(stderr, "gvins montecarlo: %s, mode %s, seeds %llu:%llu: %zu to run, %zu finished before\n",
+                 req.scenario.c_str(), req.mode.c_str(), static_cast<unsigned long long>(req.first_seed),
+                 static_cast<unsigned long long>(req.last_seed), todo.size(), kept);
+    if (!todo.empty()) outcome = mc::submitStudy(dir, req, todo, o, client, false);
+  }
+  if (!outcome.submitted) {
+    std::printf("every seed has a result: nothing to submit\n");
+  } else if (!a.wait) {
+    return kExitOk;
+  } else {
+    std::printf("waiting for the aggregation job %s%s\n", outcome.submission.aggregate_job.c_str(),
+                a.wait_timeout_s > 0.0 ? (" (at most " + jsonNumber(a.wait_timeout_s, "%g") + " s)").c_str() : "");
+    std::fflush(stdout);
+    if (!mc::waitForSubmission(outcome.submission, client, a.wait_timeout_s)) {
+      std::fprintf(stderr,
+                   "gvins montecarlo: jobs %s and %s still queued or running after %g s; they go on: see squeue, "
+                   "and %s/summary.md when they end\n",
+                   outcome.submission.array_job.c_str(), outcome.submission.aggregate_job.c_str(), a.wait_timeout_s,
+                   dir.c_str());
+      return 3;
+    }
+  }
+  // The aggregation job wrote the reports; reading them back here is the same pure function of the folder.
+  const mc::StudySummary summary = mc::aggregateStudy(dir);
+  if (!outcome.submitted) {
+    mc::writeStudyReport(dir, summary);
+    if (plots) drawPlots(dir);
+  }
+  printSlurmTrouble(mc::writeSlurmStatus(dir, summary, client), dir);
+  printSummary(summary, dir);
+  return summary.allOk() ? kExitOk : kExitAccuracy;
+}
+
+/// Starts or resumes one study in `dir` and aggregates it. Returns the exit code.
+int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::string>& config, bool plots) {
+  const mc::StudySettings req = requestedSettings(a, config);
+  checkResumable(dir, req);
+  if (a.slurm) return submitToSlurm(a, dir, req, plots);
+  const std::unique_ptr<mc::StudyLock> lock = openStudy(dir, req);
+  std::size_t kept = 0;
+  const std::vector<uint64_t> todo = seedsToRun(dir, req, a.retry_failed, &kept);
   mc::LocalEngineOptions o;
   const int cpus = availableCpus();
   o.jobs = a.jobs.value_or(cpus);
@@ -373,7 +523,7 @@ int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::s
   return summary.allOk() ? kExitOk : kExitAccuracy;
 }
 
-int runAggregate(const std::string& dir, bool plots) {
+int runAggregate(const std::string& dir, bool plots, const std::string& slurm_bin) {
   std::error_code ec;
   if (!fs::exists(mc::studyFile(dir), ec) && fs::exists(mc::studyFile(mc::compareDirA(dir)), ec)) {
     const mc::StudyComparison c = mc::compareStudies(dir);
@@ -387,6 +537,9 @@ int runAggregate(const std::string& dir, bool plots) {
   }
   const mc::StudySummary s = mc::aggregateStudy(dir);
   mc::writeStudyReport(dir, s);
+  // A study run by Slurm: what Slurm says of its tasks, beside the summary (never in it: summary.json stays the
+  // same bytes as a local run's).
+  printSlurmTrouble(mc::writeSlurmStatus(dir, s, mc::SlurmClient(slurm_bin)), dir);
   if (plots) drawPlots(dir);
   printSummary(s, dir);
   return s.allOk() ? kExitOk : kExitAccuracy;
@@ -407,10 +560,21 @@ int runMontecarloCommand(const Args& args) {
     return mc::runWorker(*a.worker, *a.worker_seed);
   }
   if (a.worker_seed) return usageError("--seed belongs to --worker (a study takes --runs N or --seeds A:B)");
+  if (!a.slurm && !a.aggregate && !a.task) {
+    const bool slurm_option = a.dry_run || a.wait || a.wait_timeout_s > 0.0 || a.array_chunk || a.cpus_per_task ||
+                              !a.slurm_options.partition.empty() || !a.slurm_options.time.empty() ||
+                              !a.slurm_options.mem.empty() || !a.slurm_options.sbatch_args.empty() ||
+                              !a.slurm_options.slurm_bin.empty() || a.task_index;
+    if (slurm_option) return usageError("the Slurm options (--partition, --time, --dry-run, --wait, ...) need --engine slurm");
+  }
   try {
+    if (a.task) {
+      if (!a.task_index || !a.array_chunk) return usageError("--task DIR needs --array-chunk K and --task-index I");
+      return mc::runSlurmTask(*a.task, *a.array_chunk, *a.task_index, a.jobs.value_or(1), a.retry_failed);
+    }
     if (a.aggregate) {
       if (!a.scenario.empty() || a.out) return usageError("--aggregate DIR takes no scenario and no --out");
-      return runAggregate(*a.aggregate, a.plots);
+      return runAggregate(*a.aggregate, a.plots, a.slurm_options.slurm_bin);
     }
     if (a.scenario.empty()) return usageError("no scenario file given");
     if (!a.out) return usageError("--out DIR is required");
@@ -421,6 +585,7 @@ int runMontecarloCommand(const Args& args) {
     }
     if (a.compare) {
       if (a.config) return usageError("--compare FA FB replaces --config");
+      if (a.slurm) return usageError("--compare with --engine slurm: submit the two studies as two --out folders");
       const int ca = runStudy(a, mc::compareDirA(*a.out), a.compare->first, a.plots);
       if (ca >= 128) return ca;
       const int cb = runStudy(a, mc::compareDirB(*a.out), a.compare->second, a.plots);
