@@ -44,7 +44,8 @@ TEST(MontecarloCommand, BadUsageIsExitTwoWithAClearMessage) {
   expectUsageError({kScenario, "--out", out}, "give the seeds: --runs N or --seeds A:B");
   expectUsageError({"--runs", "3", "--out", out}, "no scenario file given");
   expectUsageError({kScenario, "--runs", "3", "--out", out, "--jobs", "0"}, "--jobs: expected an integer in 1..1024");
-  expectUsageError({kScenario, "--runs", "3", "--out", out, "--engine", "slurm"}, "issue #15");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--engine", "pbs"}, "--engine: expected local or slurm");
+  expectUsageError({kScenario, "--runs", "3", "--out", out, "--partition", "debug"}, "need --engine slurm");
   expectUsageError({kScenario, "--runs", "3", "--out", out, "--odometer", "maybe"}, "--odometer: expected on or off");
   expectUsageError({kScenario, "--runs", "3", "--out", out, "--outages", "10:0:0"}, "--outages: expected none or");
   expectUsageError({kScenario, "--runs", "3", "--out", out, "--mode", "fast"}, "fast");

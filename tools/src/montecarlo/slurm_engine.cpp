@@ -154,8 +154,12 @@ SlurmSubmitOutcome submitStudy(const std::string& dir, const StudySettings& stud
   const std::string array_text = arrayScript(dir, s.number, study, s.tasks, o);
   const std::string array_path = arrayScriptPath(dir, s.number);
   const std::string aggregate_path = aggregateScriptPath(dir, s.number);
-  std::printf("gvins montecarlo: %zu seeds to run in %zu array tasks (%llu seeds per task, %d CPUs each): --array=%s\n",
-              todo.size(), s.tasks.size(), static_cast<unsigned long long>(o.array_chunk), o.cpus_per_task,
+  auto plural = [](uint64_t n, const char* word) {
+    return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+  };
+  std::printf("gvins montecarlo: %s to run in %s (%s per task, %s each): --array=%s\n",
+              plural(todo.size(), "seed").c_str(), plural(s.tasks.size(), "array task").c_str(),
+              plural(o.array_chunk, "seed").c_str(), plural(static_cast<uint64_t>(o.cpus_per_task), "CPU").c_str(),
               arraySpec(s.tasks).c_str());
   if (dry_run) {
     std::printf("dry run: nothing written, nothing submitted. The scripts would be:\n\n==> %s <==\n%s\n",
