@@ -100,6 +100,17 @@ add_dependencies(gvins_montecarlo_scenario_tests gvins)
 gvins_target_defaults(gvins_montecarlo_scenario_tests)
 gtest_discover_tests(gvins_montecarlo_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
+# The Slurm engine against a real single-node Slurm that each test starts and stops (tools/slurm_local.sh; label
+# "slurm"): a 4-seed study equals the local engine's bit for bit, resubmission, cancelled tasks, crashed seeds.
+# Skipped with the reason where that Slurm cannot start (not root, slurm-wlm / munge missing).
+add_executable(gvins_slurm_tests slurm/slurm_engine_test.cpp)
+target_link_libraries(gvins_slurm_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(gvins_slurm_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GVINS_PROGRAM="$<TARGET_FILE:gvins>")
+add_dependencies(gvins_slurm_tests gvins)
+gvins_target_defaults(gvins_slurm_tests)
+gtest_discover_tests(gvins_slurm_tests PROPERTIES LABELS slurm TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
 # Report scenario tests (label "scenario"): the σ read-out leaves the estimate unchanged; the report of ci_gins seen in
 # headless Chromium (skipped without chromium).
 add_executable(gvins_report_scenario_tests scenario/report_sigma_test.cpp scenario/report_browser_test.cpp)

@@ -148,7 +148,6 @@ stop() {
   export SLURM_CONF="$dir/slurm.conf"
   # Cancel every job of this cluster first, so that slurmd ends their steps; then the daemons, newest first.
   if [ -s "$dir/run/slurmctld.pid" ] && kill -0 "$(cat "$dir/run/slurmctld.pid")" 2>/dev/null; then
-    scancel --quiet --full --cluster=gvinslocal "$(squeue -h -o %A | tr '\n' ' ')" >/dev/null 2>&1 || true
     squeue -h -o %A 2>/dev/null | xargs -r scancel --full >/dev/null 2>&1 || true
     wait_for "[ -z \"\$(squeue -h -o %A)\" ]" 20 || echo "slurm_local: jobs still listed at stop" >&2
   fi

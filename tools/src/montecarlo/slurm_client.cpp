@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "gvins/common/error.h"
@@ -237,14 +238,17 @@ std::optional<std::vector<std::string>> SlurmClient::unfinished(const std::vecto
     if (r.err.find("Invalid job id") != std::string::npos) return std::vector<std::string>{};
     return std::nullopt;
   }
-  std::vector<std::string> left;
+  std::set<std::string> listed;
   std::stringstream ss(r.out);
   std::string array_id, id, state;
   while (ss >> array_id >> id >> state) {
     if (isEndedState(state)) continue;
-    for (const std::string& j : job_ids) {
-      if ((array_id == j || id == j) && (left.empty() || left.back() != j)) left.push_back(j);
-    }
+    listed.insert(array_id);
+    listed.insert(id);
+  }
+  std::vector<std::string> left;  // in the order asked
+  for (const std::string& j : job_ids) {
+    if (listed.count(j)) left.push_back(j);
   }
   return left;
 }

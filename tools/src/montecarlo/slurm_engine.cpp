@@ -134,11 +134,10 @@ void checkNoQueuedJobs(const std::string& dir, const SlurmClient& client) {
   }
   if (!left->empty()) {
     std::string list;
-    for (const std::string& id : *left) list += (list.empty() ? "" : ", ") + id;
+    for (const std::string& id : *left) list += (list.empty() ? "" : ",") + id;
     throw InputError(dir, 0, "",
-                     "the study's Slurm jobs " + list +
-                         " are still queued or running: wait for them (squeue -j " + list +
-                         "), or scancel them, before submitting again");
+                     "the study's Slurm jobs " + list + " are still queued or running: wait for them (squeue -j " +
+                         list + "), or scancel them, before submitting again");
   }
 }
 
