@@ -18,8 +18,8 @@
 
 #include <gtest/gtest.h>
 
-#include "gvins/tools/montecarlo/seed_result.h"
 #include "../common/scratch_dir.h"
+#include "gvins/tools/montecarlo/seed_result.h"
 
 namespace gvins {
 namespace {
@@ -120,8 +120,7 @@ TEST_F(SlurmEngine, FourSeedStudyEqualsTheLocalEngineBitForBitAndResubmitsOnlyMi
   const std::string out = readFile(dir + ".log");
   const std::string array_job = lastArrayJob(dir);
   ASSERT_FALSE(array_job.empty());
-  EXPECT_NE(out.find("submitted: array job " + array_job + " (tasks 0-3), aggregation job "), std::string::npos)
-      << out;
+  EXPECT_NE(out.find("submitted: array job " + array_job + " (tasks 0-3), aggregation job "), std::string::npos) << out;
   // Bit for bit the local engine's reports, and every seed's files where the local engine puts them.
   EXPECT_EQ(readFile(dir + "/summary.json"), summary_local);
   EXPECT_EQ(readFile(dir + "/summary.md"), readFile(local + "/summary.md"));
@@ -169,7 +168,8 @@ TEST_F(SlurmEngine, CancelledTasksAndCrashedSeedsAreListedWithTheirSlurmStateAnd
   // Seed 3 hangs (the worker's test hook, passed to the tasks in sbatch's environment); its task is cancelled.
   const std::string log1 = dir + ".1.log";
   int code1 = -100;
-  std::thread submitter([&] { code1 = run(GVINS_PROGRAM, montecarlo(submit), log1, "GVINS_MONTECARLO_TEST_FAULT=hang:3"); });
+  std::thread submitter(
+      [&] { code1 = run(GVINS_PROGRAM, montecarlo(submit), log1, "GVINS_MONTECARLO_TEST_FAULT=hang:3"); });
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
   while (readFile(mc::seedLogPath(dir, 3)).find("seed 3 hangs") == std::string::npos &&
          std::chrono::steady_clock::now() < deadline) {
@@ -213,8 +213,8 @@ TEST_F(SlurmEngine, CancelledTasksAndCrashedSeedsAreListedWithTheirSlurmStateAnd
 TEST_F(SlurmEngine, ResubmittingWhileTheJobsAreQueuedIsRefused) {
   const std::string dir = study("queued");
   // Held jobs stay queued until released: a second submission must not run the same seeds.
-  const std::vector<std::string> submit = {kScenario, "--runs", "2", "--no-plots", "--engine", "slurm",
-                                           "--sbatch-arg", "--hold", "--out", dir};
+  const std::vector<std::string> submit = {kScenario, "--runs",       "2",      "--no-plots", "--engine",
+                                           "slurm",   "--sbatch-arg", "--hold", "--out",      dir};
   ASSERT_EQ(run(GVINS_PROGRAM, montecarlo(submit), dir + ".1.log"), 0) << readFile(dir + ".1.log");
   EXPECT_EQ(run(GVINS_PROGRAM, montecarlo(submit), dir + ".2.log"), 2);
   const std::string array_job = lastArrayJob(dir);

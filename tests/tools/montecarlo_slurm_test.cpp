@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/scratch_dir.h"
 #include "cli_capture.h"
 #include "gvins/common/error.h"
 #include "gvins/tools/montecarlo/slurm_client.h"
 #include "gvins/tools/montecarlo/slurm_scripts.h"
-#include "../common/scratch_dir.h"
 
 namespace gvins::tools::montecarlo {
 namespace {
@@ -89,9 +89,10 @@ TEST(SlurmScripts, ScriptsCarryTheOptionsAndCallTheEntryPoints) {
     EXPECT_NE(a.find(line), std::string::npos) << "missing: " << line << "in\n" << a;
   }
   const std::string g = aggregateScript("/shared/mc", 3, "4711", o);
-  for (const char* line : {"#SBATCH --dependency=afterany:4711\n", "#SBATCH --output=/shared/mc/slurm/logs/aggregate_%j.log\n",
-                           "#SBATCH --partition=short\n", "#SBATCH --account=nav\n",
-                           "exec '/opt/gvins/bin/gvins' montecarlo --aggregate '/shared/mc'\n"}) {
+  for (const char* line :
+       {"#SBATCH --dependency=afterany:4711\n", "#SBATCH --output=/shared/mc/slurm/logs/aggregate_%j.log\n",
+        "#SBATCH --partition=short\n", "#SBATCH --account=nav\n",
+        "exec '/opt/gvins/bin/gvins' montecarlo --aggregate '/shared/mc'\n"}) {
     EXPECT_NE(g.find(line), std::string::npos) << "missing: " << line << "in\n" << g;
   }
   EXPECT_EQ(g.find("--array"), std::string::npos);
@@ -143,8 +144,9 @@ TEST(SlurmClient, ParsesTheTaskStatesOfScontrolAndSacct) {
   EXPECT_EQ(s.at(1), (SlurmJobState{"TIMEOUT", "0:15", "scontrol"}));
   EXPECT_EQ(s.at(2), (SlurmJobState{"CANCELLED", "143:0", "scontrol"}));
   EXPECT_EQ(s.at(5).state, "PENDING");
-  const std::string sacct = "6_0|COMPLETED|0:0\n6_1|TIMEOUT|0:15\n6_2|CANCELLED by 0|0:15\n6_[3-4]|PENDING|0:0\n"
-                            "61_0|FAILED|1:0\n";
+  const std::string sacct =
+      "6_0|COMPLETED|0:0\n6_1|TIMEOUT|0:15\n6_2|CANCELLED by 0|0:15\n6_[3-4]|PENDING|0:0\n"
+      "61_0|FAILED|1:0\n";
   const std::map<uint64_t, SlurmJobState> a = parseSacctTasks(sacct, "6");
   ASSERT_EQ(a.size(), 5u);
   EXPECT_EQ(a.at(1), (SlurmJobState{"TIMEOUT", "0:15", "sacct"}));
@@ -191,8 +193,8 @@ TEST(MontecarloSlurmCommand, DryRunPrintsTheScriptsAndWritesNothing) {
   const std::string out = test::scratchPath("mc_slurm_dry");
   fs::remove_all(out);
   const test::CliResult r =
-      test::runSubcommand("montecarlo", {kScenario, "--runs", "7", "--engine", "slurm", "--array-chunk", "3",
-                                         "--time", "20", "--slurm-bin", "/nonexistent", "--dry-run", "--out", out});
+      test::runSubcommand("montecarlo", {kScenario, "--runs", "7", "--engine", "slurm", "--array-chunk", "3", "--time",
+                                         "20", "--slurm-bin", "/nonexistent", "--dry-run", "--out", out});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("7 seeds to run in 3 array tasks (3 seeds per task, 1 CPU each): --array=0-2"),
             std::string::npos)

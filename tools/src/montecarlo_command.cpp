@@ -21,16 +21,16 @@
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
+#include "gvins/tools/json_text.h"
 #include "gvins/tools/montecarlo/aggregate.h"
 #include "gvins/tools/montecarlo/compare.h"
 #include "gvins/tools/montecarlo/local_engine.h"
 #include "gvins/tools/montecarlo/seed_worker.h"
 #include "gvins/tools/montecarlo/slurm_engine.h"
 #include "gvins/tools/montecarlo/study.h"
-#include "gvins/tools/run_config.h"
-#include "gvins/tools/json_text.h"
 #include "gvins/tools/render_cache_option.h"
 #include "gvins/tools/report_figures.h"
+#include "gvins/tools/run_config.h"
 #include "gvins/tools/subcommands.h"
 
 namespace gvins::tools {
@@ -163,15 +163,15 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
       continue;
     }
     if (!arg.empty() && arg[0] == '-') {
-      static const std::vector<std::string> kValued = {"--runs",         "--seeds",       "--out",
-                                                       "--mode",         "--config",      "--aggregate",
-                                                       "--worker",       "--seed",        "--jobs",
-                                                       "--divergence-m", "--timeout",     "--engine",
-                                                       "--outages",      "--odometer",    "--earth-rotation",
-                                                       "--ins-aiding",   "--noise-scale", "--truth-noise-scale",
-                                                       "--render-cache", "--partition",   "--time",
+      static const std::vector<std::string> kValued = {"--runs",         "--seeds",         "--out",
+                                                       "--mode",         "--config",        "--aggregate",
+                                                       "--worker",       "--seed",          "--jobs",
+                                                       "--divergence-m", "--timeout",       "--engine",
+                                                       "--outages",      "--odometer",      "--earth-rotation",
+                                                       "--ins-aiding",   "--noise-scale",   "--truth-noise-scale",
+                                                       "--render-cache", "--partition",     "--time",
                                                        "--array-chunk",  "--cpus-per-task", "--mem",
-                                                       "--sbatch-arg",   "--slurm-bin",   "--wait-timeout",
+                                                       "--sbatch-arg",   "--slurm-bin",     "--wait-timeout",
                                                        "--task",         "--task-index"};
       if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
         return usageError("unknown option '" + arg + "'");
@@ -238,13 +238,15 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
       } else if (arg == "--array-chunk" || arg == "--cpus-per-task" || arg == "--task-index") {
         const std::optional<uint64_t> n = sim::parseSeed(*v);
         if (!n || (arg != "--task-index" && *n == 0) || (arg == "--cpus-per-task" && *n > 1024)) {
-          return usageError(arg + ": expected " + (arg == "--task-index" ? "an unsigned integer" : "a positive integer") +
-                            ", got '" + *v + "'");
+          return usageError(arg + ": expected " +
+                            (arg == "--task-index" ? "an unsigned integer" : "a positive integer") + ", got '" + *v +
+                            "'");
         }
         (arg == "--array-chunk" ? a->array_chunk : arg == "--cpus-per-task" ? a->cpus_per_task : a->task_index) = *n;
       } else if (arg == "--wait-timeout") {
         const std::optional<double> x = parseNumber(*v);
-        if (!x || *x <= 0.0) return usageError("--wait-timeout: expected a positive number of seconds, got '" + *v + "'");
+        if (!x || *x <= 0.0)
+          return usageError("--wait-timeout: expected a positive number of seconds, got '" + *v + "'");
         a->wait_timeout_s = *x;
       } else if (arg == "--outages") {
         a->ablation.outages = *v;
@@ -418,8 +420,9 @@ void printSlurmTrouble(const std::string& status, const std::string& dir) {
 int submitToSlurm(const McArgs& a, const std::string& dir_arg, const mc::StudySettings& req, bool plots) {
   const std::string dir = absolutePath(dir_arg);
   if (dir.find_first_of(" \t\r\n'\"\\") != std::string::npos) {
-    throw InputError(dir, 0, "", "--engine slurm needs a study folder path without white space or quotes (it goes "
-                                 "on #SBATCH lines)");
+    throw InputError(dir, 0, "",
+                     "--engine slurm needs a study folder path without white space or quotes (it goes "
+                     "on #SBATCH lines)");
   }
   mc::SlurmOptions o = a.slurm_options;
   o.array_chunk = a.array_chunk.value_or(1);
@@ -565,7 +568,8 @@ int runMontecarloCommand(const Args& args) {
                               !a.slurm_options.partition.empty() || !a.slurm_options.time.empty() ||
                               !a.slurm_options.mem.empty() || !a.slurm_options.sbatch_args.empty() ||
                               !a.slurm_options.slurm_bin.empty() || a.task_index;
-    if (slurm_option) return usageError("the Slurm options (--partition, --time, --dry-run, --wait, ...) need --engine slurm");
+    if (slurm_option)
+      return usageError("the Slurm options (--partition, --time, --dry-run, --wait, ...) need --engine slurm");
   }
   try {
     if (a.task) {

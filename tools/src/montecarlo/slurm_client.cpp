@@ -64,7 +64,8 @@ CommandResult runCommand(const std::string& program, const std::vector<std::stri
   int open_fds = 2;
   bool timed_out = false;
   while (open_fds > 0) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       timed_out = true;
       break;
@@ -144,8 +145,8 @@ std::vector<uint64_t> indicesOf(std::string spec) {
 }  // namespace
 
 bool isEndedState(const std::string& state) {
-  for (const char* running : {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED", "REQUEUED",
-                              "REQUEUE_FED", "REQUEUE_HOLD", "RESIZING", "STOPPED", "SIGNALING", "STAGE_OUT"}) {
+  for (const char* running : {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED", "REQUEUED", "REQUEUE_FED",
+                              "REQUEUE_HOLD", "RESIZING", "STOPPED", "SIGNALING", "STAGE_OUT"}) {
     if (state == running) return false;
   }
   return !state.empty();
@@ -279,8 +280,7 @@ std::optional<SlurmJobState> SlurmClient::jobState(const std::string& job_id) co
 std::map<uint64_t, SlurmJobState> SlurmClient::taskStates(const std::string& array_job) const {
   if (const std::string sacct = find("sacct"); !sacct.empty()) {
     // Without accounting storage sacct says so and exits non-zero: then scontrol.
-    const CommandResult r =
-        runCommand(sacct, {"-n", "-P", "-X", "-j", array_job, "--format=JobID,State,ExitCode"});
+    const CommandResult r = runCommand(sacct, {"-n", "-P", "-X", "-j", array_job, "--format=JobID,State,ExitCode"});
     if (r.code == 0) {
       std::map<uint64_t, SlurmJobState> s = parseSacctTasks(r.out, array_job);
       if (!s.empty()) return s;

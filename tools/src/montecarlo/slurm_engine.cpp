@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -153,9 +153,7 @@ SlurmSubmitOutcome submitStudy(const std::string& dir, const StudySettings& stud
   const std::string array_text = arrayScript(dir, s.number, study, s.tasks, o);
   const std::string array_path = arrayScriptPath(dir, s.number);
   const std::string aggregate_path = aggregateScriptPath(dir, s.number);
-  auto plural = [](uint64_t n, const char* word) {
-    return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-  };
+  auto plural = [](uint64_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); };
   std::printf("gvins montecarlo: %s to run in %s (%s per task, %s each): --array=%s\n",
               plural(todo.size(), "seed").c_str(), plural(s.tasks.size(), "array task").c_str(),
               plural(o.array_chunk, "seed").c_str(), plural(static_cast<uint64_t>(o.cpus_per_task), "CPU").c_str(),
@@ -204,8 +202,9 @@ bool waitForSubmission(const SlurmSubmission& s, const SlurmClient& client, doub
   for (;;) {
     const std::optional<std::vector<std::string>> left = client.unfinished({s.array_job, s.aggregate_job});
     if (!left) {
-      throw InputError("squeue", 0, "", "cannot read the Slurm queue (squeue not found " + client.searchedWhere() +
-                                            ", or it failed) to wait for job " + s.aggregate_job);
+      throw InputError("squeue", 0, "",
+                       "cannot read the Slurm queue (squeue not found " + client.searchedWhere() +
+                           ", or it failed) to wait for job " + s.aggregate_job);
     }
     if (left->empty()) return true;
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -232,8 +231,8 @@ std::string writeSlurmStatus(const std::string& dir, const StudySummary& summary
   }
   std::string tsv = kTaskStatesHeader;
   for (const auto& [key, st] : states) {
-    tsv += key.first + "\t" + std::to_string(key.second) + "\t" + st.state + "\t" + st.exit_code + "\t" + st.source +
-           "\n";
+    tsv +=
+        key.first + "\t" + std::to_string(key.second) + "\t" + st.state + "\t" + st.exit_code + "\t" + st.source + "\n";
   }
   writeTextFileAtomically(taskStatesFile(dir), tsv);
 
@@ -313,9 +312,9 @@ int runSlurmTask(const std::string& dir, uint64_t chunk, uint64_t index, int job
     if (seed == hi) break;
   }
   const char* job = std::getenv("SLURM_ARRAY_JOB_ID");
-  std::fprintf(stderr, "gvins montecarlo task %llu (Slurm job %s): seeds %s: %zu to run, %zu finished before; %d at a time\n",
-               static_cast<unsigned long long>(index), job ? job : "?", seedsText({lo, hi}).c_str(), todo.size(), kept,
-               jobs);
+  std::fprintf(
+      stderr, "gvins montecarlo task %llu (Slurm job %s): seeds %s: %zu to run, %zu finished before; %d at a time\n",
+      static_cast<unsigned long long>(index), job ? job : "?", seedsText({lo, hi}).c_str(), todo.size(), kept, jobs);
   LocalEngineOptions o;
   o.jobs = jobs;
   o.threads_per_job = 1;

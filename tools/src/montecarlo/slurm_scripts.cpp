@@ -68,8 +68,8 @@ uint64_t taskCount(const StudySettings& study, uint64_t chunk) {
 std::pair<uint64_t, uint64_t> taskSeeds(const StudySettings& study, uint64_t chunk, uint64_t index) {
   if (chunk == 0 || index >= taskCount(study, chunk)) {
     throw InputError("command line", 0, "--task-index",
-                     std::to_string(index) + " is not a task of the study (" +
-                         std::to_string(taskCount(study, chunk)) + " tasks of " + std::to_string(chunk) + " seeds)");
+                     std::to_string(index) + " is not a task of the study (" + std::to_string(taskCount(study, chunk)) +
+                         " tasks of " + std::to_string(chunk) + " seeds)");
   }
   const uint64_t lo = study.first_seed + index * chunk;
   const uint64_t hi = study.last_seed - lo < chunk - 1 ? study.last_seed : lo + (chunk - 1);
@@ -116,8 +116,7 @@ std::string arrayScript(const std::string& dir, int submission, const StudySetti
                         const std::vector<uint64_t>& indices, const SlurmOptions& o) {
   const std::string chunk = std::to_string(o.array_chunk);
   std::string s = "#!/bin/bash\n";
-  s += "# gvins montecarlo --engine slurm, submission " + std::to_string(submission) + " of the study in " + dir +
-       "\n";
+  s += "# gvins montecarlo --engine slurm, submission " + std::to_string(submission) + " of the study in " + dir + "\n";
   s += "# (doc/slurm.md). Array task I runs the seeds " + std::to_string(study.first_seed) + " + I x " + chunk +
        " onwards (" + chunk + " per task, at most " + std::to_string(study.last_seed) +
        ") that have no result yet,\n"

@@ -19,10 +19,10 @@ namespace gvins::tools::montecarlo {
 
 /// One submission of a study (a line of DIR/slurm/submissions.tsv).
 struct SlurmSubmission {
-  int number = 0;              ///< 1, 2, ... in the order they were made
-  std::string array_job;       ///< Slurm job id of the array
-  std::string aggregate_job;   ///< Slurm job id of the aggregation job
-  uint64_t array_chunk = 1;    ///< seeds per task of this submission
+  int number = 0;               ///< 1, 2, ... in the order they were made
+  std::string array_job;        ///< Slurm job id of the array
+  std::string aggregate_job;    ///< Slurm job id of the aggregation job
+  uint64_t array_chunk = 1;     ///< seeds per task of this submission
   std::vector<uint64_t> tasks;  ///< the array's task indices
 };
 

@@ -17,15 +17,15 @@ namespace gvins::tools::montecarlo {
 
 /// What the user asks of Slurm; everything here lands in the scripts (DIR/slurm/*.sbatch) so they can be read.
 struct SlurmOptions {
-  std::string program;       ///< absolute path of the gvins program the tasks run (the one that submits)
-  std::string partition;     ///< --partition (empty: the cluster's default partition)
-  std::string time;          ///< --time of each job, in Slurm's format (empty: the partition's default)
-  uint64_t array_chunk = 1;  ///< seeds per array task, run one after the other (cpus_per_task at a time)
-  int cpus_per_task = 1;     ///< --cpus-per-task; a task runs that many seeds at once
-  std::string mem;           ///< --mem of each job (empty: the cluster's default)
+  std::string program;                   ///< absolute path of the gvins program the tasks run (the one that submits)
+  std::string partition;                 ///< --partition (empty: the cluster's default partition)
+  std::string time;                      ///< --time of each job, in Slurm's format (empty: the partition's default)
+  uint64_t array_chunk = 1;              ///< seeds per array task, run one after the other (cpus_per_task at a time)
+  int cpus_per_task = 1;                 ///< --cpus-per-task; a task runs that many seeds at once
+  std::string mem;                       ///< --mem of each job (empty: the cluster's default)
   std::vector<std::string> sbatch_args;  ///< extra sbatch options, one word each (--account=x, --qos=y)
-  std::string render_cache;  ///< GVINS_RENDER_CACHE of the tasks (absolute; empty: the study's DIR/render_cache)
-  std::string slurm_bin;     ///< folder of the Slurm commands, given to the aggregation job (empty: PATH)
+  std::string render_cache;   ///< GVINS_RENDER_CACHE of the tasks (absolute; empty: the study's DIR/render_cache)
+  std::string slurm_bin;      ///< folder of the Slurm commands, given to the aggregation job (empty: PATH)
   bool retry_failed = false;  ///< the tasks rerun seeds recorded as failures (--retry-failed)
   bool plots = true;          ///< the aggregation job draws the plots
 
