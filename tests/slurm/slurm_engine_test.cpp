@@ -130,7 +130,10 @@ TEST_F(SlurmEngine, FourSeedStudyEqualsTheLocalEngineBitForBitAndResubmitsOnlyMi
     EXPECT_TRUE(fs::exists(dir + "/slurm/logs/task_" + array_job + "_" + std::to_string(s - 1) + ".log")) << s;
   }
   const std::string status = readFile(dir + "/slurm/status.md");
-  EXPECT_NE(status.find("None: every task completed."), std::string::npos) << status;
+  EXPECT_NE(status.find("## Tasks that did not complete\n\nNone holds a seed that is missing or not ok.\n\n"),
+            std::string::npos)
+      << status;
+  EXPECT_EQ(status.find("more did not complete"), std::string::npos) << status;
   EXPECT_NE(status.find("| 1 | " + array_job + " | 0-3 | 1 | "), std::string::npos) << status;
   EXPECT_NE(status.find(" | COMPLETED 0:0 |"), std::string::npos) << status;  // the aggregation job
   // The aggregation by hand gives the same summary.
@@ -208,6 +211,13 @@ TEST_F(SlurmEngine, CancelledTasksAndCrashedSeedsAreListedWithTheirSlurmStateAnd
   ASSERT_EQ(run(GVINS_PROGRAM, montecarlo(retry), dir + ".3.log"), 0) << readFile(dir + ".3.log");
   EXPECT_NE(readFile(dir + "/slurm/array_3.sbatch").find("#SBATCH --array=2\n"), std::string::npos);
   EXPECT_NE(readFile(dir + "/summary.json").find("\"ok\": 4"), std::string::npos);
+  // The cancelled task of the first submission is history now: its seed has been run since.
+  const std::string status3 = readFile(dir + "/slurm/status.md");
+  EXPECT_NE(status3.find("None holds a seed that is missing or not ok.\n1 more did not complete, but their seeds have "
+                         "all been run since"),
+            std::string::npos)
+      << status3;
+  EXPECT_NE(status3.find("## Seeds not ok or missing\n\nNone.\n"), std::string::npos) << status3;
 }
 
 TEST_F(SlurmEngine, ResubmittingWhileTheJobsAreQueuedIsRefused) {

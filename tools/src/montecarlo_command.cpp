@@ -473,9 +473,22 @@ int submitToSlurm(const McArgs& a, const std::string& dir_arg, const mc::StudySe
       return 3;
     }
   }
-  // The aggregation job wrote the reports; reading them back here is the same pure function of the folder.
+  // The aggregation job wrote the reports; reading them back here is the same pure function of the folder. If it
+  // did not get to run (cancelled, its node failed; exit code 1 only says some seeds are not ok), they are written
+  // here.
   const mc::StudySummary summary = mc::aggregateStudy(dir);
-  if (!outcome.submitted) {
+  bool write_reports = !outcome.submitted;
+  if (outcome.submitted) {
+    const std::optional<mc::SlurmJobState> st = client.jobState(outcome.submission.aggregate_job);
+    const bool aggregated = st && (st->state == "COMPLETED" || (st->state == "FAILED" && st->exit_code == "1:0"));
+    if (!aggregated) {
+      std::fprintf(stderr, "gvins montecarlo: the aggregation job %s ended %s: the reports are written here\n",
+                   outcome.submission.aggregate_job.c_str(),
+                   st ? (st->state + " " + st->exit_code).c_str() : "(Slurm no longer knows it)");
+      write_reports = true;
+    }
+  }
+  if (write_reports) {
     mc::writeStudyReport(dir, summary);
     if (plots) drawPlots(dir);
   }

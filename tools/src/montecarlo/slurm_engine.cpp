@@ -254,19 +254,35 @@ std::string writeSlurmStatus(const std::string& dir, const StudySummary& summary
   m += "\nState of each task from sacct, or from scontrol when the cluster keeps no accounting (scontrol forgets a "
        "job MinJobAge after it ends; the states seen last are kept in slurm/task_states.tsv).\n\n";
 
+  // Seeds that are not ok or have no result: a task that did not complete matters while it holds one.
+  std::set<uint64_t> bad_seeds(summary.missing.begin(), summary.missing.end());
+  for (const auto& [seed, r] : summary.results) {
+    if (r.status != SeedStatus::kOk) bad_seeds.insert(seed);
+  }
   m += "## Tasks that did not complete\n\n";
   std::string rows;
+  int rerun = 0;
   for (const SlurmSubmission& s : subs) {
     for (uint64_t t : s.tasks) {
       const SlurmJobState st = stateOf(s.array_job, t);
       if (st.state == "COMPLETED") continue;
-      rows += "| " + s.array_job + "_" + std::to_string(t) + " | " +
-              seedsText(taskSeeds(summary.study, s.array_chunk, t)) + " | " + st.state + " | " + st.exit_code + " | " +
-              rel(taskLogPath(dir, s.array_job, t)) + " |\n";
+      const auto seeds = taskSeeds(summary.study, s.array_chunk, t);
+      const auto it = bad_seeds.lower_bound(seeds.first);
+      if (it == bad_seeds.end() || *it > seeds.second) {
+        ++rerun;  // its seeds have all been run since, by a later submission
+        continue;
+      }
+      rows += "| " + s.array_job + "_" + std::to_string(t) + " | " + seedsText(seeds) + " | " + st.state + " | " +
+              st.exit_code + " | " + rel(taskLogPath(dir, s.array_job, t)) + " |\n";
     }
   }
-  m += rows.empty() ? "None: every task completed.\n\n"
-                    : "| task | seeds | Slurm state | exit code | task log |\n|---|---|---|---|---|\n" + rows + "\n";
+  m += rows.empty() ? "None holds a seed that is missing or not ok.\n"
+                    : "| task | seeds | Slurm state | exit code | task log |\n|---|---|---|---|---|\n" + rows;
+  if (rerun > 0) {
+    m += std::to_string(rerun) +
+         " more did not complete, but their seeds have all been run since (slurm/task_states.tsv).\n";
+  }
+  m += "\n";
 
   m += "## Seeds not ok or missing\n\n";
   std::vector<std::pair<uint64_t, std::string>> bad;
