@@ -10,7 +10,8 @@
 # (SlurmctldPort, SlurmdPort), state, spool, pid and log files. So two of them (two CI runs), or a developer's real
 # Slurm on the same machine, never see each other. The node is this machine's short hostname at 127.0.0.1, with
 # CPUs = nproc; proctrack/linuxproc and task/none need no cgroups (works in containers).
-# Exit codes: 0 ok; 2 usage; 3 cannot start here (not root, packages missing: the message says which); 1 other.
+# Exit codes: 0 ok; 2 usage; 3 cannot start on this machine (not root, packages missing: the message says which; the
+# tests skip then); 1 it should have started and did not (the message names the log): a failure, never a skip.
 set -euo pipefail
 
 usage() {
@@ -26,9 +27,35 @@ cannot() {
   exit 3
 }
 
-# A TCP port nobody listens on now (asked of the kernel: bind to port 0).
+# Stops what this start had started (newest first) and exits 1.
+failed() {
+  echo "slurm_local: the local Slurm did not start: $*" >&2
+  stop_daemon "$dir/run/slurmd.pid"
+  stop_daemon "$dir/run/slurmctld.pid"
+  stop_daemon "$dir/run/munged.pid"
+  exit 1
+}
+
+# A TCP port that is free now, below the kernel's ephemeral range: a port from that range (bind to port 0) can be
+# handed to another program's outgoing connection before slurmd binds it (seen with two tests starting at once).
 free_port() {
-  python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])'
+  python3 -c '
+import random, socket
+hi = max(int(open("/proc/sys/net/ipv4/ip_local_port_range").read().split()[0]), 12000)
+for _ in range(500):
+    port = random.randrange(10000, hi)
+    s = socket.socket()
+    try:
+        s.bind(("", port))
+    except OSError:
+        continue
+    finally:
+        s.close()
+    print(port)
+    break
+else:
+    raise SystemExit("no free port")
+'
 }
 
 # Waits up to $2 s for the command $1 to succeed.
@@ -57,6 +84,16 @@ stop_daemon() {
   rm -f "$pidfile"
 }
 
+# The controller answers and the node $1 is idle.
+ready() {
+  scontrol ping 2>/dev/null | grep -q UP && [ "$(sinfo -h -n "$1" -o %t 2>/dev/null)" = idle ]
+}
+
+# A daemon of this attempt could not bind its port.
+port_clash() {
+  grep -qs "Address already in use" "$dir/log/slurmctld.log" "$dir/log/slurmd.log"
+}
+
 start() {
   [ "$(id -u)" -eq 0 ] || cannot "needs root (the daemons run as root; tests skip otherwise)"
   local prog
@@ -79,19 +116,21 @@ start() {
   local socket="$dir/munge/munge.socket"
   /usr/sbin/munged --force --socket="$socket" --key-file="$dir/munge/munge.key" \
     --pid-file="$dir/run/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$dir/munge/munged.seed" ||
-    cannot "munged did not start (see $dir/log/munged.log)"
-  wait_for "[ -S '$socket' ]" 10 || cannot "munged made no socket (see $dir/log/munged.log)"
+    failed "munged did not start (see $dir/log/munged.log)"
+  wait_for "[ -S '$socket' ]" 10 || failed "munged made no socket (see $dir/log/munged.log)"
 
-  local host cpus mem_mb ctld_port d_port
+  local host cpus mem_mb ctld_port d_port attempt
   host=$(hostname -s)
   cpus=$(nproc)
   # A little below the machine's memory: slurmd drains a node that has less than configured.
   mem_mb=$(awk '/^MemTotal:/ { printf "%d", $2 / 1024 * 0.9 }' /proc/meminfo)
-  ctld_port=$(free_port)
-  d_port=$(free_port)
-  while [ "$d_port" = "$ctld_port" ]; do d_port=$(free_port); done
-
-  cat >"$dir/slurm.conf" <<EOF
+  export SLURM_CONF="$dir/slurm.conf"
+  # A port taken between the check and the daemon's bind: stop what started, try other ports.
+  for attempt in 1 2 3 4 5; do
+    ctld_port=$(free_port)
+    d_port=$(free_port)
+    while [ "$d_port" = "$ctld_port" ]; do d_port=$(free_port); done
+    cat >"$dir/slurm.conf" <<EOF
 # Written by tools/slurm_local.sh: a single-node Slurm in $dir (stop it with tools/slurm_local.sh stop $dir).
 ClusterName=gvinslocal
 SlurmctldHost=$host(127.0.0.1)
@@ -103,7 +142,7 @@ AuthType=auth/munge
 CredType=cred/munge
 AuthInfo=socket=$socket
 StateSaveLocation=$dir/state
-SlurmdSpoolDir=$dir/spool/slurmd-%n
+SlurmdSpoolDir=$dir/spool
 SlurmctldPidFile=$dir/run/slurmctld.pid
 SlurmdPidFile=$dir/run/slurmd.pid
 SlurmctldLogFile=$dir/log/slurmctld.log
@@ -126,16 +165,22 @@ InactiveLimit=0
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
-  cat >"$dir/env.sh" <<EOF
-export SLURM_CONF=$dir/slurm.conf
-EOF
-
-  /usr/sbin/slurmctld -f "$dir/slurm.conf" -i || cannot "slurmctld did not start (see $dir/log/slurmctld.log)"
-  /usr/sbin/slurmd -f "$dir/slurm.conf" || cannot "slurmd did not start (see $dir/log/slurmd.log)"
-  export SLURM_CONF="$dir/slurm.conf"
-  wait_for "scontrol ping | grep -q UP" 30 || cannot "slurmctld does not answer (see $dir/log/slurmctld.log)"
-  wait_for "[ \"\$(sinfo -h -n $host -o %t)\" = idle ]" 60 ||
-    cannot "the node did not become idle: $(sinfo -h -o '%t %E' 2>&1) (see $dir/log/slurmd.log)"
+    /usr/sbin/slurmctld -f "$dir/slurm.conf" -i || failed "slurmctld did not start (see $dir/log/slurmctld.log)"
+    /usr/sbin/slurmd -f "$dir/slurm.conf" || failed "slurmd did not start (see $dir/log/slurmd.log)"
+    wait_for "port_clash || ready $host" 60 || true
+    if ! port_clash && ready "$host"; then break; fi
+    if [ "$attempt" = 5 ] || ! port_clash; then
+      failed "the node did not become idle: $(sinfo -h -o '%t %E' 2>&1) (see $dir/log/slurmctld.log, slurmd.log)"
+    fi
+    echo "slurm_local: port $ctld_port or $d_port was taken meanwhile: again with others" >&2
+    stop_daemon "$dir/run/slurmd.pid"
+    stop_daemon "$dir/run/slurmctld.pid"
+    mkdir -p "$dir/log/attempt_$attempt"
+    mv "$dir/log/slurmctld.log" "$dir/log/slurmd.log" "$dir/log/attempt_$attempt/" 2>/dev/null || true
+    rm -rf "$dir/state" "$dir/spool"
+    mkdir -p "$dir/state" "$dir/spool"
+  done
+  echo "export SLURM_CONF=$dir/slurm.conf" >"$dir/env.sh"
   echo "slurm_local: running in $dir (controller port $ctld_port, slurmd port $d_port, node $host, $cpus CPUs)"
   echo "export SLURM_CONF=$dir/slurm.conf"
 }

@@ -88,13 +88,14 @@ class SlurmEngine : public ::testing::Test {
     slurm_dir_ = root_ + "/local_slurm";
     const std::string log = root_ + "/slurm_local_start.log";
     const int code = run("/bin/bash", {kSlurmLocal, "start", slurm_dir_}, log);
+    // 3: this machine cannot run it (not root, packages missing). Anything else that is not 0 is a failure.
     if (code == 3) GTEST_SKIP() << "no local Slurm here: " << readFile(log);
+    started_ = true;  // whatever started is stopped in TearDown
     ASSERT_EQ(code, 0) << "tools/slurm_local.sh start failed:\n" << readFile(log);
-    started_ = true;
     setenv("SLURM_CONF", (slurm_dir_ + "/slurm.conf").c_str(), 1);  // for the gvins processes this test starts
   }
   void TearDown() override {
-    if (!started_) return;
+    if (!started_ || !fs::exists(slurm_dir_ + "/slurm.conf")) return;
     const std::string log = root_ + "/slurm_local_stop.log";
     EXPECT_EQ(run("/bin/bash", {kSlurmLocal, "stop", slurm_dir_}, log), 0) << readFile(log);
   }
