@@ -221,18 +221,30 @@ TEST_F(SlurmEngine, CancelledTasksAndCrashedSeedsAreListedWithTheirSlurmStateAnd
   EXPECT_NE(status3.find("## Seeds not ok or missing\n\nNone.\n"), std::string::npos) << status3;
 }
 
-TEST_F(SlurmEngine, ResubmittingWhileTheJobsAreQueuedIsRefused) {
+TEST_F(SlurmEngine, WaitingTimesOutAndResubmittingWhileTheJobsAreQueuedIsRefused) {
   const std::string dir = study("queued");
-  // Held jobs stay queued until released: a second submission must not run the same seeds.
+  // Held jobs stay queued until released: --wait gives up at its timeout, and a second submission must not run the
+  // same seeds.
   const std::vector<std::string> submit = {kScenario, "--runs",       "2",      "--no-plots", "--engine",
                                            "slurm",   "--sbatch-arg", "--hold", "--out",      dir};
-  ASSERT_EQ(run(GVINS_PROGRAM, montecarlo(submit), dir + ".1.log"), 0) << readFile(dir + ".1.log");
+  std::vector<std::string> wait = submit;
+  wait.insert(wait.end(), {"--wait", "--wait-timeout", "2"});
+  ASSERT_EQ(run(GVINS_PROGRAM, montecarlo(wait), dir + ".1.log"), 3) << readFile(dir + ".1.log");
+  EXPECT_NE(readFile(dir + ".1.log").find("still queued or running after 2 s; they go on"), std::string::npos)
+      << readFile(dir + ".1.log");
   EXPECT_EQ(run(GVINS_PROGRAM, montecarlo(submit), dir + ".2.log"), 2);
   const std::string array_job = lastArrayJob(dir);
   EXPECT_NE(readFile(dir + ".2.log").find("the study's Slurm jobs " + array_job), std::string::npos)
       << readFile(dir + ".2.log");
   EXPECT_NE(readFile(dir + ".2.log").find("are still queued or running"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir + "/slurm/array_2.sbatch"));
+  // Other settings are refused as on a local resume, before Slurm is asked anything.
+  std::vector<std::string> other = submit;
+  other.insert(other.end(), {"--divergence-m", "3"});
+  EXPECT_EQ(run(GVINS_PROGRAM, montecarlo(other), dir + ".3.log"), 2);
+  EXPECT_NE(readFile(dir + ".3.log").find("this study was started with other settings (--divergence-m"),
+            std::string::npos)
+      << readFile(dir + ".3.log");
 }
 
 }  // namespace

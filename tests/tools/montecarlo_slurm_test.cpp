@@ -220,6 +220,7 @@ TEST(MontecarloSlurmCommand, BadSlurmOptionsAreExitTwo) {
   refused({"--wait-timeout", "-1"}, "--wait-timeout: expected a positive number");
   refused({"--sbatch-arg", "--output=/tmp/x"}, "--output is set by gvins montecarlo");
   refused({"--compare", kScenario, kScenario}, "--compare with --engine slurm");
+  refused({"--jobs", "4"}, "--jobs is the local engine's");
   const test::CliResult r = test::runSubcommand("montecarlo", {"--task", out, "--task-index", "0"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--task DIR needs --array-chunk K and --task-index I"), std::string::npos) << r.err;

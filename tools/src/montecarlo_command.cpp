@@ -584,6 +584,9 @@ int runMontecarloCommand(const Args& args) {
     if (slurm_option)
       return usageError("the Slurm options (--partition, --time, --dry-run, --wait, ...) need --engine slurm");
   }
+  if (a.slurm && a.jobs) {
+    return usageError("--jobs is the local engine's; with --engine slurm a task runs --cpus-per-task seeds at once");
+  }
   try {
     if (a.task) {
       if (!a.task_index || !a.array_chunk) return usageError("--task DIR needs --array-chunk K and --task-index I");
