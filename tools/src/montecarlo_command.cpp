@@ -362,52 +362,6 @@ void printSummary(const mc::StudySummary& s, const std::string& dir) {
   std::printf("report: %s/summary.md\n", dir.c_str());
 }
 
-/// Refuses `dir` when it holds a study with other settings, or is a non-empty folder that is not a study.
-void checkResumable(const std::string& dir, const mc::StudySettings& req) {
-  std::error_code ec;
-  if (fs::exists(mc::studyFile(dir), ec)) {
-    const mc::StudySettings stored = mc::readStudy(dir);
-    const std::string diff = mc::studyDifference(stored, req);
-    if (!diff.empty()) {
-      throw InputError(mc::studyFile(dir), 0, "",
-                       "this study was started with other settings (" + diff +
-                           "); resume it with its own settings, or choose a new --out folder");
-    }
-  } else if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
-    throw InputError(dir, 0, "", "exists and is not a Monte Carlo study folder (no study.json): choose a new --out");
-  }
-}
-
-/// The seeds of `req` still to run in `dir`: without a result, or (retry_failed) recorded as failures.
-std::vector<uint64_t> seedsToRun(const std::string& dir, const mc::StudySettings& req, bool retry_failed,
-                                 std::size_t* kept) {
-  std::error_code ec;
-  const std::map<uint64_t, mc::SeedResult> done =
-      fs::is_directory(mc::seedsDir(dir), ec) ? mc::readSeedResults(dir) : std::map<uint64_t, mc::SeedResult>{};
-  std::vector<uint64_t> todo;
-  *kept = 0;
-  for (uint64_t seed = req.first_seed;; ++seed) {
-    const auto it = done.find(seed);
-    if (it == done.end() || (retry_failed && mc::isFailure(it->second.status)))
-      todo.push_back(seed);
-    else
-      ++*kept;
-    if (seed == req.last_seed) break;
-  }
-  return todo;
-}
-
-/// Creates the study folder, takes its lock and writes study.json (removing what a killed process left).
-std::unique_ptr<mc::StudyLock> openStudy(const std::string& dir, const mc::StudySettings& req) {
-  std::error_code ec;
-  fs::create_directories(mc::seedsDir(dir), ec);
-  if (ec) throw InputError(dir, 0, "", "cannot create the study folder: " + ec.message());
-  auto lock = std::make_unique<mc::StudyLock>(dir);
-  mc::writeStudy(dir, req);
-  mc::removePartialFiles(dir);
-  return lock;
-}
-
 /// Prints the Slurm listing's sections about trouble (tasks that did not complete, seeds not ok or missing).
 void printSlurmTrouble(const std::string& status, const std::string& dir) {
   const size_t tasks = status.find("## Tasks that did not complete");
@@ -441,16 +395,16 @@ int submitToSlurm(const McArgs& a, const std::string& dir_arg, const mc::StudySe
   }
   std::size_t kept = 0;
   if (a.dry_run) {
-    const std::vector<uint64_t> todo = seedsToRun(dir, req, a.retry_failed, &kept);
+    const std::vector<uint64_t> todo = mc::seedsToRun(dir, req, a.retry_failed, &kept);
     if (todo.empty()) std::printf("every seed has a result: nothing would be submitted\n");
     mc::submitStudy(dir, req, todo, o, client, true);
     return kExitOk;
   }
   mc::SlurmSubmitOutcome outcome;
   {
-    const std::unique_ptr<mc::StudyLock> lock = openStudy(dir, req);
+    const std::unique_ptr<mc::StudyLock> lock = mc::openStudy(dir, req);
     mc::checkNoQueuedJobs(dir, client);
-    const std::vector<uint64_t> todo = seedsToRun(dir, req, a.retry_failed, &kept);
+    const std::vector<uint64_t> todo = mc::seedsToRun(dir, req, a.retry_failed, &kept);
     std::fprintf(stderr, "gvins montecarlo: %s, mode %s, seeds %llu:%llu: %zu to run, %zu finished before\n",
                  req.scenario.c_str(), req.mode.c_str(), static_cast<unsigned long long>(req.first_seed),
                  static_cast<unsigned long long>(req.last_seed), todo.size(), kept);
@@ -500,11 +454,11 @@ int submitToSlurm(const McArgs& a, const std::string& dir_arg, const mc::StudySe
 /// Starts or resumes one study in `dir` and aggregates it. Returns the exit code.
 int runStudy(const McArgs& a, const std::string& dir, const std::optional<std::string>& config, bool plots) {
   const mc::StudySettings req = requestedSettings(a, config);
-  checkResumable(dir, req);
+  mc::checkResumable(dir, req);
   if (a.slurm) return submitToSlurm(a, dir, req, plots);
-  const std::unique_ptr<mc::StudyLock> lock = openStudy(dir, req);
+  const std::unique_ptr<mc::StudyLock> lock = mc::openStudy(dir, req);
   std::size_t kept = 0;
-  const std::vector<uint64_t> todo = seedsToRun(dir, req, a.retry_failed, &kept);
+  const std::vector<uint64_t> todo = mc::seedsToRun(dir, req, a.retry_failed, &kept);
   mc::LocalEngineOptions o;
   const int cpus = availableCpus();
   o.jobs = a.jobs.value_or(cpus);

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -15,11 +16,13 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/yaml_strict.h"
 #include "gvins/tools/json_text.h"
+#include "gvins/tools/montecarlo/seed_result.h"
 #include "gvins/tools/output_files.h"
 
 namespace gvins::tools::montecarlo {
 
 namespace ys = yaml_strict;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -172,6 +175,49 @@ std::string studyDifference(const StudySettings& a, const StudySettings& b) {
     return diff("ablation", describeAblation(a.ablation), describeAblation(b.ablation));
   }
   return "";
+}
+
+void checkResumable(const std::string& dir, const StudySettings& req) {
+  std::error_code ec;
+  if (fs::exists(studyFile(dir), ec)) {
+    const StudySettings stored = readStudy(dir);
+    const std::string diff = studyDifference(stored, req);
+    if (!diff.empty()) {
+      throw InputError(studyFile(dir), 0, "",
+                       "this study was started with other settings (" + diff +
+                           "); resume it with its own settings, or choose a new --out folder");
+    }
+  } else if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+    throw InputError(dir, 0, "", "exists and is not a Monte Carlo study folder (no study.json): choose a new --out");
+  }
+}
+
+std::vector<uint64_t> seedsToRun(const std::string& dir, const StudySettings& req, bool retry_failed,
+                                 std::size_t* kept) {
+  std::error_code ec;
+  const std::map<uint64_t, SeedResult> done =
+      fs::is_directory(seedsDir(dir), ec) ? readSeedResults(dir) : std::map<uint64_t, SeedResult>{};
+  std::vector<uint64_t> todo;
+  *kept = 0;
+  for (uint64_t seed = req.first_seed;; ++seed) {
+    const auto it = done.find(seed);
+    if (it == done.end() || (retry_failed && isFailure(it->second.status)))
+      todo.push_back(seed);
+    else
+      ++*kept;
+    if (seed == req.last_seed) break;
+  }
+  return todo;
+}
+
+std::unique_ptr<StudyLock> openStudy(const std::string& dir, const StudySettings& req) {
+  std::error_code ec;
+  fs::create_directories(seedsDir(dir), ec);
+  if (ec) throw InputError(dir, 0, "", "cannot create the study folder: " + ec.message());
+  auto lock = std::make_unique<StudyLock>(dir);
+  writeStudy(dir, req);
+  removePartialFiles(dir);
+  return lock;
 }
 
 }  // namespace gvins::tools::montecarlo

@@ -4,7 +4,9 @@
 /// them, and the aggregation reports them. Layout of DIR: doc/montecarlo.md.
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "gvins/tools/montecarlo/ablation.h"
 
@@ -65,5 +67,18 @@ class StudyLock {
 /// Empty when `requested` may resume the study `stored`, else which setting differs, with both values
 /// ("mode: the study has gins, the command gvins"). timeout_s is not compared.
 std::string studyDifference(const StudySettings& stored, const StudySettings& requested);
+
+/// Refuses `dir` (InputError) when it holds a study with other settings than `requested` (studyDifference), or is
+/// a non-empty folder that is not a study. A missing or empty folder is fine.
+void checkResumable(const std::string& dir, const StudySettings& requested);
+
+/// The seeds of `study` still to run in `dir`, sorted: those without a result, and with `retry_failed` those
+/// recorded as failures (isFailure). `*kept` counts the others.
+std::vector<uint64_t> seedsToRun(const std::string& dir, const StudySettings& study, bool retry_failed,
+                                 std::size_t* kept);
+
+/// Creates the study folder (and DIR/seeds), takes its lock, writes study.json and removes what a killed process
+/// left (NAME.partial). The lock lasts as long as the returned object.
+std::unique_ptr<StudyLock> openStudy(const std::string& dir, const StudySettings& study);
 
 }  // namespace gvins::tools::montecarlo
