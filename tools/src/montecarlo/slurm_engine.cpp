@@ -227,7 +227,13 @@ std::string writeSlurmStatus(const std::string& dir, const StudySummary& summary
     if (!all_ended) {
       for (const auto& [t, st] : client.taskStates(s.array_job)) states[{s.array_job, t}] = st;
     }
-    if (const std::optional<SlurmJobState> a = client.jobState(s.aggregate_job)) aggregate_states[s.aggregate_job] = *a;
+    const char* this_job = std::getenv("SLURM_JOB_ID");
+    if (this_job && s.aggregate_job == this_job) {
+      // Written by the aggregation job itself: Slurm would say RUNNING.
+      aggregate_states[s.aggregate_job] = SlurmJobState{"running (this listing is its work)", "", ""};
+    } else if (const std::optional<SlurmJobState> a = client.jobState(s.aggregate_job)) {
+      aggregate_states[s.aggregate_job] = *a;
+    }
   }
   std::string tsv = kTaskStatesHeader;
   for (const auto& [key, st] : states) {
@@ -249,7 +255,10 @@ std::string writeSlurmStatus(const std::string& dir, const StudySummary& summary
     const auto a = aggregate_states.find(s.aggregate_job);
     m += "| " + std::to_string(s.number) + " | " + s.array_job + " | " + arraySpec(s.tasks) + " | " +
          std::to_string(s.array_chunk) + " | " + s.aggregate_job + " | " +
-         (a == aggregate_states.end() ? std::string("unknown") : a->second.state + " " + a->second.exit_code) + " |\n";
+         (a == aggregate_states.end()
+              ? std::string("unknown")
+              : a->second.state + (a->second.exit_code.empty() ? "" : " " + a->second.exit_code)) +
+         " |\n";
   }
   m += "\nState of each task from sacct, or from scontrol when the cluster keeps no accounting (scontrol forgets a "
        "job MinJobAge after it ends; the states seen last are kept in slurm/task_states.tsv).\n\n";
