@@ -171,7 +171,15 @@ SlurmSubmitOutcome submitStudy(const std::string& dir, const StudySettings& stud
   fs::create_directories(slurmDir(dir) + "/logs", ec);
   if (ec) throw InputError(slurmDir(dir), 0, "", "cannot create the folder: " + ec.message());
   writeScript(array_path, array_text);
-  s.array_job = client.submit(array_path);
+  try {
+    s.array_job = client.submit(array_path);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.find("Invalid job array specification") == std::string::npos) throw;
+    throw InputError(what + " (task indices up to " + std::to_string(s.tasks.back()) +
+                     ": more than the cluster's MaxArraySize allows? scontrol show config | grep MaxArraySize; "
+                     "fewer tasks with a larger --array-chunk)");
+  }
   try {
     writeScript(aggregate_path, aggregateScript(dir, s.number, s.array_job, o));
     s.aggregate_job = client.submit(aggregate_path);
