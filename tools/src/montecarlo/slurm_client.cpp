@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <set>
 #include <sstream>
 
 #include "gvins/common/error.h"
@@ -229,27 +228,25 @@ std::string SlurmClient::submit(const std::string& script) const {
 
 std::optional<std::vector<std::string>> SlurmClient::unfinished(const std::vector<std::string>& job_ids) const {
   const std::string squeue = find("squeue");
-  if (squeue.empty() || job_ids.empty()) return squeue.empty() ? std::nullopt : std::optional(job_ids);
-  std::string list;
-  for (const std::string& id : job_ids) list += (list.empty() ? "" : ",") + id;
-  // %F: the array job id of a task (the job id otherwise); -t all would also list jobs that have ended.
-  const CommandResult r = runCommand(squeue, {"-h", "-o", "%F %i %T", "-j", list});
-  if (r.code != 0) {
-    // Jobs Slurm has forgotten make squeue -j fail with "Invalid job id": they have ended.
-    if (r.err.find("Invalid job id") != std::string::npos) return std::vector<std::string>{};
-    return std::nullopt;
-  }
-  std::set<std::string> listed;
-  std::stringstream ss(r.out);
-  std::string array_id, id, state;
-  while (ss >> array_id >> id >> state) {
-    if (isEndedState(state)) continue;
-    listed.insert(array_id);
-    listed.insert(id);
-  }
+  if (squeue.empty()) return std::nullopt;
   std::vector<std::string> left;  // in the order asked
-  for (const std::string& j : job_ids) {
-    if (listed.count(j)) left.push_back(j);
+  // One job at a time: a job Slurm has forgotten (MinJobAge after its end) makes `squeue -j` fail with "Invalid job
+  // id", and must not hide another that is still queued.
+  for (const std::string& job : job_ids) {
+    // %F: the array job id of a task (the job id otherwise); without -t, squeue lists only jobs not ended.
+    const CommandResult r = runCommand(squeue, {"-h", "-o", "%F %i %T", "-j", job});
+    if (r.code != 0) {
+      if (r.err.find("Invalid job id") != std::string::npos) continue;  // forgotten: it has ended
+      return std::nullopt;
+    }
+    std::stringstream ss(r.out);
+    std::string array_id, id, state;
+    while (ss >> array_id >> id >> state) {
+      if (!isEndedState(state) && (array_id == job || id == job)) {
+        left.push_back(job);
+        break;
+      }
+    }
   }
   return left;
 }
