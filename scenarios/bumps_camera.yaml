@@ -1,3 +1,5 @@
+# Stands for: Analog of the paper's Fig. 11 (INS aiding over the speed bumps of experiment-3b), camera figure
+# scenario. Bounds: scenarios/bounds/bumps_camera.MODE.yaml (doc/scenario_library.md).
 # Issue 6 figure (paper Fig. 11, INS-aiding ablation): speed bumps on the campus avenue (scenes/campus/scene.yaml)
 # with a forward camera and a consumer IMU. Centre line (between the car lanes y = +-3.5 m), 10 s static at
 # x = -110 m, then 130 m north at up to 4 m/s over six 8 cm speed bumps (every 18 m from s = 30 m; each pitches the
@@ -5,7 +7,7 @@
 # frames are used from 9 s on (about 420).
 # The bumps move the truth (and so the camera) but are not part of the rendered scene (doc/scenario_schema.md).
 name: bumps_camera
-description: "Campus avenue over six speed bumps at 4 m/s, forward camera 640x512 at 10 Hz, ICM20602 IMU, RTK (about 51 s)."
+description: "Analog of the paper's Fig. 11 (INS aiding over the speed bumps of experiment-3b), camera figure scenario. Campus avenue over six speed bumps at 4 m/s, forward camera 640x512 at 10 Hz, ICM20602 IMU, RTK (about 51 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
@@ -55,4 +57,3 @@ sensors:
     T_b_c: {translation: [0.1, 0.0, -1.2], rpy_deg: [90, 0, 90]}
     photometric: {exposure_ms: 6, auto_exposure: true}
     dynamic_level: low
-expect: {ate_position_m: 0.1}

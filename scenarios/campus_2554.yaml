@@ -1,5 +1,7 @@
+# Stands for: Full-length analog of the paper's experiment-3b (Tables II and III, Fig. 11), route and GNSS/INS only
+# (no camera world yet). Bounds: scenarios/bounds/campus_2554.MODE.yaml (doc/scenario_library.md).
 name: campus_2554
-description: "Route-only version of the paper's long campus experiment: 2554 m / ~1801 s at ~1.5 m/s with speed bumps."
+description: "Full-length analog of the paper's experiment-3b (Tables II and III, Fig. 11), route and GNSS/INS only (no camera world yet). Route-only version of the paper's long campus experiment: 2554 m / ~1801 s at ~1.5 m/s with speed bumps."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -50,4 +52,3 @@ sensors:
     degraded:
       - {start_s: 900, length_s: 60, state: float}
   odometer: {enabled: true}
-expect: {ate_position_m: 0.3}

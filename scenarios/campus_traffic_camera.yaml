@@ -1,9 +1,11 @@
+# Stands for: Stress case heavy traffic, the faster figure version (ci_traffic is the CI one). Bounds:
+# scenarios/bounds/campus_traffic_camera.MODE.yaml (doc/scenario_library.md).
 # Issue 6 figure (moving objects rejected before triangulation): the campus avenue (scenes/campus/scene.yaml) with
 # all its traffic (dynamic_level high: every car, cyclist and pedestrian). Centre line between the two car lanes
 # (y = +-3.5 m, both directions), 10 s static at x = -100 m, then 140 m north at up to 6 m/s, 4 s static. About
 # 44 s; frames are used from 9 s on (about 350).
 name: campus_traffic_camera
-description: "Campus avenue in heavy traffic at 6 m/s, forward camera 640x512 at 10 Hz, ADIS16465 IMU, RTK (about 44 s)."
+description: "Stress case heavy traffic, the faster figure version (ci_traffic is the CI one). Campus avenue in heavy traffic at 6 m/s, forward camera 640x512 at 10 Hz, ADIS16465 IMU, RTK (about 44 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
@@ -43,4 +45,3 @@ sensors:
     T_b_c: {translation: [0.1, 0.0, -1.2], rpy_deg: [90, 0, 90]}
     photometric: {exposure_ms: 6, auto_exposure: true}
     dynamic_level: high
-expect: {ate_position_m: 0.1}

@@ -1,5 +1,7 @@
+# Stands for: Stress case speed bumps and potholes, CI version (the bumps of the paper's experiment-3b, GNSS/INS with
+# a consumer IMU). Bounds: scenarios/bounds/ci_bumps.MODE.yaml (doc/scenario_library.md).
 name: ci_bumps
-description: "Speed bumps and potholes on a short campus road with a consumer IMU (about 90 s)."
+description: "Stress case speed bumps and potholes, CI version (the bumps of the paper's experiment-3b, GNSS/INS with a consumer IMU). Speed bumps and potholes on a short campus road with a consumer IMU (about 90 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -29,4 +31,3 @@ sensors:
   imu: {rate_hz: 200, truth: {profile: icm20602}, assumed: {profile: icgvins, arw_deg_per_sqrt_hr: 0.2, vrw_m_per_s_per_sqrt_hr: 0.2}}
   gnss: {}
   odometer: {enabled: true}
-expect: {ate_position_m: 0.1}

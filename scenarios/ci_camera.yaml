@@ -1,9 +1,11 @@
+# Stands for: CI version of the paper's camera experiments (IC-GVINS and IC-VINS modes on the rendered campus avenue).
+# Bounds: scenarios/bounds/ci_camera.MODE.yaml (doc/scenario_library.md).
 # CI: a forward camera (10 Hz, 640x512) on the centre line of the campus avenue (scenes/campus/scene.yaml), between
 # the two car lanes (y = +-3.5 m): 20 s static at x = -60 m, then 45 m north at up to 3 m/s (about 28 s), 12 s static
 # (CI scenarios last 60..120 s, tests/simulator/scenario_test.cpp).
 # The IMU rides 0.3 m above the ground, the camera 1.2 m above the IMU (1.5 m above the ground), looking north.
 name: ci_camera
-description: "Campus avenue drive with a rendered forward camera, RTK fixed, ADIS16465 IMU (about 60 s)."
+description: "CI version of the paper's camera experiments (IC-GVINS and IC-VINS modes on the rendered campus avenue). Campus avenue drive with a rendered forward camera, RTK fixed, ADIS16465 IMU (about 60 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
@@ -49,4 +51,3 @@ sensors:
     T_b_c: {translation: [0.1, 0.0, -1.2], rpy_deg: [90, 0, 90]}
     photometric: {exposure_ms: 6, auto_exposure: true}
     dynamic_level: low
-expect: {ate_position_m: 0.05, ate_attitude_deg: 0.5}

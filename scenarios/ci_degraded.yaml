@@ -1,5 +1,7 @@
+# Stands for: Stress case GNSS degraded and wrong fixes, CI version (float, single point, one wrong fix;
+# ci_wrong_fixes has four). Bounds: scenarios/bounds/ci_degraded.MODE.yaml (doc/scenario_library.md).
 name: ci_degraded
-description: "Float and single-point periods, a wrong fix with a small reported sigma, optimistic sigma (about 110 s)."
+description: "Stress case GNSS degraded and wrong fixes, CI version (float, single point, one wrong fix; ci_wrong_fixes has four). Float and single-point periods, a wrong fix with a small reported sigma, optimistic sigma (about 110 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -26,4 +28,3 @@ sensors:
     jumps:
       - {start_s: 60, length_s: 3, offset_ned_m: [1.5, -1.0, 0.5], reported_std_m: 0.02}
   odometer: {enabled: true, in_imu: true}
-expect: {ate_position_m: 0.5}

@@ -1,6 +1,8 @@
+# Stands for: CI version of the paper's experiment-2 (open sky, RTK fixed all the time), GNSS/INS only. Bounds:
+# scenarios/bounds/ci_gins.MODE.yaml (doc/scenario_library.md).
 # CI: open-sky GNSS/INS, RTK fixed throughout, ADIS16465-class IMU. 20 s static, then a loop with turns.
 name: ci_gins
-description: "Open-sky loop with RTK fixed and an ADIS16465 IMU (about 100 s)."
+description: "CI version of the paper's experiment-2 (open sky, RTK fixed all the time), GNSS/INS only. Open-sky loop with RTK fixed and an ADIS16465 IMU (about 100 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
@@ -36,4 +38,3 @@ sensors:
     states:
       fixed: {white_h_m: 0.005, white_v_m: 0.01, gm_h_m: 0.005, gm_v_m: 0.01, gm_tau_s: 60}
   odometer: {enabled: true, in_imu: false, rate_hz: 50}
-expect: {ate_position_m: 0.05, ate_attitude_deg: 0.5}

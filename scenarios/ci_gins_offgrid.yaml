@@ -1,9 +1,11 @@
+# Stands for: Stress case IMU gaps and clock jitter, mild CI version (ci_imu_gaps is the harsh one). Bounds:
+# scenarios/bounds/ci_gins_offgrid.MODE.yaml (doc/scenario_library.md).
 # CI: ci_gins with an IMU log shaped like a real one: stamps 0.588 ms before the GNSS second grid (as i2Nav IMU files,
 # 456300.004412), 0.2 ms of timetagging jitter and one second of IMU records lost while moving. The estimator must
 # stay within 10 % of the clean ci_gins run's ATE and within 0.5 m across the lost block
 # (tests/scenario/clock_artifacts_scenario_test.cpp).
 name: ci_gins_offgrid
-description: "ci_gins with off-grid, jittered IMU stamps and a 1 s lost IMU block (about 100 s)."
+description: "Stress case IMU gaps and clock jitter, mild CI version (ci_imu_gaps is the harsh one). ci_gins with off-grid, jittered IMU stamps and a 1 s lost IMU block (about 100 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
@@ -40,4 +42,3 @@ sensors:
     states:
       fixed: {white_h_m: 0.005, white_v_m: 0.01, gm_h_m: 0.005, gm_v_m: 0.01, gm_tau_s: 60}
   odometer: {enabled: true, in_imu: false, rate_hz: 50}
-expect: {ate_position_m: 0.05, ate_attitude_deg: 0.5}

@@ -1,5 +1,7 @@
+# Stands for: Stress case long outages, periodic CI version (ci_long_outage has one 60 s outage). Bounds:
+# scenarios/bounds/ci_outage.MODE.yaml (doc/scenario_library.md).
 name: ci_outage
-description: "GNSS/INS with scheduled outages: 20 s every 45 s after 40 s (about 120 s)."
+description: "Stress case long outages, periodic CI version (ci_long_outage has one 60 s outage). GNSS/INS with scheduled outages: 20 s every 45 s after 40 s (about 120 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -30,4 +32,3 @@ sensors:
     outages:
       - {start_s: 40, length_s: 20, period_s: 45}
   odometer: {enabled: true}
-expect: {ate_position_m: 0.3, max_outage_drift_m: 0.5}

@@ -1,8 +1,10 @@
+# Stands for: Consistency check (NEES against chi-square bounds with matched noise), not a paper experiment. Bounds:
+# scenarios/bounds/consistency_matched.MODE.yaml (doc/scenario_library.md).
 # Consistency check: ci_gins with the truth noise equal to the assumed noise (IMU profile icgvins on both sides,
 # no scale factor or misalignment; GNSS white only, with the σ it reports). Run with the accel-bias prior of
 # the profile: gvins_gins_figures scenarios/consistency_matched.yaml --seeds 1:20 --nees 1 --accel-prior 50
 name: consistency_matched
-description: "ci_gins with matched noise: the NEES must lie inside its chi-square bounds (about 100 s)."
+description: "Consistency check (NEES against chi-square bounds with matched noise), not a paper experiment. ci_gins with matched noise: the NEES must lie inside its chi-square bounds (about 100 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
@@ -38,4 +40,3 @@ sensors:
     states:
       fixed: {white_h_m: 0.00707, white_v_m: 0.01414, gm_h_m: 0.0, gm_v_m: 0.0, gm_tau_s: 60}
   odometer: {enabled: true, in_imu: false, rate_hz: 50}
-expect: {ate_position_m: 0.05, ate_attitude_deg: 0.5}

@@ -1,5 +1,7 @@
+# Stands for: Full-length analog of the paper's experiment-1 (narrow corridors and a tunnel; figures only in the
+# paper), route and GNSS/INS only. Bounds: scenarios/bounds/corridor_tunnel.MODE.yaml (doc/scenario_library.md).
 name: corridor_tunnel
-description: "Route-only version of the paper's narrow-corridor and tunnel experiment: 1151 m / ~832 s at ~1.5 m/s; degraded GNSS between buildings, no GNSS in the tunnel."
+description: "Full-length analog of the paper's experiment-1 (narrow corridors and a tunnel; figures only in the paper), route and GNSS/INS only. Route-only version of the paper's narrow-corridor and tunnel experiment: 1151 m / ~832 s at ~1.5 m/s; degraded GNSS between buildings, no GNSS in the tunnel."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -36,4 +38,3 @@ sensors:
     outages:
       - {start_s: 430, length_s: 80}
   odometer: {enabled: true}
-expect: {ate_position_m: 0.5, max_outage_drift_m: 2.0}

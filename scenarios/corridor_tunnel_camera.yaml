@@ -1,3 +1,5 @@
+# Stands for: Shortened camera analog of the paper's experiment-1 (repetitive corridor, dark tunnel; 410 m of the
+# paper's 1151 m). Bounds: scenarios/bounds/corridor_tunnel_camera.MODE.yaml (doc/scenario_library.md).
 # Issue 6 figure (degenerated scenes), the whole of scenes/corridor_tunnel: 150 m of corridor between walls with
 # identical windows (repetitive texture; side corridor at x = 100..106 m), the dark tunnel (x = 150..260 m, light
 # zone factor 0.06, auto-exposure on) with 1 s of black frames inside (about x = 205 m), and the open ground to
@@ -6,7 +8,7 @@
 # lost in the tunnel. About 118 s; frames from 9 s on (about 1150). A figure, too long for CI (tunnel_camera.yaml
 # is the CI cut around the tunnel entry).
 name: corridor_tunnel_camera
-description: "Whole corridor (repetitive windows), dark tunnel with black frames, open ground at 4 m/s, forward camera 640x512 at 10 Hz (about 118 s)."
+description: "Shortened camera analog of the paper's experiment-1 (repetitive corridor, dark tunnel; 410 m of the paper's 1151 m). Whole corridor (repetitive windows), dark tunnel with black frames, open ground at 4 m/s, forward camera 640x512 at 10 Hz (about 118 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -51,4 +53,3 @@ sensors:
     photometric: {exposure_ms: 6, auto_exposure: true}
     faults: {black: [[66.0, 67.0]]}
     dynamic_level: mid
-expect: {ate_position_m: 0.5}

@@ -1,5 +1,7 @@
+# Stands for: Main job (README): the demo of GNSS/INS on a campus loop, not a paper experiment. Bounds:
+# scenarios/bounds/default.MODE.yaml (doc/scenario_library.md).
 name: default
-description: "The README main scenario: a 5-minute campus loop with turns, a stop, a slope, speed bumps and one 30 s GNSS outage."
+description: "Main job (README): the demo of GNSS/INS on a campus loop, not a paper experiment. The README main scenario: a 5-minute campus loop with turns, a stop, a slope, speed bumps and one 30 s GNSS outage."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -38,4 +40,3 @@ sensors:
     outages:
       - {start_s: 150, length_s: 30}
   odometer: {enabled: true}
-expect: {ate_position_m: 0.2, max_outage_drift_m: 1.0}

@@ -1,5 +1,7 @@
+# Stands for: Full-length analog of the paper's experiment-2 (Tables I and III), route and GNSS/INS only (no camera
+# world yet). Bounds: scenarios/bounds/open_sky_loop.MODE.yaml (doc/scenario_library.md).
 name: open_sky_loop
-description: "Route-only version of the paper's open-sky experiment: a ~1657 m loop around a mound at ~1.5 m/s (~1169 s)."
+description: "Full-length analog of the paper's experiment-2 (Tables I and III), route and GNSS/INS only (no camera world yet). Route-only version of the paper's open-sky experiment: a ~1657 m loop around a mound at ~1.5 m/s (~1169 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -32,4 +34,3 @@ sensors:
   imu: {rate_hz: 200, truth: {profile: adis16465}, assumed: {profile: icgvins}}
   gnss: {}
   odometer: {enabled: true}
-expect: {ate_position_m: 0.1}

@@ -1,7 +1,8 @@
+# Stands for: Test fixture of the IMU round-trip tests (noise-free; no estimator run, no bounds).
 # Noise-free 10-minute route with turns, stops, slopes, speed humps and a pothole, for the round-trip tests
 # (tests/simulator/imu_exactness_test.cpp, tests/tools/sim_roundtrip_test.cpp).
 name: roundtrip_10min
-description: "Noise-free IMU round trip: turns, stops, slopes, speed humps, pothole (~605 s)."
+description: "Test fixture of the IMU round-trip tests (noise-free; no estimator run, no bounds). Noise-free IMU round trip: turns, stops, slopes, speed humps, pothole (~605 s)."
 origin: {lat_deg: 30.5, lon_deg: 114.3, h_m: 20.0}
 start_time: {gps_week: 2200, sow_s: 100000}
 route:

@@ -1,10 +1,12 @@
+# Stands for: Stress cases darkness and camera blackout together (the tunnel of the paper's experiment-1), figure
+# version. Bounds: scenarios/bounds/tunnel_camera.MODE.yaml (doc/scenario_library.md).
 # Issue 6 figure (degenerated scenes): the end of the corridor with identical windows (repetitive texture, x < 150 m),
 # the entry into the dark tunnel (x = 150..260 m, light zone factor 0.06, auto-exposure on), 1 s of black frames
 # inside it (no features at all: tracking must reset cleanly) and the exit into the open (x > 260 m) of
 # scenes/corridor_tunnel. 10 s static at x = 110 m, then 190 m north along y = 0 at up to 6 m/s, 3 s static; GNSS
 # is lost in the tunnel (about 20..38 s). About 50 s; frames are used from 9 s on (about 410).
 name: tunnel_camera
-description: "Corridor (repetitive windows) into a dark tunnel and out at 6 m/s, black frames inside, forward camera 640x512 at 10 Hz (about 50 s)."
+description: "Stress cases darkness and camera blackout together (the tunnel of the paper's experiment-1), figure version. Corridor (repetitive windows) into a dark tunnel and out at 6 m/s, black frames inside, forward camera 640x512 at 10 Hz (about 50 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
@@ -47,4 +49,3 @@ sensors:
     photometric: {exposure_ms: 6, auto_exposure: true}
     faults: {black: [[29.0, 30.0]]}
     dynamic_level: mid
-expect: {ate_position_m: 0.5}

@@ -1,9 +1,11 @@
+# Stands for: Real route: replay of a recorded 1616 s vehicle track (not a paper experiment), GNSS/INS. Bounds:
+# scenarios/bounds/wuhan_replay.MODE.yaml (doc/scenario_library.md).
 # Replay of the recorded 1616 s Wuhan vehicle track (13.4 km, up to 19 m/s) through the pure-pursuit driver.
 # start_time.sow_s = first recorded SOW (357473) - static_start_s, so simulated and recorded SOW agree.
 # The file is referenced, not shipped: relative paths resolve against the repository root, and when the file
 # is not there the loader also looks in $GVINS_DATA_DIR.
 name: wuhan_replay
-description: "Replay of ../shared/data/wuhan_rtk_1616s.pos (1 Hz RTK of a car in Wuhan) with an ADIS16465 IMU."
+description: "Real route: replay of a recorded 1616 s vehicle track (not a paper experiment), GNSS/INS. Replay of ../shared/data/wuhan_rtk_1616s.pos (1 Hz RTK of a car in Wuhan) with an ADIS16465 IMU."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357453}
 seeds: {scenario: 1}
@@ -25,4 +27,3 @@ sensors:
   imu: {rate_hz: 200, truth: {profile: adis16465}, assumed: {profile: icgvins}}
   gnss: {}
   odometer: {enabled: true}
-expect: {ate_position_m: 0.3}

@@ -70,6 +70,14 @@ add_executable(gvins_reprojection_truth_figures bench/reprojection_truth_figures
 target_link_libraries(gvins_reprojection_truth_figures PRIVATE gvins_tools)
 gvins_target_defaults(gvins_reprojection_truth_figures)
 
+# Stress cases of the scenario library (label "scenario"): each ci_ version against its stored distribution's bounds
+# (scenarios/bounds/, doc/scenario_library.md); the rendered ones skip without GL.
+add_executable(gvins_stress_scenario_tests scenario/stress_scenario_test.cpp)
+target_link_libraries(gvins_stress_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(gvins_stress_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gvins_target_defaults(gvins_stress_scenario_tests)
+gtest_discover_tests(gvins_stress_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+
 # Front-end figures on rendered scenarios (a program, not a test): gvins_frontend_figures SCENARIO [--out DIR] ...
 add_executable(gvins_frontend_figures bench/frontend_figures.cpp)
 target_link_libraries(gvins_frontend_figures PRIVATE gvins_tools)

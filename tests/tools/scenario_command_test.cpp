@@ -1,4 +1,5 @@
-// `gvins scenario`: the exit code follows the scenario's expect: bounds (0 held, 1 missed, 2 bad input).
+// `gvins scenario`: the exit code follows the scenario's bounds (0 held, 1 missed, 2 bad input): its stored bounds
+// (scenarios/bounds/, tests/tools/scenario_bounds_test.cpp), or the expect: block of a scenario without them.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,15 +16,13 @@ namespace {
 
 const std::string kCiGins = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
 
-/// ci_gins.yaml with its expect: line replaced, written to a temporary file.
+/// ci_gins.yaml with an expect: line, written to a temporary file.
 std::string ciGinsWithExpect(const std::string& expect_line, const std::string& name) {
   std::ifstream in(kCiGins);
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
-  const std::size_t pos = text.find("expect:");
-  EXPECT_NE(pos, std::string::npos);
-  text = text.substr(0, pos) + expect_line + "\n";
+  text += expect_line + "\n";  // the copy has no stored bounds beside it: its expect: block is the bounds
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gvins_scenario_command_test";
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / (name + ".yaml");
@@ -54,10 +53,16 @@ TEST(ScenarioCommand, OutWritesTheReportUnlessToldNot) {
                                                "gnss_fix.png"}));
   EXPECT_TRUE(std::filesystem::exists(dir / "a" / "report" / "report.html"));
   EXPECT_TRUE(std::filesystem::exists(dir / "a" / "report" / "nodes.csv"));
-  // The expect: bounds and the metrics of the printed table.
-  EXPECT_EQ(j["checks"][0]["name"].as<std::string>(), "ATE position RMSE (m)");
-  EXPECT_TRUE(j["checks"][0]["ok"].as<bool>());
-  EXPECT_EQ(j["checks"][0]["measured"].as<double>(), j["metrics"]["ate_m"]["rmse"].as<double>());
+  // The stored bounds (scenarios/bounds/ci_gins.gins.yaml, by summary.json's metric names) and the metrics of the
+  // printed table: the bound's ATE is the table's.
+  bool found = false;
+  for (const YAML::Node& c : j["checks"]) {
+    EXPECT_TRUE(c["ok"].as<bool>()) << c["name"].as<std::string>();
+    if (c["name"].as<std::string>() != "ate_m") continue;
+    found = true;
+    EXPECT_EQ(c["measured"].as<double>(), j["metrics"]["ate_m"]["rmse"].as<double>());
+  }
+  EXPECT_TRUE(found);
   // --no-report: the dataset and the estimate only.
   EXPECT_EQ(runGvins({"scenario", kCiGins, "--out", (dir / "b").string(), "--no-report"}), kExitOk);
   EXPECT_TRUE(std::filesystem::exists(dir / "b" / "estimate" / "trajectory.txt"));

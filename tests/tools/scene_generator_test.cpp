@@ -51,8 +51,13 @@ TEST(SceneGenerator, ShippedScenesLoadWithinTheBudget) {
     const fs::path dir = fs::path(GVINS_SOURCE_DIR) / "scenes" / name;
     const sim::render::Scene scene = sim::render::loadScene((dir / "scene.yaml").string());
     EXPECT_LE(scene.triangleCount(), 50'000u) << name;
-    EXPECT_GE(scene.triangleCount(), 1'000u) << name;
-    EXPECT_GE(scene.moving.size(), 9u) << name;
+    // The textureless corridor (stress case "textureless walls") is plain boxes without moving objects by design.
+    if (name != "plain_corridor") {
+      EXPECT_GE(scene.triangleCount(), 1'000u) << name;
+      EXPECT_GE(scene.moving.size(), 9u) << name;
+    } else {
+      EXPECT_TRUE(scene.moving.empty());
+    }
     size_t bytes = 0;
     for (const auto& entry : fs::directory_iterator(dir)) bytes += entry.file_size();
     EXPECT_LE(bytes, 4u << 20) << name;  // a few MB at most

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <utility>
 
 #include "gvins/common/rotation.h"
 #include "gvins/simulator/camera_stream.h"
@@ -85,9 +87,17 @@ GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& st
 namespace {
 
 GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s) {
+  return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
+}
+
+}  // namespace
+
+GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s) {
   const sim::Scenario& sc = sim.scenario();
   GinsSeedFigures f;
-  f.run = runGins(stream, rc);
+  f.run = std::move(run);
+  f.rte_percent.fill(std::numeric_limits<double>::quiet_NaN());
+  f.rre_deg.fill(std::numeric_limits<double>::quiet_NaN());
   const std::vector<StampedPose>& est = f.run.trajectory;
   const std::vector<StampedPose> truth = truthAt(sim, est);
   for (size_t i = 0; i < est.size(); ++i) {
@@ -101,10 +111,12 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
   }
   // Absolute errors over the poses outside the outages and after the first skip_s; drift inside the outages.
   const std::vector<OutageInterval> outages = outagesInside(sim, est);
-  std::vector<StampedPose> est_scored, truth_scored;
+  std::vector<StampedPose> est_scored, truth_scored, est_after_skip, truth_after_skip;
   for (size_t i = 0; i < est.size(); ++i) {
     const TimeNs t = est[i].t;
     if (t < sc.start_time + secondsToNs(skip_s)) continue;
+    est_after_skip.push_back(est[i]);
+    truth_after_skip.push_back(truth[i]);
     const bool in_outage = std::any_of(outages.begin(), outages.end(), [t](const OutageInterval& o) {
       return t >= o.start && t <= o.start + o.duration;
     });
@@ -119,10 +131,22 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
     f.pitch_rms_deg = e.attitude.pitch.rmse;
     f.yaw_rms_deg = e.attitude.yaw.rmse;
     EvalOptions aligned;
-    aligned.alignment = rc.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw : AlignmentMode::kNone;
+    aligned.alignment = mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw : AlignmentMode::kNone;
     const EvalResult ea = evaluateTrajectories(truth_scored, est_scored, aligned);
     f.ate_m = ea.ate_m.rmse;
     f.are_deg = ea.are_deg.rmse;
+  }
+  if (f.finite && est_after_skip.size() >= 2) {
+    EvalOptions relative;
+    relative.relative.distances_m.assign(kRelativeDistancesM.begin(), kRelativeDistancesM.end());
+    const EvalResult er = evaluateTrajectories(truth_after_skip, est_after_skip, relative);
+    for (const RelativeErrorAtDistance& rel : er.relative) {
+      for (size_t k = 0; k < kRelativeDistancesM.size(); ++k) {
+        if (rel.distance_m != kRelativeDistancesM[k] || rel.pairs.empty()) continue;
+        f.rte_percent[k] = rel.rte_percent.mean;
+        f.rre_deg[k] = rel.rre_deg.mean;
+      }
+    }
   }
   if (!outages.empty()) {
     const OutageReport drift = outageDrift(truth, est, outages);
@@ -144,6 +168,24 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
   return f;
 }
 
-}  // namespace
+std::map<std::string, double> scenarioMetrics(const GinsSeedFigures& f) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::map<std::string, double> m = {{"ate_m", f.ate_m},
+                                     {"are_deg", f.are_deg},
+                                     {"horiz_rms_m", f.horiz_rms_m},
+                                     {"roll_rms_deg", f.roll_rms_deg},
+                                     {"pitch_rms_deg", f.pitch_rms_deg},
+                                     {"yaw_rms_deg", f.yaw_rms_deg},
+                                     {"max_position_error_m", f.finite ? f.max_position_error_m : nan}};
+  if (f.outages > 0) m["outage_drift_rms_m"] = f.outage_drift_rms_m;
+  for (size_t k = 0; k < kRelativeDistancesM.size(); ++k) {
+    // A run too short for a distance has no pair there: the metric does not apply (absent, not NaN).
+    if (std::isnan(f.rte_percent[k])) continue;
+    const std::string d = std::to_string(static_cast<int>(kRelativeDistancesM[k]));
+    m["rte_" + d + "m_percent"] = f.rte_percent[k];
+    m["rre_" + d + "m_deg"] = f.rre_deg[k];
+  }
+  return m;
+}
 
 }  // namespace gvins::tools

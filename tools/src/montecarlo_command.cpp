@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,7 +25,9 @@
 #include "gvins/tools/montecarlo/local_engine.h"
 #include "gvins/tools/montecarlo/seed_worker.h"
 #include "gvins/tools/montecarlo/study.h"
+#include "gvins/tools/output_files.h"
 #include "gvins/tools/run_config.h"
+#include "gvins/tools/scenario_bounds.h"
 #include "gvins/tools/render_cache_option.h"
 #include "gvins/tools/report_figures.h"
 #include "gvins/tools/subcommands.h"
@@ -39,6 +42,7 @@ namespace {
 const char* const kUsage =
     "usage: gvins montecarlo SCENARIO (--runs N | --seeds A:B) --out DIR [options]\n"
     "       gvins montecarlo --aggregate DIR\n"
+    "       gvins montecarlo --derive-bounds DIR --write FILE [--rule max*1.5] [--commit TEXT]\n"
     "\n"
     "Runs SCENARIO once per sensor seed (the world keeps seeds.scenario), each seed simulated, estimated and\n"
     "scored in a worker process of its own, and aggregates the results: DIR/summary.json, DIR/summary.md,\n"
@@ -72,6 +76,11 @@ const char* const kUsage =
     "  --noise-scale K       IMU noise x K, simulated and assumed alike\n"
     "  --truth-noise-scale K simulated IMU noise x K over what the estimator assumes (mismatch)\n"
     "  --aggregate DIR       recompute the reports of a study (or comparison) folder from its files alone\n"
+    "  --derive-bounds DIR   the accuracy bounds of a finished study (every seed ok, no --config, no ablation):\n"
+    "                        --write FILE the stored distribution and its bounds (scenarios/bounds/NAME.MODE.yaml,\n"
+    "                        read by gvins scenario and the scenario tests; doc/scenario_library.md);\n"
+    "                        --rule STAT*F with STAT max or p95 (default max*1.5); --commit the source commit\n"
+    "                        to record (tools/regenerate_bounds.sh passes git's)\n"
     "  --help                this text\n"
     "exit codes: 0 every seed ok; 1 the study finished but some seeds failed or diverged (or, --aggregate, are\n"
     "missing); 2 bad input or usage; 128 + signal when interrupted (rerun the same command to resume)\n";
@@ -81,6 +90,7 @@ struct McArgs {
   std::optional<uint64_t> runs;
   std::optional<std::pair<uint64_t, uint64_t>> seeds;
   std::optional<std::string> out, mode, config, aggregate, worker;
+  std::optional<std::string> derive_bounds, write, rule, commit;
   std::optional<std::pair<std::string, std::string>> compare;
   std::optional<uint64_t> worker_seed;
   std::optional<int> jobs;
@@ -142,7 +152,8 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
                                                        "--divergence-m", "--timeout",     "--engine",
                                                        "--outages",      "--odometer",    "--earth-rotation",
                                                        "--ins-aiding",   "--noise-scale", "--truth-noise-scale",
-                                                       "--render-cache"};
+                                                       "--render-cache", "--derive-bounds", "--write",
+                                                       "--rule",         "--commit"};
       if (std::find(kValued.begin(), kValued.end(), arg) == kValued.end()) {
         return usageError("unknown option '" + arg + "'");
       }
@@ -175,6 +186,14 @@ std::optional<int> parseArgs(const Args& args, McArgs* a, bool* help) {
         a->config = *v;
       } else if (arg == "--aggregate") {
         a->aggregate = *v;
+      } else if (arg == "--derive-bounds") {
+        a->derive_bounds = *v;
+      } else if (arg == "--write") {
+        a->write = *v;
+      } else if (arg == "--rule") {
+        a->rule = *v;
+      } else if (arg == "--commit") {
+        a->commit = *v;
       } else if (arg == "--worker") {
         a->worker = *v;
       } else if (arg == "--jobs") {
@@ -392,6 +411,28 @@ int runAggregate(const std::string& dir, bool plots) {
   return s.allOk() ? kExitOk : kExitAccuracy;
 }
 
+/// --derive-bounds DIR --write FILE: the study's distribution and the bounds of its rule, written atomically.
+int runDeriveBounds(const McArgs& a) {
+  const std::optional<BoundsRule> rule = parseBoundsRule(a.rule.value_or("max*1.5"));
+  if (!rule) return usageError("--rule: expected max*F or p95*F with a factor F > 1, got '" + *a.rule + "'");
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char date[16];
+  std::strftime(date, sizeof date, "%Y-%m-%d", &utc);
+  const mc::StudySummary s = mc::aggregateStudy(*a.derive_bounds);
+  const StoredBounds b = deriveBounds(*a.derive_bounds, s, *rule, a.commit.value_or("unrecorded"), date);
+  std::error_code ec;
+  const fs::path parent = fs::path(*a.write).parent_path();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  writeTextFileAtomically(*a.write, boundsYaml(b));
+  std::printf("%s: %s in mode %s, seeds %llu..%llu, rule %s:\n", a.write->c_str(), b.scenario.c_str(),
+              b.mode.c_str(), static_cast<unsigned long long>(b.seeds.front()),
+              static_cast<unsigned long long>(b.seeds.back()), b.rule.text().c_str());
+  for (const auto& [name, bound] : b.bounds) std::printf("  %-22s %.6g\n", name.c_str(), bound);
+  return kExitOk;
+}
+
 }  // namespace
 
 int runMontecarloCommand(const Args& args) {
@@ -407,7 +448,14 @@ int runMontecarloCommand(const Args& args) {
     return mc::runWorker(*a.worker, *a.worker_seed);
   }
   if (a.worker_seed) return usageError("--seed belongs to --worker (a study takes --runs N or --seeds A:B)");
+  if ((a.write || a.rule || a.commit) && !a.derive_bounds)
+    return usageError("--write, --rule and --commit belong to --derive-bounds DIR");
   try {
+    if (a.derive_bounds) {
+      if (!a.scenario.empty() || a.out || a.aggregate) return usageError("--derive-bounds DIR takes no scenario, --out or --aggregate");
+      if (!a.write) return usageError("--derive-bounds DIR needs --write FILE");
+      return runDeriveBounds(a);
+    }
     if (a.aggregate) {
       if (!a.scenario.empty() || a.out) return usageError("--aggregate DIR takes no scenario and no --out");
       return runAggregate(*a.aggregate, a.plots);

@@ -23,6 +23,8 @@
 #include "gvins/tools/report_data.h"
 #include "gvins/tools/report_figures.h"
 #include "gvins/tools/run_config.h"
+#include "gvins/tools/montecarlo/study.h"
+#include "gvins/tools/scenario_bounds.h"
 #include "gvins/tools/scenario_report.h"
 #include "gvins/tools/subcommands.h"
 #include "gvins/tools/trajectory_metrics.h"
@@ -35,7 +37,9 @@ const char* const kUsage =
     "                      [--no-report] [--no-sigma] [--render-cache DIR]\n"
     "\n"
     "Simulates SCENARIO in-process (no disk), runs the estimator on it, evaluates the estimate against the\n"
-    "truth without alignment and checks the scenario's expect: bounds.\n"
+    "truth without alignment and checks the scenario's accuracy bounds: the stored distribution\n"
+    "scenarios/bounds/NAME.MODE.yaml beside the scenario when it exists (doc/scenario_library.md), else the\n"
+    "scenario's expect: block.\n"
     "\n"
     "options:\n"
     "  --seed N        sensor seed (default: the scenario's seeds.sensors, else seeds.scenario); the\n"
@@ -138,6 +142,14 @@ int runScenario(const ScenarioArgs& a) {
   // The configuration a run on the written dataset would get (the same sensors.yaml, the same route).
   RunConfig cfg = runConfigForDataset(simulator.sensors(), a.config);
   applyMode(&cfg, a.mode, cfg.camera.has_value());
+  // One source of bounds: a scenario with a stored distribution must not carry expect: numbers besides it.
+  const std::optional<StoredBounds> bounds = findBounds(a.scenario, toString(cfg.estimator.mode));
+  const sim::ExpectConfig& e = sc.expect;
+  if (bounds && (e.ate_position >= 0 || e.ate_attitude >= 0 || e.max_outage_drift >= 0 || e.rte_percent >= 0)) {
+    throw InputError(a.scenario, 0, "expect",
+                     "the scenario has an expect: block and stored bounds (" + bounds->source +
+                         "); bounds come from one place: remove the expect: block");
+  }
   // The report's ±3σ bands need the window's covariance; computing it leaves the estimate bit for bit unchanged
   // (tests/scenario/report_sigma_test.cpp) and costs time (doc/reports.md).
   const bool report = a.out && a.report;
@@ -194,9 +206,22 @@ int runScenario(const ScenarioArgs& a) {
               formatAnomalies(runAnomalies(run, cfg.estimator)).c_str());
   std::fputs(a.json ? formatEvalJson(result).c_str() : formatEvalTable(result).c_str(), stdout);
 
-  const std::vector<ReportCheck> checks = checkBounds(sc.expect, result);
+  // The bounds: the stored distribution of the scenario in this mode (scenarios/bounds/), else its expect: block.
+  std::vector<ReportCheck> checks;
+  if (bounds) {
+    checks = checkStoredBounds(*bounds, scenarioMetrics(scoreGinsRun(simulator, run, cfg.estimator.mode)));
+    std::printf("\nbounds: %s (%s over seeds %llu..%llu, commit %s, %s)\n", bounds->source.c_str(),
+                bounds->rule.text().c_str(), static_cast<unsigned long long>(bounds->seeds.front()),
+                static_cast<unsigned long long>(bounds->seeds.back()), bounds->commit.c_str(), bounds->date.c_str());
+    if (bounds->scenario_hash != montecarlo::fileContentHash(a.scenario)) {
+      std::printf("  note: %s changed since these bounds were derived: regenerate them (tools/regenerate_bounds.sh)\n",
+                  a.scenario.c_str());
+    }
+  } else {
+    checks = checkBounds(sc.expect, result);
+    if (!checks.empty()) std::printf("\nexpect:\n");
+  }
   bool all_ok = true;
-  if (!checks.empty()) std::printf("\nexpect:\n");
   for (const ReportCheck& c : checks) {
     std::printf("  %-28s %10.4f <= %-10.4f %s\n", c.name.c_str(), c.measured, c.bound, c.ok() ? "ok" : "MISSED");
     all_ok = all_ok && c.ok();
@@ -207,6 +232,11 @@ int runScenario(const ScenarioArgs& a) {
                toString(cfg.estimator.mode);
     in.facts = scenarioFacts(a, sc, simulator, run, cfg);
     in.checks = checks;
+    if (bounds) {
+      in.facts.push_back({"bounds", bounds->source + ": " + bounds->rule.text() + " of the stored distribution over " +
+                                        std::to_string(bounds->seeds.size()) + " seeds (commit " + bounds->commit +
+                                        ", " + bounds->date + ")"});
+    }
     writeReport((std::filesystem::path(*a.out) / "report").string(), in, a.json);
   } else if (a.out && std::filesystem::exists(std::filesystem::path(*a.out) / "report")) {
     clearReport((std::filesystem::path(*a.out) / "report").string());  // --no-report: none of an earlier run either

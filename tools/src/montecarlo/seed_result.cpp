@@ -103,6 +103,15 @@ const std::vector<SeedMetric>& seedMetrics() {
       {"yaw_rms_deg", "deg", "yaw error RMS, outside GNSS outages"},
       {"max_position_error_m", "m", "largest 3D position error, unaligned, every pose (outages included)"},
       {"outage_drift_rms_m", "m", "RMS over the GNSS outages of the largest horizontal error inside each"},
+      // The paper's Tables I and II: mean relative errors over every pose (outages included), no alignment.
+      {"rte_50m_percent", "%", "mean RTE over 50 m sub-trajectories (rpg/evo), every pose"},
+      {"rre_50m_deg", "deg", "mean RRE over 50 m sub-trajectories"},
+      {"rte_100m_percent", "%", "mean RTE over 100 m"},
+      {"rre_100m_deg", "deg", "mean RRE over 100 m"},
+      {"rte_150m_percent", "%", "mean RTE over 150 m"},
+      {"rre_150m_deg", "deg", "mean RRE over 150 m"},
+      {"rte_200m_percent", "%", "mean RTE over 200 m"},
+      {"rre_200m_deg", "deg", "mean RRE over 200 m"},
   };
   return kMetrics;
 }

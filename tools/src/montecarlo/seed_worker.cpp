@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <limits>
 #include <optional>
 
 #include "gvins/common/error.h"
@@ -72,15 +71,7 @@ SeedResult runSeed(const StudySettings& study, uint64_t seed, const std::string&
     r.status = SeedStatus::kNoEstimate;
     r.reason = f.run.failure;
   } else {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    r.metrics = {{"ate_m", f.ate_m},
-                 {"are_deg", f.are_deg},
-                 {"horiz_rms_m", f.horiz_rms_m},
-                 {"roll_rms_deg", f.roll_rms_deg},
-                 {"pitch_rms_deg", f.pitch_rms_deg},
-                 {"yaw_rms_deg", f.yaw_rms_deg},
-                 {"max_position_error_m", f.finite ? f.max_position_error_m : nan}};
-    if (f.outages > 0) r.metrics["outage_drift_rms_m"] = f.outage_drift_rms_m;
+    r.metrics = scenarioMetrics(f);
     bool finite_metrics = true;
     for (const auto& [name, value] : r.metrics) finite_metrics = finite_metrics && std::isfinite(value);
     char why[160];

@@ -3,7 +3,9 @@
 /// `gvins scenario`, the scenario tests and the figures program (tests/bench/gins_figures.cpp). Configured by
 /// the one route (runConfigForDataset on Simulator::sensors()), scored by the metrics library of `gvins eval`.
 
+#include <array>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +51,10 @@ struct GinsSeedFigures {
   double max_position_error_m = 0.0;
   /// Every output pose and every optimized node state is finite (no NaN or infinity anywhere).
   bool finite = true;
+  /// Relative errors over kRelativeDistancesM (the paper's Tables I and II): mean RTE (%) and RRE (deg) over the
+  /// pairs of every pose after skip_s (outages included: a relative error spans them), no alignment needed.
+  /// NaN at a distance the run is too short for.
+  std::array<double, 4> rte_percent{}, rre_deg{};
   double real_time_factor = 0.0;    ///< data seconds per processing second
   /// NEES of the newest node after each optimization (position and attitude, 3 DoF each), when the config
   /// asked for covariances; times in s since the scenario start. Outage nodes included.
@@ -57,6 +63,20 @@ struct GinsSeedFigures {
   std::vector<double> nees_yaw;
   GinsRunResult run;
 };
+
+/// The distances (m) of the relative errors: 50, 100, 150, 200 m, as the paper and `gvins eval`.
+inline constexpr std::array<double, 4> kRelativeDistancesM = {50.0, 100.0, 150.0, 200.0};
+
+/// The metrics of a run by the names of the Monte Carlo files (montecarlo::seedMetrics(): ate_m, are_deg,
+/// horiz_rms_m, ..., rte_50m_percent, rre_50m_deg, ...): what a study records per seed, what the stored bounds
+/// (scenario_bounds.h) bound and what `gvins scenario` and the scenario tests check. A metric that does not apply
+/// is absent (outage drift without an outage, a relative error the run is too short for); a non-finite value
+/// (a diverged run) is NaN.
+std::map<std::string, double> scenarioMetrics(const GinsSeedFigures& f);
+
+/// Scores a finished run of `sim`'s data against its truth (what runGinsScenario does after running): the
+/// alignment of `mode` (posyaw for vins), RMS values outside GNSS outages and after the first `skip_s`.
+GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s = 0.0);
 
 /// Changes a figures program makes to the configuration the route gives (covariance on, ablations of the
 /// estimator or of the front-end...).

@@ -1,0 +1,70 @@
+// CI scenario tests (label "scenario") of the scenario library's stress cases (doc/scenario_library.md): each short
+// CI version is simulated (and rendered, for the camera ones) in-process, run through the estimator in its mode and
+// scored by the metrics library (tools::runGinsScenario), at a sensor seed outside its stored distribution. The
+// bounds are that distribution's (scenarios/bounds/NAME.MODE.yaml: seeds 1..10, worst seed × 1.5), never constants
+// here; the stored file must be of the scenario as it is now (stored_bounds.h).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "gvins/simulator/scenario.h"
+#include "gvins/tools/gins_scenario.h"
+#include "require_gl.h"
+#include "stored_bounds.h"
+
+namespace gvins {
+namespace {
+
+/// The sensor seed the tests run: outside the stored distribution's 1..10, so the bound is tested on a fresh draw.
+constexpr uint64_t kSeed = 11;
+
+struct StressCase {
+  const char* file;   ///< scenarios/FILE
+  const char* mode;   ///< gins, or gvins for the rendered ones
+  const char* what;   ///< the stress it stands for
+};
+
+void PrintTo(const StressCase& c, std::ostream* os) { *os << c.file << " (" << c.mode << ")"; }
+
+class StressScenario : public ::testing::TestWithParam<StressCase> {};
+
+TEST_P(StressScenario, MeetsTheBoundsOfItsStoredDistribution) {
+  const StressCase& c = GetParam();
+  if (std::string(c.mode) != "gins") GVINS_REQUIRE_GL();
+  sim::Scenario sc = sim::loadScenario(testing_bounds::scenarioPath(c.file), GVINS_SOURCE_DIR);
+  sc.seed = kSeed;
+  const tools::GinsSeedFigures f = tools::runGinsScenario(sc, {}, 0.0, std::string(c.mode));
+  ASSERT_TRUE(f.run.failure.empty()) << c.what << ": no estimate: " << f.run.failure;
+  EXPECT_EQ(f.run.status, GinsStatus::kRunning) << c.what;
+  EXPECT_TRUE(f.finite) << c.what;
+  testing_bounds::expectWithinStoredBounds(f, c.file, c.mode);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    GnssIns, StressScenario,
+    ::testing::Values(StressCase{"ci_outage.yaml", "gins", "long outages (periodic 20 s)"},
+                      StressCase{"ci_long_outage.yaml", "gins", "long outages (one of 60 s)"},
+                      StressCase{"ci_degraded.yaml", "gins", "GNSS degraded, one wrong fix"},
+                      StressCase{"ci_wrong_fixes.yaml", "gins", "GNSS wrong fixes"},
+                      StressCase{"ci_gins_offgrid.yaml", "gins", "IMU clock jitter, one lost block"},
+                      StressCase{"ci_imu_gaps.yaml", "gins", "IMU gaps and clock jitter"},
+                      StressCase{"ci_bumps.yaml", "gins", "speed bumps and potholes"}),
+    [](const ::testing::TestParamInfo<StressCase>& i) {
+      std::string n = i.param.file;
+      return n.substr(0, n.size() - 5);
+    });
+
+INSTANTIATE_TEST_SUITE_P(
+    Camera, StressScenario,
+    ::testing::Values(StressCase{"ci_darkness.yaml", "gvins", "darkness"},
+                      StressCase{"ci_textureless.yaml", "gvins", "textureless walls"},
+                      StressCase{"ci_facade.yaml", "gvins", "repetitive facade"},
+                      StressCase{"ci_traffic.yaml", "gvins", "heavy traffic"},
+                      StressCase{"ci_camera_blackout.yaml", "gvins", "camera blackout"}),
+    [](const ::testing::TestParamInfo<StressCase>& i) {
+      std::string n = i.param.file;
+      return n.substr(0, n.size() - 5);
+    });
+
+}  // namespace
+}  // namespace gvins
