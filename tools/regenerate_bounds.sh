@@ -9,6 +9,7 @@
 #   tools/regenerate_bounds.sh ci_gins.yaml:gins:10  # one entry
 #   tools/regenerate_bounds.sh --ci                  # only the short ci_* entries (what CI checks)
 #   options: --jobs J (default 1), --work DIR (default out/bounds_studies), --fresh (delete old studies first)
+#   wuhan_replay replays ../shared/data/wuhan_rtk_1616s.pos: in a checkout without it there, set GVINS_DATA_DIR.
 #
 # Run it from a committed tree: the commit is recorded in every file (with "-dirty" when the tree has changes
 # outside scenarios/bounds), so that a bound always names the code that measured it.
@@ -57,7 +58,7 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --fresh) fresh=1; shift ;;
     --ci) ci_only=1; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "regenerate_bounds.sh: unknown option $1" >&2; exit 2 ;;
     *) entries+=("$1"); shift ;;
   esac
