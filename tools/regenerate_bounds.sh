@@ -58,7 +58,7 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --fresh) fresh=1; shift ;;
     --ci) ci_only=1; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     -*) echo "regenerate_bounds.sh: unknown option $1" >&2; exit 2 ;;
     *) entries+=("$1"); shift ;;
   esac
