@@ -344,13 +344,17 @@ OptimizationStats GinsWindow::optimize() {
                                                   : ceres::EIGEN_SPARSE;
       ceres::Covariance cov(co);
       double* pose = nodes_.back()->pose.data();
-      const std::vector<std::pair<const double*, const double*>> blocks = {{pose, pose}};
+      double* sb = nodes_.back()->sb.data();
+      // Both blocks of the newest node in one Compute: the factorization is shared (doc/memory.md measures it).
+      const std::vector<std::pair<const double*, const double*>> blocks = {{pose, pose}, {sb, sb}};
       if (cov.Compute(blocks, &problem)) {
         Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
         if (cov.GetCovarianceBlockInTangentSpace(pose, pose, c.data())) {
           st.newest_pose_covariance = c;
           addCorrelatedGnssVariance(&*st.newest_pose_covariance);
         }
+        Eigen::Matrix<double, 9, 9, Eigen::RowMajor> c_sb;
+        if (cov.GetCovarianceBlock(sb, sb, c_sb.data())) st.newest_speed_bias_covariance = c_sb;
       }
     }
   }

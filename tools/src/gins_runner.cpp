@@ -34,14 +34,15 @@ std::string sowText(TimeNs t) {
   return buf;
 }
 
-std::string noOutputReason(const GinsRunResult& r, const GinsConfig& config, const std::vector<TimeNs>& gnss_times,
-                           const std::optional<TimeNs>& first_imu, const std::optional<TimeNs>& last_imu) {
+std::string noOutputReason(const GinsRunResult& r, const GinsConfig& config, const std::optional<TimeNs>& first_gnss,
+                           const std::optional<TimeNs>& last_gnss, const std::optional<TimeNs>& first_imu,
+                           const std::optional<TimeNs>& last_imu) {
   const GinsCounters& c = r.counters;
   if (!first_imu) return "no IMU data";
-  if (gnss_times.empty()) return "no GNSS fix in the input (the GNSS/INS estimator initializes from GNSS)";
+  if (!first_gnss) return "no GNSS fix in the input (the GNSS/INS estimator initializes from GNSS)";
   if (r.gnss_in_imu_span == 0)
     return "no GNSS fix lies within the IMU data (IMU SOW " + sowText(*first_imu) + " to " + sowText(*last_imu) +
-           ", GNSS SOW " + sowText(gnss_times.front()) + " to " + sowText(gnss_times.back()) + ")";
+           ", GNSS SOW " + sowText(*first_gnss) + " to " + sowText(*last_gnss) + ")";
   const int bad =
       c.gnss_rejected_sigma_zero + c.gnss_rejected_not_finite + c.gnss_rejected_std + c.gnss_rejected_off_grid;
   if (bad >= c.gnss_received) return "all " + std::to_string(c.gnss_received) + " GNSS fixes were rejected";
@@ -75,64 +76,25 @@ std::string noOutputReason(const GinsRunResult& r, const GinsConfig& config, con
          " rejected as outliers";
 }
 
-void writeStatistics(const std::string& path, const GinsRunResult& r, const GinsConfig& config) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!f) throw InputError(path, 0, "", "cannot write");
-  std::fprintf(f.get(), "%s", formatRunSummary(r, config, "# ").c_str());
-  std::fprintf(f.get(),
-               "# per optimization: SOW nodes gnss_factors gnss_downweighted iterations_1 iterations_2 ms_1 ms_2 "
-               "ms_marginalization final_cost reintegrations converged cpu_ms keyframes landmarks visual_factors "
-               "visual_rejected_chi2 observations_culled landmarks_removed reprojection_rms_px\n");
-  for (const OptimizationStats& s : r.stats)
-    std::fprintf(f.get(), "%.3f %d %d %d %d %d %.3f %.3f %.3f %.6e %d %d %.3f %d %d %d %d %d %zu %.3f\n",
-                 toWeekSow(s.t).sow, s.nodes, s.gnss_factors, s.gnss_downweighted, s.iterations_first,
-                 s.iterations_second, s.ms_first, s.ms_second, s.ms_marginalization, s.final_cost, s.reintegrations,
-                 s.converged ? 1 : 0, s.cpu_ms_total, s.keyframes, s.landmarks, s.visual_factors,
-                 s.visual_rejected_chi2, s.observations_culled, s.landmarks_removed.size(), s.reprojection_rms_px);
-  const GinsCounters& c = r.counters;
-  std::fprintf(f.get(), "# status: %s\n", toString(r.status).c_str());
-  const auto it = r.inputs.reports.find("gnss.pos");
-  const std::size_t sigma_zero_read = it == r.inputs.reports.end() ? 0 : it->second.count(read_warning::kGnssSigmaZero);
-  std::fprintf(f.get(),
-               "# gnss: received %d used %d rejected_sigma_zero %d rejected_not_finite %d rejected_std %d "
-               "rejected_off_grid %d rejected_late %d rejected_outlier %d sigma_floored %d downweighted %d "
-               "dropped_at_reading_sigma_zero %zu\n",
-               c.gnss_received, c.gnss_used, c.gnss_rejected_sigma_zero, c.gnss_rejected_not_finite,
-               c.gnss_rejected_std, c.gnss_rejected_off_grid, c.gnss_rejected_late, c.gnss_rejected_outlier,
-               c.gnss_sigma_floored, c.gnss_downweighted, sigma_zero_read);
-  std::fprintf(f.get(), "# nodes %d nodes_without_gnss %d optimizations %d odometer_samples %d odometer_rejected %d\n",
-               c.nodes, c.nodes_without_gnss, c.optimizations, c.odometer_received, c.odometer_rejected);
-  std::fprintf(f.get(), "# imu_gaps %d\n", c.imu_gaps);
-  if (config.mode != EstimatorMode::kGins)
-    std::fprintf(f.get(),
-                 "# camera: frames_received %d processed %d before_init %d keyframes %d keyframes_dropped %d "
-                 "observation_frames %d observation_nodes %d observation_nodes_removed %d\n",
-                 c.frames_received, c.frames_processed, c.frames_before_init, c.keyframes, c.keyframes_dropped,
-                 c.observation_frames, c.observation_nodes, c.observation_nodes_removed);
-  std::fprintf(f.get(),
-               "# imu: rejected_implausible %d duplicates_skipped %d lost_samples %d lost_s %.3f gaps_not_bridged %d "
-               "reinitializations %d "
-               "reinit_gnss_disagreement %d\n",
-               c.imu_samples_rejected, c.imu_duplicates_skipped, c.imu_lost_samples, c.imu_lost_s,
-               c.imu_gaps_not_bridged, c.reinitializations, c.reinit_gnss_disagreement);
-  for (const ImuGap& g : r.imu_gaps)
-    std::fprintf(f.get(), "# imu_gap %.6f %.6f bridged_samples %d increments_lost %d lost_s %.3f bridged %d\n",
-                 toWeekSow(g.t_begin).sow, toWeekSow(g.t_end).sow, g.bridged_samples, g.increments_lost ? 1 : 0,
-                 g.lost_s, g.bridged ? 1 : 0);
-  std::fprintf(f.get(), "# wall_s %.3f data_s %.3f real_time_factor %.1f\n", r.wall_seconds, r.data_seconds,
-               r.wall_seconds > 0 ? r.data_seconds / r.wall_seconds : 0.0);
-  if (std::fflush(f.get()) != 0 || std::ferror(f.get())) throw InputError(path, 0, "", "cannot write");
-}
-
 }  // namespace
 
-GinsRunResult runGins(MeasurementStream& stream, const GinsConfig& config) {
-  RunConfig rc;
-  rc.estimator = config;
-  return runGins(stream, rc);
+void GinsRunTotals::add(const OptimizationStats& s) {
+  gnss_tests += s.gnss_factors;
+  gnss_failed += s.gnss_downweighted;
+  landmarks_max = std::max(landmarks_max, s.landmarks);
+  visual_rejected_chi2 += s.visual_rejected_chi2;
+  visual_factors += s.visual_factors;
+  observations_culled += s.observations_culled;
+  landmarks_removed += static_cast<int>(s.landmarks_removed.size());
 }
 
-GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config) {
+GinsRunResult runGins(MeasurementStream& stream, const GinsConfig& config, const GinsRunOptions& options) {
+  RunConfig rc;
+  rc.estimator = config;
+  return runGins(stream, rc, options);
+}
+
+GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config, const GinsRunOptions& options) {
   const GinsConfig& config = run_config.estimator;
   GinsRunResult res;
   GinsEstimator est(config);
@@ -143,36 +105,63 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config) {
                        "sensors.yaml)");
     est.enableCamera(run_config.camera->model, run_config.camera->T_b_c, run_config.camera->td_s, run_config.frontend);
   }
+  const bool keep = options.keep_records;
   est.on_optimization = [&](const OptimizationStats& st, const WindowNode& node) {
-    res.stats.push_back(st);
-    res.node_states.push_back(node.nav());
+    res.totals.add(st);
     ImuErrorRecord e;
     e.t = node.t;
     e.bias = node.bias();
-    res.imu_errors.push_back(e);
+    std::optional<NavSigmaRecord> sigma;
+    if (st.newest_pose_covariance && st.newest_speed_bias_covariance && est.frame() != nullptr) {
+      sigma = navSigmaFromCovariance(node.nav(), *st.newest_pose_covariance, *st.newest_speed_bias_covariance,
+                                     *est.frame());
+      ++res.totals.sigma_records;
+    }
+    if (options.output != nullptr) options.output->addOptimization(st, e, sigma);
+    if (keep) {
+      res.stats.push_back(st);
+      res.node_states.push_back(node.nav());
+      res.imu_errors.push_back(e);
+    }
   };
   est.on_frame = [&](const FrameResult& fr) {
-    res.frames.push_back({fr.t, fr.type, static_cast<int>(fr.observations.size()), fr.landmarks});
+    if (keep) res.frames.push_back({fr.t, fr.type, static_cast<int>(fr.observations.size()), fr.landmarks});
   };
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<TimeNs> first_imu, last_imu;
-  std::vector<TimeNs> gnss_times;
+  // GNSS fixes: first and last time, and those within the IMU span counted as they come (fixes after the IMU's
+  // last sample are known only at the end: the count of fixes since the latest IMU sample is taken off then).
+  std::optional<TimeNs> first_gnss, last_gnss;
+  long long gnss_after_first_imu = 0, gnss_after_latest_imu = 0;
   long long imu_count = 0;
   while (std::optional<Measurement> m = stream.next()) {
     if (const auto* imu = std::get_if<ImuSample>(&*m)) {
       if (!first_imu) first_imu = imu->t;
       last_imu = imu->t;
+      gnss_after_latest_imu = 0;
       ++res.imu_samples;
       if (imu->odometer_speed) ++res.imu_samples_with_speed;
       const std::optional<GinsOutput> out = est.addImu(*imu);
       if (out && (imu_count++ % config.output_decimation) == 0) {
         if (!out->nav.p_w_b.allFinite() || !out->nav.v_w_b.allFinite() || !out->nav.q_w_b.coeffs().allFinite())
           throw InputError("estimator produced a non-finite state at SOW " + std::to_string(toWeekSow(imu->t).sow));
-        res.nav.push_back(toNavRecord(out->nav, *est.frame()));
-        res.trajectory.push_back({out->nav.t, out->nav.p_w_b, out->nav.q_w_b});
+        const NavRecord nav = toNavRecord(out->nav, *est.frame());
+        const StampedPose pose{out->nav.t, out->nav.p_w_b, out->nav.q_w_b};
+        if (res.totals.poses++ == 0) res.totals.first_pose_t = pose.t;
+        res.totals.last_pose_t = pose.t;
+        if (options.output != nullptr) options.output->addPose(nav, pose);
+        if (keep) {
+          res.nav.push_back(nav);
+          res.trajectory.push_back(pose);
+        }
       }
     } else if (const auto* g = std::get_if<GnssFix>(&*m)) {
-      gnss_times.push_back(g->t);
+      if (!first_gnss) first_gnss = g->t;
+      last_gnss = g->t;
+      if (first_imu) {
+        ++gnss_after_first_imu;
+        if (g->t > *last_imu) ++gnss_after_latest_imu;
+      }
       est.addGnss(*g);
     } else if (const auto* o = std::get_if<OdometerSample>(&*m)) {
       est.addOdometer(*o);
@@ -193,9 +182,9 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config) {
   res.counters = est.counters();
   res.imu_gaps = est.imuGaps();
   res.status = est.status();
-  for (TimeNs t : gnss_times)
-    if (first_imu && t >= *first_imu && t <= *last_imu) ++res.gnss_in_imu_span;
-  if (res.trajectory.empty()) res.failure = noOutputReason(res, config, gnss_times, first_imu, last_imu);
+  if (est.frame() != nullptr) res.frame = *est.frame();
+  res.gnss_in_imu_span = gnss_after_first_imu - gnss_after_latest_imu;
+  if (res.totals.poses == 0) res.failure = noOutputReason(res, config, first_gnss, last_gnss, first_imu, last_imu);
   return res;
 }
 
@@ -210,17 +199,17 @@ GinsRunInputs describeDataset(const DatasetReader& reader, const std::optional<s
     std::snprintf(buf, sizeof buf, ", SOW %.3f to %.3f", toWeekSow(a).sow, toWeekSow(b).sow);
     return std::string(buf);
   };
-  const auto& imu = reader.imu();
-  in.files.push_back({"imu.txt", std::to_string(imu.size()) + " samples" +
-                                     (imu.empty() ? std::string() : span(imu.front().t, imu.back().t))});
+  const SampleFileSummary& imu = reader.imuSummary();
+  in.files.push_back({"imu.txt", std::to_string(imu.count) + " samples" +
+                                     (imu.count == 0 ? std::string() : span(imu.first, imu.last))});
   const auto& gnss = reader.gnss();
   in.files.push_back({"gnss.pos", gnss.empty()
                                       ? std::string("absent or no epochs")
                                       : std::to_string(gnss.size()) + " epochs" + span(gnss.front().t, gnss.back().t)});
-  const auto& odo = reader.odometer();
+  const SampleFileSummary& odo = reader.odometerSummary();
   in.files.push_back(
-      {"odometer.txt", odo.empty() ? std::string("absent or no samples")
-                                   : std::to_string(odo.size()) + " samples" + span(odo.front().t, odo.back().t)});
+      {"odometer.txt", odo.count == 0 ? std::string("absent or no samples")
+                                      : std::to_string(odo.count) + " samples" + span(odo.first, odo.last)});
   const auto& img = reader.images();
   in.files.push_back(
       {"cam0.txt", img.empty() ? std::string("absent or no frames") : std::to_string(img.size()) + " frames"});
@@ -250,11 +239,11 @@ std::string formatRunSummary(const GinsRunResult& r, const GinsConfig& config, c
   char buf[512];
   auto line = [&](const std::string& text) { o += prefix + text + "\n"; };
   const GinsCounters& c = r.counters;
-  if (!r.failure.empty() || r.trajectory.empty()) {
+  if (!r.failure.empty() || r.totals.poses == 0) {
     line("result: NO OUTPUT: " + (r.failure.empty() ? std::string("no pose") : r.failure));
   } else {
-    std::snprintf(buf, sizeof buf, "result: %zu poses, SOW %.3f to %.3f; %d optimizations; status %s",
-                  r.trajectory.size(), toWeekSow(r.trajectory.front().t).sow, toWeekSow(r.trajectory.back().t).sow,
+    std::snprintf(buf, sizeof buf, "result: %lld poses, SOW %.3f to %.3f; %d optimizations; status %s",
+                  r.totals.poses, toWeekSow(r.totals.first_pose_t).sow, toWeekSow(r.totals.last_pose_t).sow,
                   c.optimizations, toString(r.status).c_str());
     line(buf);
   }
@@ -286,22 +275,15 @@ std::string formatRunSummary(const GinsRunResult& r, const GinsConfig& config, c
   if (config.mode == EstimatorMode::kGins) {
     if (r.images > 0) line("  camera not used (mode gins): " + std::to_string(r.images) + " frames ignored");
   } else {
-    int landmarks_max = 0, rejected = 0, factors = 0, culled = 0, removed = 0;
-    for (const OptimizationStats& s : r.stats) {
-      landmarks_max = std::max(landmarks_max, s.landmarks);
-      rejected += s.visual_rejected_chi2;
-      factors += s.visual_factors;
-      culled += s.observations_culled;
-      removed += static_cast<int>(s.landmarks_removed.size());
-    }
+    const GinsRunTotals& t = r.totals;
     std::snprintf(buf, sizeof buf,
                   "  camera used (mode %s): %lld frames, %d before initialization, %d to the front-end, %lld "
                   "unreadable; %d keyframes (%d dropped), %d observation frames; up to %d landmarks in the window; "
                   "reprojection factors %d, of which %d failed the chi-square test; %d observations culled, %d "
                   "landmarks removed",
                   toString(config.mode).c_str(), r.images, c.frames_before_init, c.frames_processed,
-                  r.images_unreadable, c.keyframes, c.keyframes_dropped, c.observation_frames, landmarks_max, factors,
-                  rejected, culled, removed);
+                  r.images_unreadable, c.keyframes, c.keyframes_dropped, c.observation_frames, t.landmarks_max,
+                  t.visual_factors, t.visual_rejected_chi2, t.observations_culled, t.landmarks_removed);
     line(buf);
     if (config.mode == EstimatorMode::kVins)
       line("  mode vins: GNSS used for the first " + std::to_string(config.visual.vins_gnss_s) +
@@ -323,7 +305,7 @@ std::string formatRunSummary(const GinsRunResult& r, const GinsConfig& config, c
 }
 
 const std::vector<std::string>& ginsOutputNames() {
-  static const std::vector<std::string> names = {"gvins.nav",      "trajectory.txt", "imu_err.txt",
+  static const std::vector<std::string> names = {"gvins.nav",      "trajectory.txt", "imu_err.txt", "gvins.std",
                                                  "statistics.txt", "config.yaml",    "tracking.txt"};
   return names;
 }
@@ -331,22 +313,20 @@ const std::vector<std::string>& ginsOutputNames() {
 void clearGinsOutputs(const std::string& dir) { clearOutputFiles(dir, ginsOutputNames()); }
 
 void writeGinsOutputs(const std::string& dir, const GinsRunResult& r, const RunConfig& config) {
-  clearGinsOutputs(dir);
-  if (!r.trajectory.empty()) {
-    writeFileAtomically(dir + "/gvins.nav", [&](const std::string& p) { writeNavFile(p, r.nav); });
-    writeFileAtomically(dir + "/trajectory.txt", [&](const std::string& p) {
-      writeTumTrajectory(p, r.trajectory, "SOW x y z (m, w) qx qy qz qw (R_w_b), gvins gins");
-    });
-    writeFileAtomically(dir + "/imu_err.txt", [&](const std::string& p) { writeImuErrorFile(p, r.imu_errors); });
+  GVINS_ASSERT(r.nav.size() == static_cast<std::size_t>(r.totals.poses) && r.stats.size() == r.node_states.size() &&
+                   r.stats.size() == r.imu_errors.size(),
+               "writeGinsOutputs needs a result with its records kept (GinsRunOptions::keep_records)");
+  GinsOutputStream out(dir, config);
+  for (std::size_t i = 0; i < r.nav.size(); ++i) out.addPose(r.nav[i], r.trajectory[i]);
+  for (std::size_t i = 0; i < r.stats.size(); ++i) {
+    const OptimizationStats& st = r.stats[i];
+    std::optional<NavSigmaRecord> sigma;
+    if (st.newest_pose_covariance && st.newest_speed_bias_covariance && r.frame)
+      sigma = navSigmaFromCovariance(r.node_states[i], *st.newest_pose_covariance, *st.newest_speed_bias_covariance,
+                                     *r.frame);
+    out.addOptimization(st, r.imu_errors[i], sigma);
   }
-  writeFileAtomically(dir + "/config.yaml", [&](const std::string& p) {
-    std::ofstream o(p);
-    o << runConfigToYaml(config);
-    o.close();
-    if (!o) throw InputError(p, 0, "", "cannot write");
-  });
-  // statistics.txt last: its presence says the run finished writing.
-  writeFileAtomically(dir + "/statistics.txt", [&](const std::string& p) { writeStatistics(p, r, config.estimator); });
+  out.finish(r);
 }
 
 }  // namespace gvins::tools

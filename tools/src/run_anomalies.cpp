@@ -50,11 +50,7 @@ std::vector<std::string> runAnomalies(const GinsRunResult& r, const GinsConfig& 
   addCount(&gnss, c.gnss_sigma_floored, "sigma(s) raised to the floor");
   // The chi-square test of the window's GNSS factors fails for about 5 % of consistent fixes (95 % bound). Far more
   // means the fixes disagree with the IMU as a whole: stamps off the IMU's clock, a wrong lever arm, σ far too small.
-  long long gnss_tests = 0, gnss_failed = 0;
-  for (const OptimizationStats& s : r.stats) {
-    gnss_tests += s.gnss_factors;
-    gnss_failed += s.gnss_downweighted;
-  }
+  const long long gnss_tests = r.totals.gnss_tests, gnss_failed = r.totals.gnss_failed;
   if (gnss_tests >= kMinGnssTests && static_cast<double>(gnss_failed) > kMaxGnssFailedFraction * gnss_tests) {
     char buf[192];
     std::snprintf(buf, sizeof buf,

@@ -14,11 +14,12 @@ namespace gvins::tools {
 
 namespace {
 const char* const kUsage =
-    "usage: gvins run [--config FILE] --dataset DIR --out DIR [--mode gvins|vins|gins]\n"
+    "usage: gvins run [--config FILE] --dataset DIR --out DIR [--mode gvins|vins|gins] [--sigma|--no-sigma]\n"
     "\n"
     "Runs the estimator on a dataset folder (imu.txt, gnss.pos, odometer.txt, cam0.txt + cam0/, sensors.yaml)\n"
     "and writes\n"
-    "gvins.nav, trajectory.txt (TUM), imu_err.txt, statistics.txt and config.yaml into the output folder.\n"
+    "gvins.nav, trajectory.txt (TUM), imu_err.txt, gvins.std (with --sigma), statistics.txt and config.yaml into\n"
+    "the output folder, each record as it is produced (memory stays flat on logs of hours: doc/memory.md).\n"
     "\n"
     "options:\n"
     "  --dataset DIR   dataset folder (required)\n"
@@ -29,6 +30,10 @@ const char* const kUsage =
     "  --mode MODE     gvins (GNSS + camera + IMU), vins (GNSS only for the first estimator.visual.vins_gnss_s\n"
     "                  after initialization, then camera + IMU) or gins (GNSS/INS, camera ignored). Default:\n"
     "                  gvins when the dataset has a camera, else gins\n"
+    "  --sigma         compute the covariance of the newest node after each optimization and write gvins.std (one\n"
+    "                  line per optimization: SOW, sigma N E D (m), vN vE vD (m/s), roll pitch yaw (deg), gyro\n"
+    "                  bias (deg/h), accel bias (mGal)); the estimate is the same, optimizations take longer\n"
+    "  --no-sigma      no covariances, no gvins.std (the default)\n"
     "  --help          this text\n"
     "Outputs are written whole or not at all (NAME.partial, renamed when complete); the previous run's\n"
     "outputs in DIR are removed when the run starts. The summary (stdout and the head of statistics.txt)\n"
@@ -40,6 +45,7 @@ const char* const kUsage =
 int runRunCommand(const Args& args) {
   std::optional<std::string> config, dataset, out;
   std::optional<std::string> mode;
+  bool sigma = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::optional<std::string> {
@@ -49,6 +55,10 @@ int runRunCommand(const Args& args) {
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return kExitOk;
+    }
+    if (a == "--sigma" || a == "--no-sigma") {
+      sigma = a == "--sigma";
+      continue;
     }
     std::optional<std::string>* target = a == "--config" ? &config : a == "--dataset" ? &dataset : a == "--out" ? &out : nullptr;
     if (target != nullptr || a == "--mode") {
@@ -76,12 +86,21 @@ int runRunCommand(const Args& args) {
       throw InputError(*dataset, 0, "--dataset",
                        "not a folder (a dataset folder holds imu.txt, gnss.pos, sensors.yaml)");
     clearGinsOutputs(*out);
-    DatasetReader reader(*dataset);
+    // The IMU and odometer files are validated whole here but streamed from disk during the run, and the records
+    // go to their files as they come: nothing that grows with the log stays in memory (doc/memory.md).
+    DatasetReaderOptions reader_options;
+    reader_options.keep_samples = false;
+    DatasetReader reader(*dataset, reader_options);
     RunConfig cfg = runConfigForDataset(reader, config);
     applyMode(&cfg, mode, !reader.images().empty());
-    GinsRunResult res = runGins(reader, cfg);
+    cfg.estimator.compute_covariance = sigma;
+    GinsOutputStream output(*out, cfg);
+    GinsRunOptions run_options;
+    run_options.keep_records = false;
+    run_options.output = &output;
+    GinsRunResult res = runGins(reader, cfg, run_options);
     res.inputs = describeDataset(reader, config);
-    writeGinsOutputs(*out, res, cfg);
+    output.finish(res);
     std::printf("gvins run: %s; %.1f s of data in %.2f s; outputs in %s\n%s", toString(res.status).c_str(),
                 res.data_seconds, res.wall_seconds, out->c_str(), formatRunSummary(res, cfg.estimator, "  ").c_str());
     std::fflush(stdout);

@@ -69,9 +69,7 @@ RunConfig runConfigForDataset(const DatasetReader& reader, const std::optional<s
     throw InputError(yaml, 0, "gnss",
                      "gnss.pos has fixes but sensors.yaml has no gnss section (give the antenna lever_arm, "
                      "[0, 0, 0] if unknown)");
-  const bool odometer_in_imu = std::any_of(reader.imu().begin(), reader.imu().end(),
-                                           [](const ImuSample& m) { return m.odometer_speed.has_value(); });
-  if ((!reader.odometer().empty() || odometer_in_imu) && !s.odometer)
+  if ((reader.odometerSummary().count > 0 || reader.imuSummary().any_odometer_speed) && !s.odometer)
     throw InputError(yaml, 0, "odometer", "the dataset has odometer data but sensors.yaml has no odometer section");
   return runConfigForDataset(s, config_file);
 }

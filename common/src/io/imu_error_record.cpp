@@ -1,5 +1,7 @@
 #include "gvins/common/io/imu_error_record.h"
 
+#include <cstdio>
+
 #include "gvins/common/error.h"
 #include "gvins/common/units.h"
 #include "text_table.h"
@@ -60,26 +62,43 @@ void writeImuErrorFile(const std::string& path, const std::vector<ImuErrorRecord
                      "present in " + std::to_string(with_odometer) + " of " + std::to_string(records.size()) +
                          " records; the 8-column layout needs it in all and no IMU scale factors");
   }
-  const bool odometer = with_odometer != 0;
+  const ImuErrorLayout layout = scale                   ? ImuErrorLayout::kScaleFactors
+                               : with_odometer != 0 ? ImuErrorLayout::kOdometerScale
+                                                    : ImuErrorLayout::kBiases;
   io_detail::TextFileWriter w(path);
-  w.write("# IMU errors, body FRD\n");
-  w.write(scale      ? "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal) gyro_scale xyz (ppm) accel_scale xyz (ppm)\n"
-          : odometer ? "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal) odometer_scale (ratio)\n"
-                     : "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal)\n");
-  for (const ImuErrorRecord& r : records) {
-    const Eigen::Vector3d bg = r.bias.gyro / kDegPerHour;
-    const Eigen::Vector3d ba = r.bias.accel / kMilliGal;
-    w.printf("%s %.16e %.16e %.16e %.16e %.16e %.16e", io_detail::formatSow(r.t).c_str(), bg.x(), bg.y(), bg.z(),
-             ba.x(), ba.y(), ba.z());
-    if (odometer) w.printf(" %.16e", *r.odometer_scale);
-    if (scale) {
-      const Eigen::Vector3d sg = *r.gyro_scale / kPpm;
-      const Eigen::Vector3d sa = *r.accel_scale / kPpm;
-      w.printf(" %.16e %.16e %.16e %.16e %.16e %.16e", sg.x(), sg.y(), sg.z(), sa.x(), sa.y(), sa.z());
-    }
-    w.write("\n");
-  }
+  w.write(imuErrorFileHeader(layout));
+  for (const ImuErrorRecord& r : records) w.write(formatImuErrorLine(r, layout));
   w.close();
+}
+
+std::string imuErrorFileHeader(ImuErrorLayout layout) {
+  std::string s = "# IMU errors, body FRD\n";
+  switch (layout) {
+    case ImuErrorLayout::kScaleFactors:
+      return s + "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal) gyro_scale xyz (ppm) accel_scale xyz (ppm)\n";
+    case ImuErrorLayout::kOdometerScale:
+      return s + "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal) odometer_scale (ratio)\n";
+    case ImuErrorLayout::kBiases:
+      break;
+  }
+  return s + "# SOW(s) gyro_bias xyz (deg/h) accel_bias xyz (mGal)\n";
+}
+
+std::string formatImuErrorLine(const ImuErrorRecord& r, ImuErrorLayout layout) {
+  const Eigen::Vector3d bg = r.bias.gyro / kDegPerHour;
+  const Eigen::Vector3d ba = r.bias.accel / kMilliGal;
+  char buf[512];
+  int n = std::snprintf(buf, sizeof buf, "%s %.16e %.16e %.16e %.16e %.16e %.16e", io_detail::formatSow(r.t).c_str(),
+                        bg.x(), bg.y(), bg.z(), ba.x(), ba.y(), ba.z());
+  if (layout == ImuErrorLayout::kOdometerScale)
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), " %.16e", *r.odometer_scale);
+  if (layout == ImuErrorLayout::kScaleFactors) {
+    const Eigen::Vector3d sg = *r.gyro_scale / kPpm;
+    const Eigen::Vector3d sa = *r.accel_scale / kPpm;
+    std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), " %.16e %.16e %.16e %.16e %.16e %.16e", sg.x(),
+                  sg.y(), sg.z(), sa.x(), sa.y(), sa.z());
+  }
+  return std::string(buf) + "\n";
 }
 
 }  // namespace gvins

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "gvins/common/error.h"
 #include "text_table.h"
@@ -23,16 +24,59 @@ void checkOptions(const std::string& path, const ImuReadOptions& options) {
   }
 }
 
-/// What the text and the binary reader share once a record is parsed: time, order, dt and the gap warning.
-class ImuAssembler {
- public:
-  ImuAssembler(const std::string& path, const ImuReadOptions& options)
-      : path_(path), nominal_dt_(1.0 / options.nominal_rate_hz), unwrapper_(options.week) {}
+}  // namespace
 
-  /// `v` = SOW, dθ xyz, dv xyz [, speed [, second wheel speed]]; `line` is the line (text) or record (binary).
-  void add(int line, std::string_view stamp, const std::vector<double>& v, ReadResult<ImuSample>& out) {
-    const TimeNs t = unwrapper_.toTime(v[0]);
-    if (!order_.accept(path_, line, stamp, t, v, "", out.report)) return;
+/// The text and the binary record readers, and what they share once a record is parsed: time, order, dt and the
+/// gap warning.
+struct ImuFileReader::Impl {
+  Impl(const std::string& p, ImuFileFormat f, const ImuReadOptions& options)
+      : path(p), format(f), nominal_dt(1.0 / options.nominal_rate_hz), unwrapper(options.week) {}
+
+  /// The next record's values (SOW, dθ xyz, dv xyz [, speed [, second wheel speed]]) into `v` and its stamp as
+  /// written into `stamp`; false at the end of the file.
+  bool readRecord() {
+    if (format == ImuFileFormat::kText) {
+      if (!text->next()) return false;
+      text->requireColumns({7, 8, 9}, "7, 8 or 9");
+      v.resize(text->columns());
+      v[0] = text->sow();
+      for (std::size_t i = 1; i < v.size(); ++i) v[i] = text->number(i, kTextNames[i]);
+      line = text->line();
+      stamp.assign(text->field(0));
+      return true;
+    }
+    constexpr std::size_t kRecordBytes = 7 * sizeof(double);
+    unsigned char bytes[kRecordBytes];
+    binary.read(reinterpret_cast<char*>(bytes), kRecordBytes);
+    const std::size_t got = static_cast<std::size_t>(binary.gcount());
+    if (got == 0) {
+      if (binary.bad()) throw InputError(path, line, "", "read error");
+      return false;
+    }
+    ++line;
+    if (got != kRecordBytes) {
+      throw InputError(path, line, "",
+                       "truncated record: " + std::to_string(got) + " of " + std::to_string(kRecordBytes) +
+                           " bytes (records are 7 little-endian doubles; record numbers count from 1)");
+    }
+    v.resize(7);
+    for (std::size_t i = 0; i < 7; ++i) {
+      uint64_t bits = 0;
+      for (std::size_t k = 0; k < 8; ++k) bits |= static_cast<uint64_t>(bytes[8 * i + k]) << (8 * k);
+      std::memcpy(&v[i], &bits, sizeof(double));
+      if (!std::isfinite(v[i])) throw InputError(path, line, kTextNames[i], "must be finite");
+    }
+    if (v[0] < 0.0 || v[0] >= static_cast<double>(kSecondsPerWeek)) {
+      throw InputError(path, line, "sow", "seconds of week out of range [0, 604800), got " + std::to_string(v[0]));
+    }
+    stamp = std::to_string(v[0]);
+    return true;
+  }
+
+  /// The sample of the record just read, or nullopt for an exact duplicate (warning recorded).
+  std::optional<ImuSample> assemble() {
+    const TimeNs t = unwrapper.toTime(v[0]);
+    if (!order.accept(path, line, stamp, t, v, "", report)) return std::nullopt;
     ImuSample s;
     s.t = t;
     s.dtheta = Eigen::Vector3d(v[1], v[2], v[3]);
@@ -40,89 +84,89 @@ class ImuAssembler {
     // The 9-column OB_GINS layout carries two wheel speeds; OB_GINS uses the first as the forward speed and
     // ignores the second, and so do we.
     if (v.size() >= 8) s.odometer_speed = v[7];
-    if (out.records.empty()) {
-      s.dt = nominal_dt_;
+    if (samples == 0) {
+      s.dt = nominal_dt;
     } else {
-      s.dt = nsToSeconds(t - out.records.back().t);
-      if (s.dt > 1.5 * nominal_dt_) {
-        out.report.warn(read_warning::kImuGap,
-                        InputError(path_, line, "sow", "gap of " + std::to_string(s.dt) + " s (nominal " +
-                                                           std::to_string(nominal_dt_) + " s), sample kept")
-                            .what());
+      s.dt = nsToSeconds(t - last_t);
+      if (s.dt > 1.5 * nominal_dt) {
+        report.warn(read_warning::kImuGap,
+                    InputError(path, line, "sow", "gap of " + std::to_string(s.dt) + " s (nominal " +
+                                                      std::to_string(nominal_dt) + " s), sample kept")
+                        .what());
       }
     }
-    out.records.push_back(s);
+    last_t = t;
+    ++samples;
+    return s;
   }
 
- private:
-  const std::string& path_;
-  double nominal_dt_;
-  SowUnwrapper unwrapper_;
-  io_detail::TimeOrderCheck order_;
+  static constexpr const char* kTextNames[] = {"sow",    "dtheta_x", "dtheta_y",       "dtheta_z",     "dvel_x",
+                                               "dvel_y", "dvel_z",   "odometer_speed", "wheel_speed_2"};
+
+  std::string path;
+  ImuFileFormat format;
+  double nominal_dt;
+  SowUnwrapper unwrapper;
+  io_detail::TimeOrderCheck order;
+  std::optional<TextTableReader> text;
+  std::ifstream binary;
+  ReadReport report;
+  std::vector<double> v;
+  std::string stamp;
+  int line = 0;  ///< text: the line; binary: the record number (from 1)
+  long long samples = 0;
+  TimeNs last_t = 0;
 };
 
-bool hasBinaryExtension(const std::string& path) { return std::filesystem::path(path).extension() == ".bin"; }
+ImuFileReader::ImuFileReader(const std::string& path, ImuFileFormat format, const ImuReadOptions& options) {
+  checkOptions(path, options);
+  impl_ = std::make_unique<Impl>(path, format, options);
+  if (format == ImuFileFormat::kText) {
+    impl_->text.emplace(path);
+  } else {
+    impl_->binary.open(path, std::ios::binary);
+    if (!impl_->binary) throw InputError(path, 0, "", std::string("cannot open for reading: ") + std::strerror(errno));
+  }
+}
+
+ImuFileReader::~ImuFileReader() = default;
+
+std::optional<ImuSample> ImuFileReader::next() {
+  while (impl_->readRecord()) {
+    if (std::optional<ImuSample> s = impl_->assemble()) return s;
+  }
+  if (impl_->samples == 0) throw InputError(impl_->path, 0, "", "no IMU samples");
+  return std::nullopt;
+}
+
+const ReadReport& ImuFileReader::report() const { return impl_->report; }
+
+ImuFileFormat imuFileFormatOf(const std::string& path) {
+  return std::filesystem::path(path).extension() == ".bin" ? ImuFileFormat::kBinary : ImuFileFormat::kText;
+}
+
+namespace {
+
+ReadResult<ImuSample> readWhole(const std::string& path, ImuFileFormat format, const ImuReadOptions& options) {
+  ImuFileReader reader(path, format, options);
+  ReadResult<ImuSample> out;
+  while (std::optional<ImuSample> s = reader.next()) out.records.push_back(*s);
+  out.report = reader.report();
+  return out;
+}
 
 }  // namespace
 
 ReadResult<ImuSample> readImuTextFile(const std::string& path, const ImuReadOptions& options) {
-  checkOptions(path, options);
-  static constexpr const char* kNames[] = {"sow",    "dtheta_x", "dtheta_y", "dtheta_z",      "dvel_x",
-                                           "dvel_y", "dvel_z",   "odometer_speed", "wheel_speed_2"};
-  ReadResult<ImuSample> out;
-  TextTableReader reader(path);
-  ImuAssembler assembler(path, options);
-  std::vector<double> v;
-  while (reader.next()) {
-    reader.requireColumns({7, 8, 9}, "7, 8 or 9");
-    v.resize(reader.columns());
-    v[0] = reader.sow();
-    for (std::size_t i = 1; i < v.size(); ++i) v[i] = reader.number(i, kNames[i]);
-    assembler.add(reader.line(), reader.field(0), v, out);
-  }
-  if (out.records.empty()) throw InputError(path, 0, "", "no IMU samples");
-  return out;
+  return readWhole(path, ImuFileFormat::kText, options);
 }
 
 ReadResult<ImuSample> readImuBinaryFile(const std::string& path, const ImuReadOptions& options) {
-  checkOptions(path, options);
-  static constexpr const char* kNames[] = {"sow", "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z"};
-  constexpr std::size_t kRecordBytes = 7 * sizeof(double);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", std::string("cannot open for reading: ") + std::strerror(errno));
-  ReadResult<ImuSample> out;
-  ImuAssembler assembler(path, options);
-  std::vector<double> v(7);
-  unsigned char bytes[kRecordBytes];
-  int record = 0;
-  for (;;) {
-    in.read(reinterpret_cast<char*>(bytes), kRecordBytes);
-    const std::size_t got = static_cast<std::size_t>(in.gcount());
-    if (got == 0) break;
-    ++record;
-    if (got != kRecordBytes) {
-      throw InputError(path, record, "",
-                       "truncated record: " + std::to_string(got) + " of " + std::to_string(kRecordBytes) +
-                           " bytes (records are 7 little-endian doubles; record numbers count from 1)");
-    }
-    for (std::size_t i = 0; i < 7; ++i) {
-      uint64_t bits = 0;
-      for (std::size_t k = 0; k < 8; ++k) bits |= static_cast<uint64_t>(bytes[8 * i + k]) << (8 * k);
-      std::memcpy(&v[i], &bits, sizeof(double));
-      if (!std::isfinite(v[i])) throw InputError(path, record, kNames[i], "must be finite");
-    }
-    if (v[0] < 0.0 || v[0] >= static_cast<double>(kSecondsPerWeek)) {
-      throw InputError(path, record, "sow", "seconds of week out of range [0, 604800), got " + std::to_string(v[0]));
-    }
-    assembler.add(record, std::to_string(v[0]), v, out);
-  }
-  if (in.bad()) throw InputError(path, record, "", "read error");
-  if (out.records.empty()) throw InputError(path, 0, "", "no IMU samples");
-  return out;
+  return readWhole(path, ImuFileFormat::kBinary, options);
 }
 
 ReadResult<ImuSample> readImuFile(const std::string& path, const ImuReadOptions& options) {
-  return hasBinaryExtension(path) ? readImuBinaryFile(path, options) : readImuTextFile(path, options);
+  return readWhole(path, imuFileFormatOf(path), options);
 }
 
 void writeImuBinaryFile(const std::string& path, const std::vector<ImuSample>& samples) {

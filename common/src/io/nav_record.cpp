@@ -58,19 +58,28 @@ ReadResult<NavRecord> readNavFile(const std::string& path, const TimeReadOptions
   return out;
 }
 
+std::string navFileHeader() {
+  return "# i2Nav nav format: IMU centre, velocity in local NED, attitude R_n_b (ZYX, yaw 0..360)\n"
+         "# week SOW(s) lat(deg) lon(deg) h(m) vn ve vd (m/s) roll pitch yaw (deg)\n";
+}
+
+std::string formatNavLine(const NavRecord& r) {
+  const GpsWeekSow ws = toWeekSow(r.t);
+  double yaw = std::fmod(r.roll_pitch_yaw.z() * kRadToDeg, 360.0);
+  if (yaw < 0.0) yaw += 360.0;
+  if (yaw >= 360.0) yaw -= 360.0;
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%d %s %.12f %.12f %.6f %.9f %.9f %.9f %.9f %.9f %.9f\n", ws.week,
+                io_detail::formatSow(r.t).c_str(), r.position.lat * kRadToDeg, r.position.lon * kRadToDeg,
+                r.position.h, r.v_ned.x(), r.v_ned.y(), r.v_ned.z(), r.roll_pitch_yaw.x() * kRadToDeg,
+                r.roll_pitch_yaw.y() * kRadToDeg, yaw);
+  return buf;
+}
+
 void writeNavFile(const std::string& path, const std::vector<NavRecord>& records) {
   io_detail::TextFileWriter w(path);
-  w.write("# i2Nav nav format: IMU centre, velocity in local NED, attitude R_n_b (ZYX, yaw 0..360)\n");
-  w.write("# week SOW(s) lat(deg) lon(deg) h(m) vn ve vd (m/s) roll pitch yaw (deg)\n");
-  for (const NavRecord& r : records) {
-    const GpsWeekSow ws = toWeekSow(r.t);
-    double yaw = std::fmod(r.roll_pitch_yaw.z() * kRadToDeg, 360.0);
-    if (yaw < 0.0) yaw += 360.0;
-    if (yaw >= 360.0) yaw -= 360.0;
-    w.printf("%d %s %.12f %.12f %.6f %.9f %.9f %.9f %.9f %.9f %.9f\n", ws.week, io_detail::formatSow(r.t).c_str(),
-             r.position.lat * kRadToDeg, r.position.lon * kRadToDeg, r.position.h, r.v_ned.x(), r.v_ned.y(),
-             r.v_ned.z(), r.roll_pitch_yaw.x() * kRadToDeg, r.roll_pitch_yaw.y() * kRadToDeg, yaw);
-  }
+  w.write(navFileHeader());
+  for (const NavRecord& r : records) w.write(formatNavLine(r));
   w.close();
 }
 

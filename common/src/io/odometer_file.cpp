@@ -5,33 +5,54 @@
 
 namespace gvins {
 
-ReadResult<OdometerSample> readOdometerFile(const std::string& path, const TimeReadOptions& options) {
-  io_detail::checkWeekOption(path, options.week);
-  ReadResult<OdometerSample> out;
-  io_detail::TextTableReader reader(path);
-  SowUnwrapper unwrapper(options.week);
+struct OdometerFileReader::Impl {
+  Impl(const std::string& path, int week) : reader(path), unwrapper(week) {}
+  io_detail::TextTableReader reader;
+  SowUnwrapper unwrapper;
   io_detail::TimeOrderCheck order;
+  ReadReport report;
   std::size_t columns = 0;
   std::vector<double> v;
   std::vector<std::string> names;
-  while (reader.next()) {
-    reader.requireMinColumns(2);
-    if (columns == 0) {
-      columns = reader.columns();
-      names = {"sow", "speed"};
-      for (std::size_t i = 2; i < columns; ++i) names.push_back("wheel_speed_" + std::to_string(i - 1));
+};
+
+OdometerFileReader::OdometerFileReader(const std::string& path, const TimeReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
+  impl_ = std::make_unique<Impl>(path, options.week);
+}
+
+OdometerFileReader::~OdometerFileReader() = default;
+
+std::optional<OdometerSample> OdometerFileReader::next() {
+  Impl& m = *impl_;
+  while (m.reader.next()) {
+    m.reader.requireMinColumns(2);
+    if (m.columns == 0) {
+      m.columns = m.reader.columns();
+      m.names = {"sow", "speed"};
+      for (std::size_t i = 2; i < m.columns; ++i) m.names.push_back("wheel_speed_" + std::to_string(i - 1));
     }
-    v.resize(columns);
-    v[0] = reader.sow();
-    for (std::size_t i = 1; i < columns; ++i) v[i] = reader.number(i, names[i].c_str());
-    const TimeNs t = unwrapper.toTime(v[0]);
-    if (!order.accept(reader, t, v, "", out.report)) continue;
+    m.v.resize(m.columns);
+    m.v[0] = m.reader.sow();
+    for (std::size_t i = 1; i < m.columns; ++i) m.v[i] = m.reader.number(i, m.names[i].c_str());
+    const TimeNs t = m.unwrapper.toTime(m.v[0]);
+    if (!m.order.accept(m.reader, t, m.v, "", m.report)) continue;
     OdometerSample s;
     s.t = t;
-    s.speed = v[1];
-    s.wheel_speeds.assign(v.begin() + 2, v.end());
-    out.records.push_back(std::move(s));
+    s.speed = m.v[1];
+    s.wheel_speeds.assign(m.v.begin() + 2, m.v.end());
+    return s;
   }
+  return std::nullopt;
+}
+
+const ReadReport& OdometerFileReader::report() const { return impl_->report; }
+
+ReadResult<OdometerSample> readOdometerFile(const std::string& path, const TimeReadOptions& options) {
+  OdometerFileReader reader(path, options);
+  ReadResult<OdometerSample> out;
+  while (std::optional<OdometerSample> s = reader.next()) out.records.push_back(std::move(*s));
+  out.report = reader.report();
   return out;
 }
 

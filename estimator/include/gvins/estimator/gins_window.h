@@ -108,6 +108,8 @@ struct OptimizationStats {
   bool converged = true;
   /// Covariance of the newest pose in its tangent [δp, δθ] (m², rad²), when config.compute_covariance.
   std::optional<Eigen::Matrix<double, 6, 6>> newest_pose_covariance;
+  /// Covariance of the newest node's speed and biases [v_w_b (m/s), b_g (rad/s), b_a (m/s²)] (same condition).
+  std::optional<Eigen::Matrix<double, 9, 9>> newest_speed_bias_covariance;
   // Camera (zero without one)
   int keyframes = 0;                 ///< keyframe nodes in the window (observation frames not counted)
   int observation_nodes = 0;         ///< observation-frame nodes in the window (after the marginalization)

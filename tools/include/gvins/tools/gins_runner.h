@@ -16,6 +16,7 @@
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/measurement_stream.h"
 #include "gvins/estimator/gins_estimator.h"
+#include "gvins/tools/gins_output_stream.h"
 #include "gvins/tools/run_config.h"
 
 namespace gvins::tools {
@@ -37,6 +38,35 @@ struct FrameRecord {
   int landmarks = 0;                   ///< of which with a landmark (the paper's Fig. 11 at keyframes)
 };
 
+/// What the run summary needs of the records, added up as they come (kept whether or not the records are).
+struct GinsRunTotals {
+  long long poses = 0;           ///< INS outputs (nav records)
+  TimeNs first_pose_t = 0;       ///< time of the first one (when poses > 0)
+  TimeNs last_pose_t = 0;        ///< time of the last one
+  long long gnss_tests = 0;      ///< GNSS chi-square tests over all optimizations
+  long long gnss_failed = 0;     ///< of which failed (fix down-weighted)
+  int landmarks_max = 0;         ///< most landmarks in the window after an optimization
+  int visual_factors = 0;        ///< reprojection factors over all optimizations
+  int visual_rejected_chi2 = 0;  ///< of which failed the chi-square test
+  int observations_culled = 0;
+  int landmarks_removed = 0;
+  long long sigma_records = 0;   ///< optimizations with both covariances (lines of gvins.std)
+
+  /// Adds one optimization.
+  void add(const OptimizationStats& stats);
+};
+
+/// How runGins delivers its records.
+struct GinsRunOptions {
+  /// Keep the records in GinsRunResult (nav, trajectory, imu_errors, stats, node_states, frames): for callers that
+  /// evaluate the run in memory (scenario, Monte Carlo, tests). False: the vectors stay empty and memory does not
+  /// grow with the data (`gvins run`, which streams to `output`).
+  bool keep_records = true;
+  /// When set, every record is written to it as it is produced (GinsOutputStream::addPose, addOptimization); the
+  /// caller calls finish() after runGins.
+  GinsOutputStream* output = nullptr;
+};
+
 /// Everything one run produced.
 struct GinsRunResult {
   GinsRunInputs inputs;                     ///< set by the caller (empty: a stream of unknown origin)
@@ -48,6 +78,8 @@ struct GinsRunResult {
   long long gnss_in_imu_span = 0;           ///< GNSS fixes stamped within the IMU data span
   long long images = 0;                     ///< camera frames in the stream (not used by mode gins)
   long long images_unreadable = 0;          ///< frames whose image file could not be read (skipped)
+  GinsRunTotals totals;                     ///< always filled
+  std::optional<LocalFrame> frame;          ///< the estimator's w frame (set once initialized)
   std::vector<NavRecord> nav;               ///< INS output (decimated), geodetic
   std::vector<StampedPose> trajectory;      ///< same states in w (TUM)
   std::vector<ImuErrorRecord> imu_errors;   ///< newest-node biases after each optimization
@@ -63,9 +95,10 @@ struct GinsRunResult {
 /// Runs the estimator over the whole stream. Throws InputError for bad input (time going backwards, ...).
 /// In modes vins and gvins the configuration's camera is fused (frames read from their files when the stream
 /// gives only paths); without a camera those modes are an error.
-GinsRunResult runGins(MeasurementStream& stream, const RunConfig& config);
+/// `options` says where the records go (kept in the result by default).
+GinsRunResult runGins(MeasurementStream& stream, const RunConfig& config, const GinsRunOptions& options = {});
 /// The same without a camera (mode gins).
-GinsRunResult runGins(MeasurementStream& stream, const GinsConfig& config);
+GinsRunResult runGins(MeasurementStream& stream, const GinsConfig& config, const GinsRunOptions& options = {});
 
 /// The inputs of a run on a dataset folder, for GinsRunResult::inputs.
 GinsRunInputs describeDataset(const DatasetReader& reader, const std::optional<std::string>& config_file);
@@ -81,9 +114,11 @@ const std::vector<std::string>& ginsOutputNames();
 /// that a run killed later leaves no earlier output looking current.
 void clearGinsOutputs(const std::string& dir);
 
-/// Writes gvins.nav, trajectory.txt, imu_err.txt (only when the run produced poses), config.yaml and
-/// statistics.txt (always; last) into `dir` (config.yaml holds both sections of `config`), each whole or not at all (writeFileAtomically), after removing the
-/// previous run's outputs.
+/// Writes the output folder of a run whose records were kept (GinsRunOptions::keep_records): gvins.nav,
+/// trajectory.txt, imu_err.txt, gvins.std (only when the run produced poses; gvins.std only with
+/// compute_covariance), config.yaml and statistics.txt (always; last) into `dir` (config.yaml holds both sections
+/// of `config`), each whole or not at all, after removing the previous run's outputs. The same files, byte for
+/// byte, as a GinsOutputStream given to runGins (it replays the records through one).
 void writeGinsOutputs(const std::string& dir, const GinsRunResult& result, const RunConfig& config);
 
 }  // namespace gvins::tools

@@ -34,6 +34,17 @@ struct ImuErrorRecord {
 /// Reads an IMU error file (deg/h, mGal, ppm converted to SI). Throws InputError (see the policy above).
 ReadResult<ImuErrorRecord> readImuErrorFile(const std::string& path, const TimeReadOptions& options = {});
 
+/// The column layouts of an IMU error file (see above).
+enum class ImuErrorLayout {
+  kBiases,         ///< 7 columns: SOW, gyro bias, accel bias
+  kOdometerScale,  ///< 8 columns: plus the odometer scale-factor error (OB_GINS)
+  kScaleFactors,   ///< 13 columns: plus the gyro and accel scale factors (KF-GINS)
+};
+/// The `#` header lines of a file of `layout`, as writeImuErrorFile writes them.
+std::string imuErrorFileHeader(ImuErrorLayout layout);
+/// One record in `layout`, with its '\n', as writeImuErrorFile writes it (the fields of `layout` must be set).
+std::string formatImuErrorLine(const ImuErrorRecord& record, ImuErrorLayout layout);
+
 /// Writes records with a `#` header: SOW with 9 decimals, values with 17 significant digits in deg/h, mGal,
 /// ppm. 13 columns if every record has both scale factors, 8 if every record has odometer_scale (and none
 /// has IMU scale factors), 7 if none has either; a mix throws InputError, as does an I/O failure.

@@ -20,6 +20,8 @@
 ///   INS bridges the gap (never by duplicating increments).
 /// dt of each sample is t_k − t_{k−1}; the first sample's dt is 1 / nominal_rate_hz.
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,34 @@ struct ImuReadOptions {
   int week = 0;                   ///< GPS week of the first sample (SOW is unwrapped from it; 0 if unknown), [0, 10000]
   double nominal_rate_hz = 200.0; ///< IMU rate (Hz): dt of the first sample and the gap threshold
 };
+
+/// The two IMU file formats.
+enum class ImuFileFormat { kText, kBinary };
+
+/// Reads an IMU file one sample at a time, so that a log of hours never sits in memory whole (doc/memory.md).
+/// The whole-file readers below are loops over it: the same policy, the same messages. Errors throw from the
+/// constructor (the file cannot be opened, bad options) or from next() at the record at fault.
+class ImuFileReader {
+ public:
+  /// Opens `path` in `format`. Throws InputError.
+  ImuFileReader(const std::string& path, ImuFileFormat format, const ImuReadOptions& options = {});
+  ~ImuFileReader();
+  ImuFileReader(const ImuFileReader&) = delete;
+  ImuFileReader& operator=(const ImuFileReader&) = delete;
+
+  /// The next accepted sample (duplicates skipped with a warning), nullopt at the end of the file. Throws
+  /// InputError naming the line (record) at fault, and at the end of a file without samples.
+  std::optional<ImuSample> next();
+  /// Warnings of the samples read so far.
+  const ReadReport& report() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The format of an IMU file by its name: binary if it ends in ".bin", text otherwise.
+ImuFileFormat imuFileFormatOf(const std::string& path);
 
 /// Reads an IMU file: the binary format if the name ends in ".bin", the text format otherwise. Throws
 /// InputError (see the policy above).

@@ -36,6 +36,11 @@ struct NavRecord {
 /// across rollovers). Throws InputError (see the policy above).
 ReadResult<NavRecord> readNavFile(const std::string& path, const TimeReadOptions& options = {});
 
+/// The `#` header lines of a nav file as writeNavFile writes them ('\n' endings).
+std::string navFileHeader();
+/// One record as writeNavFile writes it, with its '\n' (for writers that stream records as they come).
+std::string formatNavLine(const NavRecord& record);
+
 /// Writes records in the nav format with a `#` header: the week of t (0 for times in week 0, the i2Nav
 /// placeholder), SOW with 9 decimals, lat/lon in deg with 12 decimals, height with 6, velocity with 9,
 /// angles in deg with 9 decimals, yaw wrapped to [0, 360). I/O failure throws InputError.

@@ -8,6 +8,8 @@
 ///   [0, 604800), time going backwards or jumping ahead by more than a day, the same timestamp twice with different values;
 /// - warning + skip: a line identical to the previous one (read_warning::kDuplicateLine).
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,26 @@
 #include "gvins/common/measurements.h"
 
 namespace gvins {
+
+/// Reads an odometer.txt file one sample at a time (readOdometerFile is a loop over it), so that a long log
+/// never sits in memory whole (doc/memory.md). Errors throw from the constructor or from next().
+class OdometerFileReader {
+ public:
+  /// Opens `path`. Throws InputError.
+  explicit OdometerFileReader(const std::string& path, const TimeReadOptions& options = {});
+  ~OdometerFileReader();
+  OdometerFileReader(const OdometerFileReader&) = delete;
+  OdometerFileReader& operator=(const OdometerFileReader&) = delete;
+
+  /// The next accepted sample (duplicates skipped with a warning), nullopt at the end. Throws InputError.
+  std::optional<OdometerSample> next();
+  /// Warnings of the samples read so far.
+  const ReadReport& report() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Reads an odometer.txt file. Throws InputError (see the policy above).
 ReadResult<OdometerSample> readOdometerFile(const std::string& path, const TimeReadOptions& options = {});
