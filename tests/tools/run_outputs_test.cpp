@@ -36,26 +36,8 @@ std::string readText(const std::string& path) {
   return ss.str();
 }
 
-/// The first `seconds` of the ci_gins simulation as a dataset folder; GNSS stamps shifted by `gnss_shift_s`.
 std::string makeDataset(const std::string& name, double seconds, double gnss_shift_s = 0.0) {
-  const sim::Scenario& sc = test::ciGinsSimulation().scenario;
-  const sim::SimulatedData& data = test::ciGinsSimulation().sim->data();
-  const TimeNs end = sc.start_time + secondsToNs(seconds);
-  DatasetContents d;
-  d.sensors = sim::sensorsConfigOf(sc);  // what the simulator's sensors.yaml says
-  for (const ImuSample& s : data.imu)
-    if (s.t <= end) d.imu.push_back(s);
-  for (GnssFix f : data.gnss) {
-    if (f.t > end) continue;
-    f.t += secondsToNs(gnss_shift_s);
-    d.gnss.push_back(f);
-  }
-  for (const OdometerSample& o : data.odometer)
-    if (o.t <= end) d.odometer.push_back(o);
-  const std::string dir = test::scratchPath("outputs_" + name);
-  std::filesystem::remove_all(dir);
-  writeDataset(dir, d);
-  return dir;
+  return test::writeCiGinsDataset(name, seconds, gnss_shift_s);
 }
 
 const char* const kOutputs[] = {"gvins.nav", "trajectory.txt", "imu_err.txt", "statistics.txt", "config.yaml"};
