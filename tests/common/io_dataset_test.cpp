@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "gvins/common/io/dataset_reader.h"
 #include "gvins/common/io/dataset_writer.h"
+#include "gvins/common/io/imu_file.h"
 #include "gvins/common/io/nav_record.h"
 #include "gvins/common/rotation.h"
 #include "io_test_util.h"
@@ -170,6 +173,100 @@ TEST(Dataset, WriterRejectsInconsistentWeekAndEmptyImu) {
   expectInputError([&] { writeDataset(freshDir("dataset_week"), c); }, {"sensors.gps_week", "differs"});
   c.imu.clear();
   expectInputError([&] { writeDataset(freshDir("dataset_empty"), c); }, {"imu", "at least one IMU sample"});
+}
+
+}  // namespace
+}  // namespace gvins
+
+namespace gvins {
+namespace {
+
+/// The two readers yield the same measurements: kind, time, and the values of IMU and odometer samples.
+void expectSameStreams(DatasetReader& kept, DatasetReader& streamed) {
+  std::size_t n = 0;
+  for (;;) {
+    const std::optional<Measurement> a = kept.next(), b = streamed.next();
+    ASSERT_EQ(a.has_value(), b.has_value()) << "at measurement " << n;
+    if (!a) break;
+    ASSERT_EQ(a->index(), b->index()) << n;
+    ASSERT_EQ(measurementTime(*a), measurementTime(*b)) << n;
+    if (const auto* s = std::get_if<ImuSample>(&*a)) {
+      const ImuSample& t = std::get<ImuSample>(*b);
+      EXPECT_EQ(s->dt, t.dt);
+      EXPECT_EQ(s->dtheta, t.dtheta);
+      EXPECT_EQ(s->dvel, t.dvel);
+      EXPECT_EQ(s->odometer_speed, t.odometer_speed);
+    }
+    if (const auto* o = std::get_if<OdometerSample>(&*a)) {
+      EXPECT_EQ(o->speed, std::get<OdometerSample>(*b).speed);
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, kept.size());
+}
+
+TEST(Dataset, StreamedSamplesAreTheKeptOnesInTheSameOrder) {
+  const std::string dir = freshDir("dataset_streamed");
+  const DatasetContents c = makeContents();
+  writeDataset(dir, c);
+  DatasetReader kept(dir);
+  DatasetReaderOptions o;
+  o.keep_samples = false;
+  DatasetReader streamed(dir, o);
+  EXPECT_EQ(streamed.size(), kept.size());
+  EXPECT_EQ(streamed.imuSummary().count, c.imu.size());
+  EXPECT_EQ(streamed.imuSummary().first, c.imu.front().t);
+  EXPECT_EQ(streamed.imuSummary().last, c.imu.back().t);
+  EXPECT_FALSE(streamed.imuSummary().any_odometer_speed);
+  EXPECT_EQ(streamed.odometerSummary().count, c.odometer.size());
+  EXPECT_EQ(streamed.odometerSummary().last, c.odometer.back().t);
+  expectSameStreams(kept, streamed);
+  // rewind() starts the files again.
+  kept.rewind();
+  streamed.rewind();
+  expectSameStreams(kept, streamed);
+}
+
+TEST(Dataset, StreamedReaderStillRaisesEveryErrorAtConstruction) {
+  const std::string dir = freshDir("dataset_streamed_bad");
+  writeDataset(dir, makeContents());
+  {
+    std::ofstream out(dir + "/odometer.txt", std::ios::app);
+    out << "3.95 2.0 1.0\n";  // a column more than the lines before
+  }
+  DatasetReaderOptions o;
+  o.keep_samples = false;
+  expectInputError([&] { DatasetReader r(dir, o); }, {"odometer.txt:", "columns"});
+  writeDataset(dir, makeContents());
+  {
+    std::ofstream out(dir + "/imu.txt", std::ios::app);
+    out << "3.5 0 0 0 0 0\n";
+  }
+  expectInputError([&] { DatasetReader r(dir, o); }, {"imu.txt:403:", "columns"});
+}
+
+TEST(Dataset, StreamedBinaryImuMatchesTheWholeFileReader) {
+  const std::string dir = freshDir("dataset_streamed_bin");
+  const DatasetContents c = makeContents();
+  writeDataset(dir, c);
+  writeImuBinaryFile(dir + "/imu.bin", c.imu);
+  std::filesystem::remove(dir + "/imu.txt");
+  const ReadResult<ImuSample> whole = readImuFile(dir + "/imu.bin", ImuReadOptions{kWeek, 100.0});
+  ImuFileReader reader(dir + "/imu.bin", ImuFileFormat::kBinary, ImuReadOptions{kWeek, 100.0});
+  std::size_t i = 0;
+  while (std::optional<ImuSample> s = reader.next()) {
+    ASSERT_LT(i, whole.records.size());
+    EXPECT_EQ(s->t, whole.records[i].t);
+    EXPECT_EQ(s->dt, whole.records[i].dt);
+    EXPECT_EQ(s->dtheta, whole.records[i].dtheta);
+    ++i;
+  }
+  EXPECT_EQ(i, c.imu.size());
+  DatasetReader kept(dir);
+  DatasetReaderOptions o;
+  o.keep_samples = false;
+  DatasetReader streamed(dir, o);
+  expectSameStreams(kept, streamed);
 }
 
 }  // namespace
