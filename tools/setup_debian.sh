@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev         # benchmarks
   python3-matplotlib python3-markdown  # report figures and report.html (tools/report/; brings python3-numpy)
+  time                     # GNU time: peak memory in tools/measure_run_memory.sh (doc/memory.md)
   chromium                 # the report test looks at report.html in a real browser (headless screenshot)
 )
 
