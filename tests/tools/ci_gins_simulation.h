@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
+#include "../common/scratch_dir.h"
 #include "gvins/common/io/dataset_writer.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
-#include "../common/scratch_dir.h"
 
 namespace gvins::test {
 

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/scratch_dir.h"
 #include "ci_gins_simulation.h"
 #include "cli_capture.h"
 #include "gvins/common/io/dataset_reader.h"
@@ -22,7 +23,6 @@
 #include "gvins/tools/gins_output_stream.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/run_config.h"
-#include "../common/scratch_dir.h"
 
 namespace gvins {
 namespace {

@@ -95,7 +95,8 @@ void writeStatistics(StreamedOutputFile& f, std::FILE* lines, const GinsRunResul
                     c.imu_samples_rejected, c.imu_duplicates_skipped, c.imu_lost_samples, c.imu_lost_s,
                     c.imu_gaps_not_bridged, c.reinitializations, c.reinit_gnss_disagreement));
   for (const ImuGap& g : r.imu_gaps)
-    put(std::snprintf(line, sizeof line, "# imu_gap %.6f %.6f bridged_samples %d increments_lost %d lost_s %.3f bridged %d\n",
+    put(std::snprintf(line, sizeof line,
+                      "# imu_gap %.6f %.6f bridged_samples %d increments_lost %d lost_s %.3f bridged %d\n",
                       toWeekSow(g.t_begin).sow, toWeekSow(g.t_end).sow, g.bridged_samples, g.increments_lost ? 1 : 0,
                       g.lost_s, g.bridged ? 1 : 0));
   put(std::snprintf(line, sizeof line, "# wall_s %.3f data_s %.3f real_time_factor %.1f\n", r.wall_seconds,

@@ -207,9 +207,9 @@ GinsRunInputs describeDataset(const DatasetReader& reader, const std::optional<s
                                       ? std::string("absent or no epochs")
                                       : std::to_string(gnss.size()) + " epochs" + span(gnss.front().t, gnss.back().t)});
   const SampleFileSummary& odo = reader.odometerSummary();
-  in.files.push_back(
-      {"odometer.txt", odo.count == 0 ? std::string("absent or no samples")
-                                      : std::to_string(odo.count) + " samples" + span(odo.first, odo.last)});
+  in.files.push_back({"odometer.txt", odo.count == 0
+                                          ? std::string("absent or no samples")
+                                          : std::to_string(odo.count) + " samples" + span(odo.first, odo.last)});
   const auto& img = reader.images();
   in.files.push_back(
       {"cam0.txt", img.empty() ? std::string("absent or no frames") : std::to_string(img.size()) + " frames"});
@@ -242,9 +242,9 @@ std::string formatRunSummary(const GinsRunResult& r, const GinsConfig& config, c
   if (!r.failure.empty() || r.totals.poses == 0) {
     line("result: NO OUTPUT: " + (r.failure.empty() ? std::string("no pose") : r.failure));
   } else {
-    std::snprintf(buf, sizeof buf, "result: %lld poses, SOW %.3f to %.3f; %d optimizations; status %s",
-                  r.totals.poses, toWeekSow(r.totals.first_pose_t).sow, toWeekSow(r.totals.last_pose_t).sow,
-                  c.optimizations, toString(r.status).c_str());
+    std::snprintf(buf, sizeof buf, "result: %lld poses, SOW %.3f to %.3f; %d optimizations; status %s", r.totals.poses,
+                  toWeekSow(r.totals.first_pose_t).sow, toWeekSow(r.totals.last_pose_t).sow, c.optimizations,
+                  toString(r.status).c_str());
     line(buf);
   }
   line(formatAnomalies(runAnomalies(r, config)));

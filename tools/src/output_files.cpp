@@ -37,7 +37,8 @@ void writeTextFileAtomically(const std::string& path, const std::string& text) {
 
 StreamedOutputFile::StreamedOutputFile(const std::string& path)
     : path_(path), file_(std::fopen((path + kPartialSuffix).c_str(), "w")) {
-  if (file_ == nullptr) throw InputError(path + kPartialSuffix, 0, "", std::string("cannot write: ") + std::strerror(errno));
+  if (file_ == nullptr)
+    throw InputError(path + kPartialSuffix, 0, "", std::string("cannot write: ") + std::strerror(errno));
 }
 
 StreamedOutputFile::~StreamedOutputFile() { discard(); }

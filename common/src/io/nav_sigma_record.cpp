@@ -10,10 +10,22 @@
 namespace gvins {
 
 namespace {
-constexpr const char* kNames[] = {"sow",          "sigma_north",  "sigma_east",   "sigma_down",   "sigma_vn",
-                                  "sigma_ve",     "sigma_vd",     "sigma_roll",   "sigma_pitch",  "sigma_yaw",
-                                  "sigma_gyro_bias_x", "sigma_gyro_bias_y", "sigma_gyro_bias_z",
-                                  "sigma_accel_bias_x", "sigma_accel_bias_y", "sigma_accel_bias_z"};
+constexpr const char* kNames[] = {"sow",
+                                  "sigma_north",
+                                  "sigma_east",
+                                  "sigma_down",
+                                  "sigma_vn",
+                                  "sigma_ve",
+                                  "sigma_vd",
+                                  "sigma_roll",
+                                  "sigma_pitch",
+                                  "sigma_yaw",
+                                  "sigma_gyro_bias_x",
+                                  "sigma_gyro_bias_y",
+                                  "sigma_gyro_bias_z",
+                                  "sigma_accel_bias_x",
+                                  "sigma_accel_bias_y",
+                                  "sigma_accel_bias_z"};
 constexpr std::size_t kColumns = 16;
 }  // namespace
 
@@ -29,7 +41,8 @@ ReadResult<NavSigmaRecord> readNavSigmaFile(const std::string& path, const TimeR
     v[0] = reader.sow();
     for (std::size_t i = 1; i < kColumns; ++i) {
       v[i] = reader.number(i, kNames[i]);
-      if (v[i] < 0.0) reader.fail(kNames[i], "a standard deviation cannot be negative, got " + std::string(reader.field(i)));
+      if (v[i] < 0.0)
+        reader.fail(kNames[i], "a standard deviation cannot be negative, got " + std::string(reader.field(i)));
     }
     const TimeNs t = unwrapper.toTime(v[0]);
     if (!order.accept(reader, t, v, "", out.report)) continue;
