@@ -33,8 +33,9 @@ inline constexpr const char* kTrajectoryHeader = "SOW x y z (m, w) qx qy qz qw (
 /// The standard deviations of gvins.std from the covariances the window reports for its newest node
 /// (OptimizationStats): position and velocity turned from w into the local NED at the node, the body-frame
 /// attitude perturbation (right, full angle) mapped into ZYX Euler angle errors by the inverse of the Euler rate
-/// matrix (first order: δ[roll pitch yaw] = E⁻¹(roll, pitch) δθ_b; Titterton & Weston, Strapdown Inertial
-/// Navigation Technology, 2nd ed., §3.6.3), biases as they are.
+/// matrix (first order: δ[roll pitch yaw] = E⁻¹(roll, pitch) δθ_b, the Euler angle rate equations of Titterton &
+/// Weston, Strapdown Inertial Navigation Technology, 2nd ed., ch. 3), biases as they are. The tests check it
+/// against a numeric Jacobian.
 NavSigmaRecord navSigmaFromCovariance(const NavState& node, const Eigen::Matrix<double, 6, 6>& pose_covariance,
                                       const Eigen::Matrix<double, 9, 9>& speed_bias_covariance,
                                       const LocalFrame& frame);
