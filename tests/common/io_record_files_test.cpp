@@ -1,4 +1,4 @@
-// odometer.txt, cam0.txt, .nav and imu_err files: round trips and the bad-input policy of each header.
+// odometer.txt, cam0.txt, .nav, imu_err and gvins.std files: round trips and the bad-input policy of each header.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 #include "gvins/common/io/camera_file.h"
 #include "gvins/common/io/imu_error_record.h"
 #include "gvins/common/io/nav_record.h"
+#include "gvins/common/io/nav_sigma_record.h"
 #include "gvins/common/io/odometer_file.h"
 #include "gvins/common/rotation.h"
 #include "gvins/common/units.h"
@@ -214,6 +215,54 @@ TEST(ImuErrorFile, BadInputNamesFileLineAndField) {
       {"2 1 2 3 4 5 --6", "accel_bias_z", "not a number"},
       {"1 1 2 3 4 5 7", "sow", "duplicate timestamp"},
   });
+}
+
+TEST(NavSigmaFile, RoundTripIsExactInItsUnits) {
+  const std::string dir = freshDir("std_rt");
+  std::vector<NavSigmaRecord> in(2);
+  for (int i = 0; i < 2; ++i) {
+    NavSigmaRecord& r = in[i];
+    r.t = fromWeekSow(2200, 357500.0 + i);
+    r.position_ned = Eigen::Vector3d(0.5, 0.25, 0.125) * (i + 1);  // binary fractions: exact in the text
+    r.velocity_ned = Eigen::Vector3d(0.002, 0.003, 0.004);
+    r.roll_pitch_yaw = Eigen::Vector3d(0.01, 0.02, 0.3) * kDegToRad;
+    r.gyro_bias = Eigen::Vector3d(1.0, 2.0, 3.0) * kDegPerHour;
+    r.accel_bias = Eigen::Vector3d(100.0, 200.0, 300.0) * kMilliGal;
+  }
+  writeNavSigmaFile(dir + "/gvins.std", in);
+  const std::string text = test::readText(dir + "/gvins.std");
+  // The file's units: m, m/s, deg, deg/h, mGal, 16 columns.
+  EXPECT_NE(text.find("357500.000000000 5.0000000000000000e-01 2.5000000000000000e-01 1.2500000000000000e-01 "
+                      "2.0000000000000000e-03"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(" 1.0000000000000000e+00 2.0000000000000000e+00 3.0000000000000000e+00 1.0000000000000000e+02"),
+            std::string::npos)
+      << text;
+  const ReadResult<NavSigmaRecord> out = readNavSigmaFile(dir + "/gvins.std", TimeReadOptions{2200});
+  ASSERT_EQ(out.records.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(out.records[i].t, in[i].t);
+    EXPECT_EQ(out.records[i].position_ned, in[i].position_ned);
+    EXPECT_EQ(out.records[i].velocity_ned, in[i].velocity_ned);
+    EXPECT_TRUE(out.records[i].roll_pitch_yaw.isApprox(in[i].roll_pitch_yaw, 1e-15));
+    EXPECT_TRUE(out.records[i].gyro_bias.isApprox(in[i].gyro_bias, 1e-15));
+    EXPECT_TRUE(out.records[i].accel_bias.isApprox(in[i].accel_bias, 1e-15));
+  }
+}
+
+TEST(NavSigmaFile, BadInputNamesFileLineAndField) {
+  const std::string dir = freshDir("std_bad");
+  const std::string good = "1 0.01 0.01 0.02 0.001 0.001 0.001 0.01 0.01 0.1 1 1 1 100 100 100\n";
+  expectInputError([&] { readNavSigmaFile(writeText(dir, "a.std", good + "2 0.01 0.01\n")); }, {"a.std:2:", "16"});
+  expectInputError([&] { readNavSigmaFile(writeText(dir, "b.std", good + "2 0.01 -0.01 0.02 0.001 0.001 0.001 0.01 "
+                                                                           "0.01 0.1 1 1 1 100 100 100\n")); },
+                   {"b.std:2:", "sigma_east", "negative"});
+  expectInputError([&] { readNavSigmaFile(writeText(dir, "c.std", good + "0.5" + good.substr(1))); }, {"c.std:2:"});
+  // An identical line is a counted warning and skipped, as in every file.
+  const ReadResult<NavSigmaRecord> r = readNavSigmaFile(writeText(dir, "d.std", good + good));
+  EXPECT_EQ(r.records.size(), 1u);
+  EXPECT_EQ(r.report.count(read_warning::kDuplicateLine), 1u);
 }
 
 }  // namespace
