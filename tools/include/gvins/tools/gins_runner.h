@@ -80,6 +80,7 @@ struct GinsRunResult {
   long long images_unreadable = 0;          ///< frames whose image file could not be read (skipped)
   GinsRunTotals totals;                     ///< always filled
   std::optional<LocalFrame> frame;          ///< the estimator's w frame (set once initialized)
+  // The records: filled only with GinsRunOptions::keep_records (else empty; they went to the output stream).
   std::vector<NavRecord> nav;               ///< INS output (decimated), geodetic
   std::vector<StampedPose> trajectory;      ///< same states in w (TUM)
   std::vector<ImuErrorRecord> imu_errors;   ///< newest-node biases after each optimization
