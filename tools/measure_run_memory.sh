@@ -35,7 +35,10 @@ for s in "${scenarios[@]}"; do
   ds="$work/$s"
   if [ ! -f "$ds/.simulated" ]; then
     rm -rf "$ds"
-    if ! (cd "$root" && "$gvins" simulate "scenarios/$s.yaml" --out "$ds" >/dev/null 2>"$work/$s.simulate.err"); then
+    # The 3 h drive is a measurement input, not a library scenario (no accuracy bounds): it lives in tools/memory/.
+    file="scenarios/$s.yaml"
+    [ "$s" = long_drive_3h ] && file="tools/memory/$s.yaml"
+    if ! (cd "$root" && "$gvins" simulate "$file" --out "$ds" >/dev/null 2>"$work/$s.simulate.err"); then
       echo "$s: simulation failed: $(head -1 "$work/$s.simulate.err")" >&2
       continue
     fi

@@ -1,4 +1,4 @@
-# Memory study (doc/memory.md): about 3 h of open-sky GNSS/INS on a 2.2 km circuit driven 46 times, RTK fixed,
+# Memory study (doc/memory.md; tools/measure_run_memory.sh), not a library scenario: about 3 h of open-sky GNSS/INS on a 2.2 km circuit driven 46 times, RTK fixed,
 # ADIS16465-class IMU at 200 Hz, odometer. Long enough to show that `gvins run` keeps its memory flat; cheap to
 # simulate (about a minute, no camera). The segments repeat one lap; a stop closes every tenth lap.
 name: long_drive_3h
