@@ -99,7 +99,11 @@ TEST(YamlReaders, ScenarioRejectsBadKeys) {
   // The shipped file parses, so that the cases below fail for their own reason.
   EXPECT_EQ(errorOf([&] { sim::parseScenario(base, "sc.yaml", ""); }), "<no error>");
   expectError(parse(base + "[a]: 1\n"), {("sc.yaml:" + next_line).c_str(), "not a list or a map"});
-  expectError(parse(base + "name: u\n"), {("sc.yaml:" + next_line).c_str(), "name", "duplicate key", "line 2"});
+  // The first `name:` is after the file's header comment: its line, counted in the shipped file.
+  const std::string name_line =
+      "line " + std::to_string(std::count(base.begin(), base.begin() + static_cast<std::ptrdiff_t>(base.find("\nname:")),
+                                          '\n') + 2);
+  expectError(parse(base + "name: u\n"), {("sc.yaml:" + next_line).c_str(), "name", "duplicate key", name_line.c_str()});
   expectError(parse(base + "expcet: {}\n"), {("sc.yaml:" + next_line).c_str(), "expcet", "did you mean 'expect'"});
   expectError(parse("[1, 2]\n"), {"sc.yaml", "map"});
 }
