@@ -17,6 +17,13 @@ inline std::string scratchPath(const std::string& name) {
       .string();
 }
 
+/// scratchPath(name) with nothing there (removed if an earlier run left it): for a program that creates it.
+inline std::string clearedScratchPath(const std::string& name) {
+  const std::string dir = scratchPath(name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
 /// An empty folder private to this test process.
 inline std::string freshScratchDir(const std::string& name) {
   const std::string dir = scratchPath(name);

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -103,8 +104,11 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
   const std::string dir = test::scratchPath("camera_route_" + name);
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
-  DatasetReader reader(dir);
-  tools::RunConfig config_disk = tools::runConfigForDataset(reader.sensors());
+  // As `gvins run` reads it: IMU and odometer streamed from their files, configured by the reader's checks.
+  DatasetReaderOptions streamed;
+  streamed.keep_samples = false;
+  DatasetReader reader(dir, streamed);
+  tools::RunConfig config_disk = tools::runConfigForDataset(reader, std::nullopt);
   tools::applyMode(&config_disk, mode, !reader.images().empty());
   if (short_ci) halfResolutionThresholds(&config_disk.frontend);
   const tools::GinsRunResult b = tools::runGins(reader, config_disk);

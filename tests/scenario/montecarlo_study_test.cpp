@@ -31,11 +31,7 @@ namespace mc = tools::montecarlo;
 
 const std::string kScenario = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
 
-std::string freshDir(const std::string& name) {
-  const std::string dir = test::scratchPath("mc_study_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+std::string freshDir(const std::string& name) { return test::clearedScratchPath("mc_study_" + name); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,8 +79,11 @@ TEST_P(RouteEquivalence, InProcessAndThroughTheDiskGiveBitIdenticalTrajectories)
   const std::string dir = test::scratchPath("route_" + name);
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
-  DatasetReader reader(dir);
-  const tools::RunConfig config_disk = tools::runConfigForDataset(reader.sensors());
+  // As `gvins run` reads it: IMU and odometer streamed from their files, configured by the reader's checks.
+  DatasetReaderOptions streamed;
+  streamed.keep_samples = false;
+  DatasetReader reader(dir, streamed);
+  const tools::RunConfig config_disk = tools::runConfigForDataset(reader, std::nullopt);
   FirstPart disk(reader, end);
   const tools::GinsRunResult b = tools::runGins(disk, config_disk.estimator);
   std::filesystem::remove_all(dir);

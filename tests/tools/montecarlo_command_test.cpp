@@ -19,10 +19,18 @@ namespace fs = std::filesystem;
 
 const std::string kScenario = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
 
-std::string freshDir(const std::string& name) {
-  const std::string dir = test::scratchPath("mc_cmd_" + name);
-  fs::remove_all(dir);
-  return dir;
+std::string freshDir(const std::string& name) { return test::clearedScratchPath("mc_cmd_" + name); }
+
+/// The settings `gvins montecarlo ci_gins.yaml --runs 3` records (mode gins, seeds 1..3, the default time limit).
+montecarlo::StudySettings ciGinsThreeSeeds() {
+  montecarlo::StudySettings s;
+  s.scenario = fs::weakly_canonical(kScenario).string();
+  s.scenario_hash = montecarlo::fileContentHash(kScenario);
+  s.mode = "gins";
+  s.first_seed = 1;
+  s.last_seed = 3;
+  s.timeout_s = 100;
+  return s;
 }
 
 void expectUsageError(const Args& args, const std::string& message) {
@@ -61,13 +69,7 @@ TEST(MontecarloCommand, ResumeWithOtherSettingsIsRefused) {
   const std::string out = freshDir("resume");
   fs::create_directories(out);
   // A study started with 3 seeds of ci_gins in mode gins (the settings the command below would also record).
-  montecarlo::StudySettings s;
-  s.scenario = fs::weakly_canonical(kScenario).string();
-  s.scenario_hash = montecarlo::fileContentHash(kScenario);
-  s.mode = "gins";
-  s.first_seed = 1;
-  s.last_seed = 3;
-  s.timeout_s = 100;
+  const montecarlo::StudySettings s = ciGinsThreeSeeds();
   montecarlo::writeStudy(out, s);
   expectUsageError({kScenario, "--runs", "4", "--out", out},
                    "this study was started with other settings (seeds: the study has 1:3, the command 1:4)");
@@ -88,14 +90,7 @@ TEST(MontecarloCommand, ResumeWithOtherSettingsIsRefused) {
 TEST(MontecarloCommand, AStudyRunningElsewhereIsNotRunTwice) {
   const std::string out = freshDir("locked");
   fs::create_directories(out);
-  montecarlo::StudySettings s;
-  s.scenario = fs::weakly_canonical(kScenario).string();
-  s.scenario_hash = montecarlo::fileContentHash(kScenario);
-  s.mode = "gins";
-  s.first_seed = 1;
-  s.last_seed = 3;
-  s.timeout_s = 100;
-  montecarlo::writeStudy(out, s);
+  montecarlo::writeStudy(out, ciGinsThreeSeeds());
   const montecarlo::StudyLock engine(out);  // as an engine running this study holds it
   expectUsageError({kScenario, "--runs", "3", "--out", out}, "another gvins montecarlo is running this study");
   EXPECT_THROW(montecarlo::StudyLock second(out), InputError);

@@ -64,6 +64,14 @@ TEST(SlurmScripts, ResubmissionNamesOnlyTheTasksOfMissingSeeds) {
   EXPECT_EQ(arraySpec({0}), "0");
   EXPECT_EQ(arraySpec({0, 2, 4}), "0,2,4");
   EXPECT_EQ(arraySpec({}), "");
+  // Read back (the submissions file), and in the forms Slurm prints (sacct, scontrol).
+  for (const std::vector<uint64_t>& v : {std::vector<uint64_t>{1, 2, 3, 8, 10, 11}, {0}, {0, 2, 4}})
+    EXPECT_EQ(parseArraySpec(arraySpec(v)), v);
+  EXPECT_EQ(parseArraySpec("[2-5]"), (std::vector<uint64_t>{2, 3, 4, 5}));
+  EXPECT_EQ(parseArraySpec("2-4%4"), (std::vector<uint64_t>{2, 3, 4}));
+  EXPECT_TRUE(parseArraySpec("3-1").empty());
+  EXPECT_TRUE(parseArraySpec("x").empty());
+  EXPECT_TRUE(parseArraySpec("0-99999999").empty());
 }
 
 TEST(SlurmScripts, ScriptsCarryTheOptionsAndCallTheEntryPoints) {

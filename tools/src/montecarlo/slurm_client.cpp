@@ -1,5 +1,7 @@
 #include "gvins/tools/montecarlo/slurm_client.h"
 
+#include "gvins/tools/montecarlo/slurm_scripts.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -124,23 +126,6 @@ std::string field(const std::string& line, const std::string& key) {
   return "";
 }
 
-/// The indices of "3", "2-5", "[2-5]", "1,3-4", "2-9%4" (the % limit dropped).
-std::vector<uint64_t> indicesOf(std::string spec) {
-  std::vector<uint64_t> v;
-  if (!spec.empty() && spec.front() == '[') spec = spec.substr(1, spec.find(']') - 1);
-  spec = spec.substr(0, spec.find('%'));
-  std::stringstream ss(spec);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    const size_t dash = part.find('-');
-    const std::optional<uint64_t> a = sim::parseSeed(part.substr(0, dash));
-    const std::optional<uint64_t> b = dash == std::string::npos ? a : sim::parseSeed(part.substr(dash + 1));
-    if (!a || !b || *b < *a || *b - *a > 1000000) continue;
-    for (uint64_t i = *a; i <= *b; ++i) v.push_back(i);
-  }
-  return v;
-}
-
 }  // namespace
 
 bool isEndedState(const std::string& state) {
@@ -158,7 +143,7 @@ std::map<uint64_t, SlurmJobState> parseScontrolTasks(const std::string& text, co
   while (std::getline(ss, line)) {
     if (field(line, "ArrayJobId") != array_job) continue;
     const SlurmJobState st{field(line, "JobState"), field(line, "ExitCode"), "scontrol"};
-    for (uint64_t i : indicesOf(field(line, "ArrayTaskId"))) states[i] = st;
+    for (uint64_t i : parseArraySpec(field(line, "ArrayTaskId"))) states[i] = st;
   }
   return states;
 }
@@ -175,7 +160,7 @@ std::map<uint64_t, SlurmJobState> parseSacctTasks(const std::string& text, const
     std::getline(ls, exit_code, '|');
     if (id.compare(0, prefix.size(), prefix) != 0) continue;
     const SlurmJobState st{firstWord(state), trim(exit_code), "sacct"};
-    for (uint64_t i : indicesOf(id.substr(prefix.size()))) states[i] = st;
+    for (uint64_t i : parseArraySpec(id.substr(prefix.size()))) states[i] = st;
   }
   return states;
 }

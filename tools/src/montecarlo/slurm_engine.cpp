@@ -44,24 +44,6 @@ std::vector<std::string> splitTabs(const std::string& line) {
   return v;
 }
 
-/// "0-3,7" back to its indices.
-std::vector<uint64_t> parseIndexList(const std::string& spec) {
-  std::vector<uint64_t> v;
-  std::stringstream ss(spec);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    const size_t dash = part.find('-');
-    const std::optional<uint64_t> a = sim::parseSeed(part.substr(0, dash));
-    const std::optional<uint64_t> b = dash == std::string::npos ? a : sim::parseSeed(part.substr(dash + 1));
-    if (!a || !b || *b < *a) return {};
-    for (uint64_t i = *a;; ++i) {
-      v.push_back(i);
-      if (i == *b) break;
-    }
-  }
-  return v;
-}
-
 void writeScript(const std::string& path, const std::string& text) {
   writeTextFileAtomically(path, text);
   if (chmod(path.c_str(), 0755) != 0) throw InputError(path, 0, "", "cannot make the script executable");
@@ -111,7 +93,7 @@ std::vector<SlurmSubmission> readSubmissions(const std::string& dir) {
     s.array_job = f[1];
     s.aggregate_job = f[2];
     s.array_chunk = *chunk;
-    s.tasks = parseIndexList(f[4]);
+    s.tasks = parseArraySpec(f[4]);
     if (s.tasks.empty()) throw InputError(file, line_no, "tasks", "expected an index list like 0-3,7");
     subs.push_back(s);
   }

@@ -1,6 +1,9 @@
 #include "gvins/tools/montecarlo/slurm_scripts.h"
 
+#include <sstream>
+
 #include "gvins/common/error.h"
+#include "gvins/simulator/random_stream.h"
 
 namespace gvins::tools::montecarlo {
 
@@ -99,6 +102,25 @@ std::string arraySpec(const std::vector<uint64_t>& indices) {
     i = j + 1;
   }
   return spec;
+}
+
+std::vector<uint64_t> parseArraySpec(std::string spec) {
+  if (!spec.empty() && spec.front() == '[') spec = spec.substr(1, spec.find(']') - 1);
+  spec = spec.substr(0, spec.find('%'));
+  std::vector<uint64_t> v;
+  std::stringstream ss(spec);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    const size_t dash = part.find('-');
+    const std::optional<uint64_t> a = sim::parseSeed(part.substr(0, dash));
+    const std::optional<uint64_t> b = dash == std::string::npos ? a : sim::parseSeed(part.substr(dash + 1));
+    if (!a || !b || *b < *a || *b - *a > 1000000) return {};
+    for (uint64_t i = *a;; ++i) {
+      v.push_back(i);
+      if (i == *b) break;
+    }
+  }
+  return v;
 }
 
 std::string slurmDir(const std::string& dir) { return dir + "/slurm"; }

@@ -46,6 +46,9 @@ std::vector<uint64_t> tasksOfSeeds(const StudySettings& study, uint64_t chunk, c
 
 /// Slurm's --array list of `indices` (sorted, unique): runs of consecutive numbers as A-B, "0-3,7,9-10".
 std::string arraySpec(const std::vector<uint64_t>& indices);
+/// The indices of such a list, also as Slurm prints it: "3", "2-5", "[2-5]", "1,3-4", "2-9%4" (the % limit
+/// dropped). Empty for a malformed list or a range of more than a million tasks.
+std::vector<uint64_t> parseArraySpec(std::string spec);
 
 /// The files of a study's Slurm side: DIR/slurm, the scripts of submission `n`, the task logs.
 std::string slurmDir(const std::string& dir);
