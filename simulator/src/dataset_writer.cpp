@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <sundials/sundials_config.h>
 #include <yaml-cpp/yaml.h>
@@ -13,6 +15,7 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/dataset_writer.h"
 #include "gvins/common/io/tum_trajectory.h"
+#include "gvins/common/rotation.h"
 #include "gvins/common/units.h"
 #include "gvins/simulator/camera_stream.h"
 #include "gvins/simulator/render/camera_config.h"
@@ -46,6 +49,45 @@ void emitTerm(YAML::Emitter& e, const char* name, double continuous, const char*
   e << YAML::Key << "continuous" << YAML::Value << continuous << YAML::Key << "unit" << YAML::Value << unit;
   e << YAML::Key << "per_sample" << YAML::Value << per_sample << YAML::Key << "per_sample_unit" << YAML::Value
     << sample_unit;
+  e << YAML::EndMap;
+}
+
+void emitVector(YAML::Emitter& e, const char* key, const Eigen::Vector3d& v) {
+  e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+// One camera calibration (manifest camera_truth / camera_assumed), in the scenario's units.
+void emitCameraCalibration(YAML::Emitter& e, const render::CameraCalibration& c) {
+  const CameraIntrinsics& k = c.intrinsics;
+  e << YAML::BeginMap;
+  const std::pair<const char*, double> values[] = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
+                                                   {"k1", k.k1}, {"k2", k.k2}, {"p1", k.p1}, {"p2", k.p2},
+                                                   {"k3", k.k3}, {"td_ms", c.td / kMilliSecond}};
+  for (const auto& [key, value] : values) e << YAML::Key << key << YAML::Value << value;
+  e << YAML::Key << "T_b_c" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  emitVector(e, "translation", c.T_b_c.translation());
+  emitVector(e, "rpy_deg", eulerFromRotation(c.T_b_c.linear()) / kDegToRad);
+  e << YAML::EndMap << YAML::EndMap;
+}
+
+// Assumed minus true: what the estimator has to discover. The rotation is Log(R_b_c_true^T R_b_c_assumed), the
+// right (camera-frame) perturbation of DESIGN §3; the translation is in the body frame.
+void emitCameraCalibrationError(YAML::Emitter& e, const render::CameraCalibration& truth,
+                                const render::CameraCalibration& assumed) {
+  const CameraIntrinsics& a = assumed.intrinsics;
+  const CameraIntrinsics& t = truth.intrinsics;
+  const Eigen::Vector3d dphi = so3Log(truth.T_b_c.linear().transpose() * assumed.T_b_c.linear());
+  const Eigen::Vector3d dp = assumed.T_b_c.translation() - truth.T_b_c.translation();
+  e << YAML::BeginMap;
+  emitVector(e, "translation_m", dp);
+  e << YAML::Key << "translation_norm_m" << YAML::Value << dp.norm();
+  emitVector(e, "rotation_deg", dphi / kDegToRad);
+  e << YAML::Key << "rotation_angle_deg" << YAML::Value << dphi.norm() / kDegToRad;
+  const std::pair<const char*, double> values[] = {
+      {"td_ms", (assumed.td - truth.td) / kMilliSecond},
+      {"fx", a.fx - t.fx}, {"fy", a.fy - t.fy}, {"cx", a.cx - t.cx}, {"cy", a.cy - t.cy}, {"k1", a.k1 - t.k1},
+      {"k2", a.k2 - t.k2}, {"p1", a.p1 - t.p1}, {"p2", a.p2 - t.p2}, {"k3", a.k3 - t.k3}};
+  for (const auto& [key, value] : values) e << YAML::Key << key << YAML::Value << value;
   e << YAML::EndMap;
 }
 
@@ -163,10 +205,11 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
   // Without a camera the text files are the whole job; with one, rendering dominates (0.05 .. 0.9).
   const double p_truth = has_camera ? 0.92 : 0.3;
   const double p_files = has_camera ? 0.97 : 0.8;
+  std::optional<render::CameraSimConfig> cam;
   if (has_camera) {
     if (sc.scene.empty()) throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "sensors.camera needs a scene file");
-    const render::CameraSimConfig cam = render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
-    contents.images = renderCamera(sim, cam, dir, progress, 0.05, 0.9);
+    cam = render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+    contents.images = renderCamera(sim, *cam, dir, progress, 0.05, 0.9);  // rendered with the true calibration
   }
   contents.imu = d.imu;
   contents.gnss = d.gnss;
@@ -255,6 +298,15 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
     emitProfile(e, sc.imu.assumed, dt);
     e << YAML::Key << "imu_clock" << YAML::Value;
     emitClockArtifacts(e, sc.imu.clock, d.imu_log);
+    if (cam) {
+      // The frames are rendered with camera_truth; sensors.yaml states camera_assumed.
+      e << YAML::Key << "camera_truth" << YAML::Value;
+      emitCameraCalibration(e, cam->truth());
+      e << YAML::Key << "camera_assumed" << YAML::Value;
+      emitCameraCalibration(e, cam->assumed);
+      e << YAML::Key << "camera_assumed_minus_truth" << YAML::Value;
+      emitCameraCalibrationError(e, cam->truth(), cam->assumed);
+    }
     e << YAML::Key << "gnss" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "epochs" << YAML::Value << d.gnss_truth.size();
     e << YAML::Key << "valid_fixes" << YAML::Value << d.gnss.size();

@@ -100,13 +100,14 @@ Simulator::Simulator(Scenario scenario, const ProgressCallback& progress) : scen
 }
 
 namespace {
-// The estimator's camera section: the true calibration (the scenario has no separate assumed one yet).
+// The estimator's camera section: the assumed calibration (the truth unless the scenario's camera.assumed
+// overrides it); the frames are rendered with the true one.
 CameraConfig cameraConfigOf(const render::CameraSimConfig& cam) {
   CameraConfig c;
-  c.intrinsics = cam.intrinsics;
-  c.q_b_c = Eigen::Quaterniond(cam.T_b_c.linear()).normalized();
-  c.t_b_c = cam.T_b_c.translation();
-  c.td = cam.td;
+  c.intrinsics = cam.assumed.intrinsics;
+  c.q_b_c = Eigen::Quaterniond(cam.assumed.T_b_c.linear()).normalized();
+  c.t_b_c = cam.assumed.T_b_c.translation();
+  c.td = cam.assumed.td;
   return c;
 }
 }  // namespace

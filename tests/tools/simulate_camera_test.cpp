@@ -1,5 +1,6 @@
 // `gvins simulate` with a camera: a shortened, low-resolution copy of scenarios/ci_camera.yaml (2 Hz, 320x256, 15 m at 1.5 m/s)
-// writes cam0.txt and the PNGs, the sensors.yaml camera section equals the scenario's calibration, and the dataset
+// writes cam0.txt and the PNGs, the sensors.yaml camera section states the scenario's assumed calibration
+// (camera.assumed), manifest.yaml records the true and the assumed one and their difference, and the dataset
 // reader reads the folder back with its images.
 #include <cmath>
 #include <filesystem>
@@ -12,6 +13,8 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/dataset_reader.h"
 #include "gvins/common/io/sensors_config.h"
+#include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/render/gl_context.h"
 #include "gvins/simulator/render/image_io.h"
@@ -27,6 +30,9 @@ namespace fs = std::filesystem;
 YAML::Node shortCameraScenario() {
   YAML::Node n = test::shortCameraScenarioYaml();
   n["scene"] = std::string(GVINS_SOURCE_DIR) + "/scenes/campus/scene.yaml";
+  // An assumed calibration off the truth by 2 cm, 0.5 deg, 5 ms and 1 % in fx (the true td is 3 ms).
+  n["sensors"]["camera"]["assumed"] =
+      YAML::Load("{fx: 202, td_ms: 8, T_b_c: {translation: [0.12, 0.0, -1.2], rpy_deg: [90.5, 0, 90]}}");
   return n;
 }
 
@@ -79,26 +85,47 @@ TEST(SimulateCamera, WritesFramesCalibrationAndReadableDataset) {
     EXPECT_EQ(reader.images()[k].t - reader.images()[k - 1].t, kNsPerSecond / 2);
   }
 
-  // sensors.yaml carries the scenario's calibration.
-  const sim::render::CameraSimConfig truth =
+  // sensors.yaml carries the scenario's assumed calibration, not the true one.
+  const sim::render::CameraSimConfig cam =
       sim::render::loadCameraSimConfig(scenario["sensors"]["camera"], "test", "sensors.camera");
   ASSERT_TRUE(reader.sensors().camera.has_value());
   const CameraConfig& c = *reader.sensors().camera;
   EXPECT_EQ(c.intrinsics.width, 320);
   EXPECT_EQ(c.intrinsics.height, 256);
-  EXPECT_DOUBLE_EQ(c.intrinsics.fx, truth.intrinsics.fx);
-  EXPECT_DOUBLE_EQ(c.intrinsics.fy, truth.intrinsics.fy);
-  EXPECT_DOUBLE_EQ(c.intrinsics.cx, truth.intrinsics.cx);
-  EXPECT_DOUBLE_EQ(c.intrinsics.cy, truth.intrinsics.cy);
+  EXPECT_DOUBLE_EQ(c.intrinsics.fx, 202.0);
+  EXPECT_DOUBLE_EQ(c.intrinsics.fy, 200.0);
+  EXPECT_DOUBLE_EQ(c.intrinsics.cx, cam.intrinsics.cx);
+  EXPECT_DOUBLE_EQ(c.intrinsics.cy, cam.intrinsics.cy);
   EXPECT_DOUBLE_EQ(c.intrinsics.k1, -0.05);
   EXPECT_DOUBLE_EQ(c.intrinsics.k2, 0.01);
   EXPECT_DOUBLE_EQ(c.intrinsics.p1, 0.0);
   EXPECT_DOUBLE_EQ(c.intrinsics.p2, 0.0);
-  EXPECT_NEAR(c.td, 0.003, 1e-12);
-  EXPECT_NEAR((c.t_b_c - Eigen::Vector3d(0.1, 0.0, -1.2)).norm(), 0.0, 1e-9);
-  EXPECT_NEAR((c.q_b_c.toRotationMatrix() - truth.T_b_c.linear()).norm(), 0.0, 1e-9);
-  // A forward camera: its optical axis (z) is the body's x axis.
-  EXPECT_NEAR((c.q_b_c * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(c.td, 0.008, 1e-12);
+  EXPECT_NEAR((c.t_b_c - Eigen::Vector3d(0.12, 0.0, -1.2)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((c.q_b_c.toRotationMatrix() - cam.assumed.T_b_c.linear()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(so3Log(cam.T_b_c.linear().transpose() * c.q_b_c.toRotationMatrix()).norm(), 0.5 * kDegToRad, 1e-9);
+  // A forward camera: its optical axis (z) is the body's x axis, tilted by the assumed 0.5 deg.
+  EXPECT_NEAR(std::acos((c.q_b_c * Eigen::Vector3d::UnitZ()).dot(Eigen::Vector3d::UnitX())), 0.5 * kDegToRad, 1e-9);
+
+  // manifest.yaml: the truth the frames were rendered with, the assumption, and assumed minus true.
+  const YAML::Node m = YAML::LoadFile((data / "manifest.yaml").string());
+  EXPECT_DOUBLE_EQ(m["camera_truth"]["fx"].as<double>(), 200.0);
+  EXPECT_DOUBLE_EQ(m["camera_truth"]["td_ms"].as<double>(), 3.0);
+  EXPECT_NEAR(m["camera_truth"]["T_b_c"]["rpy_deg"][0].as<double>(), 90.0, 1e-9);
+  EXPECT_NEAR(m["camera_truth"]["T_b_c"]["translation"][0].as<double>(), 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(m["camera_assumed"]["fx"].as<double>(), 202.0);
+  EXPECT_DOUBLE_EQ(m["camera_assumed"]["td_ms"].as<double>(), 8.0);
+  EXPECT_NEAR(m["camera_assumed"]["T_b_c"]["rpy_deg"][0].as<double>(), 90.5, 1e-9);
+  EXPECT_NEAR(m["camera_assumed"]["T_b_c"]["translation"][0].as<double>(), 0.12, 1e-12);
+  const YAML::Node d = m["camera_assumed_minus_truth"];
+  EXPECT_NEAR(d["translation_m"][0].as<double>(), 0.02, 1e-12);
+  EXPECT_NEAR(d["translation_norm_m"].as<double>(), 0.02, 1e-12);
+  EXPECT_NEAR(d["rotation_angle_deg"].as<double>(), 0.5, 1e-9);
+  // More roll in the ZYX angles is R_b_c Rx(0.5 deg): a right perturbation about the camera x axis.
+  EXPECT_NEAR(d["rotation_deg"][0].as<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(d["td_ms"].as<double>(), 5.0, 1e-9);
+  EXPECT_DOUBLE_EQ(d["fx"].as<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(d["fy"].as<double>(), 0.0);
 
   fs::remove_all(out);
 }

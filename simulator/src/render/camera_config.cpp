@@ -18,6 +18,8 @@ void CameraSimConfig::validate(const std::string& where) const {
   check(intrinsics.width <= 4096 && intrinsics.height <= 4096, "width/height", "at most 4096 pixels");
   check(rate_hz > 0.0 && rate_hz <= 1000.0, "rate_hz", "must be in (0, 1000]");
   check(std::isfinite(td) && std::abs(td) < 1.0, "td_ms", "must be finite and below 1 s");
+  assumed.intrinsics.validate((where + ".assumed").c_str());
+  check(std::abs(assumed.td) < 1.0, "assumed.td_ms", "must be below 1 s");
   const PhotometricConfig& p = photometric;
   check(p.exposure_ms > 0.0 && p.exposure_ms < 1000.0 / rate_hz, "photometric.exposure_ms",
         "must be > 0 and shorter than the frame period");
@@ -111,13 +113,29 @@ std::vector<TimeInterval> intervals(const Keys& keys, const YAML::Node& node, co
   return out;
 }
 
+// `T_b_c: {translation, rpy_deg}` of `map` into *T (each key overrides its part; absent: *T unchanged).
+void readExtrinsic(const Keys& keys, const YAML::Node& map, Eigen::Isometry3d* T) {
+  const YAML::Node t = map["T_b_c"];
+  if (!t.IsDefined()) return;
+  const Keys tk = keys.child("T_b_c");
+  tk.check(t, {"translation", "rpy_deg"});
+  if (t["translation"].IsDefined()) {
+    const std::vector<double> v = tk.list(t["translation"], "translation", 3);
+    T->translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  if (t["rpy_deg"].IsDefined()) {
+    const std::vector<double> v = tk.list(t["rpy_deg"], "rpy_deg", 3);
+    T->linear() = rotationFromEuler(Eigen::Vector3d(v[0], v[1], v[2]) * kDegToRad);
+  }
+}
+
 }  // namespace
 
 CameraSimConfig loadCameraSimConfig(const YAML::Node& node, const std::string& file, const std::string& key_path) {
   const Keys keys(file, key_path);
   keys.check(node, {"width", "height", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "rate_hz", "td_ms",
                     "T_b_c", "photometric", "blur_subframes", "rolling_shutter", "illumination_events", "clouds",
-                    "faults", "dynamic_level", "depth", "mask", "backend", "texture_filter"});
+                    "faults", "dynamic_level", "depth", "mask", "backend", "texture_filter", "assumed"});
   CameraSimConfig c;
   CameraIntrinsics& k = c.intrinsics;
   keys.read(node, "width", &k.width, true);
@@ -135,18 +153,7 @@ CameraSimConfig loadCameraSimConfig(const YAML::Node& node, const std::string& f
   double td_ms = 0.0;
   keys.read(node, "td_ms", &td_ms);
   c.td = td_ms * kMilliSecond;
-  if (const YAML::Node t = node["T_b_c"]; t.IsDefined()) {
-    const Keys tk = keys.child("T_b_c");
-    tk.check(t, {"translation", "rpy_deg"});
-    if (t["translation"].IsDefined()) {
-      const std::vector<double> v = tk.list(t["translation"], "translation", 3);
-      c.T_b_c.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-    }
-    if (t["rpy_deg"].IsDefined()) {
-      const std::vector<double> v = tk.list(t["rpy_deg"], "rpy_deg", 3);
-      c.T_b_c.linear() = rotationFromEuler(Eigen::Vector3d(v[0], v[1], v[2]) * kDegToRad);
-    }
-  }
+  readExtrinsic(keys, node, &c.T_b_c);
   if (const YAML::Node p = node["photometric"]; p.IsDefined()) {
     const Keys pk = keys.child("photometric");
     pk.check(p, {"exposure_ms", "gain", "responsivity", "auto_exposure", "target_mean", "ae_rate", "min_exposure_ms",
@@ -219,6 +226,32 @@ CameraSimConfig loadCameraSimConfig(const YAML::Node& node, const std::string& f
     c.texture_filter = TextureFilter::kBilinearNearestMip;
   } else {
     keys.fail(node["texture_filter"], "texture_filter", "expected trilinear or bilinear");
+  }
+  // The assumed calibration starts as the truth; its section overrides what it names.
+  c.assumed = c.truth();
+  if (const YAML::Node a = node["assumed"]; a.IsDefined()) {
+    const Keys ak = keys.child("assumed");
+    ak.check(a, {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "td_ms", "T_b_c"});
+    CameraIntrinsics& ka = c.assumed.intrinsics;
+    ak.read(a, "fx", &ka.fx);
+    ak.read(a, "fy", &ka.fy);
+    ak.read(a, "cx", &ka.cx);
+    ak.read(a, "cy", &ka.cy);
+    ak.read(a, "k1", &ka.k1);
+    ak.read(a, "k2", &ka.k2);
+    ak.read(a, "p1", &ka.p1);
+    ak.read(a, "p2", &ka.p2);
+    ak.read(a, "k3", &ka.k3);
+    if (a["td_ms"].IsDefined()) {
+      double ms = 0.0;
+      ak.read(a, "td_ms", &ms);
+      c.assumed.td = ms * kMilliSecond;
+    }
+    readExtrinsic(ak, a, &c.assumed.T_b_c);
+    for (const char* f : {"fx", "fy"}) {
+      if (a[f].IsDefined() && !(std::string(f) == "fx" ? ka.fx > 0.0 : ka.fy > 0.0)) ak.fail(a[f], f, "must be > 0");
+    }
+    if (!(std::abs(c.assumed.td) < 1.0)) ak.fail(a["td_ms"], "td_ms", "must be below 1 s");
   }
   c.validate(file + ": " + key_path);
   return c;

@@ -82,7 +82,16 @@ struct CameraFaults {
   std::vector<TimeInterval> black;
 };
 
-/// The whole rendered camera.
+/// A camera calibration: what the estimator is told in sensors.yaml (CameraSimConfig::assumed), or the truth.
+struct CameraCalibration {
+  CameraIntrinsics intrinsics;                              ///< lens and resolution
+  Eigen::Isometry3d T_b_c = Eigen::Isometry3d::Identity();  ///< camera to body (p_b = R_b_c p_c + t_b_c)
+  double td = 0.0;                                          ///< s: a frame stamped t was exposed at IMU time t + td
+};
+
+/// The whole rendered camera. The top-level intrinsics, T_b_c and td are the truth the frames are rendered with;
+/// `assumed` is what sensors.yaml (and Simulator::sensors()) states: equal to the truth unless the scenario's
+/// `assumed:` section overrides some of it (a calibration the estimator must discover).
 struct CameraSimConfig {
   CameraIntrinsics intrinsics;                                  ///< lens, resolution (the estimator's model)
   double rate_hz = 10.0;                                        ///< frame rate (Hz); frames at integer multiples of 1/rate
@@ -99,6 +108,10 @@ struct CameraSimConfig {
   bool output_mask = false;                                     ///< per-frame instance mask ground truth
   GlBackend backend = GlBackend::kOsMesa;
   TextureFilter texture_filter = TextureFilter::kTrilinear;   ///< trilinear, or the faster bilinear-nearest-mip
+  CameraCalibration assumed;                                    ///< the calibration sensors.yaml states
+
+  /// The true calibration (intrinsics, T_b_c, td above) as one value.
+  CameraCalibration truth() const { return {intrinsics, T_b_c, td}; }
 
   /// Throws InputError naming `where` for an out-of-range value.
   void validate(const std::string& where) const;
@@ -114,6 +127,9 @@ double illuminationFactor(const std::vector<IlluminationEvent>& events, double t
 ///   blur_subframes  rolling_shutter: {enabled, line_time_us, bands}
 ///   illumination_events: [{start, end, factor, ramp}]  clouds: {strength, scale_m, wind_ne}
 ///   faults: {drops: [[start, end]], black: [[start, end]]}  dynamic_level  depth  mask  backend (osmesa | egl)
+///   assumed: {fx, fy, cx, cy, k1, k2, p1, p2, k3, td_ms, T_b_c: {translation, rpy_deg}}: the calibration
+///     sensors.yaml states, each key overriding the true value above (absent keys: the truth; the resolution is
+///     never overridden). T_b_c.translation and T_b_c.rpy_deg override separately.
 CameraSimConfig loadCameraSimConfig(const YAML::Node& node, const std::string& file, const std::string& key_path);
 
 }  // namespace gvins::sim::render
