@@ -373,6 +373,9 @@ OptimizationStats GinsWindow::optimize() {
   if (camera_) {
     guardCalibration(ext_before);
     cullLandmarks(&st);
+    st.extrinsic = extrinsic();
+    st.td_s = td_[0];
+    st.calibration_estimated = estimating_calibration_;
   }
   // Re-integrate where a bias estimate moved far from its linearization point, or the gyro error matrix by more
   // than its smaller prior σ (its first-order correction is then still exact to ~1e-7 rad per rad turned).

@@ -7,7 +7,9 @@
 #include <utility>
 
 #include "gvins/common/rotation.h"
+#include "gvins/common/units.h"
 #include "gvins/simulator/camera_stream.h"
+#include "gvins/simulator/render/camera_config.h"
 #include "gvins/tools/pose_nees.h"
 #include "gvins/tools/run_config.h"
 
@@ -92,6 +94,24 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
 
 }  // namespace
 
+namespace {
+// The calibration error after every optimization that had a camera, against the true calibration (the scenario's
+// camera section; sensors.yaml stated camera.assumed).
+void scoreCalibration(const sim::Scenario& sc, GinsSeedFigures* f) {
+  if (!sc.camera.IsDefined() || sc.camera.IsNull()) return;
+  const sim::render::CameraSimConfig cam = sim::render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+  for (const OptimizationStats& st : f->run.stats) {
+    if (!st.extrinsic) continue;
+    f->calibration_time_s.push_back(nsToSeconds(st.t - sc.start_time));
+    f->extrinsic_translation_error_m.push_back((st.extrinsic->translation() - cam.T_b_c.translation()).norm());
+    f->extrinsic_rotation_error_deg.push_back(
+        Eigen::AngleAxisd(cam.T_b_c.linear().transpose() * st.extrinsic->linear()).angle() / kDegToRad);
+    f->td_error_ms.push_back((st.td_s - cam.td) / kMilliSecond);
+    f->calibration_estimated.push_back(st.calibration_estimated);
+  }
+}
+}  // namespace
+
 GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s) {
   const sim::Scenario& sc = sim.scenario();
   GinsSeedFigures f;
@@ -148,6 +168,7 @@ GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, Estim
       }
     }
   }
+  scoreCalibration(sc, &f);
   if (!outages.empty()) {
     const OutageReport drift = outageDrift(truth, est, outages);
     f.outage_drift_rms_m = drift.rms_max_horizontal_m;
@@ -178,6 +199,11 @@ std::map<std::string, double> scenarioMetrics(const GinsSeedFigures& f) {
                                      {"yaw_rms_deg", f.yaw_rms_deg},
                                      {"max_position_error_m", f.finite ? f.max_position_error_m : nan}};
   if (f.outages > 0) m["outage_drift_rms_m"] = f.outage_drift_rms_m;
+  if (!f.calibration_time_s.empty()) {
+    m["extrinsic_translation_error_m"] = f.extrinsic_translation_error_m.back();
+    m["extrinsic_rotation_error_deg"] = f.extrinsic_rotation_error_deg.back();
+    m["td_abs_error_ms"] = std::abs(f.td_error_ms.back());
+  }
   for (size_t k = 0; k < kRelativeDistancesM.size(); ++k) {
     // A run too short for a distance has no pair there: the metric does not apply (absent, not NaN).
     if (std::isnan(f.rte_percent[k])) continue;

@@ -112,6 +112,11 @@ const std::vector<SeedMetric>& seedMetrics() {
       {"rre_150m_deg", "deg", "mean RRE over 150 m"},
       {"rte_200m_percent", "%", "mean RTE over 200 m"},
       {"rre_200m_deg", "deg", "mean RRE over 200 m"},
+      // Camera runs: the online calibration at the end of the run against the true one the frames were rendered
+      // with (sensors.yaml states sensors.camera.assumed).
+      {"extrinsic_translation_error_m", "m", "final |t_b_c estimated - true| (camera runs)"},
+      {"extrinsic_rotation_error_deg", "deg", "final angle of R_b_c_true^T R_b_c_estimated (camera runs)"},
+      {"td_abs_error_ms", "ms", "final |td estimated - true| (camera runs)"},
   };
   return kMetrics;
 }

@@ -124,6 +124,11 @@ struct OptimizationStats {
   double reprojection_rms_px = 0.0;  ///< RMS reprojection error of the valid observations after the solve (px)
   std::vector<uint64_t> landmarks_removed;  ///< landmark ids culled from the map (the front-end is told)
   std::vector<ReprojectionRecord> reprojections;  ///< with GinsConfig::record_reprojections only
+  /// The camera-IMU extrinsic T_b_c and time offset td (s) after the solve and the jump guard (camera only), and
+  /// whether they were free in it (released once the window held its full count of keyframes).
+  std::optional<Eigen::Isometry3d> extrinsic;
+  double td_s = 0.0;
+  bool calibration_estimated = false;
 };
 
 /// One residual of the window: the cost function, the parameter blocks it connects and what it is. The window

@@ -61,6 +61,12 @@ struct GinsSeedFigures {
   std::vector<double> nees_time_s, nees_pos, nees_att;
   /// 1-DoF NEES of the heading alone: the w-frame vertical component of the attitude error (ideal mean 1).
   std::vector<double> nees_yaw;
+  /// Camera calibration error (estimated minus the true calibration the frames were rendered with) after each
+  /// optimization, in a run with a camera: times in s since the scenario start; |Δt_b_c| (m), the angle of
+  /// R_b_c_true^T R_b_c_est (deg), td_est - td_true (ms). The last entry is the final error (scenarioMetrics).
+  std::vector<double> calibration_time_s, extrinsic_translation_error_m, extrinsic_rotation_error_deg, td_error_ms;
+  /// Whether the calibration was free in that optimization (GinsWindow releases it with a full window).
+  std::vector<bool> calibration_estimated;
   GinsRunResult run;
 };
 
@@ -70,8 +76,9 @@ inline constexpr std::array<double, 4> kRelativeDistancesM = {50.0, 100.0, 150.0
 /// The metrics of a run by the names of the Monte Carlo files (montecarlo::seedMetrics(): ate_m, are_deg,
 /// horiz_rms_m, ..., rte_50m_percent, rre_50m_deg, ...): what a study records per seed, what the stored bounds
 /// (scenario_bounds.h) bound and what `gvins scenario` and the scenario tests check. A metric that does not apply
-/// is absent (outage drift without an outage, a relative error the run is too short for); a non-finite value
-/// (a diverged run) is NaN.
+/// is absent (outage drift without an outage, a relative error the run is too short for, the calibration errors
+/// extrinsic_translation_error_m, extrinsic_rotation_error_deg and td_abs_error_ms at the end of a run without a
+/// camera); a non-finite value (a diverged run) is NaN.
 std::map<std::string, double> scenarioMetrics(const GinsSeedFigures& f);
 
 /// Scores a finished run of `sim`'s data against its truth (what runGinsScenario does after running): the
