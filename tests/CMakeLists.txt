@@ -92,7 +92,8 @@ gvins_target_defaults(gvins_frontend_scenario_tests)
 gtest_discover_tests(gvins_frontend_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
 # Camera-mode scenario tests (label "scenario"): modes gvins and vins on a rendered scenario.
-add_executable(gvins_camera_scenario_tests scenario/camera_scenario_test.cpp scenario/camera_route_equivalence_test.cpp)
+add_executable(gvins_camera_scenario_tests scenario/camera_scenario_test.cpp scenario/camera_route_equivalence_test.cpp
+               scenario/calibration_scenario_test.cpp)
 target_link_libraries(gvins_camera_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(gvins_camera_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gvins_target_defaults(gvins_camera_scenario_tests)

@@ -205,11 +205,21 @@ int runScenario(const ScenarioArgs& a) {
   std::printf("estimator: %s; %s\n\n", toString(run.status).c_str(),
               formatAnomalies(runAnomalies(run, cfg.estimator)).c_str());
   std::fputs(a.json ? formatEvalJson(result).c_str() : formatEvalTable(result).c_str(), stdout);
+  const GinsSeedFigures figures = scoreGinsRun(simulator, run, cfg.estimator.mode);
+  if (!a.json && !figures.calibration_time_s.empty()) {
+    // What sensors.yaml stated (the first solve holds it) and where the online estimation ended, against the truth.
+    std::printf("\ncamera calibration minus truth   t_b_c (m)  R_b_c (deg)  td (ms)\n");
+    std::printf("  stated in sensors.yaml      %10.4f %12.3f %8.2f\n", figures.extrinsic_translation_error_m.front(),
+                figures.extrinsic_rotation_error_deg.front(), figures.td_error_ms.front());
+    std::printf("  estimated at the end        %10.4f %12.3f %8.2f%s\n", figures.extrinsic_translation_error_m.back(),
+                figures.extrinsic_rotation_error_deg.back(), figures.td_error_ms.back(),
+                figures.calibration_estimated.back() ? "" : " (never released: held at sensors.yaml)");
+  }
 
   // The bounds: the stored distribution of the scenario in this mode (scenarios/bounds/), else its expect: block.
   std::vector<ReportCheck> checks;
   if (bounds) {
-    checks = checkStoredBounds(*bounds, scenarioMetrics(scoreGinsRun(simulator, run, cfg.estimator.mode)));
+    checks = checkStoredBounds(*bounds, scenarioMetrics(figures));
     std::printf("\nbounds: %s (%s over seeds %llu..%llu, commit %s, %s)\n", bounds->source.c_str(),
                 bounds->rule.text().c_str(), static_cast<unsigned long long>(bounds->seeds.front()),
                 static_cast<unsigned long long>(bounds->seeds.back()), bounds->commit.c_str(), bounds->date.c_str());
