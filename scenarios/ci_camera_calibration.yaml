@@ -6,7 +6,7 @@
 # (CI scenarios last 60..120 s, tests/simulator/scenario_test.cpp).
 # The IMU rides 0.3 m above the ground, the camera 1.2 m above the IMU (1.5 m above the ground), looking north.
 name: ci_camera_calibration
-description: "ci_camera with a camera calibration the estimator must discover: sensors.yaml states T_b_c 2 cm and 0.5 deg and td 5 ms off the truth. Campus avenue drive with a rendered forward camera, RTK fixed, ADIS16465 IMU (about 60 s)."
+description: "Calibration case of the paper's camera experiments (IC-GVINS online T_b_c and td) on ci_camera, with a calibration the estimator must discover: sensors.yaml states T_b_c 2 cm and 0.5 deg and td 5 ms off the truth. Campus avenue drive with a rendered forward camera, RTK fixed, ADIS16465 IMU (about 60 s)."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357473}
 seeds: {scenario: 1}
