@@ -4,10 +4,10 @@
 # (doc/scenario_library.md).
 scenario: ci_camera_calibration
 scenario_file: ci_camera_calibration.yaml
-scenario_hash: "fnv1a64:baa2949860ae4b12"
+scenario_hash: "fnv1a64:c542c45483668957"
 mode: gvins
 rule: "max*1.5"
-commit: "f878195a7b05"
+commit: "d3d1bb067314"
 date: "2026-12-24"
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 values:  # per metric, one value per seed in the order of seeds
