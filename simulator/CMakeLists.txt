@@ -13,3 +13,6 @@ target_link_libraries(gvins_simulator
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial assimp::assimp PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GL
           ${OpenCV_LIBS})
 target_include_directories(gvins_simulator SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The sensor pass's square roots take non-negative arguments only; without errno handling the compiler vectorizes
+# them (sqrtps is the same IEEE square root as sqrtss: the frames do not change).
+set_source_files_properties(src/render/sensor_pipeline.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

@@ -65,6 +65,29 @@ struct FloatSource {
   float operator()(size_t i) const { return data[i]; }
 };
 
+// Electrons, noise, gain and 8-bit quantization of n pixels whose radiance is already warped (in `work`, which it
+// overwrites); returns the sum of the output. Two loops without branches or look-ups that the compiler vectorizes
+// (one fused loop it does not: the float and byte lanes differ in width).
+template <bool kNoise>
+uint32_t expose(int n, float* __restrict work, const float* __restrict vignette, const float* __restrict normal,
+                float electrons_per_radiance, float read_var, float dn_per_electron, uint8_t* __restrict dst) {
+  for (int j = 0; j < n; ++j) {
+    float s = work[j] * vignette[j] * electrons_per_radiance;
+    if constexpr (kNoise) s += std::sqrt(std::max(s, 0.0f) + read_var) * normal[j];
+    float dn = s * dn_per_electron + 0.5f;
+    dn = dn < 0.0f ? 0.0f : dn;  // std::clamp(dn, 0, 255), written as selects
+    dn = dn > 255.0f ? 255.0f : dn;
+    work[j] = dn;
+  }
+  uint32_t sum = 0;
+  for (int j = 0; j < n; ++j) {
+    const auto q = static_cast<uint8_t>(static_cast<int32_t>(work[j]));
+    dst[j] = q;
+    sum += q;
+  }
+  return sum;
+}
+
 }  // namespace
 
 SensorPipeline::SensorPipeline(int width, int height, const std::vector<float>& map_u, const std::vector<float>& map_v,
@@ -136,49 +159,69 @@ double SensorPipeline::developFrom(const Source& source, const SensorFrameParams
   const int rh = render_h_;
   pixels->resize(static_cast<size_t>(width_) * height_);
   // Rows in parallel (OpenCV's pool): each pixel's noise depends only on its index, so the result does not depend
-  // on the thread count; the row sums are added in row order for the same reason.
-  std::vector<double> row_sums(static_cast<size_t>(height_), 0.0);
+  // on the thread count; the row sums are integers (exact in any order).
+  //
+  // Each row goes in blocks of kBlock pixels through two loops: the gathers (bilinear taps, noise-table entries)
+  // into small buffers, then the arithmetic (vignetting, electrons, noise, gain, quantization, the sum) as a loop
+  // without branches or table look-ups that the compiler vectorizes. The operations and their order per pixel are
+  // those of the single loop this replaced (bit-identical, render_sensor_pipeline_test.cpp); the split removes the
+  // data-dependent branches of the clamp and the serial double-precision sum, which cost as much as the rest.
+  std::vector<uint32_t> row_sums(static_cast<size_t>(height_), 0);
+  const bool noise = p.noise;
   cv::parallel_for_(cv::Range(0, height_), [&](const cv::Range& rows) {
+    constexpr int kBlock = 256;
+    alignas(64) float radiance[kBlock];
+    alignas(64) float normal[kBlock];
     for (int v = rows.start; v < rows.end; ++v) {
-      size_t index = static_cast<size_t>(v) * width_;
-      uint8_t* dst = pixels->data() + index;
-      uint64_t bits = splitMix64(frame_key + (index >> 2)) >> (16 * (index & 3));
-      double sum = 0.0;
-      for (int u = 0; u < width_; ++u, ++index) {
-        const Tap& tap = taps_[index];
-        const std::array<float, 4>& w = weights[tap.frac];
-        float L = 0.0f;
-        if (static_cast<unsigned>(tap.x) < static_cast<unsigned>(rw - 1) &&
-            static_cast<unsigned>(tap.y) < static_cast<unsigned>(rh - 1)) {
-          const size_t i0 = static_cast<size_t>(tap.y) * rw + tap.x;
-          L = source(i0) * w[0] + source(i0 + 1) * w[1] + source(i0 + rw) * w[2] + source(i0 + rw + 1) * w[3];
-        } else if (tap.x < rw && tap.x + 1 >= 0 && tap.y < rh && tap.y + 1 >= 0) {
-          // At the render's edge: samples outside it are black (cv::remap's BORDER_CONSTANT 0).
-          float s[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-          for (int k = 0; k < 4; ++k) {
-            const int x = tap.x + (k & 1);
-            const int y = tap.y + (k >> 1);
-            if (x >= 0 && y >= 0 && x < rw && y < rh) s[k] = source(static_cast<size_t>(y) * rw + x);
+      const size_t row_index = static_cast<size_t>(v) * width_;
+      uint32_t sum = 0;
+      for (int u0 = 0; u0 < width_; u0 += kBlock) {
+        const int n = std::min(kBlock, width_ - u0);
+        const size_t first = row_index + static_cast<size_t>(u0);
+        for (int j = 0; j < n; ++j) {
+          const Tap& tap = taps_[first + static_cast<size_t>(j)];
+          const std::array<float, 4>& w = weights[tap.frac];
+          float L = 0.0f;
+          if (static_cast<unsigned>(tap.x) < static_cast<unsigned>(rw - 1) &&
+              static_cast<unsigned>(tap.y) < static_cast<unsigned>(rh - 1)) {
+            const size_t i0 = static_cast<size_t>(tap.y) * rw + tap.x;
+            L = source(i0) * w[0] + source(i0 + 1) * w[1] + source(i0 + rw) * w[2] + source(i0 + rw + 1) * w[3];
+          } else if (tap.x < rw && tap.x + 1 >= 0 && tap.y < rh && tap.y + 1 >= 0) {
+            // At the render's edge: samples outside it are black (cv::remap's BORDER_CONSTANT 0).
+            float s[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            for (int k = 0; k < 4; ++k) {
+              const int x = tap.x + (k & 1);
+              const int y = tap.y + (k >> 1);
+              if (x >= 0 && y >= 0 && x < rw && y < rh) s[k] = source(static_cast<size_t>(y) * rw + x);
+            }
+            L = s[0] * w[0] + s[1] * w[1] + s[2] * w[2] + s[3] * w[3];
           }
-          L = s[0] * w[0] + s[1] * w[1] + s[2] * w[2] + s[3] * w[3];
+          radiance[j] = L;
         }
-        float s = L * vignette_[index] * electrons_per_radiance;
-        if (p.noise) {
-          if ((index & 3) == 0) bits = splitMix64(frame_key + (index >> 2));  // 4 draws of 16 bits per hash
-          const float z = quantiles[bits & 0xffff];
-          bits >>= 16;
-          s += std::sqrt(std::max(s, 0.0f) + read_var) * z;
+        if (noise) {
+          // 4 draws of 16 bits per hash of (frame key, pixel index / 4).
+          uint64_t bits = splitMix64(frame_key + (first >> 2)) >> (16 * (first & 3));
+          for (int j = 0; j < n; ++j) {
+            const size_t index = first + static_cast<size_t>(j);
+            if ((index & 3) == 0) bits = splitMix64(frame_key + (index >> 2));
+            normal[j] = quantiles[bits & 0xffff];
+            bits >>= 16;
+          }
         }
-        const float dn = std::clamp(s * dn_per_electron + 0.5f, 0.0f, 255.0f);
-        dst[u] = static_cast<uint8_t>(dn);
-        sum += dst[u];
+        const float* vignette = vignette_.data() + first;
+        uint8_t* dst = pixels->data() + first;
+        if (noise) {
+          sum += expose<true>(n, radiance, vignette, normal, electrons_per_radiance, read_var, dn_per_electron, dst);
+        } else {
+          sum += expose<false>(n, radiance, vignette, normal, electrons_per_radiance, read_var, dn_per_electron, dst);
+        }
       }
       row_sums[static_cast<size_t>(v)] = sum;
     }
   });
-  double total = 0.0;
-  for (double r : row_sums) total += r;
-  return total / static_cast<double>(pixels->size());
+  uint64_t total = 0;
+  for (uint32_t r : row_sums) total += r;
+  return static_cast<double>(total) / static_cast<double>(pixels->size());
 }
 
 }  // namespace gvins::sim::render
