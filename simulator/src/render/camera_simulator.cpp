@@ -203,8 +203,8 @@ struct CameraSimulator::Impl {
     auto image = std::make_shared<GrayImage>();
     image->width = k.width;
     image->height = k.height;
-    image->pixels.assign(static_cast<size_t>(k.width) * k.height, 0);
     if (inAny(config.faults.black, ts)) {
+      image->pixels.assign(static_cast<size_t>(k.width) * k.height, 0);
       out.black = true;
       if (config.output_depth) out.depth.assign(image->pixels.size(), 0.0f);
       if (config.output_mask) out.mask.assign(image->pixels.size(), 0);

@@ -96,6 +96,7 @@ SensorPipeline::SensorPipeline(int width, int height, const std::vector<float>& 
     : width_(width), height_(height), render_w_(render_w), render_h_(render_h), vignette_(std::move(vignette)),
       photometric_(photometric) {
   const size_t count = static_cast<size_t>(width) * height;
+  GVINS_ASSERT(render_w < 32000 && render_h < 32000, "render too large for 16-bit taps");
   GVINS_ASSERT(map_u.size() == count && map_v.size() == count && vignette_.size() == count,
                "sensor maps must have width x height entries");
   taps_.resize(count);
@@ -104,8 +105,10 @@ SensorPipeline::SensorPipeline(int width, int height, const std::vector<float>& 
     // arithmetic shift, fraction in the low bits.
     const auto ix = static_cast<int32_t>(std::lrint(map_u[i] * static_cast<float>(kTabSize)));
     const auto iy = static_cast<int32_t>(std::lrint(map_v[i] * static_cast<float>(kTabSize)));
-    taps_[i].x = ix >> kTabBits;
-    taps_[i].y = iy >> kTabBits;
+    // Stored in 16 bits (8-byte taps: the tap array is streamed once per frame). A tap left of, above, right of or
+    // below the render by more than a pixel samples only black, which it still does when clamped to one pixel beyond.
+    taps_[i].x = static_cast<int16_t>(std::clamp(ix >> kTabBits, -2, render_w));
+    taps_[i].y = static_cast<int16_t>(std::clamp(iy >> kTabBits, -2, render_h));
     taps_[i].frac = static_cast<uint16_t>((iy & (kTabSize - 1)) * kTabSize + (ix & (kTabSize - 1)));
   }
 }

@@ -42,7 +42,7 @@ class SensorPipeline {
   double developFrom(const Source& source, const SensorFrameParams& frame, std::vector<uint8_t>* pixels) const;
 
   struct Tap {
-    int32_t x = 0, y = 0;  // top-left sample in the render
+    int16_t x = 0, y = 0;  // top-left sample in the render (clamped to [-2, render size])
     uint16_t frac = 0;     // (fy * 32 + fx), 1/32-pixel fractions
   };
   int width_ = 0, height_ = 0, render_w_ = 0, render_h_ = 0;
