@@ -203,6 +203,63 @@ TEST(MontecarloSeedResult, RoundTripIsExactAndNonFiniteBecomesNull) {
   EXPECT_EQ(montecarlo::seedResultJson(back), text);
 }
 
+TEST(MontecarloAggregate, RenderCacheHitRateInSummaryMarkdownAndTimingsNotInSummaryJson) {
+  // A camera study of 4 seeds: seed 1 rendered all 602 frames, the others read them (hand-made counts, as the
+  // workers record them).
+  const std::string dir = test::scratchPath("mc_agg_cache");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  montecarlo::writeStudy(dir, handMadeStudy(4));
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    SeedResult r = okSeed(seed, 1.0, {3.0}, {21});
+    r.render_cache_hits = seed == 1 ? 0 : 602;
+    r.render_cache_misses = seed == 1 ? 602 : 0;
+    montecarlo::writeSeedResult(dir, r);
+  }
+  const montecarlo::StudySummary s = montecarlo::aggregateStudy(dir);
+  const std::string md = montecarlo::summaryMarkdown(s);
+  EXPECT_NE(md.find("1806 of 2408 camera frames read from the cache (75.0 % hit rate), 602 rendered, over 4 seeds"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 1 | 0 | 602 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4 | 602 | 0 |"), std::string::npos) << md;
+  const std::string timings = montecarlo::timingsJson(s);
+  EXPECT_NE(timings.find("\"render_cache_hits\": 1806"), std::string::npos) << timings;
+  EXPECT_NE(timings.find("\"render_cache_misses\": 602"), std::string::npos) << timings;
+  EXPECT_EQ(montecarlo::summaryJson(s).find("cache"), std::string::npos);
+  // A study without a camera has no render cache section.
+  EXPECT_EQ(montecarlo::summaryMarkdown(montecarlo::aggregateStudy(makeStudy("no_cache", {1, 2, 3, 4, 5, 6})))
+                .find("Render cache"),
+            std::string::npos);
+}
+
+TEST(MontecarloSeedResult, RenderCacheCountsRoundTripAndAreOptional) {
+  SeedResult r = okSeed(3, 1.0, {2.0}, {21});
+  r.render_cache_hits = 5418;
+  r.render_cache_misses = 602;
+  const std::string text = montecarlo::seedResultJson(r);
+  const SeedResult back = montecarlo::parseSeedResult(text, "seed_3.json");
+  EXPECT_EQ(back.render_cache_hits, 5418u);
+  EXPECT_EQ(back.render_cache_misses, 602u);
+  // A result written before the counts existed (a resumed study) reads as no lookups.
+  std::string old = text;
+  const size_t at = old.find("  \"render_cache\"");
+  ASSERT_NE(at, std::string::npos);
+  old.erase(at, old.find('\n', at) - at + 1);
+  const SeedResult before = montecarlo::parseSeedResult(old, "seed_3.json");
+  EXPECT_EQ(before.render_cache_hits + before.render_cache_misses, 0u);
+  EXPECT_EQ(before.metrics, back.metrics);
+  // A malformed count names the key.
+  std::string bad = text;
+  bad.replace(bad.find("5418"), 4, "-1");
+  try {
+    montecarlo::parseSeedResult(bad, "seed_3.json");
+    FAIL() << "a negative count accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("render_cache.hits"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MontecarloSeedResult, BadFilesNameFileLineAndKey) {
   try {
     montecarlo::parseSeedResult("{\"seed\": 1, \"status\": \"fine\", \"reason\": \"\", \"metrics\": {}}", "s.json");

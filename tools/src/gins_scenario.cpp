@@ -73,10 +73,14 @@ GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust&
                                 const std::optional<std::string>& config_file) {
   const sim::Simulator sim(sc);
   const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
-  std::unique_ptr<MeasurementStream> stream = rc.estimator.mode != EstimatorMode::kGins
-                                                  ? std::make_unique<sim::CameraMeasurementStream>(sim)
-                                                  : sim.stream();
-  return runAndScore(sim, *stream, rc, skip_s);
+  if (rc.estimator.mode == EstimatorMode::kGins) {
+    const std::unique_ptr<MeasurementStream> stream = sim.stream();
+    return runAndScore(sim, *stream, rc, skip_s);
+  }
+  sim::CameraMeasurementStream stream(sim);
+  GinsSeedFigures f = runAndScore(sim, stream, rc, skip_s);
+  f.render_cache = stream.camera().cacheStats();
+  return f;
 }
 
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,

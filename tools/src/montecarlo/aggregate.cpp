@@ -191,6 +191,30 @@ std::string summaryMarkdown(const StudySummary& s) {
   for (const SeedMetric& sm : seedMetrics()) m += "- `" + std::string(sm.name) + "`: " + sm.description + "\n";
   m += "\n![metric distributions](plots/metrics.png)\n\n";
 
+  // Camera studies only. The counts depend on how the study ran (what the cache held, which seeds went first and
+  // side by side), so this section, unlike the rest, may differ between two runs of one study; summary.json has
+  // no such figure.
+  uint64_t hits = 0, misses = 0, seeds_with_frames = 0;
+  for (const auto& [seed, r] : s.results) {
+    hits += r.render_cache_hits;
+    misses += r.render_cache_misses;
+    seeds_with_frames += r.render_cache_hits + r.render_cache_misses > 0 ? 1 : 0;
+  }
+  if (hits + misses > 0) {
+    m += "## Render cache\n\n";
+    m += std::to_string(hits) + " of " + std::to_string(hits + misses) + " camera frames read from the cache (" +
+         fmt("%.1f", 100.0 * static_cast<double>(hits) / static_cast<double>(hits + misses)) + " % hit rate), " +
+         std::to_string(misses) + " rendered, over " + std::to_string(seeds_with_frames) +
+         " seeds (doc/camera_pipeline.md). This depends on how the study ran, not on its results.\n\n";
+    m += "| seed | frames from the cache | frames rendered |\n|---:|---:|---:|\n";
+    for (const auto& [seed, r] : s.results) {
+      if (r.render_cache_hits + r.render_cache_misses == 0) continue;
+      m += "| " + std::to_string(seed) + " | " + std::to_string(r.render_cache_hits) + " | " +
+           std::to_string(r.render_cache_misses) + " |\n";
+    }
+    m += "\n";
+  }
+
   m += "## Consistency (ANEES over the ok seeds)\n\n";
   if (!s.anees_position) {
     m += "No ok seed has a NEES.\n";
@@ -254,7 +278,14 @@ std::string timingsJson(const StudySummary& s) {
     walls.push_back(r.wall_s);
   }
   const ErrorStatistics st = computeStatistics(walls);
+  uint64_t hits = 0, misses = 0;
+  for (const auto& [seed, r] : s.results) {
+    hits += r.render_cache_hits;
+    misses += r.render_cache_misses;
+  }
   return "{\n  \"seeds\": " + std::to_string(walls.size()) +
+         ",\n  \"render_cache_hits\": " + std::to_string(hits) +
+         ",\n  \"render_cache_misses\": " + std::to_string(misses) +
          ",\n  \"seed_wall_s_sum\": " + jsonNumber(st.mean * static_cast<double>(st.n), "%.3f") +
          ",\n  \"seed_wall_s_median\": " + jsonNumber(st.median, "%.3f") +
          ",\n  \"seed_wall_s_max\": " + jsonNumber(st.max, "%.3f") + ",\n  \"seed_wall_s\": {" + per_seed + "}\n}\n";

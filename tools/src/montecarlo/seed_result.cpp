@@ -141,6 +141,8 @@ std::string seedResultJson(const SeedResult& r) {
   j += "    \"attitude\": " + neesJson(r.nees_attitude) + ",\n";
   j += "    \"heading\": " + neesJson(r.nees_heading) + "\n";
   j += "  },\n";
+  j += "  \"render_cache\": {\"hits\": " + std::to_string(r.render_cache_hits) +
+       ", \"misses\": " + std::to_string(r.render_cache_misses) + "},\n";
   j += "  \"wall_s\": " + jsonNumber(r.wall_s) + "\n";
   j += "}\n";
   return j;
@@ -149,7 +151,7 @@ std::string seedResultJson(const SeedResult& r) {
 SeedResult parseSeedResult(const std::string& text, const std::string& file) {
   const YAML::Node root = ys::parse(text, file);
   if (!root.IsMap()) throw InputError(file, 1, "", "must be a JSON object (a Monte Carlo seed result)");
-  ys::checkKeys(root, file, "", {"seed", "status", "reason", "metrics", "nees", "wall_s"});
+  ys::checkKeys(root, file, "", {"seed", "status", "reason", "metrics", "nees", "render_cache", "wall_s"});
   SeedResult r;
   r.seed = ys::as<uint64_t>(root["seed"], file, "seed", "an unsigned integer");
   const std::string status = ys::as<std::string>(root["status"], file, "status", "a string");
@@ -181,6 +183,13 @@ SeedResult parseSeedResult(const std::string& text, const std::string& file) {
   r.nees_position = readNees(nees, file, "position");
   r.nees_attitude = readNees(nees, file, "attitude");
   r.nees_heading = readNees(nees, file, "heading");
+  // render_cache is optional: results written before it existed (a resumed study) have none.
+  if (const YAML::Node cache = root["render_cache"]) {
+    if (!cache.IsMap()) throw InputError(file, ys::lineOf(cache), "render_cache", "not an object");
+    ys::checkKeys(cache, file, "render_cache", {"hits", "misses"});
+    r.render_cache_hits = ys::as<uint64_t>(cache["hits"], file, "render_cache.hits", "an unsigned integer");
+    r.render_cache_misses = ys::as<uint64_t>(cache["misses"], file, "render_cache.misses", "an unsigned integer");
+  }
   r.wall_s = ys::as<double>(root["wall_s"], file, "wall_s", "a number");
   return r;
 }

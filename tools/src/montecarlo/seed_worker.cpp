@@ -64,6 +64,11 @@ SeedResult runSeed(const StudySettings& study, uint64_t seed, const std::string&
 
   SeedResult r;
   r.seed = seed;
+  r.render_cache_hits = f.render_cache.hits;
+  r.render_cache_misses = f.render_cache.misses;
+  if (!render_cache.empty() && f.render_cache.hits + f.render_cache.misses > 0) {
+    std::printf("%s\n", formatRenderCacheStats(render_cache, f.render_cache).c_str());
+  }
   std::printf("estimator: %s, %zu poses, %zu optimizations, %.1f s of data in %.2f s\n", toString(f.run.status).c_str(),
               f.run.trajectory.size(), f.run.stats.size(), f.run.data_seconds, f.run.wall_seconds);
   std::printf("ATE %.4f m, ARE %.4f deg, max position error %.4f m\n", f.ate_m, f.are_deg, f.max_position_error_m);

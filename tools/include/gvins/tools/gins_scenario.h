@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gvins/simulator/render/render_cache.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
@@ -62,6 +63,9 @@ struct GinsSeedFigures {
   /// 1-DoF NEES of the heading alone: the w-frame vertical component of the attitude error (ideal mean 1).
   std::vector<double> nees_yaw;
   GinsRunResult run;
+  /// Lookups of the render cache by the camera of this run (all zero without a camera or a cache): depend on what
+  /// the cache held when the run started, so they are figures of the run, not of the estimate.
+  sim::render::RenderCache::Stats render_cache;
 };
 
 /// The distances (m) of the relative errors: 50, 100, 150, 200 m, as the paper and `gvins eval`.

@@ -50,6 +50,10 @@ struct SeedResult {
   NeesSeries nees_attitude;               ///< attitude (3 DoF)
   NeesSeries nees_heading;                ///< heading alone (1 DoF)
   double wall_s = 0.0;                    ///< seconds the seed took (timings only; never in the summary)
+  /// Camera frames the seed read from the render cache and rendered (misses); both 0 without a camera. Like
+  /// wall_s they depend on how the study ran (which seeds went first, what the cache held): never in summary.json.
+  uint64_t render_cache_hits = 0;
+  uint64_t render_cache_misses = 0;
 };
 
 /// dir/seeds, dir/seeds/seed_S.json and dir/seeds/seed_S.log.
