@@ -55,7 +55,10 @@ std::optional<Measurement> CameraMeasurementStream::next() {
       return m;
     }
     if (!frames_left) return std::nullopt;
-    std::optional<render::CameraFrame> f = camera_->render(frame_times_[next_frame_++], pose_);
+    const TimeNs t = frame_times_[next_frame_++];
+    const std::optional<TimeNs> t_next =
+        next_frame_ < frame_times_.size() ? std::optional<TimeNs>(frame_times_[next_frame_]) : std::nullopt;
+    std::optional<render::CameraFrame> f = camera_->render(t, pose_, t_next);
     if (!f) continue;  // a scheduled drop
     auto frame = std::make_shared<const render::CameraFrame>(std::move(*f));
     last_frame_ = frame;

@@ -5,7 +5,8 @@
 // Cases:
 //   BM_GlRender/scene/width:  the GL part only (SceneRenderer: draw + read back the R16 radiance) at the ideal render
 //                             size of a mildly distorted camera (field of view plus margin)
-//   BM_Camera/scene/width:    the whole camera (GL + radtan remap + exposure, vignetting, noise, quantization)
+//   BM_Camera/scene/width:    the whole camera (GL + radtan remap + exposure, vignetting, noise, quantization),
+//                             frames requested in order with the next stamp given (the next frame drawn ahead)
 //   BM_CameraBlur/subframes:  the whole camera at 640x512 on the campus with N motion-blur sub-frames
 
 #include <benchmark/benchmark.h>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <memory>
 #include <string>
 
@@ -26,10 +28,10 @@
 namespace gvins::sim::render {
 namespace {
 
-const char* kScenes[] = {"playground", "campus", "corridor_tunnel"};
+const char* kScenes[] = {"playground", "campus", "corridor_tunnel", "plain_corridor"};
 
 std::shared_ptr<const Scene> scene(int index) {
-  static std::shared_ptr<const Scene> cache[3];
+  static std::shared_ptr<const Scene> cache[std::size(kScenes)];
   if (!cache[index]) {
     cache[index] = std::make_shared<Scene>(
         loadScene(std::string(GVINS_SOURCE_DIR) + "/scenes/" + kScenes[index] + "/scene.yaml"));
@@ -60,7 +62,7 @@ CameraSimConfig camera(int width) {
 // stretches, so every frame looks into the scene).
 Eigen::Isometry3d cameraPose(int scene_index, double t) {
   t = std::fmod(t, 10.0);
-  const Eigen::Vector3d start[] = {{-40.0, 0.0, -1.5}, {-120.0, 3.5, -1.5}, {10.0, 0.0, -1.5}};
+  const Eigen::Vector3d start[] = {{-40.0, 0.0, -1.5}, {-120.0, 3.5, -1.5}, {10.0, 0.0, -1.5}, {10.0, 0.0, -1.5}};
   Eigen::Matrix3d R_w_c0;
   R_w_c0 << 0, 0, 1, 1, 0, 0, 0, 1, 0;  // camera z north, x east, y down
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -127,7 +129,8 @@ void BM_Camera(benchmark::State& state) {
   const PoseFunction pose = [index](TimeNs ti) { return cameraPose(index, static_cast<double>(ti) * 1e-9); };
   bool written = false;
   for (auto _ : state) {
-    const std::optional<CameraFrame> frame = sim.renderCameraPoses(t, pose);
+    // The next stamp is known, as in a scenario's camera stream: the camera draws it ahead.
+    const std::optional<CameraFrame> frame = sim.renderCameraPoses(t, pose, t + 100'000'000);
     benchmark::DoNotOptimize(frame->image->pixels.data());
     if (!written) {
       maybeWrite(std::string(kScenes[index]) + "_" + std::to_string(width), *frame->image);
@@ -157,8 +160,8 @@ void BM_CameraBlur(benchmark::State& state) {
   state.counters["cpu_ms"] = (processCpuMs() - cpu0) / static_cast<double>(state.iterations());
 }
 
-BENCHMARK(BM_GlRender)->ArgsProduct({{0, 1, 2}, {640, 1280}})->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
-BENCHMARK(BM_Camera)->ArgsProduct({{0, 1, 2}, {640, 1280}})->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_GlRender)->ArgsProduct({{0, 1, 2, 3}, {640, 1280}})->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_Camera)->ArgsProduct({{0, 1, 2, 3}, {640, 1280}})->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 BENCHMARK(BM_CameraBlur)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 }  // namespace

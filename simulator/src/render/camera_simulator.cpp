@@ -40,6 +40,10 @@ struct CameraSimulator::Impl {
   double exposure_ms = 8.0;
   double gain = 1.0;
   RawFrame raw;
+  // The frame whose GL draw was issued ahead (prefetch): its read-back is all that is left to do.
+  std::optional<TimeNs> drawn_ahead;
+  size_t frames_drawn_ahead = 0;    // frames that used a draw issued ahead
+  bool last_frame_rendered = true;  // the last frame was rendered, not read from the cache
 
   void setUpWarp() {
     const CameraIntrinsics& k = camera.intrinsics();
@@ -166,17 +170,25 @@ struct CameraSimulator::Impl {
     return h.key();
   }
 
-  // Renders one sub-frame (all rolling-shutter bands) into `raw`.
-  void renderSubframe(TimeNs t_center, const PoseFunction& T_w_c, bool ground_truth) {
+  // The view of a global-shutter sub-frame centred at t_center.
+  PinholeView globalShutterView(TimeNs t_center, const PoseFunction& T_w_c, bool ground_truth) const {
     PinholeView view = baseView();
     view.depth = ground_truth && config.output_depth;
     view.instance_mask = ground_truth && config.output_mask;
+    setTimeDependent(&view, t_center);
+    view.T_w_c = T_w_c(t_center);
+    return view;
+  }
+
+  // Renders one sub-frame (all rolling-shutter bands) into `raw`.
+  void renderSubframe(TimeNs t_center, const PoseFunction& T_w_c, bool ground_truth) {
     if (!config.rolling_shutter.enabled) {
-      setTimeDependent(&view, t_center);
-      view.T_w_c = T_w_c(t_center);
-      renderer->render(view, &raw);
+      renderer->render(globalShutterView(t_center, T_w_c, ground_truth), &raw);
       return;
     }
+    PinholeView view = baseView();
+    view.depth = ground_truth && config.output_depth;
+    view.instance_mask = ground_truth && config.output_mask;
     const int bands = config.rolling_shutter.bands;
     for (int b = 0; b < bands; ++b) {
       view.row_begin = b * render_h / bands;
@@ -190,8 +202,24 @@ struct CameraSimulator::Impl {
     renderer->readBack(view, &raw);
   }
 
-  std::optional<CameraFrame> frame(TimeNs t_cam, const PoseFunction& T_w_c) {
-    const TimeNs t_mid = t_cam + static_cast<TimeNs>(std::llround(config.td * 1e9));
+  TimeNs exposureCentre(TimeNs t_cam) const { return t_cam + static_cast<TimeNs>(std::llround(config.td * 1e9)); }
+
+  // Draw ahead: with one global-shutter sub-frame, the radiance render of a frame does not depend on the exposure
+  // state (exposure and gain enter only the sensor pass), so the next frame can be drawn before this frame's sensor
+  // pass runs: llvmpipe's threads rasterize it while this thread develops the current frame (and, in a stream,
+  // while the estimator works on it). Skipped where the next frame will not be rendered (drops, black frames) or
+  // probably comes from the cache (the last frame did); a wrong guess costs time, never changes a frame.
+  bool drawsAhead(TimeNs t_next) const {
+    if (config.blur.subframes != 1 || config.rolling_shutter.enabled) return false;
+    if (cache && !last_frame_rendered) return false;
+    const double ts = sceneTime(exposureCentre(t_next));
+    return !inAny(config.faults.drops, ts) && !inAny(config.faults.black, ts);
+  }
+
+  std::optional<CameraFrame> frame(TimeNs t_cam, const PoseFunction& T_w_c, std::optional<TimeNs> t_next) {
+    const bool drawn = drawn_ahead == t_cam;
+    drawn_ahead.reset();
+    const TimeNs t_mid = exposureCentre(t_cam);
     const double ts = sceneTime(t_mid);
     if (inAny(config.faults.drops, ts)) return std::nullopt;
     const CameraIntrinsics& k = camera.intrinsics();
@@ -219,6 +247,7 @@ struct CameraSimulator::Impl {
         image->pixels = std::move(hit->image);
         out.depth = std::move(hit->depth);
         out.mask = std::move(hit->mask);
+        last_frame_rendered = false;
         if (config.photometric.auto_exposure) {
           // The mean as the sensor pipeline computes it: a sum of integers, exact in any order.
           uint64_t sum = 0;
@@ -235,15 +264,28 @@ struct CameraSimulator::Impl {
     sensor.begin(n);
     std::vector<float> depth_render;
     std::vector<uint16_t> mask_render;
+    last_frame_rendered = true;
     for (int i = 0; i < n; ++i) {
       const TimeNs t = subframeTime(t_mid, i);
       const bool ground_truth = i == n / 2;
-      renderSubframe(t, T_w_c, ground_truth);
+      if (drawn) {  // drawn by the previous call (drawsAhead: one global-shutter sub-frame, the same view)
+        renderer->readBack(globalShutterView(t, T_w_c, ground_truth), &raw);
+        ++frames_drawn_ahead;
+      } else {
+        renderSubframe(t, T_w_c, ground_truth);
+      }
       sensor.add(raw.radiance);
       if (ground_truth) {
         depth_render.swap(raw.depth);
         mask_render.swap(raw.instance);
       }
+    }
+
+    if (t_next && drawsAhead(*t_next)) {
+      const TimeNs t_center = subframeTime(exposureCentre(*t_next), 0);
+      renderer->draw(globalShutterView(t_center, T_w_c, true));
+      renderer->flush();
+      drawn_ahead = *t_next;
     }
 
     // Lens, vignetting, electrons, noise, gain, quantization (sensor_pipeline.h).
@@ -324,21 +366,25 @@ std::vector<TimeNs> CameraSimulator::frameTimes(TimeNs t_begin, TimeNs t_end) co
   return times;
 }
 
-std::optional<CameraFrame> CameraSimulator::render(TimeNs t_cam, const PoseFunction& T_w_b) {
+std::optional<CameraFrame> CameraSimulator::render(TimeNs t_cam, const PoseFunction& T_w_b,
+                                                   std::optional<TimeNs> t_next) {
   const Eigen::Isometry3d T_b_c = impl_->config.T_b_c;
-  return impl_->frame(t_cam, [&](TimeNs t) { return T_w_b(t) * T_b_c; });
+  return impl_->frame(t_cam, [&](TimeNs t) { return T_w_b(t) * T_b_c; }, t_next);
 }
 
 void CameraSimulator::run(TimeNs t_begin, TimeNs t_end, const PoseFunction& T_w_b,
                           const std::function<void(CameraFrame&&)>& sink) {
-  for (TimeNs t : frameTimes(t_begin, t_end)) {
-    std::optional<CameraFrame> frame = render(t, T_w_b);
+  const std::vector<TimeNs> times = frameTimes(t_begin, t_end);
+  for (size_t i = 0; i < times.size(); ++i) {
+    std::optional<CameraFrame> frame =
+        render(times[i], T_w_b, i + 1 < times.size() ? std::optional<TimeNs>(times[i + 1]) : std::nullopt);
     if (frame) sink(std::move(*frame));
   }
 }
 
-std::optional<CameraFrame> CameraSimulator::renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c) {
-  return impl_->frame(t_cam, T_w_c);
+std::optional<CameraFrame> CameraSimulator::renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c,
+                                                              std::optional<TimeNs> t_next) {
+  return impl_->frame(t_cam, T_w_c, t_next);
 }
 
 void CameraSimulator::setRenderCache(std::shared_ptr<RenderCache> cache) {
@@ -354,6 +400,8 @@ void CameraSimulator::setRenderCache(std::shared_ptr<RenderCache> cache) {
   h.value(m.time_origin);
   m.static_key = h.key();
 }
+
+size_t CameraSimulator::framesDrawnAhead() const { return impl_->frames_drawn_ahead; }
 
 RenderCache::Stats CameraSimulator::cacheStats() const {
   return impl_->cache ? impl_->cache->stats() : RenderCache::Stats{};

@@ -33,6 +33,7 @@ using GlBindTextureFn = void(APIENTRYP)(GLenum target, GLuint texture);
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                     \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                     \
   X(PFNGLFINISHPROC, Finish)                                           \
+  X(PFNGLFLUSHPROC, Flush)                                             \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                 \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                   \
   X(PFNGLREADBUFFERPROC, ReadBuffer)                                   \

@@ -565,6 +565,8 @@ void SceneRenderer::readBack(const PinholeView& view, RawFrame* out) {
   [[maybe_unused]] const ThirdPartyAllocations exempt;  // read-back paths built on first use (lsan_exemption.h)
   Impl& m = *impl_;
   const GlFunctions& gl = *m.gl;
+  m.context->makeCurrent();  // another renderer's context may have been current since draw()
+  gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo);
   out->width = view.width;
   out->height = view.height;
   const size_t count = static_cast<size_t>(view.width) * view.height;
@@ -591,6 +593,11 @@ void SceneRenderer::readBack(const PinholeView& view, RawFrame* out) {
     throw InputError(std::string(glBackendName(m.context->backend())) + ": GL error " + std::to_string(error) +
                      " while rendering");
   }
+}
+
+void SceneRenderer::flush() {
+  impl_->context->makeCurrent();
+  impl_->gl->Flush();
 }
 
 void SceneRenderer::render(const PinholeView& view, RawFrame* out) {

@@ -66,7 +66,12 @@ class CameraSimulator {
   std::vector<TimeNs> frameTimes(TimeNs t_begin, TimeNs t_end) const;
 
   /// Renders the frame stamped t_cam from the body pose function; std::nullopt if a scheduled drop removes it.
-  std::optional<CameraFrame> render(TimeNs t_cam, const PoseFunction& T_w_b);
+  /// `t_next`, the stamp the caller will ask for next (if known), lets the camera draw that frame ahead: GL then
+  /// rasterizes it on llvmpipe's threads while this call's sensor pass runs and until the next call. The frames are
+  /// the same with or without it (render_draw_ahead_test.cpp); a next call for another stamp discards the draw.
+  /// The next call must use the same pose function.
+  std::optional<CameraFrame> render(TimeNs t_cam, const PoseFunction& T_w_b,
+                                    std::optional<TimeNs> t_next = std::nullopt);
 
   /// Renders every frame stamped in [t_begin, t_end] in time order and hands each delivered frame to `sink`
   /// (dropped frames are skipped). T_w_b is queried at IMU times up to exposure/2 (+ readout with rolling shutter)
@@ -74,13 +79,16 @@ class CameraSimulator {
   void run(TimeNs t_begin, TimeNs t_end, const PoseFunction& T_w_b, const std::function<void(CameraFrame&&)>& sink);
 
   /// Same as render(), with the camera pose directly: T_w_c(t_imu).
-  std::optional<CameraFrame> renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c);
+  std::optional<CameraFrame> renderCameraPoses(TimeNs t_cam, const PoseFunction& T_w_c,
+                                               std::optional<TimeNs> t_next = std::nullopt);
 
   /// Reads frames from and writes them to `cache` (render_cache.h: keyed by everything that determines a frame);
   /// nullptr switches caching off. A cached frame is byte-identical to the rendered one.
   void setRenderCache(std::shared_ptr<RenderCache> cache);
   /// Lookup counts of the cache (all zero without one).
   RenderCache::Stats cacheStats() const;
+  /// Frames so far whose GL draw had been issued ahead by the previous call (render's t_next) and was used.
+  size_t framesDrawnAhead() const;
 
   const CameraModel& camera() const;
   const CameraSimConfig& config() const;

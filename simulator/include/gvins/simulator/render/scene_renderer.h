@@ -87,6 +87,9 @@ class SceneRenderer {
   void draw(const PinholeView& view);
   /// Reads the current framebuffer of the last draw() (size and channels of that view).
   void readBack(const PinholeView& view, RawFrame* out);
+  /// Hands what draw() queued to the rasterizer without waiting for it (llvmpipe rasterizes on its own threads, so
+  /// the caller's thread is free until readBack()).
+  void flush();
 
   const Scene& scene() const { return *scene_; }
   /// Context description (renderer and GL version strings).
