@@ -1,6 +1,8 @@
 // Rendering speed of the shipped scenes (Google Benchmark). Run with 2 llvmpipe threads, e.g.
 //   LP_NUM_THREADS=2 build/release/tests/gvins_bench_render
-// (LP_NUM_THREADS defaults to 2 here when unset). GVINS_BENCH_FRAMES=DIR also writes one frame per case as PNG.
+// (LP_NUM_THREADS defaults to 2 here when unset). GVINS_BENCH_FRAMES=DIR also writes one frame per case as PNG;
+// GVINS_BENCH_BILINEAR=1 renders BM_GlRender with bilinear-nearest-mip textures, GVINS_BENCH_NO_DRAW_AHEAD=1 makes
+// BM_Camera render frame by frame without naming the next stamp.
 //
 // Cases:
 //   BM_GlRender/scene/width:  the GL part only (SceneRenderer: draw + read back the R16 radiance) at the ideal render
@@ -128,9 +130,12 @@ void BM_Camera(benchmark::State& state) {
   const double cpu0 = processCpuMs();
   const PoseFunction pose = [index](TimeNs ti) { return cameraPose(index, static_cast<double>(ti) * 1e-9); };
   bool written = false;
+  const bool draw_ahead = std::getenv("GVINS_BENCH_NO_DRAW_AHEAD") == nullptr;
   for (auto _ : state) {
-    // The next stamp is known, as in a scenario's camera stream: the camera draws it ahead.
-    const std::optional<CameraFrame> frame = sim.renderCameraPoses(t, pose, t + 100'000'000);
+    // The next stamp is known, as in a scenario's camera stream: the camera draws it ahead (unless
+    // GVINS_BENCH_NO_DRAW_AHEAD is set: the cost probe of that step).
+    const std::optional<TimeNs> next = draw_ahead ? std::optional<TimeNs>(t + 100'000'000) : std::nullopt;
+    const std::optional<CameraFrame> frame = sim.renderCameraPoses(t, pose, next);
     benchmark::DoNotOptimize(frame->image->pixels.data());
     if (!written) {
       maybeWrite(std::string(kScenes[index]) + "_" + std::to_string(width), *frame->image);
