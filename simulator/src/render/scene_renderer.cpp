@@ -642,6 +642,7 @@ void SceneRenderer::readBack(const PinholeView& view, RawFrame* out) {
 }
 
 void SceneRenderer::flush() {
+  [[maybe_unused]] const ThirdPartyAllocations exempt;  // llvmpipe's rasterizer scene (lsan_exemption.h)
   impl_->context->makeCurrent();
   impl_->gl->Flush();
 }
