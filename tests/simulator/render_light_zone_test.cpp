@@ -1,7 +1,6 @@
-// Light zones (the scene's dark tunnels) with the renderer's per-batch zone culling (scene_renderer.cpp: a batch is
-// drawn with only the zones its bounding box comes near): a zone darkens exactly what lies inside it, by its factor,
-// and leaves everything outside it bit for bit as a scene without the zone renders it, whichever ground cells the
-// geometry falls into (here: markers in a cell the zone does not reach, and wall triangles that it does).
+// Light zones (the scene's dark tunnels, a per-fragment factor in the shader): a zone darkens exactly what lies
+// inside it, by its factor, and leaves everything outside it bit for bit as a scene without the zone renders it
+// (also geometry in ground cells the zone does not reach: the markers west of it).
 #include <gtest/gtest.h>
 
 #include <cmath>

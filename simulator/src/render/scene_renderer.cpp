@@ -77,12 +77,11 @@ uniform vec2 u_cloud_offset;
 #if defined(ZONES)
 uniform vec4 u_zone_min[ZONES];  // xyz min, w factor
 uniform vec4 u_zone_max[ZONES];  // xyz max, w soft edge (m)
-uniform int u_zone_count;        // the first u_zone_count entries apply to this draw
 #endif
 void main() {
   float light = v_light;
 #if defined(ZONES)
-  for (int i = 0; i < u_zone_count; ++i) {
+  for (int i = 0; i < ZONES; ++i) {
     vec3 inside = min(v_world - u_zone_min[i].xyz, u_zone_max[i].xyz - v_world) / u_zone_max[i].w;
     float w = clamp(min(inside.x, min(inside.y, inside.z)), 0.0, 1.0);
     light *= mix(1.0, u_zone_min[i].w, w);
@@ -151,48 +150,6 @@ struct SceneRenderer::Impl {
   std::map<const Model*, std::vector<GpuMesh>> object_meshes;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
   TextureFilter filter = TextureFilter::kTrilinear;
-  const std::vector<LightZone>* zones = nullptr;  // the scene's light zones
-  std::vector<float> zone_min, zone_max;          // the uniforms of the zones in use, packed
-  std::vector<size_t> zones_set, zones_wanted;    // indices of the zones in use / needed by the next draw
-
-  // Sets the zone uniforms to the zones in `wanted` (in scene order) unless they are set already.
-  void useZones(const std::vector<size_t>& wanted) {
-    if (wanted == zones_set) return;
-    zones_set = wanted;
-    zone_min.clear();
-    zone_max.clear();
-    for (size_t i : wanted) {
-      const LightZone& z = (*zones)[i];
-      zone_min.insert(zone_min.end(), {static_cast<float>(z.min_w.x()), static_cast<float>(z.min_w.y()),
-                                       static_cast<float>(z.min_w.z()), static_cast<float>(z.factor)});
-      zone_max.insert(zone_max.end(), {static_cast<float>(z.max_w.x()), static_cast<float>(z.max_w.y()),
-                                       static_cast<float>(z.max_w.z()), static_cast<float>(z.soft_edge)});
-    }
-    const auto k = static_cast<GLsizei>(wanted.size());
-    if (k > 0) {
-      gl->Uniform4fv(uniform("u_zone_min"), k, zone_min.data());
-      gl->Uniform4fv(uniform("u_zone_max"), k, zone_max.data());
-    }
-    gl->Uniform1i(uniform("u_zone_count"), k);
-  }
-
-  // The zones that can touch a fragment of a batch with this bounding box. A zone changes only fragments strictly
-  // inside its box (the weight is 0 on and outside its faces, and light *= mix(1, f, 0) = 1 exactly), and a
-  // fragment's interpolated position lies in its triangle's box up to rounding: a zone more than kZoneMargin away
-  // from the batch's box leaves every fragment of it bit for bit as it was, and is skipped (fewer iterations of the
-  // per-fragment zone loop).
-  void zonesTouching(const Eigen::Vector3f& min_w, const Eigen::Vector3f& max_w, std::vector<size_t>* out) const {
-    constexpr double kZoneMargin = 0.1;  // m; float rounding of positions of a few hundred metres is ~1e-4 m
-    out->clear();
-    for (size_t i = 0; i < zones->size(); ++i) {
-      const LightZone& z = (*zones)[i];
-      bool apart = false;
-      for (int a = 0; a < 3; ++a) {
-        apart = apart || min_w[a] > z.max_w[a] + kZoneMargin || max_w[a] < z.min_w[a] - kZoneMargin;
-      }
-      if (!apart) out->push_back(i);
-    }
-  }
 
   GLint uniform(const char* name) {
     const auto key = std::make_pair(program, std::string(name));
@@ -475,14 +432,7 @@ struct SceneRenderer::Impl {
     std::stable_sort(order.begin(), order.end(), [](const DrawKey& a, const DrawKey& b) {
       return std::tie(a.group, a.layer, a.distance) < std::tie(b.group, b.layer, b.distance);
     });
-    for (const DrawKey& k : order) {
-      const GpuMesh& mesh = static_meshes[k.index];
-      if (zone_count > 0) {
-        zonesTouching(mesh.min_w, mesh.max_w, &zones_wanted);
-        useZones(zones_wanted);
-      }
-      drawMesh(mesh);
-    }
+    for (const DrawKey& k : order) drawMesh(static_meshes[k.index]);
   }
 
   void drawMesh(const GpuMesh& m) {
@@ -501,7 +451,6 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRend
   impl_->context = createGlContext(options.context);
   impl_->gl = &impl_->context->gl();
   impl_->zone_count = static_cast<int>(scene_->light_zones.size());
-  impl_->zones = &scene_->light_zones;
   for (int variant = 0; variant < 4; ++variant) impl_->programs[variant] = impl_->buildProgram(variant);
   const uint8_t white = 255;
   impl_->white_texture = impl_->uploadTexture(&white, 1, 1, true);
@@ -584,11 +533,16 @@ void SceneRenderer::draw(const PinholeView& view) {
     gl.BindTexture(GL_TEXTURE_2D, m.cloud_texture);
   }
   if (m.zone_count > 0) {
-    // Moving objects: every zone (they are few pixels); the static batches set their own (drawStatic).
-    m.zones_set.assign(1, static_cast<size_t>(-1));  // the uniforms of this program are not known: set them
-    m.zones_wanted.resize(m.zones->size());
-    for (size_t i = 0; i < m.zones_wanted.size(); ++i) m.zones_wanted[i] = i;
-    m.useZones(m.zones_wanted);
+    std::vector<float> zmin;
+    std::vector<float> zmax;
+    for (const LightZone& z : scene_->light_zones) {
+      zmin.insert(zmin.end(), {static_cast<float>(z.min_w.x()), static_cast<float>(z.min_w.y()),
+                               static_cast<float>(z.min_w.z()), static_cast<float>(z.factor)});
+      zmax.insert(zmax.end(), {static_cast<float>(z.max_w.x()), static_cast<float>(z.max_w.y()),
+                               static_cast<float>(z.max_w.z()), static_cast<float>(z.soft_edge)});
+    }
+    gl.Uniform4fv(m.uniform("u_zone_min"), m.zone_count, zmin.data());
+    gl.Uniform4fv(m.uniform("u_zone_max"), m.zone_count, zmax.data());
   }
 
   // Moving objects first, then the static cells in view nearest first: llvmpipe's early depth test then skips the
