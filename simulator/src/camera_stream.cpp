@@ -4,15 +4,32 @@
 
 #include "gvins/common/error.h"
 #include "gvins/simulator/render/scene.h"
+#include "gvins/simulator/world/world_generator.h"
 
 namespace gvins::sim {
 
 render::CameraSimConfig scenarioCameraConfig(const Scenario& sc) {
   if (!sc.camera.IsDefined() || sc.camera.IsNull())
     throw InputError(sc.file, 0, "sensors.camera", "the scenario has no camera");
-  if (sc.scene.empty())
-    throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "sensors.camera needs a scene file");
+  if (sc.scene.empty() && !sc.world.enabled)
+    throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "sensors.camera needs a scene file or a world");
   return render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+}
+
+std::string scenarioSceneFile(const Simulator& sim) {
+  const Scenario& sc = sim.scenario();
+  if (sc.world.enabled) return world::ensureWorld(sc, sim.truth()).scene_file;
+  if (sc.scene.empty())
+    throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "a rendered camera needs a scene file or a world");
+  return sc.scene;
+}
+
+std::shared_ptr<const render::Scene> scenarioScene(const Simulator& sim) {
+  const Scenario& sc = sim.scenario();
+  auto scene = std::make_shared<const render::Scene>(render::loadScene(scenarioSceneFile(sim)));
+  // A fixed scene must leave room for the route (a generated world keeps its corridor clear by construction).
+  if (!sc.world.enabled) world::checkRouteClear(sc, sim.truth(), *scene);
+  return scene;
 }
 
 Eigen::Vector3d sceneFromW(const Scenario& sc) { return Eigen::Vector3d(0.0, 0.0, -sc.vehicle.imu_height); }
@@ -36,9 +53,7 @@ CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim, const ren
                                                  TimeNs first_frame)
     : base_(sim.stream()), pose_(truthScenePose(sim)) {
   const Scenario& sc = sim.scenario();
-  if (sc.scene.empty())
-    throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "a rendered camera needs a scene file");
-  auto scene = std::make_shared<const render::Scene>(render::loadScene(sc.scene));
+  const std::shared_ptr<const render::Scene> scene = scenarioScene(sim);
   camera_ = std::make_unique<render::CameraSimulator>(scene, config, sc.camera_seed, sim.truth().startTime());
   if (!sc.render_cache.empty()) camera_->setRenderCache(std::make_shared<render::RenderCache>(sc.render_cache));
   frame_times_ = camera_->frameTimes(std::max(first_frame, sim.truth().startTime()), sim.truth().endTime());

@@ -111,13 +111,14 @@ void emitClockArtifacts(YAML::Emitter& e, const ClockArtifacts& a, const ClockLo
 
 // Renders every frame of the scenario's camera into dir/cam0/ and returns the frame list for cam0.txt.
 // Scene frame = w (NED at the scenario origin) shifted so that the ground at the start is z = 0 in the scene:
-// p_scene = p_w + (0, 0, -imu_height). The truth's terrain (slopes, bumps) is not part of the scene.
+// p_scene = p_w + (0, 0, -imu_height). A generated world (`world:`) carries the truth's terrain in its ground mesh;
+// a fixed scene does not.
 std::vector<ImageFrame> renderCamera(const Simulator& sim, const render::CameraSimConfig& config,
                                      const std::filesystem::path& dir, const ProgressCallback& progress,
                                      double p0, double p1) {
   const Scenario& sc = sim.scenario();
   const TruthTrajectory& truth = sim.truth();
-  auto scene = std::make_shared<const render::Scene>(render::loadScene(sc.scene));
+  const std::shared_ptr<const render::Scene> scene = scenarioScene(sim);
   render::CameraSimulator camera(scene, config, sc.camera_seed, truth.startTime());
   if (!sc.render_cache.empty()) camera.setRenderCache(std::make_shared<render::RenderCache>(sc.render_cache));
   const TimeNs t0 = truth.startTime();
@@ -164,8 +165,7 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
   const double p_truth = has_camera ? 0.92 : 0.3;
   const double p_files = has_camera ? 0.97 : 0.8;
   if (has_camera) {
-    if (sc.scene.empty()) throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "sensors.camera needs a scene file");
-    const render::CameraSimConfig cam = render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+    const render::CameraSimConfig cam = scenarioCameraConfig(sc);
     contents.images = renderCamera(sim, cam, dir, progress, 0.05, 0.9);
   }
   contents.imu = d.imu;
@@ -275,6 +275,13 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       if (w.start > truth.duration()) continue;  // schedules are expanded beyond the run
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "start_s" << YAML::Value << w.start << YAML::Key << "length_s"
         << YAML::Value << w.length << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+    // Degraded windows: the scenario's own and those of a generated world's tree canopy (world_generator.h).
+    e << YAML::Key << "degraded" << YAML::Value << YAML::BeginSeq;
+    for (const GnssDegraded& w : sc.gnss.degraded) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "start_s" << YAML::Value << w.start << YAML::Key << "length_s"
+        << YAML::Value << w.length << YAML::Key << "state" << YAML::Value << (w.state == GnssFixState::kFloat ? "float" : w.state == GnssFixState::kSingle ? "single" : w.state == GnssFixState::kNone ? "none" : "fixed") << YAML::EndMap;
     }
     e << YAML::EndSeq;
     e << YAML::EndMap;

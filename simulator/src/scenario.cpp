@@ -342,6 +342,55 @@ void readGnss(const YamlMap& g, GnssConfig& gnss, std::vector<InsideRoute>* insi
   g.finish();
 }
 
+WorldEnvironment::Type parseEnvironmentType(const YamlMap& m, const std::string& key) {
+  const std::string s = m.getString(key);
+  if (s == "open") return WorldEnvironment::Type::kOpen;
+  if (s == "playground") return WorldEnvironment::Type::kPlayground;
+  if (s == "campus") return WorldEnvironment::Type::kCampus;
+  if (s == "corridor") return WorldEnvironment::Type::kCorridor;
+  if (s == "tunnel") return WorldEnvironment::Type::kTunnel;
+  if (s == "textureless") return WorldEnvironment::Type::kTextureless;
+  m.fail(key, "expected open, playground, campus, corridor, tunnel or textureless");
+}
+
+// The `world:` section (doc/world_generator.md): environments by travelled distance, corridor and ground sizes.
+void readWorld(const YamlMap& w, WorldConfig& world, std::vector<InsideRoute>* inside) {
+  world.enabled = true;
+  world.clear_corridor = w.getDouble("clear_corridor_m", world.clear_corridor);
+  w.checkRange("clear_corridor_m", world.clear_corridor, 0.5, 15.0);
+  world.road_width = w.getDouble("road_width_m", world.road_width);
+  w.checkRange("road_width_m", world.road_width, 1.0, 30.0);
+  if (world.road_width / 2.0 > world.clear_corridor) {
+    w.fail("road_width_m", "half the road is wider than clear_corridor_m: objects would stand on the road");
+  }
+  world.margin = w.getDouble("margin_m", world.margin);
+  w.checkRange("margin_m", world.margin, 10.0, 500.0);
+  world.field_cell = w.getDouble("field_cell_m", world.field_cell);
+  w.checkRange("field_cell_m", world.field_cell, 0.5, 20.0);
+  double previous_end = 0.0;
+  for (const YamlMap& e : w.getMapList("environments")) {
+    WorldEnvironment env;
+    env.type = parseEnvironmentType(e, "type");
+    env.from = e.getDouble("from_m");
+    e.checkNonNegative("from_m", env.from);
+    if (env.from < previous_end) e.fail("from_m", "overlaps the previous environment (ends at " +
+                                              std::to_string(previous_end) + " m); list them in order");
+    inside->push_back({e.path() + ".from_m", env.from, true});
+    env.to = e.getDouble("to_m");
+    if (env.to <= env.from) e.fail("to_m", "must be greater than from_m");
+    previous_end = env.to;
+    env.density = e.getDouble("density", env.density);
+    e.checkRange("density", env.density, 0.0, 4.0);
+    if (env.type == WorldEnvironment::Type::kCampus) {
+      env.canopy = e.getBool("canopy", env.canopy);
+      if (e.has("canopy_gnss")) env.canopy_state = parseFixState(e, "canopy_gnss");
+    }
+    e.finish();
+    world.environments.push_back(env);
+  }
+  w.finish();
+}
+
 void readOdometer(const YamlMap& o, OdometerConfig& odo, std::vector<InsideRoute>* inside) {
   odo.enabled = o.getBool("enabled", odo.enabled);
   odo.in_imu = o.getBool("in_imu", odo.in_imu);
@@ -484,6 +533,10 @@ Scenario readScenario(const YAML::Node& root, const std::string& file, const std
       std::filesystem::path p(sc.scene);
       if (p.is_relative() && !repo_root.empty()) p = std::filesystem::path(repo_root) / p;
       sc.scene = p.lexically_normal().string();
+    }
+    if (top.has("world")) {
+      if (!sc.scene.empty()) top.fail("world", "give either scene (a fixed scene file) or world (generated), not both");
+      readWorld(top.getMap("world"), sc.world, &sc.inside_route);
     }
 
     const YamlMap e = top.getMap("expect");

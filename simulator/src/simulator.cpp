@@ -6,6 +6,7 @@
 #include "gvins/common/io/gnss_file.h"
 #include "gvins/simulator/clock_artifacts.h"
 #include "gvins/simulator/render/camera_config.h"
+#include "gvins/simulator/world/world_generator.h"
 
 namespace gvins::sim {
 
@@ -40,6 +41,8 @@ Simulator::Simulator(Scenario scenario, const ProgressCallback& progress) : scen
   ProgressCallback truth_cb = progress;  // a mutable copy to hand through CVODE's void* user pointer
   truth_ = std::make_unique<TruthTrajectory>(scenario_, &truthProgress, &truth_cb);
   checkInsideRoute(scenario_, truth_->duration(), truth_->totalDistance());
+  // A generated world's tree canopy degrades GNSS where the trees are: windows in time through s(t).
+  for (const GnssDegraded& w : world::canopyWindows(scenario_, *truth_)) scenario_.gnss.degraded.push_back(w);
   const ClockArtifacts& clock = scenario_.imu.clock;
   const double dt = 1.0 / scenario_.imu.rate;
   const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond * dt));

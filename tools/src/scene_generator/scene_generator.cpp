@@ -10,112 +10,25 @@
 #include "gvins/common/error.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/render/image_io.h"
-#include "mesh_builder.h"
-#include "textures.h"
+#include "gvins/simulator/world/mesh_builder.h"
+#include "gvins/simulator/world/scene_builder.h"
+#include "gvins/simulator/world/textures.h"
 
 namespace gvins::tools {
 
+// The mesh and texture code lives in the simulator library, which also generates worlds along scenario routes.
+namespace scenegen = sim::world;
 using scenegen::MaterialDef;
 using scenegen::MeshPart;
 using V3 = Eigen::Vector3d;
 
 namespace {
 
-// Collects the parts of one glTF file by material, its textures and the scene file's moving objects.
-class Builder {
- public:
-  Builder(std::filesystem::path dir, std::string name, uint64_t seed)
-      : dir_(std::move(dir)), name_(std::move(name)), seed_(seed), rng_(seed, "scene:" + name_) {
-    std::filesystem::create_directories(dir_);
-  }
-  sim::RandomStream& rng() { return rng_; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * rng_.uniform(); }
-
-  /// Registers a material with a texture produced by `make` (its own random stream, so textures do not shift
-  /// when geometry changes).
-  template <typename Make>
-  void material(const std::string& key, double gray, Make make) {
-    sim::RandomStream texture_rng(seed_, "texture:" + name_ + ":" + key);
-    const GrayImage image = make(texture_rng);
-    const std::string file = name_ + "_" + key + ".png";
-    sim::render::writeGrayPng((dir_ / file).string(), image);
-    materials_.push_back({key, gray, file});
-  }
-  void plainMaterial(const std::string& key, double gray) { materials_.push_back({key, gray, ""}); }
-  MeshPart& part(const std::string& material) {
-    MeshPart& p = parts_[material];
-    p.material = material;
-    return p;
-  }
-  size_t write(const std::string& gltf_name) {
-    std::vector<MeshPart> parts;
-    size_t triangles = 0;
-    for (auto& [key, p] : parts_) {
-      triangles += p.triangleCount();
-      parts.push_back(p);
-    }
-    scenegen::writeGltf((dir_ / gltf_name).string(), parts, materials_);
-    return triangles;
-  }
-  const std::filesystem::path& dir() const { return dir_; }
-
- private:
-  std::filesystem::path dir_;
-  std::string name_;
-  uint64_t seed_;
-  sim::RandomStream rng_;
-  std::vector<MaterialDef> materials_;
-  std::map<std::string, MeshPart> parts_;
-};
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.2f", v);
-  return b;
-}
-std::string point(const V3& p) {
-  char b[96];
-  std::snprintf(b, sizeof(b), "[%.2f, %.2f, %.2f]", p.x(), p.y(), p.z());
-  return b;
-}
-
-// Moving objects of a scene file.
-class MovingList {
- public:
-  void add(const std::string& name, const std::string& kind, const std::string& level, const std::string& mode,
-           double speed, double offset, const std::vector<V3>& waypoints) {
-    const std::string mesh = kind == "vehicle" ? "car" : kind;
-    yaml_ += "  - name: " + name + "\n    kind: " + kind + "\n    mesh: ../objects/" + mesh + ".gltf\n    level: " +
-             level + "\n    path: {mode: " + mode + ", speed: " + fmt(speed) + ", start_offset: " + fmt(offset) +
-             ", waypoints: [";
-    for (size_t i = 0; i < waypoints.size(); ++i) yaml_ += (i ? ", " : "") + point(waypoints[i]);
-    yaml_ += "]}\n";
-  }
-  const std::string& yaml() const { return yaml_; }
-
- private:
-  std::string yaml_;
-};
-
-const char* level(int i) {
-  static const char* kLevels[] = {"low", "mid", "high"};
-  return kLevels[i % 3];
-}
-
-void tree(Builder& b, const V3& base, double height) {
-  b.part("bark").addCylinder(base, 0.18 + 0.02 * height, height * 0.55, 8, 1.0);
-  b.part("foliage").addEllipsoid(base + V3(0, 0, -height * 0.7), V3(0.25, 0.25, 0.3) * height, 1, 0.6);
-}
-
-void writeSceneFile(const std::filesystem::path& file, const std::string& header, const std::string& gltf,
-                    const std::string& extra, const MovingList& moving) {
-  std::ofstream out(file);
-  out << header << "name: " << file.parent_path().filename().string() << "\nmesh_frame: y_up\n" << extra
-      << "static:\n  - mesh: " << gltf << "\n"
-      // An empty list is written as one: "moving:" alone would be null, which the scene loader refuses.
-      << (moving.yaml().empty() ? std::string("moving: []\n") : "moving:\n" + moving.yaml());
-  if (!out) throw InputError(file.string(), 0, "", "cannot write scene file");
-}
+using scenegen::Builder;
+using scenegen::level;
+using scenegen::MovingList;
+using scenegen::tree;
+using scenegen::writeSceneFile;
 
 std::string playground(const std::filesystem::path& root, uint64_t seed) {
   Builder b(root / "playground", "playground", seed);

@@ -22,6 +22,13 @@ namespace gvins::sim {
 /// the section is invalid.
 render::CameraSimConfig scenarioCameraConfig(const Scenario& sc);
 
+/// The scene file the scenario's camera renders: `scene:`, or the world generated along the route (`world:`,
+/// world_generator.h; generated at first use into the world cache). Throws InputError when there is neither.
+std::string scenarioSceneFile(const Simulator& sim);
+/// The loaded scene of scenarioSceneFile(). A fixed `scene:` is checked against the route first: a route that
+/// drives through a static mesh is an InputError naming the place (world::checkRouteClear).
+std::shared_ptr<const render::Scene> scenarioScene(const Simulator& sim);
+
 /// Offset from w to the rendered scene frame: p_scene = p_w + sceneFromW(sc) (the scene's ground at the start is
 /// z = 0, the IMU is vehicle.imu_height above it; doc/scenario_schema.md).
 Eigen::Vector3d sceneFromW(const Scenario& sc);

@@ -179,6 +179,32 @@ struct OdometerConfig {
   double slip_factor = 0.2;        ///< measured = true * (1 + factor) inside a slip window
 };
 
+/// One stretch of a generated world (world_generator.h), by travelled distance.
+struct WorldEnvironment {
+  /// open: field; playground: rich ground, a mound beside the route, crates and posts; campus: buildings with
+  /// window grids, trees (canopy), cars, lamp posts, fences; corridor: narrow repetitive facades; tunnel: dark walls,
+  /// ceiling lamps and a light zone; textureless: plain walls.
+  enum class Type { kOpen, kPlayground, kCampus, kCorridor, kTunnel, kTextureless };
+  Type type = Type::kOpen;
+  double from = 0.0;  ///< m of travelled distance where the stretch starts
+  double to = 0.0;    ///< m where it ends (> from)
+  /// campus: trees over the road's sides whose canopy degrades GNSS to `canopy_state` while the vehicle is in the
+  /// stretch (turned into gnss.degraded windows through s(t) by the simulator, recorded in manifest.yaml).
+  bool canopy = true;
+  GnssFixState canopy_state = GnssFixState::kFloat;
+  double density = 1.0;  ///< objects per metre relative to the type's default (0..4)
+};
+
+/// A world generated along the route (`world:`, mutually exclusive with `scene:`); doc/world_generator.md.
+struct WorldConfig {
+  bool enabled = false;
+  std::vector<WorldEnvironment> environments;  ///< ascending, non-overlapping; gaps are `open`
+  double clear_corridor = 2.5;  ///< m: no object closer than this to any point of the route (horizontal)
+  double road_width = 5.0;      ///< m, the road surface with markings following the route
+  double margin = 60.0;         ///< m of ground beyond the route's bounding box
+  double field_cell = 4.0;      ///< m, grid of the ground away from the road
+};
+
 /// The expected accuracy (for the scenario harness; the simulator only carries it).
 struct ExpectConfig {
   double ate_position = -1.0;      ///< m, < 0 = not checked
@@ -219,6 +245,8 @@ struct Scenario {
   /// file, resolved against the repo root like the replay file (empty: no scene).
   std::string scene;
   YAML::Node camera;
+  /// `world:`: a world generated along the route (instead of `scene`); world_generator.h.
+  WorldConfig world;
 
   /// Line of every key path read from the file ("route.segments[2]", "terrain.features[0].at_m"), for errors found
   /// after loading (a segment too short, a bump beyond the end of the route). Empty for scenarios built in code.

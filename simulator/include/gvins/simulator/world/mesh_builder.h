@@ -1,5 +1,5 @@
 #pragma once
-// Procedural geometry for the scene generator: indexed triangle meshes built in the world frame (NED, m), one mesh
+// Procedural geometry for the scene generators (gvins_scene_gen's shipped scenes, world_generator.h's worlds): indexed triangle meshes built in the world frame (NED, m), one mesh
 // per material, written to glTF 2.0 by gltf_writer.
 
 #include <cstdint>
@@ -12,7 +12,7 @@
 
 #include "gvins/common/measurements.h"
 
-namespace gvins::tools::scenegen {
+namespace gvins::sim::world {
 
 /// Vertices and triangles of one material.
 struct MeshPart {
@@ -53,6 +53,8 @@ struct MaterialDef {
 
 /// Writes a glTF 2.0 file (JSON `file` + binary `<stem>.bin` beside it) with y-up axes (glTF spec; converted from
 /// NED: x = east, y = up, z = south), one mesh per part. Throws InputError if the files cannot be written.
-void writeGltf(const std::string& file, const std::vector<MeshPart>& parts, const std::vector<MaterialDef>& materials);
+/// `generator` is the asset.generator string of the file.
+void writeGltf(const std::string& file, const std::vector<MeshPart>& parts, const std::vector<MaterialDef>& materials,
+               const std::string& generator = "gvins_scene_gen");
 
-}  // namespace gvins::tools::scenegen
+}  // namespace gvins::sim::world

@@ -1,10 +1,10 @@
-#include "textures.h"
+#include "gvins/simulator/world/textures.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace gvins::tools::scenegen {
+namespace gvins::sim::world {
 
 namespace {
 
@@ -39,7 +39,7 @@ class Canvas {
     }
   }
   // Tileable value noise with `cells` lattice cells across, added with amplitude `a` (zero-mean).
-  void noise(int cells, double a, sim::RandomStream& rng) {
+  void noise(int cells, double a, RandomStream& rng) {
     std::vector<double> lattice(static_cast<size_t>(cells) * cells);
     for (double& l : lattice) l = rng.uniform() - 0.5;
     auto L = [&](int i, int j) { return lattice[static_cast<size_t>(((j % cells) + cells) % cells) * cells + ((i % cells) + cells) % cells]; };
@@ -57,7 +57,7 @@ class Canvas {
       }
     }
   }
-  void grain(double a, sim::RandomStream& rng) {
+  void grain(double a, RandomStream& rng) {
     for (double& p : v_) p += a * (rng.uniform() - 0.5);
   }
   GrayImage image() const {
@@ -75,11 +75,11 @@ class Canvas {
   std::vector<double> v_;
 };
 
-double uniform(sim::RandomStream& rng, double lo, double hi) { return lo + (hi - lo) * rng.uniform(); }
+double uniform(RandomStream& rng, double lo, double hi) { return lo + (hi - lo) * rng.uniform(); }
 
 }  // namespace
 
-GrayImage groundTexture(int size, sim::RandomStream& rng, double brightness) {
+GrayImage groundTexture(int size, RandomStream& rng, double brightness) {
   Canvas c(size, brightness);
   c.noise(4, 0.12, rng);
   c.noise(16, 0.08, rng);
@@ -103,7 +103,7 @@ GrayImage groundTexture(int size, sim::RandomStream& rng, double brightness) {
   return c.image();
 }
 
-GrayImage asphaltTexture(int size, sim::RandomStream& rng) {
+GrayImage asphaltTexture(int size, RandomStream& rng) {
   Canvas c(size, 0.28);
   c.noise(8, 0.05, rng);
   c.noise(64, 0.05, rng);
@@ -115,7 +115,7 @@ GrayImage asphaltTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-GrayImage roadTexture(int size, sim::RandomStream& rng) {
+GrayImage roadTexture(int size, RandomStream& rng) {
   Canvas c(size, 0.28);
   c.noise(8, 0.05, rng);
   c.noise(64, 0.04, rng);
@@ -135,7 +135,7 @@ GrayImage roadTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-GrayImage facadeTexture(int size, int columns, int rows, double variation, sim::RandomStream& rng) {
+GrayImage facadeTexture(int size, int columns, int rows, double variation, RandomStream& rng) {
   Canvas c(size, 0.62);
   c.noise(32, 0.04 + 0.04 * variation, rng);
   c.grain(0.06, rng);
@@ -160,7 +160,7 @@ GrayImage facadeTexture(int size, int columns, int rows, double variation, sim::
   return c.image();
 }
 
-GrayImage concreteTexture(int size, sim::RandomStream& rng) {
+GrayImage concreteTexture(int size, RandomStream& rng) {
   Canvas c(size, 0.55);
   c.noise(6, 0.08, rng);
   c.noise(48, 0.05, rng);
@@ -177,7 +177,7 @@ GrayImage concreteTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-GrayImage barkTexture(int size, sim::RandomStream& rng) {
+GrayImage barkTexture(int size, RandomStream& rng) {
   Canvas c(size, 0.35);
   c.noise(8, 0.1, rng);
   for (int i = 0; i < 120; ++i) {
@@ -188,7 +188,7 @@ GrayImage barkTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-GrayImage foliageTexture(int size, sim::RandomStream& rng) {
+GrayImage foliageTexture(int size, RandomStream& rng) {
   Canvas c(size, 0.3);
   c.noise(8, 0.1, rng);
   for (int i = 0; i < size * 2; ++i) {
@@ -199,7 +199,7 @@ GrayImage foliageTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-GrayImage crateTexture(int size, sim::RandomStream& rng) {
+GrayImage crateTexture(int size, RandomStream& rng) {
   Canvas c(size, 0.6);
   const int planks = 6;
   for (int i = 0; i < planks; ++i) {
@@ -221,7 +221,7 @@ GrayImage crateTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-GrayImage vehicleTexture(int size, sim::RandomStream& rng) {
+GrayImage vehicleTexture(int size, RandomStream& rng) {
   Canvas c(size, uniform(rng, 0.5, 0.85));
   c.noise(16, 0.03, rng);
   c.rect(0, size * 0.15, size, size * 0.3, 0.1);   // window band
@@ -233,7 +233,7 @@ GrayImage vehicleTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-GrayImage clothesTexture(int size, sim::RandomStream& rng) {
+GrayImage clothesTexture(int size, RandomStream& rng) {
   Canvas c(size, uniform(rng, 0.2, 0.7));
   const int stripes = 6 + static_cast<int>(rng.uniform() * 6);
   for (int i = 0; i < stripes; i += 2) c.rect(0, i * size / stripes, size, size / stripes, uniform(rng, 0.1, 0.9));
@@ -245,4 +245,4 @@ GrayImage clothesTexture(int size, sim::RandomStream& rng) {
   return c.image();
 }
 
-}  // namespace gvins::tools::scenegen
+}  // namespace gvins::sim::world

@@ -1,4 +1,4 @@
-#include "mesh_builder.h"
+#include "gvins/simulator/world/mesh_builder.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 
 #include "gvins/common/error.h"
 
-namespace gvins::tools::scenegen {
+namespace gvins::sim::world {
 
 void MeshPart::addQuad(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                        const Eigen::Vector3d& d, const Eigen::Vector2d& uv_size) {
@@ -157,7 +157,8 @@ std::string num(double v) {
 
 }  // namespace
 
-void writeGltf(const std::string& file, const std::vector<MeshPart>& parts, const std::vector<MaterialDef>& materials) {
+void writeGltf(const std::string& file, const std::vector<MeshPart>& parts, const std::vector<MaterialDef>& materials,
+               const std::string& generator) {
   std::map<std::string, size_t> material_index;
   for (size_t i = 0; i < materials.size(); ++i) material_index[materials[i].name] = i;
   std::string bin;
@@ -229,7 +230,7 @@ void writeGltf(const std::string& file, const std::vector<MeshPart>& parts, cons
   for (size_t m = 0; m < parts.size(); ++m) nodes_list += std::string(m ? "," : "") + std::to_string(m);
   const std::filesystem::path path(file);
   const std::string bin_name = path.stem().string() + ".bin";
-  std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"gvins_scene_gen\"},\"scene\":0,";
+  std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"" + generator + "\"},\"scene\":0,";
   json += "\"scenes\":[{\"nodes\":[" + nodes_list + "]}],\"nodes\":[" + nodes + "],\"meshes\":[" + meshes + "],";
   json += "\"materials\":[" + json_materials + "],";
   if (texture_count > 0) {
@@ -246,4 +247,4 @@ void writeGltf(const std::string& file, const std::vector<MeshPart>& parts, cons
   if (!out_json || !out_bin) throw InputError(file, 0, "", "cannot write glTF files");
 }
 
-}  // namespace gvins::tools::scenegen
+}  // namespace gvins::sim::world
