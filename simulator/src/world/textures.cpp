@@ -135,6 +135,17 @@ GrayImage roadTexture(int size, RandomStream& rng) {
   return c.image();
 }
 
+GrayImage bumpPaintTexture(int size, RandomStream& rng) {
+  Canvas c(size, 0.22);
+  c.noise(16, 0.04, rng);
+  c.grain(0.1, rng);
+  // Bright chevron-free stripes across the road (u), 8 per tile, as painted on speed bumps.
+  const double stripe = size / 16.0;
+  for (int i = 0; i < 8; ++i) c.rect(i * 2 * stripe, 0, stripe, size, 0.85);
+  c.grain(0.06, rng);
+  return c.image();
+}
+
 GrayImage facadeTexture(int size, int columns, int rows, double variation, RandomStream& rng) {
   Canvas c(size, 0.62);
   c.noise(32, 0.04 + 0.04 * variation, rng);

@@ -1,6 +1,7 @@
 #include "gvins/simulator/world/world_generator.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,29 +32,45 @@ std::string num(double v) {
 }
 
 // The road ribbon: a strip across [-R, R] per station with vertices at the wheel tracks (u = ±track/2, where the
-// terrain is exact) and the road edges, plus curbs down to the field.
-void addRoad(const RouteGround& g, double road_width, double curb_drop, MeshPart& road, MeshPart& curb) {
+// terrain is exact) and the road edges, plus curbs down to the field. Segments over a bump or pothole go to `paint`
+// (striped, so the feature is seen before the wheels reach it).
+void addRoad(const RouteGround& g, double road_width, double curb_drop, MeshPart& road, MeshPart& paint,
+             MeshPart& curb) {
   const double R = road_width / 2.0, half = g.scenario().vehicle.track / 2.0;
   const double us[4] = {-R, -half, half, R};
   const size_t n = g.stations().size();
+  std::vector<std::array<V3, 4>> p(n), normals(n);
   for (size_t k = 0; k < n; ++k) {
-    const V3 p[4] = {g.point(k, us[0]), g.point(k, us[1]), g.point(k, us[2]), g.point(k, us[3])};
+    for (int i = 0; i < 4; ++i) p[k][static_cast<size_t>(i)] = g.point(k, us[i]);
+  }
+  for (size_t k = 0; k < n; ++k) {
     const size_t ka = k == 0 ? 0 : k - 1, kb = std::min(k + 1, n - 1);
-    const V3 along = g.point(kb, 0.0) - g.point(ka, 0.0);
-    for (int i = 0; i < 4; ++i) {
-      const V3 across = p[std::min(i + 1, 3)] - p[std::max(i - 1, 0)];
-      V3 normal = along.cross(across);  // forward x right = down in NED: the upward normal is its negative
-      normal = normal.norm() > 0 ? V3(-normal.normalized()) : V3(0, 0, -1);
-      road.positions.push_back(p[i].cast<float>());
-      road.normals.push_back(normal.cast<float>());
-      road.uvs.emplace_back(static_cast<float>((us[i] + R) / (2 * R)),
-                            static_cast<float>(g.stations()[k].s / road_width));
+    const V3 along = 0.5 * (p[kb][1] + p[kb][2]) - 0.5 * (p[ka][1] + p[ka][2]);
+    for (size_t i = 0; i < 4; ++i) {
+      const V3 across = p[k][std::min<size_t>(i + 1, 3)] - p[k][i == 0 ? 0 : i - 1];
+      const V3 normal = along.cross(across);  // forward x right = down in NED: the upward normal is its negative
+      normals[k][i] = normal.norm() > 0 ? V3(-normal.normalized()) : V3(0, 0, -1);
     }
-    if (k > 0) {
-      const auto a = static_cast<uint32_t>(4 * (k - 1)), b = static_cast<uint32_t>(4 * k);
-      for (uint32_t i = 0; i < 3; ++i) {
-        road.indices.insert(road.indices.end(), {a + i, b + i, b + i + 1, a + i, b + i + 1, a + i + 1});
+  }
+  auto painted = [&](double s) {
+    for (const TerrainFeature& f : g.scenario().terrain.features) {
+      if (f.kind != TerrainFeature::Kind::kSlope && s > f.at && s < f.at + f.length) return true;
+    }
+    return false;
+  };
+  for (size_t k = 1; k < n; ++k) {
+    MeshPart& part = painted(0.5 * (g.stations()[k - 1].s + g.stations()[k].s)) ? paint : road;
+    const auto base = static_cast<uint32_t>(part.positions.size());
+    for (size_t kk : {k - 1, k}) {
+      for (size_t i = 0; i < 4; ++i) {
+        part.positions.push_back(p[kk][i].cast<float>());
+        part.normals.push_back(normals[kk][i].cast<float>());
+        part.uvs.emplace_back(static_cast<float>((us[i] + R) / (2 * R)),
+                              static_cast<float>(g.stations()[kk].s / road_width));
       }
+    }
+    for (uint32_t i = 0; i < 3; ++i) {
+      part.indices.insert(part.indices.end(), {base + i, base + 4 + i, base + 5 + i, base + i, base + 5 + i, base + i + 1});
     }
   }
   // Curbs: vertical faces from each road edge down to below the field.
@@ -134,6 +151,7 @@ WorldSummary writeWorld(const RouteGround& g, const std::string& dir_name) {
   auto has = [&](Env t) { return present[static_cast<size_t>(t)]; };
   b.material("ground", 1.0, [](RandomStream& r) { return groundTexture(1024, r, 0.5); });
   b.material("road", 1.0, [](RandomStream& r) { return roadTexture(512, r); });
+  b.material("bump_paint", 1.0, [](RandomStream& r) { return bumpPaintTexture(256, r); });
   b.material("curb", 1.0, [](RandomStream& r) { return concreteTexture(256, r); });
   b.material("bark", 1.0, [](RandomStream& r) { return barkTexture(128, r); });
   b.material("foliage", 1.0, [](RandomStream& r) { return foliageTexture(256, r); });
@@ -158,7 +176,9 @@ WorldSummary writeWorld(const RouteGround& g, const std::string& dir_name) {
     if (f.kind == TerrainFeature::Kind::kPothole) deepest = std::max(deepest, f.height);
   }
   const double field_drop = 0.06 + deepest;
-  addRoad(g, wc.road_width, field_drop + 0.04, b.part("road"), b.part("curb"));
+  MeshPart paint;  // only written when there is a bump or pothole (an empty mesh is not valid glTF)
+  addRoad(g, wc.road_width, field_drop + 0.04, b.part("road"), paint, b.part("curb"));
+  if (!paint.indices.empty()) b.part("bump_paint").append(paint);
   WorldLayout layout(g, wc, field_drop);
   layout.addField(b.part("ground"));
   MovingList moving;

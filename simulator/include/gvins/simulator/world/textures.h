@@ -15,6 +15,8 @@ GrayImage groundTexture(int size, RandomStream& rng, double brightness = 0.5);
 GrayImage asphaltTexture(int size, RandomStream& rng);
 /// A road strip: asphalt across u in [0, 1], white edge lines and a dashed centre line along v.
 GrayImage roadTexture(int size, RandomStream& rng);
+/// Speed-bump paint: bright stripes across u (8 per tile) on dark asphalt; marks bumps and potholes in a world's road.
+GrayImage bumpPaintTexture(int size, RandomStream& rng);
 /// A facade of `columns` x `rows` windows per texture tile. `variation` 0: every window identical (repetitive
 /// texture that aliases a tracker), 1: windows differ in brightness, blinds and frames.
 GrayImage facadeTexture(int size, int columns, int rows, double variation, RandomStream& rng);
