@@ -36,6 +36,7 @@ library=(
   ci_facade.yaml:gvins:10
   ci_traffic.yaml:gvins:10
   ci_camera_blackout.yaml:gvins:10
+  ci_world_camera.yaml:gvins:10
   bumps_camera.yaml:gvins:10
   campus_traffic_camera.yaml:gvins:10
   tunnel_camera.yaml:gvins:10

@@ -184,12 +184,12 @@ void WorldLayout::addEnvironment(const WorldEnvironment& env, Builder& b, Moving
         b.part("ground").addEllipsoid(V3(p.xy.x(), p.xy.y(), p.z + 0.5), V3(r, r, 0.4 * r), 3, 0.25);
         break;
       }
-      for (double s = from; s < to; s += 4.0 / std::max(d, 0.05)) {  // crates
+      for (double s = from; s < to; s += 2.0 / std::max(d, 0.05)) {  // crates
         const double side = b.uniform(0, 1) < 0.5 ? -1 : 1;
         const double hl = b.uniform(0.4, 1.4), hd = b.uniform(0.4, 1.4), h = b.uniform(0.6, 2.5);
         box(b.part("crate"), slot(s, side * b.uniform(c + 1 + hd, c + 25)), hl, hd, h, 0.0);
       }
-      for (double s = from; s < to; s += 8.0 / std::max(d, 0.05)) {  // posts
+      for (double s = from; s < to; s += 5.0 / std::max(d, 0.05)) {  // posts
         const Slot p = slot(s, (b.uniform(0, 1) < 0.5 ? -1 : 1) * b.uniform(c + 0.5, c + 15));
         if (clearCircle(p.xy, 0.12)) b.part("crate").addCylinder(V3(p.xy.x(), p.xy.y(), p.z + 0.2), 0.12, b.uniform(1.5, 3.5), 6, 1.0);
       }

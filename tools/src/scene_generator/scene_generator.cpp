@@ -10,9 +10,12 @@
 #include "gvins/common/error.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/render/image_io.h"
+#include "gvins/simulator/scenario.h"
+#include "gvins/simulator/truth_trajectory.h"
 #include "gvins/simulator/world/mesh_builder.h"
 #include "gvins/simulator/world/scene_builder.h"
 #include "gvins/simulator/world/textures.h"
+#include "gvins/simulator/world/world_generator.h"
 
 namespace gvins::tools {
 
@@ -298,26 +301,50 @@ std::string generateScene(const std::string& out_dir, const std::string& name, u
 
 int runSceneGenerator(const std::vector<std::string>& args) {
   std::string out = "scenes";
+  bool out_given = false;
   uint64_t seed = 1;
   std::vector<std::string> names;
+  std::string world_scenario;
   try {
     for (size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "--help" || args[i] == "-h") {
         std::cout << "usage: gvins_scene_gen [--out DIR] [--seed N] [NAME...]\n"
+                     "       gvins_scene_gen --world SCENARIO [--out DIR]\n"
                      "Writes the shipped scenes (glTF 2.0 + PNG + scene.yaml) and objects/ into DIR (default scenes).\n"
-                     "Names: playground campus corridor_tunnel plain_corridor (default: all).\n";
+                     "Names: playground campus corridor_tunnel plain_corridor (default: all).\n"
+                     "--world: the world generated along the scenario's route (its world: section), into DIR, else\n"
+                     "into the world cache (where gvins simulate finds it; doc/world_generator.md).\n";
         return 0;
       }
-      if ((args[i] == "--out" || args[i] == "--seed") && i + 1 >= args.size()) {
+      if ((args[i] == "--out" || args[i] == "--seed" || args[i] == "--world") && i + 1 >= args.size()) {
         throw InputError("gvins_scene_gen: " + args[i] + " needs a value");
       }
       if (args[i] == "--out") {
         out = args[++i];
+        out_given = true;
+      } else if (args[i] == "--world") {
+        world_scenario = args[++i];
       } else if (args[i] == "--seed") {
         seed = std::stoull(args[++i]);
       } else {
         names.push_back(args[i]);
       }
+    }
+    if (!world_scenario.empty()) {
+      const sim::Scenario sc = sim::loadScenario(world_scenario);
+      if (!sc.world.enabled) throw InputError(world_scenario, 0, "world", "the scenario has no world: section");
+      const sim::TruthTrajectory truth(sc);
+      sim::world::WorldSummary w;
+      if (out_given) {
+        w = sim::world::writeWorld(sim::world::RouteGround(sc, truth), out);
+      } else {
+        w = sim::world::ensureWorld(sc, truth);
+      }
+      std::cout << w.scene_file << "\n" << w.triangles << " static triangles, " << w.stations
+                << " road stations over " << truth.totalDistance() << " m, "
+                << (w.from_cache ? std::string("found in the cache") : "generated in " + std::to_string(w.seconds) + " s")
+                << "\n";
+      return 0;
     }
     if (names.empty()) names = shippedSceneNames();
     generateObjects(out, seed);

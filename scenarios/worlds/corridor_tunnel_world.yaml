@@ -1,0 +1,66 @@
+# Stands for: Full-length analog of the paper's experiment-1 (narrow corridors and a tunnel; figures only in the paper), with a camera on a generated world (doc/world_generator.md):
+# the route of scenarios/corridor_tunnel.yaml unchanged; a corridor of identical facades (0-345 m), a dark tunnel with lamps (365-600 m), untextured walls (620-900 m), a corridor again (920-1125 m).
+# A render-at-full-length input (no stored bounds, no CI test: see doc/scenario_library.md); gvins simulate renders it.
+name: corridor_tunnel_world
+description: "Full-length analog of the paper's experiment-1 (narrow corridors and a tunnel; figures only in the paper) with a rendered forward camera (640x512, 10 Hz) on a world generated along the route: a corridor of identical facades (0-345 m), a dark tunnel with lamps (365-600 m), untextured walls (620-900 m), a corridor again (920-1125 m)."
+origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
+start_time: {gps_week: 2200, sow_s: 302400}
+seeds: {scenario: 1}
+route:
+  type: segments
+  static_start_s: 30
+  static_end_s: 10
+  limits: {max_accel_mps2: 0.5, max_jerk_mps3: 0.5, max_yaw_rate_dps: 30, max_yaw_accel_dps2: 20}
+  segments:
+    - {type: straight, length_m: 350, speed_mps: 1.5}
+    - {type: arc, radius_m: 6, angle_deg: 90, speed_mps: 1.5}
+    - {type: straight, length_m: 250, speed_mps: 1.5}
+    - {type: stop, duration_s: 12}
+    - {type: arc, radius_m: 6, angle_deg: -90, speed_mps: 1.5}
+    - {type: straight, length_m: 300, speed_mps: 1.5}
+    - {type: arc, radius_m: 6, angle_deg: 90, speed_mps: 1.5}
+    - {type: straight, length_m: 216, speed_mps: 1.5}
+terrain:
+  features:
+    - {type: bump, at_m: 150, length_m: 0.5, height_m: 0.05}
+    - {type: bump, at_m: 500, length_m: 0.5, height_m: 0.05}
+    - {type: bump, at_m: 900, length_m: 0.5, height_m: 0.05}
+vehicle:
+  wheelbase_m: 0.6
+  track_m: 0.5
+  imu_height_m: 0.3
+  antenna_lever_b_m: [-0.37, 0.008, -0.353]
+  odometer_lever_b_m: [-0.3, 0.0, 0.2]
+world:
+  clear_corridor_m: 2.5
+  environments:
+    - {type: corridor, from_m: 0, to_m: 345}
+    - {type: tunnel, from_m: 365, to_m: 600}
+    - {type: textureless, from_m: 620, to_m: 900}
+    - {type: corridor, from_m: 920, to_m: 1125}
+sensors:
+  imu: {rate_hz: 200, truth: {profile: adis16465}, assumed: {profile: icgvins}}
+  gnss:
+    degraded:
+      - {start_s: 200, length_s: 60, state: float}
+      - {start_s: 300, length_s: 30, state: single}
+    outages:
+      - {start_s: 430, length_s: 80}
+  odometer: {enabled: true}
+  camera:
+    width: 640
+    height: 512
+    fx: 400
+    fy: 400
+    cx: 319.5
+    cy: 255.5
+    k1: -0.05
+    k2: 0.01
+    p1: 0.0
+    p2: 0.0
+    rate_hz: 10
+    td_ms: 0
+    # Camera z forward = body x, camera x right = body y, camera y down = body z.
+    T_b_c: {translation: [0.1, 0.0, -1.2], rpy_deg: [90, 0, 90]}
+    photometric: {exposure_ms: 6, auto_exposure: true}
+    dynamic_level: low
