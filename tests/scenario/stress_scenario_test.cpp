@@ -66,5 +66,14 @@ INSTANTIATE_TEST_SUITE_P(
       return n.substr(0, n.size() - 5);
     });
 
+// Camera scenarios on worlds generated along their route (doc/world_generator.md): turns, bumps in the geometry.
+INSTANTIATE_TEST_SUITE_P(
+    World, StressScenario,
+    ::testing::Values(StressCase{"ci_world_camera.yaml", "gvins", "generated world: a turn, a bump, canopy GNSS"}),
+    [](const ::testing::TestParamInfo<StressCase>& i) {
+      std::string n = i.param.file;
+      return n.substr(0, n.size() - 5);
+    });
+
 }  // namespace
 }  // namespace gvins
