@@ -309,6 +309,20 @@ TEST(WorldGenerator, RouteThroughAFixedSceneMeshIsRefused) {
   EXPECT_NO_THROW(world::checkRouteClear(along, along_truth, scene));
 }
 
+TEST(WorldGenerator, EveryShippedFixedSceneScenarioDrivesClearOfItsMeshes) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(GVINS_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scenario sc = loadScenario(e.path().string(), GVINS_SOURCE_DIR);
+    if (sc.scene.empty()) continue;
+    SCOPED_TRACE(e.path().filename().string());
+    const TruthTrajectory truth(sc);
+    EXPECT_NO_THROW(world::checkRouteClear(sc, truth, render::loadScene(sc.scene)));
+    ++n;
+  }
+  EXPECT_GE(n, 10);
+}
+
 std::string errorOf(const std::string& yaml) {
   try {
     parseScenario(yaml, "w.yaml");
