@@ -171,11 +171,15 @@ WorldSummary writeWorld(const RouteGround& g, const std::string& dir_name) {
   if (has(Env::kTextureless)) b.plainMaterial("wall", 0.6);
 
   // Ground: the road on the truth's terrain; the field below it (curb_drop covers the deepest pothole).
-  double deepest = 0.0;
+  // The field (a linear height field of field_cell_m cells) must stay below the road: by the deepest pothole, and
+  // by its chord error over a cell diagonal on the slopes' transitions (|h''| <= max S' x grade / transition, with
+  // max S' = 35/16 for the septic smoothstep; chord error |h''| d² / 8).
+  double deepest = 0.0, curvature = 0.0;
   for (const TerrainFeature& f : sc.terrain.features) {
     if (f.kind == TerrainFeature::Kind::kPothole) deepest = std::max(deepest, f.height);
+    if (f.kind == TerrainFeature::Kind::kSlope) curvature = std::max(curvature, 35.0 / 16.0 * std::abs(f.grade) / f.length);
   }
-  const double field_drop = 0.06 + deepest;
+  const double field_drop = 0.06 + deepest + curvature * 2.0 * wc.field_cell * wc.field_cell / 8.0;
   MeshPart paint;  // only written when there is a bump or pothole (an empty mesh is not valid glTF)
   addRoad(g, wc.road_width, field_drop + 0.04, b.part("road"), paint, b.part("curb"));
   if (!paint.indices.empty()) b.part("bump_paint").append(paint);

@@ -55,13 +55,12 @@ WorldLayout::WorldLayout(const RouteGround& ground, const WorldConfig& config, d
     if (coarse.empty() || st[k].s - st[coarse.back()].s >= 2.0 || k + 1 == st.size()) coarse.push_back(k);
   }
   std::vector<V2> coarse_xy;
-  std::vector<double> coarse_z;
-  for (size_t k : coarse) {
-    coarse_xy.push_back(ground.point(k, 0.0).head<2>());
+  for (size_t k : coarse) coarse_xy.push_back(ground.point(k, 0.0).head<2>());
+  auto slopeHeight = [&](double s) {
     double zl, zr;
-    terrainTrackHeights(ground.scenario().terrain, st[k].s, &zl, &zr, true);
-    coarse_z.push_back(0.5 * (zl + zr));
-  }
+    terrainTrackHeights(ground.scenario().terrain, s, &zl, &zr, true);
+    return 0.5 * (zl + zr);
+  };
   field_z_.resize(static_cast<size_t>((nx_ + 1) * (ny_ + 1)));
   for (int j = 0; j <= ny_; ++j) {
     for (int i = 0; i <= nx_; ++i) {
@@ -75,7 +74,19 @@ WorldLayout::WorldLayout(const RouteGround& ground, const WorldConfig& config, d
           best = c;
         }
       }
-      field_z_[static_cast<size_t>(j * (nx_ + 1) + i)] = ground.sceneZ(p.x(), p.y(), coarse_z[best] - field_drop_);
+      // The travelled distance of p's foot on the route (the segments beside the nearest station).
+      double s_foot = st[coarse[best]].s, foot_d = 1e300;
+      for (size_t a : {best == 0 ? best : best - 1, best}) {
+        const size_t b = std::min(a + 1, coarse_xy.size() - 1);
+        const V2 ab = coarse_xy[b] - coarse_xy[a];
+        const double w = ab.squaredNorm() > 0 ? std::clamp((p - coarse_xy[a]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        const double d = (coarse_xy[a] + w * ab - p).squaredNorm();
+        if (d < foot_d) {
+          foot_d = d;
+          s_foot = st[coarse[a]].s + w * (st[coarse[b]].s - st[coarse[a]].s);
+        }
+      }
+      field_z_[static_cast<size_t>(j * (nx_ + 1) + i)] = ground.sceneZ(p.x(), p.y(), slopeHeight(s_foot) - field_drop_);
     }
   }
 }
@@ -144,11 +155,11 @@ WorldLayout::Slot WorldLayout::slot(double s, double u) const {
 }
 
 bool WorldLayout::box(MeshPart& part, const Slot& p, double half_length, double half_depth, double height,
-                      double uv_per_m, double sink, bool check) {
+                      double uv_per_m, double sink, bool check, bool bottom) {
   if (check && !clearRect(p, half_length, half_depth)) return false;
   MeshPart piece;
   piece.material = part.material;
-  piece.addBox(V3(-half_length, -half_depth, -height), V3(half_length, half_depth, sink), uv_per_m);
+  piece.addBox(V3(-half_length, -half_depth, -height), V3(half_length, half_depth, sink), uv_per_m, bottom);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(std::atan2(p.forward.y(), p.forward.x()), V3::UnitZ()).toRotationMatrix();
   T.translation() = V3(p.xy.x(), p.xy.y(), p.z);
@@ -214,7 +225,7 @@ void WorldLayout::addEnvironment(const WorldEnvironment& env, Builder& b, Moving
           const Slot p = slot(s, side * (c + 0.6));
           if (!clearCircle(p.xy, 0.3)) continue;
           b.part("curb").addCylinder(V3(p.xy.x(), p.xy.y(), p.z + 0.2), 0.09, 5.2, 6, 1.0);
-          box(b.part("lamp"), slot(s, side * (c + 0.6)), 0.25, 0.25, 5.4, 0.0, -5.0, false);
+          box(b.part("lamp"), slot(s, side * (c + 0.6)), 0.25, 0.25, 5.4, 0.0, -5.0, false, true);
         }
         for (double s = from + 6; s < to; s += 15.0 / std::max(d, 0.05)) {  // parked cars
           if (b.uniform(0, 1) < 0.35) continue;
@@ -265,8 +276,8 @@ void WorldLayout::addEnvironment(const WorldEnvironment& env, Builder& b, Moving
         for (double side : {-1.0, 1.0}) box(b.part("concrete"), slot(s + 1.0, side * (c + 0.7)), 1.0, 0.5, ceiling + 0.6, 1.0 / 8.0);
         // Ceiling slab above the clearance (not an obstacle for the corridor test).
         const Slot mid = slot(s + 1.0, 0.0);
-        box(b.part("concrete"), mid, 1.05, c + 1.2, ceiling + 0.6, 1.0 / 8.0, -ceiling, false);
-        if (std::fmod(s - from, 10.0) < 1e-9) box(b.part("lamp"), mid, 0.75, 0.4, ceiling, 0.0, -(ceiling - 0.06), false);
+        box(b.part("concrete"), mid, 1.05, c + 1.2, ceiling + 0.6, 1.0 / 8.0, -ceiling, false, true);
+        if (std::fmod(s - from, 10.0) < 1e-9) box(b.part("lamp"), mid, 0.75, 0.4, ceiling, 0.0, -(ceiling - 0.06), false, true);
         lo = lo.cwiseMin(mid.xy);
         hi = hi.cwiseMax(mid.xy);
         zmin = std::min(zmin, mid.z);

@@ -40,9 +40,10 @@ class WorldLayout {
   };
   Slot slot(double s, double u) const;
   // An oriented box at slot `p` (half length along forward, half depth across, height up from the ground, sunk
-  // `sink` m into it). Not added (false) when its footprint enters the corridor.
+  // `sink` m into it; a negative sink lifts it off the ground). Not added (false) when its footprint enters the
+  // corridor. `bottom`: with its underside (ceilings, lamps: seen from below).
   bool box(MeshPart& part, const Slot& p, double half_length, double half_depth, double height, double uv_per_m,
-           double sink = 0.3, bool check = true);
+           double sink = 0.3, bool check = true, bool bottom = false);
   bool clearRect(const Slot& p, double half_length, double half_depth) const;
   bool clearCircle(const Eigen::Vector2d& c, double r) const;
   void treeAt(Builder& b, double s, double u, double height);
