@@ -16,7 +16,7 @@ using V2 = Eigen::Vector2d;
 using Env = WorldEnvironment::Type;
 
 namespace {
-constexpr double kHashCell = 16.0;    // m, route-point hash cell (distances beyond it read as kHashCell)
+constexpr double kHashCell = 16.0;    // m, route-point hash cell
 constexpr double kFootprintStep = 0.25;  // m, footprint sampling of the corridor test
 
 std::pair<int, int> cellOf(const V2& p) {
@@ -107,26 +107,25 @@ void WorldLayout::addField(MeshPart& part) const {
                       [this](double x, double y) { return groundZ(V2(x, y)); }, 10.0);
 }
 
-double WorldLayout::routeDistance(const V2& xy) const {
+double WorldLayout::routeDistance(const V2& xy, double reach) const {
   const auto [cx, cy] = cellOf(xy);
+  const int n = std::max(1, static_cast<int>(std::ceil(reach / kHashCell)));
   double best = 1e300;
-  // Within one hash cell: enough for any corridor up to kHashCell; beyond it the answer is "far".
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) {
+  // Every route point closer than `reach` lies in these cells; farther ones may be missed (reported as far).
+  for (int dx = -n; dx <= n; ++dx) {
+    for (int dy = -n; dy <= n; ++dy) {
       const auto it = cells_.find({cx + dx, cy + dy});
       if (it == cells_.end()) continue;
       for (size_t i : it->second) best = std::min(best, (route_[i] - xy).squaredNorm());
     }
   }
-  return best >= 1e299 ? kHashCell : std::sqrt(best);
+  return best >= 1e299 ? 1e300 : std::sqrt(best);
 }
 
 bool WorldLayout::clearCircle(const V2& c, double r) const {
-  if (routeDistance(c) < config_.clear_corridor + r) {
-    // The centre test is conservative for a circle; a circle never needs more.
-    return false;
-  }
-  return true;
+  // Route points lie 0.25 m apart: the true distance is at most 0.125 m below the sampled one.
+  const double need = config_.clear_corridor + r + 0.13;
+  return routeDistance(c, need) >= need;
 }
 
 bool WorldLayout::clearRect(const Slot& p, double half_length, double half_depth) const {
@@ -138,7 +137,7 @@ bool WorldLayout::clearRect(const Slot& p, double half_length, double half_depth
   for (int i = 0; i <= nl; ++i) {
     for (int j = 0; j <= nd; ++j) {
       const V2 q = p.xy + f * (-half_length + 2 * half_length * i / nl) + r * (-half_depth + 2 * half_depth * j / nd);
-      if (routeDistance(q) < std::min(need, kHashCell)) return false;
+      if (routeDistance(q, need) < need) return false;
     }
   }
   return true;
@@ -248,7 +247,7 @@ void WorldLayout::addEnvironment(const WorldEnvironment& env, Builder& b, Moving
       };
       for (double s = from; s <= to; s += 5.0) {
         const Slot p = slot(s, -(c + 5.5));
-        if (routeDistance(p.xy) < c + 1.2) {
+        if (routeDistance(p.xy, c + 1.2) < c + 1.2) {
           flush();
           continue;
         }

@@ -30,8 +30,8 @@ class WorldLayout {
 
   /// Field height (scene z, m, down) at a horizontal scene position (bilinear in the field grid).
   double groundZ(const Eigen::Vector2d& xy) const;
-  /// Distance (m, horizontal) from `xy` to the nearest route point.
-  double routeDistance(const Eigen::Vector2d& xy) const;
+  /// Distance (m, horizontal) from `xy` to the nearest route point, exact below `reach` (farther: may be larger).
+  double routeDistance(const Eigen::Vector2d& xy, double reach) const;
 
  private:
   struct Slot {  // a position beside the route
