@@ -9,6 +9,7 @@
 #include <iterator>
 #include <map>
 #include <sstream>
+#include <unistd.h>
 
 #include "gvins/common/earth.h"
 #include "gvins/common/error.h"
@@ -25,8 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using V3 = Eigen::Vector3d;
 
+// Per process: ctest runs the tests of this file in parallel processes.
 fs::path freshDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("gvins_world_test_" + name);
+  const fs::path p = fs::temp_directory_path() / ("gvins_world_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
@@ -102,6 +104,7 @@ class WorldGeneratorTest : public ::testing::Test {
     scene_ = new render::Scene(render::loadScene(summary_->scene_file));
   }
   static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
     delete scene_;
     delete summary_;
     delete dir_;

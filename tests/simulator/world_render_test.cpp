@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 
 #include "gvins/common/earth.h"
 #include "gvins/common/error.h"
@@ -57,7 +58,8 @@ double depthAt(const render::CameraFrame& f, int width, const Eigen::Vector2d& u
 TEST(WorldRender, DepthOnTheBumpAgreesWithTheTerrain) {
   std::string why;
   if (!haveGl(&why)) GTEST_SKIP() << "no GL context: " << why;
-  const std::filesystem::path cache = std::filesystem::temp_directory_path() / "gvins_world_render_test";
+  const std::filesystem::path cache =
+      std::filesystem::temp_directory_path() / ("gvins_world_render_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(cache);
   ::setenv("GVINS_WORLD_CACHE", cache.c_str(), 1);
   const Simulator sim(worldCameraScenario());
