@@ -182,19 +182,18 @@ TEST_F(WorldGeneratorTest, SameScenarioGivesTheSameBytes) {
   fs::remove_all(again);
 }
 
-TEST_F(WorldGeneratorTest, CorridorAroundTheRouteIsClear) {
-  // The footprint of the vehicle along the whole truth meets no static triangle (ground and road lie below it).
-  EXPECT_NO_THROW(world::checkRouteClear(*scenario_, *truth_, *scene_));
-  // And no object vertex between 0.3 m and the clearance height above the road is closer than the corridor to it
-  // (counted: vertices within 4 m of the route in that height band, which walls, trees and cars have).
-  world::RouteGround ground(*scenario_, *truth_);
+// Object vertices between 0.3 m and the clearance height above the road and within 4 m of the route (walls, trees,
+// cars have them): how many, and how many of them are closer to the route than the corridor.
+std::pair<size_t, size_t> objectVerticesNearTheRoute(const Scenario& sc, const TruthTrajectory& truth,
+                                                     const render::Scene& scene) {
+  world::RouteGround ground(sc, truth);
   std::map<std::pair<int, int>, std::vector<V3>> route;  // centre points by 4 m cell
   auto cell = [](const V3& p) {
     return std::make_pair(static_cast<int>(std::floor(p.x() / 4.0)), static_cast<int>(std::floor(p.y() / 4.0)));
   };
   for (size_t k = 0; k < ground.stations().size(); ++k) route[cell(ground.point(k, 0.0))].push_back(ground.point(k, 0.0));
   size_t near = 0, objects = 0;
-  for (const render::StaticInstance& inst : scene_->statics) {
+  for (const render::StaticInstance& inst : scene.statics) {
     for (const render::MeshGeometry& m : inst.model->meshes) {
       for (const Eigen::Vector3f& pf : m.positions) {
         const V3 p = inst.T_w_m * pf.cast<double>();
@@ -217,12 +216,49 @@ TEST_F(WorldGeneratorTest, CorridorAroundTheRouteIsClear) {
         const double height = ground_z - p.z();  // up from the road
         if (height < 0.3 || height > world::kCorridorClearance) continue;  // ground, curbs, ceilings
         ++objects;
-        if (std::sqrt(d) < scenario_->world.clear_corridor - 0.01) ++near;
+        if (std::sqrt(d) < sc.world.clear_corridor - 0.01) ++near;
       }
     }
   }
+  return {objects, near};
+}
+
+TEST_F(WorldGeneratorTest, CorridorAroundTheRouteIsClear) {
+  // The footprint of the vehicle along the whole truth meets no static triangle (ground and road lie below it).
+  EXPECT_NO_THROW(world::checkRouteClear(*scenario_, *truth_, *scene_));
+  const auto [objects, near] = objectVerticesNearTheRoute(*scenario_, *truth_, *scene_);
   EXPECT_GT(objects, 100u);
   EXPECT_EQ(near, 0u);
+}
+
+TEST(WorldGenerator, CorridorStaysClearWhereAWaypointRouteCrossesItself) {
+  // A waypoints route (pure-pursuit driver) through campus all along that crosses its own path three times.
+  const std::string yaml =
+      "name: crossing\n"
+      "origin: {lat_deg: 30.46, lon_deg: 114.47, h_m: 23.0}\n"
+      "start_time: {gps_week: 2200, sow_s: 357473}\n"
+      "route:\n"
+      "  type: waypoints\n"
+      "  static_start_s: 10\n"
+      "  static_end_s: 2\n"
+      "  cruise_speed_mps: 3.0\n"
+      "  waypoints_ne_m: [[0, 0], [60, 0], [60, 40], [0, 40], [0, -20], [30, -20], [30, 60]]\n"
+      "vehicle: {imu_height_m: 0.3}\n"
+      "world:\n"
+      "  environments:\n"
+      "    - {type: campus, from_m: 0, to_m: 400}\n"
+      "sensors:\n"
+      "  imu: {rate_hz: 200, truth: {profile: ideal}}\n";
+  const Scenario sc = parseScenario(yaml, "crossing.yaml");
+  const TruthTrajectory truth(sc);
+  const fs::path dir = freshDir("crossing");
+  const world::WorldSummary w = world::writeWorld(world::RouteGround(sc, truth), dir.string());
+  const render::Scene scene = render::loadScene(w.scene_file);
+  EXPECT_NO_THROW(world::checkRouteClear(sc, truth, scene));
+  const auto [objects, near] = objectVerticesNearTheRoute(sc, truth, scene);
+  EXPECT_GT(objects, 100u);
+  EXPECT_EQ(near, 0u);
+  fs::remove_all(dir);
 }
 
 TEST(WorldGenerator, CacheIsKeyedByTheRouteTerrainAndWorld) {
