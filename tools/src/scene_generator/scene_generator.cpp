@@ -10,112 +10,28 @@
 #include "gvins/common/error.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/render/image_io.h"
-#include "mesh_builder.h"
-#include "textures.h"
+#include "gvins/simulator/scenario.h"
+#include "gvins/simulator/truth_trajectory.h"
+#include "gvins/simulator/world/mesh_builder.h"
+#include "gvins/simulator/world/scene_builder.h"
+#include "gvins/simulator/world/textures.h"
+#include "gvins/simulator/world/world_generator.h"
 
 namespace gvins::tools {
 
+// The mesh and texture code lives in the simulator library, which also generates worlds along scenario routes.
+namespace scenegen = sim::world;
 using scenegen::MaterialDef;
 using scenegen::MeshPart;
 using V3 = Eigen::Vector3d;
 
 namespace {
 
-// Collects the parts of one glTF file by material, its textures and the scene file's moving objects.
-class Builder {
- public:
-  Builder(std::filesystem::path dir, std::string name, uint64_t seed)
-      : dir_(std::move(dir)), name_(std::move(name)), seed_(seed), rng_(seed, "scene:" + name_) {
-    std::filesystem::create_directories(dir_);
-  }
-  sim::RandomStream& rng() { return rng_; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * rng_.uniform(); }
-
-  /// Registers a material with a texture produced by `make` (its own random stream, so textures do not shift
-  /// when geometry changes).
-  template <typename Make>
-  void material(const std::string& key, double gray, Make make) {
-    sim::RandomStream texture_rng(seed_, "texture:" + name_ + ":" + key);
-    const GrayImage image = make(texture_rng);
-    const std::string file = name_ + "_" + key + ".png";
-    sim::render::writeGrayPng((dir_ / file).string(), image);
-    materials_.push_back({key, gray, file});
-  }
-  void plainMaterial(const std::string& key, double gray) { materials_.push_back({key, gray, ""}); }
-  MeshPart& part(const std::string& material) {
-    MeshPart& p = parts_[material];
-    p.material = material;
-    return p;
-  }
-  size_t write(const std::string& gltf_name) {
-    std::vector<MeshPart> parts;
-    size_t triangles = 0;
-    for (auto& [key, p] : parts_) {
-      triangles += p.triangleCount();
-      parts.push_back(p);
-    }
-    scenegen::writeGltf((dir_ / gltf_name).string(), parts, materials_);
-    return triangles;
-  }
-  const std::filesystem::path& dir() const { return dir_; }
-
- private:
-  std::filesystem::path dir_;
-  std::string name_;
-  uint64_t seed_;
-  sim::RandomStream rng_;
-  std::vector<MaterialDef> materials_;
-  std::map<std::string, MeshPart> parts_;
-};
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.2f", v);
-  return b;
-}
-std::string point(const V3& p) {
-  char b[96];
-  std::snprintf(b, sizeof(b), "[%.2f, %.2f, %.2f]", p.x(), p.y(), p.z());
-  return b;
-}
-
-// Moving objects of a scene file.
-class MovingList {
- public:
-  void add(const std::string& name, const std::string& kind, const std::string& level, const std::string& mode,
-           double speed, double offset, const std::vector<V3>& waypoints) {
-    const std::string mesh = kind == "vehicle" ? "car" : kind;
-    yaml_ += "  - name: " + name + "\n    kind: " + kind + "\n    mesh: ../objects/" + mesh + ".gltf\n    level: " +
-             level + "\n    path: {mode: " + mode + ", speed: " + fmt(speed) + ", start_offset: " + fmt(offset) +
-             ", waypoints: [";
-    for (size_t i = 0; i < waypoints.size(); ++i) yaml_ += (i ? ", " : "") + point(waypoints[i]);
-    yaml_ += "]}\n";
-  }
-  const std::string& yaml() const { return yaml_; }
-
- private:
-  std::string yaml_;
-};
-
-const char* level(int i) {
-  static const char* kLevels[] = {"low", "mid", "high"};
-  return kLevels[i % 3];
-}
-
-void tree(Builder& b, const V3& base, double height) {
-  b.part("bark").addCylinder(base, 0.18 + 0.02 * height, height * 0.55, 8, 1.0);
-  b.part("foliage").addEllipsoid(base + V3(0, 0, -height * 0.7), V3(0.25, 0.25, 0.3) * height, 1, 0.6);
-}
-
-void writeSceneFile(const std::filesystem::path& file, const std::string& header, const std::string& gltf,
-                    const std::string& extra, const MovingList& moving) {
-  std::ofstream out(file);
-  out << header << "name: " << file.parent_path().filename().string() << "\nmesh_frame: y_up\n" << extra
-      << "static:\n  - mesh: " << gltf << "\n"
-      // An empty list is written as one: "moving:" alone would be null, which the scene loader refuses.
-      << (moving.yaml().empty() ? std::string("moving: []\n") : "moving:\n" + moving.yaml());
-  if (!out) throw InputError(file.string(), 0, "", "cannot write scene file");
-}
+using scenegen::Builder;
+using scenegen::level;
+using scenegen::MovingList;
+using scenegen::tree;
+using scenegen::writeSceneFile;
 
 std::string playground(const std::filesystem::path& root, uint64_t seed) {
   Builder b(root / "playground", "playground", seed);
@@ -385,26 +301,50 @@ std::string generateScene(const std::string& out_dir, const std::string& name, u
 
 int runSceneGenerator(const std::vector<std::string>& args) {
   std::string out = "scenes";
+  bool out_given = false;
   uint64_t seed = 1;
   std::vector<std::string> names;
+  std::string world_scenario;
   try {
     for (size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "--help" || args[i] == "-h") {
         std::cout << "usage: gvins_scene_gen [--out DIR] [--seed N] [NAME...]\n"
+                     "       gvins_scene_gen --world SCENARIO [--out DIR]\n"
                      "Writes the shipped scenes (glTF 2.0 + PNG + scene.yaml) and objects/ into DIR (default scenes).\n"
-                     "Names: playground campus corridor_tunnel plain_corridor (default: all).\n";
+                     "Names: playground campus corridor_tunnel plain_corridor (default: all).\n"
+                     "--world: the world generated along the scenario's route (its world: section), into DIR, else\n"
+                     "into the world cache (where gvins simulate finds it; doc/world_generator.md).\n";
         return 0;
       }
-      if ((args[i] == "--out" || args[i] == "--seed") && i + 1 >= args.size()) {
+      if ((args[i] == "--out" || args[i] == "--seed" || args[i] == "--world") && i + 1 >= args.size()) {
         throw InputError("gvins_scene_gen: " + args[i] + " needs a value");
       }
       if (args[i] == "--out") {
         out = args[++i];
+        out_given = true;
+      } else if (args[i] == "--world") {
+        world_scenario = args[++i];
       } else if (args[i] == "--seed") {
         seed = std::stoull(args[++i]);
       } else {
         names.push_back(args[i]);
       }
+    }
+    if (!world_scenario.empty()) {
+      const sim::Scenario sc = sim::loadScenario(world_scenario);
+      if (!sc.world.enabled) throw InputError(world_scenario, 0, "world", "the scenario has no world: section");
+      const sim::TruthTrajectory truth(sc);
+      sim::world::WorldSummary w;
+      if (out_given) {
+        w = sim::world::writeWorld(sim::world::RouteGround(sc, truth), out);
+      } else {
+        w = sim::world::ensureWorld(sc, truth);
+      }
+      std::cout << w.scene_file << "\n" << w.triangles << " static triangles, " << w.stations
+                << " road stations over " << truth.totalDistance() << " m, "
+                << (w.from_cache ? std::string("found in the cache") : "generated in " + std::to_string(w.seconds) + " s")
+                << "\n";
+      return 0;
     }
     if (names.empty()) names = shippedSceneNames();
     generateObjects(out, seed);
