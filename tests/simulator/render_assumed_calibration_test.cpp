@@ -77,19 +77,6 @@ TEST(AssumedCameraCalibration, BadKeysAndValuesNameFileLineAndKey) {
   expectError(base + "assumed: 3\n", "sensors.camera.assumed", 7);
 }
 
-Eigen::Vector2d centroid(const GrayImage& image, const Eigen::Vector2d& guess, int radius, double background) {
-  double sw = 0, su = 0, sv = 0;
-  for (int v = static_cast<int>(guess.y()) - radius; v <= static_cast<int>(guess.y()) + radius; ++v) {
-    for (int u = static_cast<int>(guess.x()) - radius; u <= static_cast<int>(guess.x()) + radius; ++u) {
-      if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
-      const double w = std::max(0.0, image.pixels[static_cast<size_t>(v) * image.width + u] - background);
-      sw += w;
-      su += w * u;
-      sv += w * v;
-    }
-  }
-  return sw > 0 ? Eigen::Vector2d(su / sw, sv / sw) : Eigen::Vector2d(-1e9, -1e9);
-}
 
 // The body moves east at 10 m/s: the true td (20 ms) puts the camera 0.2 m east of where td = 0 would. The
 // assumed calibration differs in focal length, principal point, extrinsic (5 cm, 2 deg) and td (0 ms); the
@@ -125,7 +112,7 @@ TEST(AssumedCameraCalibration, FramesAreRenderedWithTheTrueCalibration) {
     Eigen::Vector2d uv, uv_assumed;
     if (!truth_model.project(T_w_c0.inverse() * m, &uv) || !truth_model.inImage(uv, 8.0)) continue;
     ASSERT_TRUE(assumed_model.project(T_w_c_assumed.inverse() * m, &uv_assumed));
-    const Eigen::Vector2d measured = centroid(*frame->image, uv, 7, 30.0);
+    const Eigen::Vector2d measured = testing::centroid(*frame->image, uv, 7, 30.0);
     EXPECT_LT((measured - uv).norm(), 0.5) << "marker " << m.transpose() << " predicted " << uv.transpose();
     EXPECT_GT((measured - uv_assumed).norm(), 5.0) << "marker " << m.transpose();
     ++checked;

@@ -32,22 +32,9 @@ PoseFunction bodyPose(double dx = 0.0) {
   };
 }
 
-CameraSimConfig config() {
-  CameraSimConfig c;
-  c.intrinsics.width = 160;
-  c.intrinsics.height = 128;
-  c.intrinsics.fx = 85.0;
-  c.intrinsics.fy = 84.5;
-  c.intrinsics.cx = 79.3;
-  c.intrinsics.cy = 64.7;
-  c.intrinsics.k1 = -0.25;
-  c.intrinsics.k2 = 0.08;
-  c.photometric.auto_exposure = true;  // the exposure state must come back from a hit as from a render
-  c.photometric.target_mean = 90.0;
-  c.output_depth = true;
-  c.output_mask = true;
-  return c;
-}
+// The auto-exposure makes each frame depend on the one before; a cache hit must restore that state as a render
+// does.
+CameraSimConfig config() { return testing::distortedAutoExposureCamera(); }
 
 struct FrameSetup {
   std::shared_ptr<const Scene> scene;

@@ -39,19 +39,6 @@ double mean(const GrayImage& image) {
   return std::accumulate(image.pixels.begin(), image.pixels.end(), 0.0) / static_cast<double>(image.pixels.size());
 }
 
-Eigen::Vector2d centroid(const GrayImage& image, const Eigen::Vector2d& guess, int radius, double background) {
-  double sw = 0, su = 0, sv = 0;
-  for (int v = static_cast<int>(guess.y()) - radius; v <= static_cast<int>(guess.y()) + radius; ++v) {
-    for (int u = static_cast<int>(guess.x()) - radius; u <= static_cast<int>(guess.x()) + radius; ++u) {
-      if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
-      const double w = std::max(0.0, image.pixels[static_cast<size_t>(v) * image.width + u] - background);
-      sw += w;
-      su += w * u;
-      sv += w * v;
-    }
-  }
-  return sw > 0 ? Eigen::Vector2d(su / sw, sv / sw) : Eigen::Vector2d(-1e9, -1e9);
-}
 
 PoseFunction fixedPose(const Eigen::Isometry3d& T) {
   return [T](TimeNs) { return T; };
@@ -74,7 +61,7 @@ TEST(RenderCameraSimulator, MarkersAppearWhereTheDistortedCameraModelPredicts) {
     for (const Eigen::Vector3d& c : testing::markerCentres()) {
       Eigen::Vector2d uv;
       if (!sim.camera().project(T_w_c.inverse() * c, &uv) || !sim.camera().inImage(uv, 8.0)) continue;
-      const Eigen::Vector2d measured = centroid(*frame->image, uv, 7, 30.0);
+      const Eigen::Vector2d measured = testing::centroid(*frame->image, uv, 7, 30.0);
       worst = std::max(worst, (measured - uv).norm());
       EXPECT_LT((measured - uv).norm(), 0.5) << "marker " << c.transpose() << " predicted " << uv.transpose();
       const Eigen::Vector2d from_centre = uv - Eigen::Vector2d(158.7, 129.4);
@@ -383,7 +370,7 @@ TEST(RenderCameraSimulator, RollingShutterShearsAsTheRowTimesSay) {
       ASSERT_TRUE(sim.camera().project(pose(static_cast<TimeNs>(uv.y() * 30e3)).inverse() * c, &uv));
     }
     if (!sim.camera().inImage(uv, 8.0)) continue;
-    EXPECT_LT((centroid(image, uv, 7, 30.0) - uv).norm(), 0.5) << c.transpose();
+    EXPECT_LT((testing::centroid(image, uv, 7, 30.0) - uv).norm(), 0.5) << c.transpose();
     if ((uv - global_shutter).norm() > 1.5) ++sheared;
   }
   EXPECT_GE(sheared, 3);  // the lower rows moved visibly

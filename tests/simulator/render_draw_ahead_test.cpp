@@ -23,22 +23,8 @@ PoseFunction movingPose() {
   };
 }
 
-CameraSimConfig distortedCamera() {
-  CameraSimConfig c;
-  c.intrinsics.width = 160;
-  c.intrinsics.height = 128;
-  c.intrinsics.fx = 85.0;
-  c.intrinsics.fy = 84.5;
-  c.intrinsics.cx = 79.3;
-  c.intrinsics.cy = 64.7;
-  c.intrinsics.k1 = -0.25;
-  c.intrinsics.k2 = 0.08;
-  c.photometric.auto_exposure = true;  // each frame's exposure depends on the one before
-  c.photometric.target_mean = 90.0;
-  c.output_depth = true;
-  c.output_mask = true;
-  return c;
-}
+// Each frame's exposure depends on the one before.
+CameraSimConfig distortedCamera() { return testing::distortedAutoExposureCamera(); }
 
 constexpr TimeNs kTimes[] = {100'000'000, 200'000'000, 300'000'000, 400'000'000, 500'000'000, 600'000'000};
 

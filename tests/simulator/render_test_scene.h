@@ -1,6 +1,7 @@
 #pragma once
 // Small scenes written by the render tests into a temporary folder (tests generate their own data).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "gvins/common/rotation.h"
 
+#include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/render/image_io.h"
 
 namespace gvins::sim::render::testing {
@@ -153,6 +155,41 @@ inline std::filesystem::path writeMarkerScene(const std::filesystem::path& dir, 
             "name: markers\nmesh_frame: ned\nsky_radiance: 0.0\nsun: {direction_ned: [1, 0, 0], ambient: 1.0, "
             "diffuse: 0.0}\nstatic:\n  - mesh: markers.obj\n");
   return dir / "scene.yaml";
+}
+
+/// Intensity-weighted centroid of the pixels above `background` in the square of `radius` around `guess` (pixel
+/// centres at integer coordinates); (-1e9, -1e9) when none is above: the measured position of a rendered marker.
+inline Eigen::Vector2d centroid(const GrayImage& image, const Eigen::Vector2d& guess, int radius, double background) {
+  double sw = 0, su = 0, sv = 0;
+  for (int v = static_cast<int>(guess.y()) - radius; v <= static_cast<int>(guess.y()) + radius; ++v) {
+    for (int u = static_cast<int>(guess.x()) - radius; u <= static_cast<int>(guess.x()) + radius; ++u) {
+      if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
+      const double w = std::max(0.0, image.pixels[static_cast<size_t>(v) * image.width + u] - background);
+      sw += w;
+      su += w * u;
+      sv += w * v;
+    }
+  }
+  return sw > 0 ? Eigen::Vector2d(su / sw, sv / sw) : Eigen::Vector2d(-1e9, -1e9);
+}
+
+/// A small, strongly distorted camera (160x128, k1 -0.25) with auto-exposure, depth and mask output: frames that
+/// depend on the frame before (the exposure) and carry every per-frame output, for tests that compare frames.
+inline CameraSimConfig distortedAutoExposureCamera() {
+  CameraSimConfig c;
+  c.intrinsics.width = 160;
+  c.intrinsics.height = 128;
+  c.intrinsics.fx = 85.0;
+  c.intrinsics.fy = 84.5;
+  c.intrinsics.cx = 79.3;
+  c.intrinsics.cy = 64.7;
+  c.intrinsics.k1 = -0.25;
+  c.intrinsics.k2 = 0.08;
+  c.photometric.auto_exposure = true;
+  c.photometric.target_mean = 90.0;
+  c.output_depth = true;
+  c.output_mask = true;
+  return c;
 }
 
 }  // namespace gvins::sim::render::testing

@@ -15,33 +15,19 @@
 #include "gvins/simulator/simulator.h"
 #include "gvins/simulator/world/route_ground.h"
 #include "gvins/simulator/world/world_generator.h"
+#include "../scenario/require_gl.h"
+#include "short_camera_scenario.h"
 
 namespace gvins::sim {
 namespace {
 
 using V3 = Eigen::Vector3d;
 
-bool haveGl(std::string* why) {
-  try {
-    const std::unique_ptr<render::GlContext> context = render::createGlContext({});
-    return true;
-  } catch (const InputError& e) {
-    *why = e.what();
-    return false;
-  }
-}
-
 // scenarios/ci_world_camera.yaml (a 6 cm bump across the road at 30 m) at 320x256, 2 Hz.
 Scenario worldCameraScenario() {
   Scenario sc = loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_world_camera.yaml", GVINS_SOURCE_DIR);
   YAML::Node cam = YAML::Clone(sc.camera);
-  cam["width"] = 320;
-  cam["height"] = 256;
-  cam["fx"] = 200;
-  cam["fy"] = 200;
-  cam["cx"] = 159.5;
-  cam["cy"] = 127.5;
-  cam["rate_hz"] = 2;
+  test::useSmallTestCamera(cam);
   cam["depth"] = true;
   sc.camera = cam;
   return sc;
@@ -56,8 +42,7 @@ double depthAt(const render::CameraFrame& f, int width, const Eigen::Vector2d& u
 }
 
 TEST(WorldRender, DepthOnTheBumpAgreesWithTheTerrain) {
-  std::string why;
-  if (!haveGl(&why)) GTEST_SKIP() << "no GL context: " << why;
+  GVINS_REQUIRE_GL();
   const std::filesystem::path cache =
       std::filesystem::temp_directory_path() / ("gvins_world_render_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(cache);
