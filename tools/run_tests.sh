@@ -17,6 +17,10 @@ if command -v ccache >/dev/null 2>&1; then
   cache_dir="$(ccache -k cache_dir 2>/dev/null || true)"
   if [ -n "$cache_dir" ] && mkdir -p "$cache_dir" 2>/dev/null && [ -w "$cache_dir" ]; then
     export CCACHE_BASEDIR="$PWD"
+    # The sanitizer build's -g objects would otherwise be hashed with the build folder, so a clean clone in a new
+    # folder recompiled them all (session 8: 20 of the 27 CI minutes). The debug info then names the folder of
+    # the first build; only the line tables of sanitizer reports use it, with paths relative to the checkout.
+    export CCACHE_NOHASHDIR=1
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   fi
 fi
