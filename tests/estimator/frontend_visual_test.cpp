@@ -67,9 +67,18 @@ void print(const char* name, const test::SequenceStats& s) {
               s.acc_observations, 100.0 * s.acc_wrong_2px / std::max(1, s.acc_observations), s.acc_occluded);
 }
 
+/// Frame-to-frame LK alone (no alignment against a reference patch).
+FrontendConfig lkOnly() {
+  FrontendConfig c;
+  c.refine.enabled = false;
+  return c;
+}
+
+/// Aligned against the patch of the first detection for the whole track (no renewal at keyframes).
 FrontendConfig withRefinement() {
   FrontendConfig c;
   c.refine.enabled = true;
+  c.refine.renew_at_keyframes = false;
   return c;
 }
 
@@ -94,7 +103,7 @@ TEST(VisualFrontend, TracksAndTriangulatesAccuratelyOnForwardMotion) {
 // one 3-D point needs, with and without the affine refinement against the first-detection patch.
 TEST(VisualFrontend, RefinementRemovesAccumulatedDriftOnForwardMotion) {
   test::Scene& scene = corridor();
-  const test::SequenceStats lk = test::runSequence(scene, &forwardMotion, 40, FrontendConfig{});
+  const test::SequenceStats lk = test::runSequence(scene, &forwardMotion, 40, lkOnly());
   const test::SequenceStats ref = test::runSequence(scene, &forwardMotion, 40, withRefinement());
   print("forward LK only", lk);
   print("forward refined", ref);
@@ -109,6 +118,30 @@ TEST(VisualFrontend, RefinementRemovesAccumulatedDriftOnForwardMotion) {
   EXPECT_LE(ref.wrong_steps, ref.step_observations / 100);
   EXPECT_GT(ref.landmarks_created, lk.landmarks_created * 9 / 10);  // no collapse (measured 255 vs 245)
   EXPECT_GT(ref.min_features, 100);                                 // measured 123 (LK only 138)
+  EXPECT_LT(ref.median_depth_rel, 0.005);
+}
+
+// The reference patch renewed at every keyframe (RefineConfig::renew_at_keyframes): a track is aligned against
+// the patch of its latest keyframe, so the warp stays small and a failed alignment keeps the LK position instead
+// of dropping the track. The accumulated error is then one alignment error per keyframe.
+TEST(VisualFrontend, RenewedReferenceKeepsTracksAndBoundsDrift) {
+  test::Scene& scene = corridor();
+  const FrontendConfig renew;  // the default
+  ASSERT_TRUE(renew.refine.enabled && renew.refine.renew_at_keyframes);
+  const test::SequenceStats lk = test::runSequence(scene, &forwardMotion, 40, lkOnly());
+  const test::SequenceStats ref = test::runSequence(scene, &forwardMotion, 40, renew);
+  print("forward LK only", lk);
+  print("forward renewed", ref);
+  // Measured: 8.3 % of the observations > 1 px from the birth point's image (LK only 43 %), rms of the rest
+  // 0.22 px (0.50); landmarks 242 (245) and at least 136 features per frame (138): the drift of the first-patch
+  // alignment nearly, without its track losses. Asserted with ~1.5x margin.
+  ASSERT_GT(ref.acc_observations, 4000);
+  EXPECT_LE(ref.acc_wrong, ref.acc_observations * 125 / 1000);
+  EXPECT_LE(ref.acc_wrong * 3, lk.acc_wrong);
+  EXPECT_LT(ref.acc_rms_px, 0.33);
+  EXPECT_LT(ref.acc_rms_px, lk.acc_rms_px);
+  EXPECT_GT(ref.landmarks_created, lk.landmarks_created * 9 / 10);
+  EXPECT_GE(ref.min_features, lk.min_features * 9 / 10);
   EXPECT_LT(ref.median_depth_rel, 0.005);
 }
 

@@ -68,7 +68,8 @@ Table fieldsOf(RefineConfig& c) {
           {"max_anisotropy", &c.max_anisotropy},
           {"min_gain", &c.min_gain},
           {"max_gain", &c.max_gain},
-          {"min_gradient", &c.min_gradient}};
+          {"min_gradient", &c.min_gradient},
+          {"renew_at_keyframes", &c.renew_at_keyframes}};
 }
 
 }  // namespace

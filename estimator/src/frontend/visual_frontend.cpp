@@ -207,6 +207,8 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
       initial.A = tracks_[i].affine;
       initial.t = Eigen::Vector2d(cur_px[i].x, cur_px[i].y);
       const RefineResult rr = refiner_.refine(*tracks_[i].reference, image, initial);
+      const bool warp_failed = rr.status == RefineStatus::kDiverged || rr.status == RefineStatus::kDegenerate;
+      if (warp_failed && config_.refine.renew_at_keyframes) continue;  // LK until the next keyframe's patch
       if (rr.rejected()) {
         status[i] = TrackStatus::kLost;
         ++result.rejected_appearance;
@@ -321,6 +323,10 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
   std::vector<Track> kept;
   kept.reserve(tracks_.size());
   for (Track& tr : tracks_) {
+    if (config_.refine.enabled && config_.refine.renew_at_keyframes) {
+      tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(tr.pixel.x, tr.pixel.y));
+      tr.affine = Eigen::Matrix2d::Identity();
+    }
     tr.keyframe_obs.push_back({frame_id, tr.bearing});
     if (!tr.has_landmark && tr.keyframe_obs.front().frame_id < oldest) continue;
     std::erase_if(tr.keyframe_obs, [oldest](const KeyframeObservation& o) { return o.frame_id < oldest; });

@@ -94,9 +94,11 @@ struct KeyframeConfig {
 /// gain/bias, inverse-compositional Gauss-Newton) and appearance monitoring (Shi & Tomasi 1994 dissimilarity);
 /// see affine_refiner.h. Disabled: the front-end behaves exactly as without it (ablation).
 struct RefineConfig {
-  /// Off by default for now: on the rendered campus frames it removes most of the accumulated drift but also
-  /// ~40 % of the landmarks per keyframe (min 33 vs 57, below the 40 of paper Fig. 11); doc/visual_frontend.md.
-  bool enabled = false;
+  /// On by default, with the patch renewed at keyframes (below): LK alone drifts along the image flow by about
+  /// 0.5 px over a track's life, which the online time offset absorbs (td +8 ms on ci_camera with an exact 0;
+  /// doc/visual_estimator.md, "Online calibration"). Against the first-detection patch only (renew off) the
+  /// drift is smallest but ~40 % of the landmarks per keyframe are lost on rendered street scenes.
+  bool enabled = true;
   int window_px = 15;               ///< template side (px, odd), at full resolution
   int max_iterations = 15;          ///< Gauss-Newton iterations per frame
   /// Convergence: motion of the track position in one update (px); a track whose last update still moves it by
@@ -114,6 +116,12 @@ struct RefineConfig {
   /// Minimum RMS gradient in the weakest direction over the template (gray levels / px); weaker patches get no
   /// template and are tracked by LK alone.
   double min_gradient = 1.0;
+  /// Renew every track's reference patch at each keyframe (at its refined position) instead of keeping the patch
+  /// of the first detection. The warp from the last keyframe stays small, so fewer tracks fail; a track whose
+  /// alignment diverges or degenerates keeps its LK position until the next keyframe renews its patch (only an
+  /// appearance change or a jump away from LK drops it). Drift can then grow only by one alignment error per
+  /// keyframe, not by one LK error per frame.
+  bool renew_at_keyframes = true;
 
   void validate(const std::string& where = "refine") const;
 };
