@@ -79,6 +79,7 @@ std::string noOutputReason(const GinsRunResult& r, const GinsConfig& config, con
 }  // namespace
 
 void GinsRunTotals::add(const OptimizationStats& s) {
+  ++optimizations;
   gnss_tests += s.gnss_factors;
   gnss_failed += s.gnss_downweighted;
   landmarks_max = std::max(landmarks_max, s.landmarks);
@@ -118,6 +119,7 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config, co
       ++res.totals.sigma_records;
     }
     if (options.output != nullptr) options.output->addOptimization(st, e, sigma);
+    if (options.observer != nullptr) options.observer->addOptimization(st, node.nav());
     if (keep) {
       res.stats.push_back(st);
       res.node_states.push_back(node.nav());
@@ -150,6 +152,7 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config, co
         if (res.totals.poses++ == 0) res.totals.first_pose_t = pose.t;
         res.totals.last_pose_t = pose.t;
         if (options.output != nullptr) options.output->addPose(nav, pose);
+        if (options.observer != nullptr) options.observer->addPose(pose);
         if (keep) {
           res.nav.push_back(nav);
           res.trajectory.push_back(pose);

@@ -10,6 +10,7 @@
 #include "gvins/common/units.h"
 #include "gvins/simulator/camera_stream.h"
 #include "gvins/simulator/render/camera_config.h"
+#include "gvins/tools/gins_run_scorer.h"
 #include "gvins/tools/pose_nees.h"
 #include "gvins/tools/run_config.h"
 
@@ -65,24 +66,40 @@ RunConfig scenarioRunConfig(const sim::Simulator& sim, const GinsConfigAdjust& a
   return rc;
 }
 
-/// Runs `rc` on `stream` and scores it against `sim`'s truth (the configuration is built once, by the caller).
-GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s);
+/// Runs `rc` on `stream` and scores it against `sim`'s truth (the configuration is built once, by the caller):
+/// from the kept records after the run, or (`streaming`, modes without alignment) as the run goes.
+GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s,
+                            bool streaming = false);
 
+}  // namespace
+
+namespace {
+GinsSeedFigures simulateRunAndScore(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
+                                    const std::optional<std::string>& mode,
+                                    const std::optional<std::string>& config_file, bool streaming) {
+  const sim::Simulator sim(sc);
+  const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
+  if (rc.estimator.mode == EstimatorMode::kGins) {
+    const std::unique_ptr<MeasurementStream> stream = sim.stream();
+    return runAndScore(sim, *stream, rc, skip_s, streaming);
+  }
+  sim::CameraMeasurementStream stream(sim);
+  GinsSeedFigures f = runAndScore(sim, stream, rc, skip_s, streaming);
+  f.render_cache = stream.camera().cacheStats();
+  return f;
+}
 }  // namespace
 
 GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                 const std::optional<std::string>& mode,
                                 const std::optional<std::string>& config_file) {
-  const sim::Simulator sim(sc);
-  const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
-  if (rc.estimator.mode == EstimatorMode::kGins) {
-    const std::unique_ptr<MeasurementStream> stream = sim.stream();
-    return runAndScore(sim, *stream, rc, skip_s);
-  }
-  sim::CameraMeasurementStream stream(sim);
-  GinsSeedFigures f = runAndScore(sim, stream, rc, skip_s);
-  f.render_cache = stream.camera().cacheStats();
-  return f;
+  return simulateRunAndScore(sc, adjust, skip_s, mode, config_file, false);
+}
+
+GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
+                                         const std::optional<std::string>& mode,
+                                         const std::optional<std::string>& config_file) {
+  return simulateRunAndScore(sc, adjust, skip_s, mode, config_file, true);
 }
 
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
@@ -92,8 +109,16 @@ GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& st
 
 namespace {
 
-GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s) {
-  return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
+GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s,
+                            bool streaming) {
+  if (!streaming || rc.estimator.mode == EstimatorMode::kVins) {
+    return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
+  }
+  GinsRunScorer scorer(sim, skip_s);
+  GinsRunOptions options;
+  options.keep_records = false;
+  options.observer = &scorer;
+  return scorer.finish(runGins(stream, rc, options));
 }
 
 }  // namespace

@@ -23,25 +23,35 @@ double wrapDeg(double a) {
   return w <= -180.0 ? w + 360.0 : w;
 }
 
+}  // namespace
+
 double horizontalError(const StampedPose& truth, const StampedPose& est) {
   return std::hypot(est.p.x() - truth.p.x(), est.p.y() - truth.p.y());
 }
 
-}  // namespace
+double translationError(const StampedPose& truth, const StampedPose& est) { return (truth.p - est.p).norm(); }
+
+double rotationErrorDeg(const StampedPose& truth, const StampedPose& est) {
+  return quaternionAngle(truth.q.conjugate() * est.q) * kRadToDeg;
+}
+
+Eigen::Vector3d attitudeAxisError(const StampedPose& truth, const StampedPose& est) {
+  const Eigen::Matrix3d R_err = (truth.q.conjugate() * est.q).toRotationMatrix();
+  const Eigen::Vector3d rpy = eulerFromRotation(R_err);
+  return {wrapDeg(rpy.x() * kRadToDeg), wrapDeg(rpy.y() * kRadToDeg), wrapDeg(rpy.z() * kRadToDeg)};
+}
 
 std::vector<double> translationErrors(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est) {
   checkPaired(truth, est);
   std::vector<double> e(truth.size());
-  for (std::size_t k = 0; k < truth.size(); ++k) e[k] = (truth[k].p - est[k].p).norm();
+  for (std::size_t k = 0; k < truth.size(); ++k) e[k] = translationError(truth[k], est[k]);
   return e;
 }
 
 std::vector<double> rotationErrorsDeg(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est) {
   checkPaired(truth, est);
   std::vector<double> e(truth.size());
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    e[k] = quaternionAngle(truth[k].q.conjugate() * est[k].q) * kRadToDeg;
-  }
+  for (std::size_t k = 0; k < truth.size(); ++k) e[k] = rotationErrorDeg(truth[k], est[k]);
   return e;
 }
 
@@ -49,11 +59,10 @@ AttitudeAxisErrors attitudeAxisErrors(const std::vector<StampedPose>& truth, con
   checkPaired(truth, est);
   AttitudeAxisErrors a;
   for (std::size_t k = 0; k < truth.size(); ++k) {
-    const Eigen::Matrix3d R_err = (truth[k].q.conjugate() * est[k].q).toRotationMatrix();
-    const Eigen::Vector3d rpy = eulerFromRotation(R_err);
-    a.roll_deg.push_back(wrapDeg(rpy.x() * kRadToDeg));
-    a.pitch_deg.push_back(wrapDeg(rpy.y() * kRadToDeg));
-    a.yaw_deg.push_back(wrapDeg(rpy.z() * kRadToDeg));
+    const Eigen::Vector3d e = attitudeAxisError(truth[k], est[k]);
+    a.roll_deg.push_back(e.x());
+    a.pitch_deg.push_back(e.y());
+    a.yaw_deg.push_back(e.z());
   }
   a.roll = computeStatistics(a.roll_deg);
   a.pitch = computeStatistics(a.pitch_deg);

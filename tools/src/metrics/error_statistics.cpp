@@ -7,24 +7,22 @@
 
 namespace gvins::tools {
 
+double MomentAccumulator::mean() const { return n_ == 0 ? 0.0 : sum_ / static_cast<double>(n_); }
+
+double MomentAccumulator::rmse() const { return n_ == 0 ? 0.0 : std::sqrt(sse_ / static_cast<double>(n_)); }
+
 ErrorStatistics computeStatistics(const std::vector<double>& errors) {
   ErrorStatistics s;
   s.n = errors.size();
   if (errors.empty()) return s;
   const double n = static_cast<double>(errors.size());
-  double sum = 0.0;
-  double sse = 0.0;
-  s.min = errors.front();
-  s.max = errors.front();
-  for (double e : errors) {
-    sum += e;
-    sse += e * e;
-    s.min = std::min(s.min, e);
-    s.max = std::max(s.max, e);
-  }
-  s.mean = sum / n;
-  s.sse = sse;
-  s.rmse = std::sqrt(sse / n);
+  MomentAccumulator m;
+  for (double e : errors) m.add(e);
+  s.min = m.min();
+  s.max = m.max();
+  s.mean = m.mean();
+  s.sse = m.sse();
+  s.rmse = m.rmse();
   // Two-pass variance: accurate also when the mean is large compared to the spread.
   double var = 0.0;
   for (double e : errors) var += (e - s.mean) * (e - s.mean);

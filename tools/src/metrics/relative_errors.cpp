@@ -34,51 +34,73 @@ std::vector<IndexPair> findDistancePairsBruteForce(const std::vector<double>& D,
   return pairs;
 }
 
+void DistancePairFinder::add(double D, std::vector<IndexPair>* pairs) {
+  held_.push_back(D);
+  const std::size_t k = base_ + held_.size() - 1;
+  // The first k with D_k >= D_i + d (lower_bound's index) settles start i. Targets do not decrease with i, so
+  // the starts settle in order and the first one still short of its target stops the others.
+  while (next_start_ <= k && D >= at(next_start_) + d_) {
+    settle(next_start_, k, true, pairs);
+    ++next_start_;
+  }
+  while (base_ < next_start_) {
+    held_.pop_front();
+    ++base_;
+  }
+}
+
+void DistancePairFinder::finish(std::vector<IndexPair>* pairs) {
+  const std::size_t n = base_ + held_.size();
+  for (; next_start_ < n; ++next_start_) settle(next_start_, n, false, pairs);
+  held_.clear();
+  base_ = n;
+}
+
+void DistancePairFinder::settle(std::size_t i, std::size_t k, bool has_right, std::vector<IndexPair>* pairs) const {
+  const double target = at(i) + d_;
+  // err(j) = fl(|D_j − target|). Rounded subtraction is monotone in D_j, so err is non-increasing for
+  // D_j < target and non-decreasing for D_j >= target: the minimum is at k−1 or at k, where k is the
+  // first index with D_j >= target.
+  bool found = false;
+  std::size_t best = 0;
+  double best_err = max_diff_;
+  if (k > i) {
+    // Left side [i, k): err non-increasing; its minimum err(k−1) is first reached at the earliest j with
+    // err(j) <= err(k−1) — found by binary search, which covers plateaus and rounding ties.
+    const double left_err = std::fabs(at(k - 1) - target);
+    std::size_t lo = i;
+    std::size_t hi = k - 1;
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (std::fabs(at(mid) - target) <= left_err) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    if (left_err < best_err) {
+      best_err = left_err;
+      best = lo;
+      found = true;
+    }
+  }
+  // Right side [k, n): err non-decreasing, minimum first at k. It wins only if strictly smaller (the
+  // left candidate has the smaller index).
+  if (has_right) {
+    const double right_err = std::fabs(at(k) - target);
+    if (right_err < best_err) {
+      best = k;
+      found = true;
+    }
+  }
+  if (found) pairs->push_back({i, best});
+}
+
 std::vector<IndexPair> findDistancePairs(const std::vector<double>& D, double d, double max_diff) {
   std::vector<IndexPair> pairs;
-  const std::size_t n = D.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double target = D[i] + d;
-    // err(j) = fl(|D_j − target|). Rounded subtraction is monotone in D_j, so err is non-increasing for
-    // D_j < target and non-decreasing for D_j >= target: the minimum is at k−1 or at k, where k is the
-    // first index with D_j >= target.
-    const std::size_t k = static_cast<std::size_t>(
-        std::lower_bound(D.begin() + static_cast<std::ptrdiff_t>(i), D.end(), target) - D.begin());
-    bool found = false;
-    std::size_t best = 0;
-    double best_err = max_diff;
-    if (k > i) {
-      // Left side [i, k): err non-increasing; its minimum err(k−1) is first reached at the earliest j with
-      // err(j) <= err(k−1) — found by binary search, which covers plateaus and rounding ties.
-      const double left_err = std::fabs(D[k - 1] - target);
-      std::size_t lo = i;
-      std::size_t hi = k - 1;
-      while (lo < hi) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        if (std::fabs(D[mid] - target) <= left_err) {
-          hi = mid;
-        } else {
-          lo = mid + 1;
-        }
-      }
-      if (left_err < best_err) {
-        best_err = left_err;
-        best = lo;
-        found = true;
-      }
-    }
-    // Right side [k, n): err non-decreasing, minimum first at k. It wins only if strictly smaller (the
-    // left candidate has the smaller index).
-    if (k < n) {
-      const double right_err = std::fabs(D[k] - target);
-      if (right_err < best_err) {
-        best_err = right_err;
-        best = k;
-        found = true;
-      }
-    }
-    if (found) pairs.push_back({i, best});
-  }
+  DistancePairFinder finder(d, max_diff);
+  for (double x : D) finder.add(x, &pairs);
+  finder.finish(&pairs);
   return pairs;
 }
 
@@ -93,6 +115,21 @@ Eigen::Isometry3d toIsometry(const StampedPose& p) {
 
 }  // namespace
 
+RelativePairError relativePairError(const StampedPose& truth_i, const StampedPose& truth_j, const StampedPose& est_i,
+                                    const StampedPose& est_j, double scale, double d) {
+  const Eigen::Isometry3d dT_gt = toIsometry(truth_i).inverse() * toIsometry(truth_j);
+  Eigen::Isometry3d dT_est = toIsometry(est_i).inverse() * toIsometry(est_j);
+  dT_est.translation() *= scale;
+  const Eigen::Isometry3d E = dT_gt.inverse() * dT_est;
+  RelativePairError e;
+  e.trans_m = E.translation().norm();
+  e.trans_percent = e.trans_m / d * 100.0;
+  const Eigen::Quaterniond qE(E.linear());
+  const double angle = 2.0 * std::atan2(qE.vec().norm(), std::fabs(qE.w()));
+  e.rot_deg = angle * kRadToDeg;
+  return e;
+}
+
 RelativeErrorAtDistance relativeErrorsOfPairs(const std::vector<StampedPose>& truth,
                                               const std::vector<StampedPose>& est, double scale, double d,
                                               std::vector<IndexPair> pairs) {
@@ -101,16 +138,10 @@ RelativeErrorAtDistance relativeErrorsOfPairs(const std::vector<StampedPose>& tr
   r.distance_m = d;
   for (const IndexPair& pr : pairs) {
     GVINS_ASSERT(pr.i <= pr.j && pr.j < truth.size(), "pair index out of range");
-    const Eigen::Isometry3d dT_gt = toIsometry(truth[pr.i]).inverse() * toIsometry(truth[pr.j]);
-    Eigen::Isometry3d dT_est = toIsometry(est[pr.i]).inverse() * toIsometry(est[pr.j]);
-    dT_est.translation() *= scale;
-    const Eigen::Isometry3d E = dT_gt.inverse() * dT_est;
-    const double t_err = E.translation().norm();
-    const Eigen::Quaterniond qE(E.linear());
-    const double angle = 2.0 * std::atan2(qE.vec().norm(), std::fabs(qE.w()));
-    r.trans_m.push_back(t_err);
-    r.trans_percent.push_back(t_err / d * 100.0);
-    r.rot_deg.push_back(angle * kRadToDeg);
+    const RelativePairError e = relativePairError(truth[pr.i], truth[pr.j], est[pr.i], est[pr.j], scale, d);
+    r.trans_m.push_back(e.trans_m);
+    r.trans_percent.push_back(e.trans_percent);
+    r.rot_deg.push_back(e.rot_deg);
   }
   r.pairs = std::move(pairs);
   r.rte_percent = computeStatistics(r.trans_percent);

@@ -60,7 +60,8 @@ SeedResult runSeed(const StudySettings& study, uint64_t seed, const std::string&
   };
   const std::optional<std::string> config =
       study.config.empty() ? std::nullopt : std::optional<std::string>(study.config);
-  const GinsSeedFigures f = runGinsScenario(sc, adjust, 0.0, study.mode, config);
+  // Scored as the run goes: a worker's memory does not grow with the run's outputs (doc/memory.md).
+  const GinsSeedFigures f = runGinsScenarioStreaming(sc, adjust, 0.0, study.mode, config);
 
   SeedResult r;
   r.seed = seed;
@@ -70,7 +71,8 @@ SeedResult runSeed(const StudySettings& study, uint64_t seed, const std::string&
     std::printf("%s\n", formatRenderCacheStats(render_cache, f.render_cache).c_str());
   }
   std::printf("estimator: %s, %zu poses, %zu optimizations, %.1f s of data in %.2f s\n", toString(f.run.status).c_str(),
-              f.run.trajectory.size(), f.run.stats.size(), f.run.data_seconds, f.run.wall_seconds);
+              static_cast<size_t>(f.run.totals.poses), static_cast<size_t>(f.run.totals.optimizations),
+              f.run.data_seconds, f.run.wall_seconds);
   std::printf("ATE %.4f m, ARE %.4f deg, max position error %.4f m\n", f.ate_m, f.are_deg, f.max_position_error_m);
   if (!f.run.failure.empty()) {
     r.status = SeedStatus::kNoEstimate;

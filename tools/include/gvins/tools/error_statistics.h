@@ -19,6 +19,32 @@ struct ErrorStatistics {
   double sse = 0.0;     ///< Σ e²
 };
 
+/// The running moments of computeStatistics (count, Σe, Σe², min, max), for errors that arrive one at a time and
+/// are not kept (the streaming scorer, gins_run_scorer.h): computeStatistics adds its errors through it, so the
+/// mean and RMSE of both are the same numbers, bit for bit, for the same errors in the same order.
+class MomentAccumulator {
+ public:
+  void add(double e) {
+    if (n_ == 0) min_ = max_ = e;
+    sum_ += e;
+    sse_ += e * e;
+    min_ = e < min_ ? e : min_;
+    max_ = e > max_ ? e : max_;
+    ++n_;
+  }
+  std::size_t n() const { return n_; }
+  double sum() const { return sum_; }
+  double sse() const { return sse_; }
+  double min() const { return min_; }
+  double max() const { return max_; }
+  double mean() const;  ///< Σe / n (0 when n == 0)
+  double rmse() const;  ///< sqrt(Σe² / n) (0 when n == 0)
+
+ private:
+  std::size_t n_ = 0;
+  double sum_ = 0.0, sse_ = 0.0, min_ = 0.0, max_ = 0.0;
+};
+
 /// Computes the statistics of `errors` (may be empty).
 ErrorStatistics computeStatistics(const std::vector<double>& errors);
 

@@ -51,9 +51,21 @@ struct GinsRunTotals {
   int observations_culled = 0;
   int landmarks_removed = 0;
   long long sigma_records = 0;   ///< optimizations with both covariances (lines of gvins.std)
+  long long optimizations = 0;   ///< optimizations (lines of statistics.txt)
 
   /// Adds one optimization.
   void add(const OptimizationStats& stats);
+};
+
+/// Sees every record of a run as it is produced (GinsRunOptions::observer): for evaluations that must not keep the
+/// records (the streaming scorer, gins_run_scorer.h).
+class GinsRunObserver {
+ public:
+  virtual ~GinsRunObserver() = default;
+  /// One INS output (the trajectory.txt record).
+  virtual void addPose(const StampedPose& pose) = 0;
+  /// One optimization and the newest node after it.
+  virtual void addOptimization(const OptimizationStats& stats, const NavState& node) = 0;
 };
 
 /// How runGins delivers its records.
@@ -65,6 +77,8 @@ struct GinsRunOptions {
   /// When set, every record is written to it as it is produced (GinsOutputStream::addPose, addOptimization); the
   /// caller calls finish() after runGins.
   GinsOutputStream* output = nullptr;
+  /// When set, sees every record as it is produced (alongside `output` and the kept records).
+  GinsRunObserver* observer = nullptr;
 };
 
 /// Everything one run produced.

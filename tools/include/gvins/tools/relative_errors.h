@@ -8,6 +8,7 @@
 /// ends by list position, which pairs every start after a data gap with a shifted end.
 
 #include <cstddef>
+#include <deque>
 #include <vector>
 
 #include "gvins/common/io/tum_trajectory.h"
@@ -25,6 +26,30 @@ struct IndexPair {
 /// Cumulative path length (m) along the positions: D_0 = 0, D_k = D_{k−1} + ‖p_k − p_{k−1}‖
 /// (rpg get_distance_from_start).
 std::vector<double> cumulativeDistances(const std::vector<StampedPose>& poses);
+
+/// findDistancePairs one distance at a time: D_0, D_1, ... are added in order, and each start's pair is settled as
+/// soon as it is known (at the first D_k >= D_i + d, or at finish()), in increasing i, so that only the distances
+/// of the starts not yet settled are held (those within d of the latest: memory bounded by the path, not the run).
+/// findDistancePairs is this over a whole vector; the streaming scorer (gins_run_scorer.h) feeds it as it goes.
+class DistancePairFinder {
+ public:
+  DistancePairFinder(double d, double max_diff) : d_(d), max_diff_(max_diff) {}
+  /// Adds D_k (k = the number added before; non-decreasing); appends the pairs it settles to `pairs`.
+  void add(double D, std::vector<IndexPair>* pairs);
+  /// The end of the distances: settles every start left.
+  void finish(std::vector<IndexPair>* pairs);
+  /// The oldest index a later pair can refer to (every pair still to come has i, j >= this).
+  std::size_t firstNeeded() const { return next_start_; }
+
+ private:
+  // Settles start i, whose first index with D_k >= D_i + d is k (has_right) or none (k = the count so far).
+  void settle(std::size_t i, std::size_t k, bool has_right, std::vector<IndexPair>* pairs) const;
+  double at(std::size_t j) const { return held_[j - base_]; }
+  double d_, max_diff_;
+  std::deque<double> held_;  // D_base_, D_base_+1, ...
+  std::size_t base_ = 0;
+  std::size_t next_start_ = 0;
+};
 
 /// For every start i, the end j >= i minimizing |D_j − (D_i + d)|, the earliest j on ties, kept only if that
 /// minimum is < max_diff (strict). `D` must be non-decreasing. O(N log N): a binary search for the first
@@ -59,6 +84,16 @@ struct RelativeErrorAtDistance {
 /// consecutive ids (id_k, id_{k+1}). The first segment [0, id_0] is never evaluated and pairs span >= d.
 /// evo measures this path on the (aligned) estimate; pass the estimate's poses.
 std::vector<IndexPair> evoConsecutivePairs(const std::vector<StampedPose>& poses, double d);
+
+/// The relative error of one pair (i, j): E = (T_gt,i⁻¹ T_gt,j)⁻¹ (T_est,i⁻¹ T_est,j), the estimate's relative
+/// translation multiplied by `scale`; what relativeErrorsOfPairs computes for each of its pairs.
+struct RelativePairError {
+  double trans_m = 0.0;        ///< ‖t(E)‖ (m)
+  double trans_percent = 0.0;  ///< ‖t(E)‖ / d · 100 (%)
+  double rot_deg = 0.0;        ///< angle(R_E) (deg)
+};
+RelativePairError relativePairError(const StampedPose& truth_i, const StampedPose& truth_j, const StampedPose& est_i,
+                                    const StampedPose& est_j, double scale, double d);
 
 /// Relative errors of the given pairs at nominal distance d (see RelativeErrorAtDistance; no min_pairs rule).
 RelativeErrorAtDistance relativeErrorsOfPairs(const std::vector<StampedPose>& truth,

@@ -1,0 +1,181 @@
+#include "gvins/tools/gins_run_scorer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "gvins/common/error.h"
+#include "gvins/common/units.h"
+#include "gvins/tools/absolute_errors.h"
+#include "gvins/tools/pose_nees.h"
+#include "gvins/tools/trajectory_alignment.h"
+
+namespace gvins::tools {
+
+GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s)
+    : sim_(sim), skip_until_(sim.scenario().start_time + secondsToNs(skip_s)) {
+  const sim::Scenario& sc = sim.scenario();
+  if (sc.camera.IsDefined() && !sc.camera.IsNull())
+    camera_ = sim::render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+  const RelativeErrorOptions relative;  // the options scoreGinsRun's evaluation uses
+  for (double d : kRelativeDistancesM) finders_.emplace_back(d, relative.max_diff_ratio * d);
+  f_.rte_percent.fill(std::numeric_limits<double>::quiet_NaN());
+  f_.rre_deg.fill(std::numeric_limits<double>::quiet_NaN());
+}
+
+void GinsRunScorer::addPose(const StampedPose& pose) {
+  const sim::TruthState s = sim_.truth().atTime(pose.t);
+  const Scored p{{pose.t, s.p_w, s.q_w_b()}, pose};
+  if (first_) {
+    first_ = false;
+    // outagesInside: an outage counts if it starts at or after the first pose and before the end of the truth
+    // (and before the last pose: decided in score()); its duration clipped to the truth.
+    const sim::Scenario& sc = sim_.scenario();
+    const TimeNs end = sim_.truth().endTime();
+    for (const sim::TimeWindow& w : sc.gnss.outages) {
+      const TimeNs start = sc.start_time + secondsToNs(w.start);
+      if (start < pose.t || start >= end) continue;
+      outages_.push_back({start, start + std::min(secondsToNs(w.length), end - start), 0, 0.0});
+    }
+  }
+  if (pending_) score(*pending_, false);
+  pending_ = p;
+}
+
+void GinsRunScorer::score(const Scored& p, bool last) {
+  const TimeNs t = p.est.t;
+  const double e = (p.est.p - p.truth.p).norm();
+  // A NaN compares false with everything: the finite flag, not the maximum, reports it.
+  if (!std::isfinite(e) || !p.est.q.coeffs().allFinite()) finite_ = false;
+  else max_position_error_m_ = std::max(max_position_error_m_, e);
+  // The outages this pose lies in; the last pose does not open one (outagesInside: start before the last pose).
+  bool in_outage = false;
+  for (Outage& o : outages_) {
+    if (t < o.start || t > o.end || (last && o.start == t)) continue;
+    in_outage = true;
+    const double h = horizontalError(p.truth, p.est);
+    if (o.poses == 0 || h > o.max_horizontal_m) o.max_horizontal_m = h;
+    ++o.poses;
+  }
+  if (t < skip_until_) return;
+  addRelative(p);
+  if (in_outage) return;
+  horizontal_.add(horizontalError(p.truth, p.est));
+  // The modes scored here are not aligned: the identity transform, applied as evaluateTrajectories applies it.
+  const StampedPose aligned = Sim3Transform{}.apply(p.est);
+  ate_.add(translationError(p.truth, aligned));
+  are_.add(rotationErrorDeg(p.truth, aligned));
+  const Eigen::Vector3d rpy = attitudeAxisError(p.truth, aligned);
+  roll_.add(rpy.x());
+  pitch_.add(rpy.y());
+  yaw_.add(rpy.z());
+}
+
+void GinsRunScorer::addRelative(const Scored& p) {
+  // cumulativeDistances along the truth of the poses after skip_s.
+  if (after_skip_ > 0) path_m_ += (p.truth.p - window_.back().truth.p).norm();
+  window_.push_back(p);
+  ++after_skip_;
+  std::size_t first_needed = after_skip_;
+  for (std::size_t k = 0; k < finders_.size(); ++k) {
+    settled_.clear();
+    finders_[k].add(path_m_, &settled_);
+    for (const IndexPair& pr : settled_) {
+      const Scored& a = window_[pr.i - window_base_];
+      const Scored& b = window_[pr.j - window_base_];
+      const RelativePairError e = relativePairError(a.truth, b.truth, a.est, b.est, 1.0, kRelativeDistancesM[k]);
+      rte_[k].add(e.trans_percent);
+      rre_[k].add(e.rot_deg);
+    }
+    first_needed = std::min(first_needed, finders_[k].firstNeeded());
+  }
+  // Keep the newest pose whatever the finders say: the next pose's path length starts from it.
+  first_needed = std::min(first_needed, after_skip_ - 1);
+  while (window_base_ < first_needed) {
+    window_.pop_front();
+    ++window_base_;
+  }
+}
+
+void GinsRunScorer::addOptimization(const OptimizationStats& st, const NavState& node) {
+  if (!node.p_w_b.allFinite() || !node.v_w_b.allFinite() || !node.q_w_b.coeffs().allFinite()) finite_ = false;
+  const sim::Scenario& sc = sim_.scenario();
+  if (camera_ && st.extrinsic) {
+    // The calibration error against the true calibration (sensors.yaml stated camera.assumed).
+    f_.calibration_time_s.push_back(nsToSeconds(st.t - sc.start_time));
+    f_.extrinsic_translation_error_m.push_back((st.extrinsic->translation() - camera_->T_b_c.translation()).norm());
+    f_.extrinsic_rotation_error_deg.push_back(
+        Eigen::AngleAxisd(camera_->T_b_c.linear().transpose() * st.extrinsic->linear()).angle() / kDegToRad);
+    f_.td_error_ms.push_back((st.td_s - camera_->td) / kMilliSecond);
+    f_.calibration_estimated.push_back(st.calibration_estimated);
+  }
+  if (!st.newest_pose_covariance) return;
+  const sim::TruthState tr = sim_.truth().atTime(node.t);
+  const PoseNees n = poseNees({node.t, node.p_w_b, node.q_w_b}, {tr.t, tr.p_w, tr.q_w_b()}, *st.newest_pose_covariance);
+  f_.nees_time_s.push_back(tr.time);
+  f_.nees_pos.push_back(n.position);
+  f_.nees_att.push_back(n.attitude);
+  f_.nees_yaw.push_back(n.yaw);
+}
+
+GinsSeedFigures GinsRunScorer::finish(GinsRunResult run) {
+  GinsSeedFigures f = std::move(f_);
+  f.run = std::move(run);
+  TimeNs back = 0;
+  if (pending_) {
+    back = pending_->est.t;
+    score(*pending_, true);
+    pending_.reset();
+  }
+  for (std::size_t k = 0; k < finders_.size(); ++k) {
+    settled_.clear();
+    finders_[k].finish(&settled_);
+    for (const IndexPair& pr : settled_) {
+      const Scored& a = window_[pr.i - window_base_];
+      const Scored& b = window_[pr.j - window_base_];
+      const RelativePairError e = relativePairError(a.truth, b.truth, a.est, b.est, 1.0, kRelativeDistancesM[k]);
+      rte_[k].add(e.trans_percent);
+      rre_[k].add(e.rot_deg);
+    }
+  }
+  window_.clear();
+  f.finite = finite_;
+  f.max_position_error_m = max_position_error_m_;
+  if (horizontal_.n() >= 2) {
+    f.horiz_rms_m = horizontal_.rmse();
+    f.roll_rms_deg = roll_.rmse();
+    f.pitch_rms_deg = pitch_.rmse();
+    f.yaw_rms_deg = yaw_.rmse();
+    f.ate_m = ate_.rmse();
+    f.are_deg = are_.rmse();
+  }
+  if (f.finite && after_skip_ >= 2) {
+    const RelativeErrorOptions relative;
+    for (std::size_t k = 0; k < kRelativeDistancesM.size(); ++k) {
+      if (rte_[k].n() < relative.min_pairs) continue;  // too few pairs: no relative error at this distance
+      f.rte_percent[k] = rte_[k].mean();
+      f.rre_deg[k] = rre_[k].mean();
+    }
+  }
+  // outageDrift over the outages inside the output, in scenario order.
+  double sum_sq = 0.0;
+  int inside = 0;
+  for (const Outage& o : outages_) {
+    if (o.start >= back) continue;
+    ++inside;
+    if (o.poses == 0) {
+      throw InputError("outage " + std::to_string(inside) + ": no associated pose inside the outage interval");
+    }
+    sum_sq += o.max_horizontal_m * o.max_horizontal_m;
+  }
+  if (inside > 0) {
+    f.outage_drift_rms_m = std::sqrt(sum_sq / static_cast<double>(inside));
+    f.outages = inside;
+  }
+  f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
+  return f;
+}
+
+}  // namespace gvins::tools
