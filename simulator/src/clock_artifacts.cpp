@@ -10,45 +10,66 @@ bool ClockArtifacts::active() const {
          duplicate_rate > 0.0;
 }
 
+ClockScheduler::ClockScheduler(const ClockArtifacts& a, double period, TimeNs start, double duration,
+                               uint64_t sensor_seed, std::string_view purpose)
+    : a_(a),
+      // τ_k = offset + k·P/(1 + drift). With offset 0 and drift 0 this is k·P exactly (the clean grid, bit for bit as
+      // k * period), so a clean log keeps its old increments and stamps.
+      true_period_(period / (1.0 + a.drift)),
+      start_(start),
+      step_(static_cast<TimeNs>(std::llround(kNsPerSecond * period))),
+      offset_ns_(static_cast<TimeNs>(std::llround(kNsPerSecond * a.offset))),
+      rng_(sensor_seed, purpose) {
+  while (tau(k_first_ - 1) < 0.0) ++k_first_;  // the first interval starts at or after the scenario start
+  k_last_ = static_cast<long>(std::floor((duration - a.offset) * (1.0 + a.drift) / period + 1e-9));
+  k_ = k_first_;
+}
+
+bool ClockScheduler::next(ClockSample* out) {
+  if (k_ > k_last_) return false;
+  const long k = k_++;
+  // Three draws per sample, always, in this order.
+  const double n_jitter = rng_.normal();
+  const double u_drop = rng_.uniform();
+  const double u_dup = rng_.uniform();
+  ClockSample s;
+  s.index = k;
+  s.t_begin = tau(k - 1);
+  s.t_end = tau(k);
+  // Integer nanoseconds on the clean grid (exactly start + k·step there), the rounded τ_k with drift.
+  s.true_time = start_ + offset_ns_ +
+                (a_.drift == 0.0 ? k * step_
+                                 : static_cast<TimeNs>(std::llround(static_cast<double>(k * step_) / (1.0 + a_.drift))));
+  const double jitter = a_.jitter_std * std::clamp(n_jitter, -4.0, 4.0);
+  s.stamp = start_ + offset_ns_ + k * step_ + static_cast<TimeNs>(std::llround(kNsPerSecond * jitter));
+  s.copies = u_dup < a_.duplicate_rate ? 2 : 1;
+  if (u_drop < a_.drop_rate) s.copies = 0;
+  for (const ClockWindow& w : a_.lost_blocks) {
+    if (s.t_end >= w.start && s.t_end < w.start + w.length) {
+      s.copies = 0;
+      s.lost = true;
+    }
+  }
+  ++counts_.taken;
+  counts_.records += static_cast<size_t>(s.copies);
+  if (s.lost) {
+    ++counts_.lost;
+  } else if (s.copies == 0) {
+    ++counts_.dropped;
+  } else if (s.copies == 2) {
+    ++counts_.duplicated;
+  }
+  *out = s;
+  return true;
+}
+
 std::vector<ClockSample> clockSchedule(const ClockArtifacts& a, double period, TimeNs start, double duration,
                                        uint64_t sensor_seed, std::string_view purpose) {
-  // τ_k = offset + k·P/(1 + drift). With offset 0 and drift 0 this is k·P exactly (the clean grid, bit for bit as
-  // k * period), so a clean log keeps its old increments and stamps.
-  const double true_period = period / (1.0 + a.drift);
-  auto tau = [&](long k) { return a.offset + static_cast<double>(k) * true_period; };
-  long k_first = 1;
-  while (tau(k_first - 1) < 0.0) ++k_first;  // the first interval starts at or after the scenario start
-  const long k_last = static_cast<long>(std::floor((duration - a.offset) * (1.0 + a.drift) / period + 1e-9));
-  const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond * period));
-  const TimeNs offset_ns = static_cast<TimeNs>(std::llround(kNsPerSecond * a.offset));
-  RandomStream rng(sensor_seed, purpose);
+  ClockScheduler scheduler(a, period, start, duration, sensor_seed, purpose);
   std::vector<ClockSample> out;
-  if (k_last >= k_first) out.reserve(static_cast<size_t>(k_last - k_first + 1));
-  for (long k = k_first; k <= k_last; ++k) {
-    // Three draws per sample, always, in this order.
-    const double n_jitter = rng.normal();
-    const double u_drop = rng.uniform();
-    const double u_dup = rng.uniform();
-    ClockSample s;
-    s.index = k;
-    s.t_begin = tau(k - 1);
-    s.t_end = tau(k);
-    // Integer nanoseconds on the clean grid (exactly start + k·step there), the rounded τ_k with drift.
-    s.true_time = start + offset_ns +
-                  (a.drift == 0.0 ? k * step
-                                  : static_cast<TimeNs>(std::llround(static_cast<double>(k * step) / (1.0 + a.drift))));
-    const double jitter = a.jitter_std * std::clamp(n_jitter, -4.0, 4.0);
-    s.stamp = start + offset_ns + k * step + static_cast<TimeNs>(std::llround(kNsPerSecond * jitter));
-    s.copies = u_dup < a.duplicate_rate ? 2 : 1;
-    if (u_drop < a.drop_rate) s.copies = 0;
-    for (const ClockWindow& w : a.lost_blocks) {
-      if (s.t_end >= w.start && s.t_end < w.start + w.length) {
-        s.copies = 0;
-        s.lost = true;
-      }
-    }
-    out.push_back(s);
-  }
+  out.reserve(scheduler.size());
+  ClockSample s;
+  while (scheduler.next(&s)) out.push_back(s);
   return out;
 }
 

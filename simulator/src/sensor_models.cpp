@@ -173,6 +173,32 @@ GnssEpochTruth GnssErrorModel::next(double rel, Eigen::Vector3d* reported_std) {
   return et;
 }
 
+TimeNs firstGnssEpoch(const Scenario& sc, TimeNs start, TimeNs* step) {
+  *step = static_cast<TimeNs>(std::llround(kNsPerSecond / sc.gnss.rate));
+  TimeNs t = ((start + *step - 1) / *step) * *step;  // first epoch at or after the start
+  if (t == start) t += *step;                         // the first epoch follows the first IMU sample
+  return t;
+}
+
+GnssEpochTruth simulateGnssEpoch(const Scenario& sc, const TruthState& s, TimeNs t, GnssErrorModel& model,
+                                 GnssFix* fix, bool* has_fix) {
+  Eigen::Vector3d sigma;
+  GnssEpochTruth et = model.next(s.time, &sigma);
+  et.t = t;
+  *has_fix = et.state != GnssFixState::kNone;
+  if (!*has_fix) return et;
+  const Eigen::Vector3d r_ant = s.r_e + rotationEcefFromNed(s.geo.lat, s.geo.lon) * s.R_n_b * sc.vehicle.antenna_lever_b;
+  Geodetic geo = ecefToGeodetic(r_ant);
+  geo.lat += et.error_ned.x() / (meridianRadius(geo.lat) + geo.h);
+  geo.lon += et.error_ned.y() / ((primeVerticalRadius(geo.lat) + geo.h) * std::cos(geo.lat));
+  geo.h -= et.error_ned.z();
+  fix->t = t;
+  fix->position = geo;
+  fix->std_ned = sigma;
+  fix->state = et.state;
+  return et;
+}
+
 void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<GnssFix>* fixes,
                   std::vector<GnssEpochTruth>* epochs) {
   fixes->clear();
@@ -180,28 +206,12 @@ void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<
   const GnssConfig& g = sc.gnss;
   if (!g.enabled) return;
   GnssErrorModel model(g, sc.seed);
-  const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond / g.rate));
-  TimeNs t = ((truth.startTime() + step - 1) / step) * step;  // first epoch at or after the start
-  if (t == truth.startTime()) t += step;                      // the first epoch follows the first IMU sample
-  for (; t <= truth.endTime(); t += step) {
-    const TruthState s = truth.atTime(t);
-    Eigen::Vector3d sigma;
-    GnssEpochTruth et = model.next(s.time, &sigma);
-    et.t = t;
-    epochs->push_back(et);
-    if (et.state == GnssFixState::kNone) continue;
-    const Eigen::Vector3d r_ant =
-        s.r_e + rotationEcefFromNed(s.geo.lat, s.geo.lon) * s.R_n_b * sc.vehicle.antenna_lever_b;
-    Geodetic geo = ecefToGeodetic(r_ant);
-    geo.lat += et.error_ned.x() / (meridianRadius(geo.lat) + geo.h);
-    geo.lon += et.error_ned.y() / ((primeVerticalRadius(geo.lat) + geo.h) * std::cos(geo.lat));
-    geo.h -= et.error_ned.z();
+  TimeNs step = 0;
+  for (TimeNs t = firstGnssEpoch(sc, truth.startTime(), &step); t <= truth.endTime(); t += step) {
     GnssFix fix;
-    fix.t = t;
-    fix.position = geo;
-    fix.std_ned = sigma;
-    fix.state = et.state;
-    fixes->push_back(fix);
+    bool has_fix = false;
+    epochs->push_back(simulateGnssEpoch(sc, truth.atTime(t), t, model, &fix, &has_fix));
+    if (has_fix) fixes->push_back(fix);
   }
 }
 
@@ -209,12 +219,29 @@ double trueOdometerSpeed(const TruthState& s, const Eigen::Vector3d& lever_b) {
   return (s.v_b + s.omega_eb_b.cross(lever_b)).x();
 }
 
+OdometerModel::OdometerModel(const Scenario& sc, double dt)
+    : o_(sc.odometer), lever_(sc.vehicle.odometer_lever_b), rng_(sc.seed, "odometer") {
+  scale0_ = o_.scale_std * rng_.normal();
+  drift_ = o_.scale_drift_std * rng_.normal();
+  phi_ = std::exp(-dt / o_.scale_drift_tau);
+  q_ = o_.scale_drift_std * std::sqrt(1.0 - phi_ * phi_);
+}
+
+double OdometerModel::next(const TruthState& s) {
+  const double n1 = rng_.normal(), n2 = rng_.normal();
+  double v = trueOdometerSpeed(s, lever_) * (1.0 + scale0_ + drift_);
+  if (inWindow(o_.slips, s.time)) v *= 1.0 + o_.slip_factor;
+  if (std::abs(s.speed) > 1e-9) v += o_.white * n1;  // a wheel at rest reads exactly zero
+  if (o_.quantum > 0) v = std::round(v / o_.quantum) * o_.quantum;
+  drift_ = phi_ * drift_ + q_ * n2;
+  return v;
+}
+
 std::vector<OdometerSample> simulateOdometer(const Scenario& sc, const TruthTrajectory& truth,
                                              const std::vector<TimeNs>& imu_times) {
   std::vector<OdometerSample> out;
   const OdometerConfig& o = sc.odometer;
   if (!o.enabled) return out;
-  RandomStream rng(sc.seed, "odometer");
   std::vector<TimeNs> times = imu_times;
   double dt = 1.0 / sc.imu.rate;
   if (!o.in_imu) {
@@ -223,22 +250,12 @@ std::vector<OdometerSample> simulateOdometer(const Scenario& sc, const TruthTraj
     dt = 1.0 / o.rate;
     for (TimeNs t = truth.startTime() + step; t <= truth.endTime(); t += step) times.push_back(t);
   }
-  const double scale0 = o.scale_std * rng.normal();
-  double drift = o.scale_drift_std * rng.normal();
-  const double phi = std::exp(-dt / o.scale_drift_tau);
-  const double q = o.scale_drift_std * std::sqrt(1.0 - phi * phi);
+  OdometerModel model(sc, dt);
   out.reserve(times.size());
   for (TimeNs t : times) {
-    const TruthState s = truth.atTime(t);
-    const double n1 = rng.normal(), n2 = rng.normal();
-    double v = trueOdometerSpeed(s, sc.vehicle.odometer_lever_b) * (1.0 + scale0 + drift);
-    if (inWindow(o.slips, s.time)) v *= 1.0 + o.slip_factor;
-    if (std::abs(s.speed) > 1e-9) v += o.white * n1;  // a wheel at rest reads exactly zero
-    if (o.quantum > 0) v = std::round(v / o.quantum) * o.quantum;
-    drift = phi * drift + q * n2;
     OdometerSample os;
     os.t = t;
-    os.speed = v;
+    os.speed = model.next(truth.atTime(t));
     out.push_back(os);
   }
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gvins/common/error.h"
 #include "gvins/common/io/gnss_file.h"
 #include "gvins/simulator/clock_artifacts.h"
 #include "gvins/simulator/render/camera_config.h"
@@ -15,6 +16,129 @@ void truthProgress(double f, void* user) {
   const auto* cb = static_cast<ProgressCallback*>(user);
   if (*cb) (*cb)(0.5 * f, "truth");
 }
+}  // namespace
+
+// The scenario's measurements one at a time, in time order per sensor, from the truth as it goes: the one
+// generator of the simulated data (the whole-data Simulator drains it into SimulatedData; the streamed one hands
+// its records straight to the stream). Each sensor's random streams are its own, so the order in which the sensors
+// are drained does not change a number.
+class Simulator::Generator {
+ public:
+  Generator(const Scenario& sc, const TruthTrajectory& truth)
+      : sc_(sc),
+        truth_(truth),
+        dt_(1.0 / sc.imu.rate),
+        step_(static_cast<TimeNs>(std::llround(kNsPerSecond * dt_))),
+        clock_(sc.imu.clock, dt_, truth.startTime(), truth.duration(), sc.seed, "imu.clock"),
+        // The bias processes advance over the true sample interval (the nominal one on a clean clock).
+        err_(sc.imu.truth, dt_ / (1.0 + sc.imu.clock.drift), sc.seed),
+        gnss_model_(sc.gnss, sc.seed) {
+    if (sc.odometer.enabled) {
+      // The odometer rides at the true sampling instants (in imu.txt it shares the IMU record's fate below).
+      odo_in_imu_ = sc.odometer.in_imu;
+      odo_ = std::make_unique<OdometerModel>(sc, odo_in_imu_ ? dt_ : 1.0 / sc.odometer.rate);
+      odo_step_ = static_cast<TimeNs>(std::llround(kNsPerSecond / sc.odometer.rate));
+      odo_t_ = truth.startTime() + odo_step_;
+    }
+    if (sc.gnss.enabled) gnss_t_ = firstGnssEpoch(sc, truth.startTime(), &gnss_step_);
+  }
+
+  size_t imuSamples() const { return clock_.size(); }
+  const ClockLogCounts& imuLog() const { return clock_.counts(); }
+
+  /// The next record of the IMU log (imu.txt's), with the true end instant of its interval; `error`, when given,
+  /// receives the true error of every sample the sensor took up to it (dropped ones included).
+  bool nextImu(ImuSample* out, TimeNs* true_time, std::vector<ImuErrorTruth>* error = nullptr) {
+    while (copies_left_ == 0) {
+      ClockSample c;
+      if (!clock_.next(&c)) return false;
+      Eigen::Vector3d th, dv;
+      exactImuIncrement(truth_, c.t_begin, c.t_end, &th, &dv);
+      if (error) {
+        ImuErrorTruth et;
+        et.t = c.true_time;
+        et.gyro_bias = err_.gyroBias();
+        et.accel_bias = err_.accelBias();
+        et.gyro_scale = err_.gyroScale();
+        et.accel_scale = err_.accelScale();
+        error->push_back(et);
+      }
+      ImuSample s;
+      s.t = c.stamp;
+      s.dt = dt_;
+      err_.apply(th, dv, &s.dtheta, &s.dvel);
+      if (odo_ && odo_in_imu_) s.odometer_speed = odo_->next(truth_.atTime(c.true_time));
+      taken_ = s;
+      taken_true_time_ = c.true_time;
+      copies_left_ = c.copies;
+      first_copy_ = true;
+    }
+    ImuSample r = taken_;
+    if (have_previous_) {
+      if (!first_copy_) {
+        r.dt = previous_.dt;  // a duplicated line is an exact copy
+      } else if (r.t - previous_.t != step_) {
+        r.dt = nsToSeconds(r.t - previous_.t);  // as a reader of imu.txt sees it
+      }
+    }
+    first_copy_ = false;
+    --copies_left_;
+    previous_ = r;
+    have_previous_ = true;
+    *out = r;
+    *true_time = taken_true_time_;
+    return true;
+  }
+
+  /// The next GNSS epoch (outages included); `*has_fix` says whether `*fix` holds a fix (positions at the
+  /// resolution of gnss.pos, gnssPositionAsStored).
+  bool nextGnssEpoch(GnssFix* fix, bool* has_fix, GnssEpochTruth* epoch) {
+    if (!sc_.gnss.enabled || gnss_t_ > truth_.endTime()) return false;
+    *epoch = simulateGnssEpoch(sc_, truth_.atTime(gnss_t_), gnss_t_, gnss_model_, fix, has_fix);
+    if (*has_fix) fix->position = gnssPositionAsStored(fix->position);
+    gnss_t_ += gnss_step_;
+    return true;
+  }
+
+  /// The next fix (epochs without one skipped).
+  bool nextGnss(GnssFix* fix) {
+    bool has_fix = false;
+    GnssEpochTruth epoch;
+    while (nextGnssEpoch(fix, &has_fix, &epoch)) {
+      if (has_fix) return true;
+    }
+    return false;
+  }
+
+  /// The next sample of odometer.txt (none when the odometer rides in imu.txt or is off).
+  bool nextOdometer(OdometerSample* out) {
+    if (!odo_ || odo_in_imu_ || odo_t_ > truth_.endTime()) return false;
+    out->t = odo_t_;
+    out->speed = odo_->next(truth_.atTime(odo_t_));
+    odo_t_ += odo_step_;
+    return true;
+  }
+
+ private:
+  const Scenario& sc_;
+  const TruthTrajectory& truth_;
+  double dt_;
+  TimeNs step_;
+  ClockScheduler clock_;
+  ImuErrorModel err_;
+  GnssErrorModel gnss_model_;
+  TimeNs gnss_t_ = 0, gnss_step_ = 1;
+  std::unique_ptr<OdometerModel> odo_;
+  bool odo_in_imu_ = false;
+  TimeNs odo_t_ = 0, odo_step_ = 1;
+  // The sample being logged: its record, how many copies are still to come, the record before.
+  ImuSample taken_, previous_;
+  TimeNs taken_true_time_ = 0;
+  int copies_left_ = 0;
+  bool first_copy_ = false, have_previous_ = false;
+};
+
+namespace {
 
 // Merges the vectors in time order; at equal times IMU, odometer, GNSS (measurement_stream.h).
 class SimulatedStream final : public MeasurementStream {
@@ -35,72 +159,101 @@ class SimulatedStream final : public MeasurementStream {
   const SimulatedData& d_;
   size_t i_ = 0, o_ = 0, g_ = 0;
 };
+
 }  // namespace
 
-Simulator::Simulator(Scenario scenario, const ProgressCallback& progress) : scenario_(std::move(scenario)) {
+// The same merge over the generator, each sensor one record ahead: nothing is held but those three records.
+class Simulator::GeneratedStream final : public MeasurementStream {
+ public:
+  GeneratedStream(const Scenario& sc, const TruthTrajectory& truth) : gen_(sc, truth) {
+    TimeNs true_time = 0;
+    has_imu_ = gen_.nextImu(&imu_, &true_time);
+    has_odo_ = gen_.nextOdometer(&odo_);
+    has_gnss_ = gen_.nextGnss(&gnss_);
+  }
+  std::optional<Measurement> next() override {
+    const TimeNs kEnd = INT64_MAX;
+    const TimeNs ti = has_imu_ ? imu_.t : kEnd;
+    const TimeNs to = has_odo_ ? odo_.t : kEnd;
+    const TimeNs tg = has_gnss_ ? gnss_.t : kEnd;
+    if (ti == kEnd && to == kEnd && tg == kEnd) return std::nullopt;
+    if (ti <= to && ti <= tg) {
+      Measurement m(imu_);
+      TimeNs true_time = 0;
+      has_imu_ = gen_.nextImu(&imu_, &true_time);
+      return m;
+    }
+    if (to <= tg) {
+      Measurement m(odo_);
+      has_odo_ = gen_.nextOdometer(&odo_);
+      return m;
+    }
+    Measurement m(gnss_);
+    has_gnss_ = gen_.nextGnss(&gnss_);
+    return m;
+  }
+
+ private:
+  Generator gen_;
+  ImuSample imu_;
+  OdometerSample odo_;
+  GnssFix gnss_;
+  bool has_imu_ = false, has_odo_ = false, has_gnss_ = false;
+};
+
+Simulator::Simulator(Scenario scenario, const ProgressCallback& progress, SimulatorStorage storage)
+    : scenario_(std::move(scenario)), storage_(storage) {
+  if (storage_ == SimulatorStorage::kStreamed && (scenario_.world.enabled || scenarioHasCamera(scenario_))) {
+    throw InputError(scenario_.file, 0, "",
+                     "a streamed simulation is for GNSS/INS scenarios: a camera or a generated world needs the whole "
+                     "truth (simulate it whole)");
+  }
   ProgressCallback truth_cb = progress;  // a mutable copy to hand through CVODE's void* user pointer
-  truth_ = std::make_unique<TruthTrajectory>(scenario_, &truthProgress, &truth_cb);
+  truth_ = std::make_unique<TruthTrajectory>(
+      scenario_, &truthProgress, &truth_cb,
+      storage_ == SimulatorStorage::kStreamed ? TruthStorage::kStreamed : TruthStorage::kWhole);
   checkInsideRoute(scenario_, truth_->duration(), truth_->totalDistance());
   // A generated world's tree canopy degrades GNSS where the trees are: windows in time through s(t).
-  for (const GnssDegraded& w : world::canopyWindows(scenario_, *truth_)) scenario_.gnss.degraded.push_back(w);
-  const ClockArtifacts& clock = scenario_.imu.clock;
-  const double dt = 1.0 / scenario_.imu.rate;
-  const TimeNs step = static_cast<TimeNs>(std::llround(kNsPerSecond * dt));
-  // Every sample the sensor takes, on its own clock; the log below keeps what the artefacts let through.
-  const std::vector<ClockSample> schedule =
-      clockSchedule(clock, dt, truth_->startTime(), truth_->duration(), scenario_.seed, "imu.clock");
-  const size_t n = schedule.size();
-  // The bias processes advance over the true sample interval (the nominal one on a clean clock).
-  ImuErrorModel err(scenario_.imu.truth, dt / (1.0 + clock.drift), scenario_.seed);
-  std::vector<ImuSample> taken;
-  taken.reserve(n);
-  data_.imu_error.reserve(n);
-  std::vector<TimeNs> true_times;
-  true_times.reserve(n);
-  for (size_t k = 0; k < n; ++k) {
-    const ClockSample& c = schedule[k];
-    Eigen::Vector3d th, dv;
-    exactImuIncrement(*truth_, c.t_begin, c.t_end, &th, &dv);
-    ImuErrorTruth et;
-    et.t = c.true_time;
-    et.gyro_bias = err.gyroBias();
-    et.accel_bias = err.accelBias();
-    et.gyro_scale = err.gyroScale();
-    et.accel_scale = err.accelScale();
-    ImuSample s;
-    s.t = c.stamp;
-    s.dt = dt;
-    err.apply(th, dv, &s.dtheta, &s.dvel);
-    taken.push_back(s);
-    data_.imu_error.push_back(et);
-    true_times.push_back(c.true_time);
-    if (progress && (k + 1) % 40000 == 0) progress(0.5 + 0.4 * static_cast<double>(k + 1) / n, "imu");
-  }
-  simulateGnss(scenario_, *truth_, &data_.gnss, &data_.gnss_truth);
-  for (GnssFix& g : data_.gnss) g.position = gnssPositionAsStored(g.position);
-  if (progress) progress(0.95, "gnss");
-  // The odometer rides at the true sampling instants (in imu.txt it shares the IMU record's fate below).
-  data_.odometer = simulateOdometer(scenario_, *truth_, true_times);
-  if (scenario_.odometer.enabled && scenario_.odometer.in_imu) {
-    for (size_t k = 0; k < taken.size(); ++k) taken[k].odometer_speed = data_.odometer[k].speed;
-    data_.odometer.clear();
-  }
-  std::vector<size_t> source;
-  data_.imu = loggedRecords(schedule, taken, &source);
-  data_.imu_log = countLog(schedule);
-  data_.imu_true_time.reserve(source.size());
-  for (size_t i = 0; i < data_.imu.size(); ++i) {
-    data_.imu_true_time.push_back(schedule[source[i]].true_time);
-    if (i == 0) continue;
-    if (source[i] == source[i - 1]) {
-      data_.imu[i].dt = data_.imu[i - 1].dt;  // a duplicated line is an exact copy
-    } else if (data_.imu[i].t - data_.imu[i - 1].t != step) {
-      data_.imu[i].dt = nsToSeconds(data_.imu[i].t - data_.imu[i - 1].t);  // as a reader of imu.txt sees it
-    }
+  if (scenario_.world.enabled) {
+    for (const GnssDegraded& w : world::canopyWindows(scenario_, *truth_)) scenario_.gnss.degraded.push_back(w);
   }
   sensors_ = parseSensorsConfig(sensorsConfigToYaml(sensorsConfigOf(scenario_)), scenario_.file + " (sensors.yaml)");
+  if (storage_ == SimulatorStorage::kStreamed) {
+    if (progress) progress(1.0, "done");
+    return;
+  }
+  Generator gen(scenario_, *truth_);
+  const size_t n = gen.imuSamples();
+  data_.imu.reserve(n);
+  data_.imu_true_time.reserve(n);
+  data_.imu_error.reserve(n);
+  ImuSample s;
+  TimeNs true_time = 0;
+  size_t reported = 0;
+  while (gen.nextImu(&s, &true_time, &data_.imu_error)) {
+    data_.imu.push_back(s);
+    data_.imu_true_time.push_back(true_time);
+    const size_t k = data_.imu_error.size();
+    if (progress && k / 40000 > reported) {
+      reported = k / 40000;
+      progress(0.5 + 0.4 * static_cast<double>(k) / static_cast<double>(n), "imu");
+    }
+  }
+  data_.imu_log = gen.imuLog();
+  GnssFix fix;
+  bool has_fix = false;
+  GnssEpochTruth epoch;
+  while (gen.nextGnssEpoch(&fix, &has_fix, &epoch)) {
+    data_.gnss_truth.push_back(epoch);
+    if (has_fix) data_.gnss.push_back(fix);
+  }
+  if (progress) progress(0.95, "gnss");
+  OdometerSample o;
+  while (gen.nextOdometer(&o)) data_.odometer.push_back(o);
   if (progress) progress(1.0, "done");
 }
+
+Simulator::~Simulator() = default;
 
 namespace {
 // The estimator's camera section: the assumed calibration (the truth unless the scenario's camera.assumed
@@ -143,6 +296,11 @@ SensorsConfig sensorsConfigOf(const Scenario& sc) {
   return c;
 }
 
-std::unique_ptr<MeasurementStream> Simulator::stream() const { return std::make_unique<SimulatedStream>(data_); }
+std::unique_ptr<MeasurementStream> Simulator::stream() const {
+  if (storage_ == SimulatorStorage::kStreamed) return std::make_unique<GeneratedStream>(scenario_, *truth_);
+  return std::make_unique<SimulatedStream>(data_);
+}
+
+bool scenarioHasCamera(const Scenario& sc) { return sc.camera.IsDefined() && !sc.camera.IsNull(); }
 
 }  // namespace gvins::sim

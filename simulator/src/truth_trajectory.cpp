@@ -1,6 +1,7 @@
 #include "gvins/simulator/truth_trajectory.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -239,8 +240,101 @@ void loadReplay(TruthTrajectory::Model& m) {
 }
 }  // namespace
 
-TruthTrajectory::TruthTrajectory(const Scenario& sc, void (*progress)(double, void*), void* progress_user)
-    : model_(std::make_unique<Model>()), frame_(sc.origin), start_time_(sc.start_time) {
+namespace {
+// Cubic Hermite between grid samples 0 and 1 (h apart) with their exact derivatives, at u in [0, 1]:
+// error ~ h⁴/384 · y⁽⁴⁾.
+void hermite(const double* y0, const double* y1, const double* d0, const double* d1, double h, double u, double* y) {
+  const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u), h01 = u * u * (3 - 2 * u),
+               h11 = u * u * (u - 1);
+  for (int k = 0; k < kStates; ++k) y[k] = h00 * y0[k] + h10 * h * d0[k] + h01 * y1[k] + h11 * h * d1[k];
+}
+}  // namespace
+
+// The grid, one sample at a time: sample k at t = k·h, CVODE run to it (CV_NORMAL), the right-hand side there, the
+// driver's end detected (a stop at the end of the path, then static_end). Two integrators of one model give the
+// same samples: the model's only state, the polyline hint, restarts with each.
+class TruthTrajectory::Integrator {
+ public:
+  Integrator(Model& m, const double* y0, double h, long max_samples, double end_time)
+      : m_(m), h_(h), max_samples_(max_samples), end_time_(end_time) {
+    m_.hint = 0;
+    GVINS_ASSERT(SUNContext_Create(nullptr, &ctx_) == 0, "SUNContext_Create");
+    y_ = N_VNew_Serial(kStates, ctx_);
+    atol_ = N_VNew_Serial(kStates, ctx_);
+    double* yp = N_VGetArrayPointer(y_);
+    double* ap = N_VGetArrayPointer(atol_);
+    const double tol[kStates] = {1e-10, 1e-10, 1e-13, 1e-10, 1e-11, 1e-11, 1e-13, 1e-13};
+    for (int i = 0; i < kStates; ++i) {
+      yp[i] = y0[i];
+      ap[i] = tol[i];
+    }
+    cv_ = CVodeCreate(CV_ADAMS, ctx_);
+    GVINS_ASSERT(cv_ != nullptr, "CVodeCreate");
+    GVINS_ASSERT(CVodeInit(cv_, cvodeRhs, 0.0, y_) == CV_SUCCESS, "CVodeInit");
+    GVINS_ASSERT(CVodeSVtolerances(cv_, 1e-12, atol_) == CV_SUCCESS, "CVodeSVtolerances");
+    CVodeSetUserData(cv_, &m_);
+    CVodeSetMaxNumSteps(cv_, 1000000);
+    CVodeSetMaxStep(cv_, 0.05);  // never step over a short speed bump or ramp
+    nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+    CVodeSetNonlinearSolver(cv_, nls_);
+  }
+  ~Integrator() {
+    CVodeFree(&cv_);
+    SUNNonlinSolFree(nls_);
+    N_VDestroy(y_);
+    N_VDestroy(atol_);
+    SUNContext_Free(&ctx_);
+  }
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  /// The next sample (kStates values and derivatives); false once the route has ended.
+  bool next(double* y, double* dy) {
+    if (done_ || k_ >= max_samples_) return false;
+    const long k = k_++;
+    const double tk = k * h_;
+    double* yp = N_VGetArrayPointer(y_);
+    if (k > 0) {
+      double tret = 0.0;
+      const int flag = CVode(cv_, tk, y_, &tret, CV_NORMAL);
+      GVINS_ASSERT(flag >= 0, "CVode failed with flag " + std::to_string(flag));
+    }
+    m_.rhs(tk, yp, dy);
+    std::copy(yp, yp + kStates, y);
+    if (m_.kind != RouteConfig::Kind::kSegments) {
+      const double sigma = m_.path.project(Eigen::Vector2d(yp[kX], yp[kY]), &m_.hint);
+      if (end_time_ < 0 && tk > m_.sc.route.static_start + 5.0 && sigma > m_.path_end - 2.0 &&
+          std::abs(yp[kV]) < 0.01) {
+        end_time_ = tk + m_.sc.route.static_end;
+      }
+    }
+    if (end_time_ >= 0 && tk >= end_time_) done_ = true;
+    return true;
+  }
+  long produced() const { return k_; }
+  double endTime() const { return end_time_; }
+  long steps() const {
+    long n = 0;
+    CVodeGetNumSteps(cv_, &n);
+    return n;
+  }
+
+ private:
+  Model& m_;
+  double h_;
+  long max_samples_;
+  double end_time_;
+  long k_ = 0;
+  bool done_ = false;
+  SUNContext ctx_ = nullptr;
+  N_Vector y_ = nullptr, atol_ = nullptr;
+  void* cv_ = nullptr;
+  SUNNonlinearSolver nls_ = nullptr;
+};
+
+TruthTrajectory::TruthTrajectory(const Scenario& sc, void (*progress)(double, void*), void* progress_user,
+                                 TruthStorage storage)
+    : model_(std::make_unique<Model>()), frame_(sc.origin), start_time_(sc.start_time), storage_(storage) {
   Model& m = *model_;
   m.sc = sc;
   m.kind = sc.route.kind;
@@ -277,67 +371,95 @@ TruthTrajectory::TruthTrajectory(const Scenario& sc, void (*progress)(double, vo
     y0[kPsi] = std::atan2(d0.y(), d0.x());
   }
 
-  SUNContext ctx = nullptr;
-  GVINS_ASSERT(SUNContext_Create(nullptr, &ctx) == 0, "SUNContext_Create");
-  N_Vector y = N_VNew_Serial(kStates, ctx);
-  N_Vector atol = N_VNew_Serial(kStates, ctx);
-  double* yp = N_VGetArrayPointer(y);
-  double* ap = N_VGetArrayPointer(atol);
-  const double tol[kStates] = {1e-10, 1e-10, 1e-13, 1e-10, 1e-11, 1e-11, 1e-13, 1e-13};
-  for (int i = 0; i < kStates; ++i) {
-    yp[i] = y0[i];
-    ap[i] = tol[i];
-  }
-  void* cv = CVodeCreate(CV_ADAMS, ctx);
-  GVINS_ASSERT(cv != nullptr, "CVodeCreate");
-  GVINS_ASSERT(CVodeInit(cv, cvodeRhs, 0.0, y) == CV_SUCCESS, "CVodeInit");
-  GVINS_ASSERT(CVodeSVtolerances(cv, 1e-12, atol) == CV_SUCCESS, "CVodeSVtolerances");
-  CVodeSetUserData(cv, model_.get());
-  CVodeSetMaxNumSteps(cv, 1000000);
-  CVodeSetMaxStep(cv, 0.05);  // never step over a short speed bump or ramp
-  SUNNonlinearSolver nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
-  CVodeSetNonlinearSolver(cv, nls);
-
   grid_dt_ = std::min(0.005, 1.0 / sc.imu.rate);
   const long max_samples = static_cast<long>(std::ceil(max_time / grid_dt_)) + 2;
-  double dy[kStates];
-  double end_time = (m.kind == RouteConfig::Kind::kSegments) ? max_time : -1.0;
-  for (long k = 0; k < max_samples; ++k) {
-    const double tk = k * grid_dt_;
-    if (k > 0) {
-      double tret = 0.0;
-      const int flag = CVode(cv, tk, y, &tret, CV_NORMAL);
-      GVINS_ASSERT(flag >= 0, "CVode failed with flag " + std::to_string(flag));
-    }
-    m.rhs(tk, yp, dy);
-    grid_y_.insert(grid_y_.end(), yp, yp + kStates);
-    grid_dy_.insert(grid_dy_.end(), dy, dy + kStates);
-    if (m.kind != RouteConfig::Kind::kSegments) {
-      const double sigma = m.path.project(Eigen::Vector2d(yp[kX], yp[kY]), &m.hint);
-      if (end_time < 0 && tk > sc.route.static_start + 5.0 && sigma > m.path_end - 2.0 && std::abs(yp[kV]) < 0.01) {
-        end_time = tk + sc.route.static_end;
+  const double end_time = (m.kind == RouteConfig::Kind::kSegments) ? max_time : -1.0;
+  Integrator integrator(m, y0, grid_dt_, max_samples, end_time);
+  double y[kStates], dy[kStates];
+  // kStreamed keeps the last four samples and finds the profile breaks on the fly, as findProfileBreaks does on the
+  // whole grid: the first sample hi with s >= d, then the bisection of at(c).s over [hi - 1, hi]·h, with at()'s
+  // sample choice (floor(c/h), which rounding may put one sample either side, clamped to the last interval).
+  using Sample = std::array<double, 2 * kStates>;
+  std::deque<Sample> last;
+  std::vector<double> distances;
+  if (storage_ == TruthStorage::kStreamed) distances = profileDistances();
+  std::vector<std::pair<double, long>> crossings;  // (distance, hi), not bisected yet
+  std::vector<std::pair<double, double>> found;    // (distance, break time)
+  auto bisect = [&](long newest, long n, bool all) {
+    auto sample = [&](long j) -> const Sample& {
+      const long first = newest - static_cast<long>(last.size()) + 1;
+      GVINS_ASSERT(j >= first && j <= newest, "truth: profile break outside the kept samples");
+      return last[j - first];
+    };
+    for (auto it = crossings.begin(); it != crossings.end();) {
+      const auto [d, hi] = *it;
+      if (!all && hi != newest - 1) {
+        ++it;
+        continue;
       }
+      const long lo = hi - 1;
+      double a = lo * grid_dt_, b = hi * grid_dt_;
+      for (int iter = 0; iter < 60 && b - a > 1e-13; ++iter) {
+        const double c = 0.5 * (a + b);
+        const long i = std::clamp(static_cast<long>(std::floor(c / grid_dt_)), 0L, n - 2);
+        const Sample& s0 = sample(i);
+        const Sample& s1 = sample(i + 1);
+        double yc[kStates];
+        hermite(s0.data(), s1.data(), s0.data() + kStates, s1.data() + kStates, grid_dt_, (c - i * grid_dt_) / grid_dt_,
+                yc);
+        (yc[kS] < d ? a : b) = c;
+      }
+      found.push_back({d, b});
+      it = crossings.erase(it);
     }
-    if (progress && k % 20000 == 0) progress(tk / max_time, progress_user);
-    if (end_time >= 0 && tk >= end_time) break;
+  };
+  while (integrator.next(y, dy)) {
+    const long k = integrator.produced() - 1;
+    if (storage_ == TruthStorage::kWhole) {
+      grid_y_.insert(grid_y_.end(), y, y + kStates);
+      grid_dy_.insert(grid_dy_.end(), dy, dy + kStates);
+    } else {
+      Sample both;
+      std::copy(y, y + kStates, both.begin());
+      std::copy(dy, dy + kStates, both.begin() + kStates);
+      if (!last.empty()) {
+        for (double d : distances) {
+          if (last.back()[kS] < d && d <= y[kS]) crossings.push_back({d, k});
+        }
+      }
+      last.push_back(both);
+      if (last.size() > 4) last.pop_front();
+      if (k >= 1) bisect(k, k + 1, false);  // the interval (k-2, k-1]: sample k is there for floor(c/h) = k-1
+    }
+    if (progress && k % 20000 == 0) progress(k * grid_dt_ / max_time, progress_user);
   }
-  long steps = 0;
-  CVodeGetNumSteps(cv, &steps);
-  cvode_steps_ = steps;
-  CVodeFree(&cv);
-  SUNNonlinSolFree(nls);
-  N_VDestroy(y);
-  N_VDestroy(atol);
-  SUNContext_Free(&ctx);
-  const long n = static_cast<long>(grid_y_.size() / kStates);
-  duration_ = (n - 1) * grid_dt_;
-  if (m.kind != RouteConfig::Kind::kSegments && end_time < 0) {
+  if (m.kind == RouteConfig::Kind::kSegments) {
+    for (const detail::Ramp& r : m.plan.speed.ramps()) {
+      profile_breaks_.push_back(r.x0);
+      profile_breaks_.push_back(r.x1);
+    }
+  }
+  cvode_steps_ = integrator.steps();
+  samples_ = integrator.produced();
+  duration_ = (samples_ - 1) * grid_dt_;
+  if (m.kind != RouteConfig::Kind::kSegments && integrator.endTime() < 0) {
     throw InputError(sc.file, sc.lineOf("route"), "route", "the driver did not reach the end of the path in time");
   }
-  findProfileBreaks();
+  if (storage_ == TruthStorage::kWhole) {
+    total_distance_ = grid_y_[grid_y_.size() - kStates + kS];
+    findProfileBreaks();
+    return;
+  }
+  total_distance_ = last.back()[kS];
+  bisect(samples_ - 1, samples_, true);
+  for (const auto& [d, t] : found) {
+    if (d < total_distance_) profile_breaks_.push_back(t);  // findProfileBreaks skips d >= the final distance
+  }
+  std::sort(profile_breaks_.begin(), profile_breaks_.end());
+  stream_ = std::make_unique<Integrator>(m, y0, grid_dt_, max_samples, end_time);
 }
 
-void TruthTrajectory::findProfileBreaks() {
+std::vector<double> TruthTrajectory::profileDistances() const {
   const Model& m = *model_;
   std::vector<double> distances;  // of the vehicle reference point, where an axle meets a profile end
   const double half = m.sc.vehicle.wheelbase / 2.0;
@@ -357,11 +479,12 @@ void TruthTrajectory::findProfileBreaks() {
       distances.push_back(r.x0);
       distances.push_back(r.x1);
     }
-    for (const detail::Ramp& r : m.plan.speed.ramps()) {
-      profile_breaks_.push_back(r.x0);
-      profile_breaks_.push_back(r.x1);
-    }
   }
+  return distances;
+}
+
+void TruthTrajectory::findProfileBreaks() {
+  const std::vector<double> distances = profileDistances();
   // s(t) is non-decreasing: find the grid interval that crosses each distance, then bisect the dense output.
   const long n = static_cast<long>(grid_y_.size() / kStates);
   for (double d : distances) {
@@ -398,7 +521,37 @@ TruthTrajectory::~TruthTrajectory() = default;
 
 TimeNs TruthTrajectory::endTime() const { return start_time_ + secondsToNs(duration_); }
 
-double TruthTrajectory::totalDistance() const { return grid_y_[grid_y_.size() - kStates + kS]; }
+double TruthTrajectory::totalDistance() const { return total_distance_; }
+
+void TruthTrajectory::advanceTo(long k) const {
+  static_assert(sizeof(window_y_.front()) == kStates * sizeof(double), "a window sample holds the kStates values");
+  GVINS_ASSERT(k >= window_first_,
+               "truth: time " + std::to_string(k * grid_dt_) + " s is older than the streamed window (" +
+                   std::to_string(kStreamedWindowS) + " s behind the latest time asked)");
+  while (window_first_ + static_cast<long>(window_y_.size()) <= k) {
+    std::array<double, kStates> y, dy;
+    GVINS_ASSERT(stream_->next(y.data(), dy.data()), "truth: the streamed integration ended early");
+    window_y_.push_back(y);
+    window_dy_.push_back(dy);
+  }
+  // Forget what lies more than the window behind k (references to the samples kept stay valid: deque).
+  const long keep_from = k - static_cast<long>(std::ceil(kStreamedWindowS / grid_dt_));
+  while (window_first_ < keep_from) {
+    window_y_.pop_front();
+    window_dy_.pop_front();
+    ++window_first_;
+  }
+}
+
+const double* TruthTrajectory::gridY(long k) const {
+  if (storage_ == TruthStorage::kWhole) return &grid_y_[k * kStates];
+  return window_y_[k - window_first_].data();
+}
+
+const double* TruthTrajectory::gridDy(long k) const {
+  if (storage_ == TruthStorage::kWhole) return &grid_dy_[k * kStates];
+  return window_dy_[k - window_first_].data();
+}
 
 TruthState TruthTrajectory::atTime(TimeNs t, bool derivatives) const {
   return at(nsToSeconds(t - start_time_), derivatives);
@@ -406,20 +559,15 @@ TruthState TruthTrajectory::atTime(TimeNs t, bool derivatives) const {
 
 TruthState TruthTrajectory::at(double time, bool derivatives) const {
   time = std::clamp(time, 0.0, duration_);
-  const long n = static_cast<long>(grid_y_.size() / kStates);
+  const long n = samples_;
   long i = static_cast<long>(std::floor(time / grid_dt_));
   i = std::clamp(i, 0L, n - 2);
   const double h = grid_dt_;
   const double u = (time - i * h) / h;
-  // Cubic Hermite with the exact derivatives at both grid samples: error ~ h⁴/384 · y⁽⁴⁾.
-  const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u), h01 = u * u * (3 - 2 * u),
-               h11 = u * u * (u - 1);
+  if (storage_ == TruthStorage::kStreamed) advanceTo(i + 1);
+  // Cubic Hermite with the exact derivatives at both grid samples.
   double y[kStates];
-  const double* y0 = &grid_y_[i * kStates];
-  const double* y1 = &grid_y_[(i + 1) * kStates];
-  const double* d0 = &grid_dy_[i * kStates];
-  const double* d1 = &grid_dy_[(i + 1) * kStates];
-  for (int k = 0; k < kStates; ++k) y[k] = h00 * y0[k] + h10 * h * d0[k] + h01 * y1[k] + h11 * h * d1[k];
+  hermite(gridY(i), gridY(i + 1), gridDy(i), gridDy(i + 1), h, u, y);
   TruthState st = evaluate(time, y);
   if (derivatives) {
     const double dt = 5e-6;

@@ -65,6 +65,29 @@ struct ClockLogCounts {
 };
 ClockLogCounts countLog(const std::vector<ClockSample>& schedule);
 
+/// clockSchedule one sample at a time (the streamed simulation, Simulator's streamed mode): the same samples, draws
+/// and counts in the same order, without holding the schedule.
+class ClockScheduler {
+ public:
+  ClockScheduler(const ClockArtifacts& artifacts, double period, TimeNs start, double duration, uint64_t sensor_seed,
+                 std::string_view purpose);
+  /// Samples the schedule holds (taken, whether or not logged).
+  size_t size() const { return k_last_ >= k_first_ ? static_cast<size_t>(k_last_ - k_first_ + 1) : 0; }
+  /// The next sample; false after the last.
+  bool next(ClockSample* s);
+  /// What the artefacts did to the samples given so far (countLog of them).
+  const ClockLogCounts& counts() const { return counts_; }
+
+ private:
+  double tau(long k) const { return a_.offset + static_cast<double>(k) * true_period_; }
+  ClockArtifacts a_;
+  double true_period_;
+  TimeNs start_, step_, offset_ns_;
+  long k_first_ = 1, k_last_ = 0, k_ = 0;
+  RandomStream rng_;
+  ClockLogCounts counts_;
+};
+
 /// The sampling schedule of one sensor over [0, duration] (every interval inside it), with stamps and copies.
 /// `purpose` names the random stream (e.g. "imu.clock"), seeded from the sensor seed.
 std::vector<ClockSample> clockSchedule(const ClockArtifacts& artifacts, double period, TimeNs start, double duration,

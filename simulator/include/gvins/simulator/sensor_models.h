@@ -89,6 +89,15 @@ class GnssErrorModel {
   Eigen::Vector3d gm_[3];
 };
 
+/// One GNSS epoch at GPS time `t` from the truth there: the model's next error, and the fix (position at the
+/// antenna plus the error; state none: no fix, `*fix` untouched). Returns the epoch's truth record; `*has_fix`
+/// says whether `*fix` was set. simulateGnss is this at every epoch.
+GnssEpochTruth simulateGnssEpoch(const Scenario& sc, const TruthState& truth, TimeNs t, GnssErrorModel& model,
+                                 GnssFix* fix, bool* has_fix);
+
+/// The GPS time of the first GNSS epoch (at or after the start; after the first IMU sample) and the epoch step.
+TimeNs firstGnssEpoch(const Scenario& sc, TimeNs start, TimeNs* step);
+
 /// GNSS-RTK epochs at integer GPS seconds over the truth, with fix states, correlated errors and faults.
 /// Stream "gnss". Returns the output fixes (state none omitted) and the per-epoch truth.
 void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<GnssFix>* fixes,
@@ -96,6 +105,22 @@ void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<
 
 /// The odometer's true speed: forward component of the velocity of the odometer point, (v^b + ω_eb^b × lever)_x.
 double trueOdometerSpeed(const TruthState& s, const Eigen::Vector3d& lever_b);
+
+/// The wheel odometer's error process (stream "odometer": the scale error and its drift drawn first, then two
+/// normals per sample), one sample at a time at the true instants; simulateOdometer is this at every time.
+class OdometerModel {
+ public:
+  /// `dt`: the sampling interval (the IMU's when the odometer rides in imu.txt, else its own).
+  OdometerModel(const Scenario& sc, double dt);
+  /// The reading at the truth `s`.
+  double next(const TruthState& s);
+
+ private:
+  const OdometerConfig& o_;
+  Eigen::Vector3d lever_;
+  RandomStream rng_;
+  double scale0_, drift_, phi_, q_;
+};
 
 /// Wheel odometer at its rate (or at the given IMU times when in_imu). Stream "odometer".
 std::vector<OdometerSample> simulateOdometer(const Scenario& sc, const TruthTrajectory& truth,

@@ -43,10 +43,30 @@ SensorsConfig sensorsConfigOf(const Scenario& scenario);
 /// Progress report: fraction done in [0, 1] and a phase name.
 using ProgressCallback = std::function<void(double fraction, const char* phase)>;
 
+/// What a Simulator holds (doc/memory.md, "Studies of long logs").
+enum class SimulatorStorage {
+  /// The whole truth and every record (SimulatedData): for writeDataset, the camera, tests. About 60 kB per second
+  /// of data at 200 Hz (5 GB a day).
+  kWhole,
+  /// Nothing but the scenario: the truth is integrated in a moving window (TruthStorage::kStreamed) and stream()
+  /// generates the records as they are read, the same records as kWhole's, bit for bit. data() is empty and the
+  /// truth answers only within kStreamedWindowS behind the latest time asked; one stream() per simulator. For
+  /// GNSS/INS scenarios (no camera, no generated world): memory does not grow with the data.
+  kStreamed,
+};
+
+/// Whether the scenario has a camera section (sensors.camera, not null).
+bool scenarioHasCamera(const Scenario& sc);
+
 class Simulator {
  public:
-  /// Runs the whole scenario (truth, IMU, GNSS, odometer). Throws InputError for undrivable routes.
-  explicit Simulator(Scenario scenario, const ProgressCallback& progress = {});
+  /// Runs the scenario (truth, IMU, GNSS, odometer): whole (all of it now), or streamed (as stream() is read).
+  /// Throws InputError for undrivable routes, and for a streamed scenario with a camera or a generated world.
+  explicit Simulator(Scenario scenario, const ProgressCallback& progress = {},
+                     SimulatorStorage storage = SimulatorStorage::kWhole);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
 
   const Scenario& scenario() const { return scenario_; }
   const TruthTrajectory& truth() const { return *truth_; }
@@ -60,8 +80,13 @@ class Simulator {
   /// camera_stream.h adds rendered frames in-process; writeDataset renders them to disk).
   std::unique_ptr<MeasurementStream> stream() const;
 
+  SimulatorStorage storage() const { return storage_; }
+
  private:
+  class Generator;        // the one generator of the records (simulator.cpp)
+  class GeneratedStream;  // stream() of a streamed simulator
   Scenario scenario_;
+  SimulatorStorage storage_ = SimulatorStorage::kWhole;
   std::unique_ptr<TruthTrajectory> truth_;
   SimulatedData data_;
   SensorsConfig sensors_;

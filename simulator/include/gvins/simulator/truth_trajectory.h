@@ -5,6 +5,8 @@
 /// (cubic Hermite) at any time. Height, pitch and roll come from the terrain under the four wheels.
 /// Everything is exact on the ellipsoid: no flat-Earth step anywhere (see doc/scenario_schema.md, "Truth model").
 
+#include <array>
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -44,13 +46,26 @@ struct TruthState {
   Eigen::Quaterniond q_w_b() const { return Eigen::Quaterniond(R_w_b); }
 };
 
+/// How the truth keeps its grid (doc/memory.md, "Studies of long logs").
+enum class TruthStorage {
+  kWhole,     ///< every grid sample (128 bytes per 5 ms: 2.2 GB a day): any time, in any order
+  /// A window of the grid that moves forward: the route is integrated once to learn its end, length and
+  /// breakpoints, then again as times are asked for, keeping the last kStreamedWindowS seconds before the latest
+  /// time asked. The same numbers as kWhole, bit for bit (the same integration, step by step); a time older than
+  /// the window is a logic error. For one forward pass (the streamed simulation), not for random access.
+  kStreamed,
+};
+
+/// How far back (s) a streamed truth answers behind the latest time asked (its memory: 128 bytes per 5 ms).
+inline constexpr double kStreamedWindowS = 120.0;
+
 /// The ground-truth trajectory of a scenario.
 class TruthTrajectory {
  public:
   /// Integrates the whole route. Throws InputError for undrivable routes or a missing replay file.
   /// `progress` (optional) is called with the fraction done.
   explicit TruthTrajectory(const Scenario& scenario, void (*progress)(double, void*) = nullptr,
-                           void* progress_user = nullptr);
+                           void* progress_user = nullptr, TruthStorage storage = TruthStorage::kWhole);
   ~TruthTrajectory();
   TruthTrajectory(const TruthTrajectory&) = delete;
   TruthTrajectory& operator=(const TruthTrajectory&) = delete;
@@ -79,21 +94,34 @@ class TruthTrajectory {
   /// Number of CVODE steps taken (diagnostics).
   long cvodeSteps() const { return cvode_steps_; }
 
-  struct Model;  // implementation detail (route inputs, terrain, driver), public for the CVODE callback
+  struct Model;       // implementation detail (route inputs, terrain, driver), public for the CVODE callback
+  class Integrator;  // the CVODE integration of the grid, one sample at a time
 
  private:
   TruthState evaluate(double time, const double* y) const;
   void findProfileBreaks();
+  std::vector<double> profileDistances() const;
+  // Sample k of the grid (kStates values and derivatives); streamed: integrates up to k and forgets old samples.
+  const double* gridY(long k) const;
+  const double* gridDy(long k) const;
+  void advanceTo(long k) const;
 
   std::unique_ptr<Model> model_;
   LocalFrame frame_;
   TimeNs start_time_ = 0;
   double duration_ = 0.0;
   double grid_dt_ = 0.005;
-  std::vector<double> grid_y_;  // kStates per sample
+  long samples_ = 0;            // grid samples of the whole route
+  double total_distance_ = 0.0;
+  std::vector<double> grid_y_;  // kStates per sample (kWhole)
   std::vector<double> grid_dy_;
   std::vector<double> profile_breaks_;  // ascending, s since start (grid nodes excluded)
   long cvode_steps_ = 0;
+  // kStreamed: the second integration and the samples [window_first_, window_first_ + size) it produced so far.
+  TruthStorage storage_ = TruthStorage::kWhole;
+  mutable std::unique_ptr<Integrator> stream_;
+  mutable std::deque<std::array<double, 8>> window_y_, window_dy_;
+  mutable long window_first_ = 0;
 };
 
 }  // namespace gvins::sim
