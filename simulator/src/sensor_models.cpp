@@ -1,5 +1,6 @@
 #include "gvins/simulator/sensor_models.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gvins/common/rotation.h"
@@ -180,23 +181,22 @@ TimeNs firstGnssEpoch(const Scenario& sc, TimeNs start, TimeNs* step) {
   return t;
 }
 
-GnssEpochTruth simulateGnssEpoch(const Scenario& sc, const TruthState& s, TimeNs t, GnssErrorModel& model,
-                                 GnssFix* fix, bool* has_fix) {
-  Eigen::Vector3d sigma;
-  GnssEpochTruth et = model.next(s.time, &sigma);
-  et.t = t;
-  *has_fix = et.state != GnssFixState::kNone;
-  if (!*has_fix) return et;
+double truthTimeOf(const TruthTrajectory& truth, TimeNs t) {
+  return std::clamp(nsToSeconds(t - truth.startTime()), 0.0, truth.duration());
+}
+
+GnssFix gnssFix(const Scenario& sc, const TruthState& s, const GnssEpochTruth& et, const Eigen::Vector3d& sigma) {
   const Eigen::Vector3d r_ant = s.r_e + rotationEcefFromNed(s.geo.lat, s.geo.lon) * s.R_n_b * sc.vehicle.antenna_lever_b;
   Geodetic geo = ecefToGeodetic(r_ant);
   geo.lat += et.error_ned.x() / (meridianRadius(geo.lat) + geo.h);
   geo.lon += et.error_ned.y() / ((primeVerticalRadius(geo.lat) + geo.h) * std::cos(geo.lat));
   geo.h -= et.error_ned.z();
-  fix->t = t;
-  fix->position = geo;
-  fix->std_ned = sigma;
-  fix->state = et.state;
-  return et;
+  GnssFix fix;
+  fix.t = et.t;
+  fix.position = geo;
+  fix.std_ned = sigma;
+  fix.state = et.state;
+  return fix;
 }
 
 void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<GnssFix>* fixes,
@@ -208,10 +208,11 @@ void simulateGnss(const Scenario& sc, const TruthTrajectory& truth, std::vector<
   GnssErrorModel model(g, sc.seed);
   TimeNs step = 0;
   for (TimeNs t = firstGnssEpoch(sc, truth.startTime(), &step); t <= truth.endTime(); t += step) {
-    GnssFix fix;
-    bool has_fix = false;
-    epochs->push_back(simulateGnssEpoch(sc, truth.atTime(t), t, model, &fix, &has_fix));
-    if (has_fix) fixes->push_back(fix);
+    Eigen::Vector3d sigma;
+    GnssEpochTruth et = model.next(truthTimeOf(truth, t), &sigma);
+    et.t = t;
+    epochs->push_back(et);
+    if (et.state != GnssFixState::kNone) fixes->push_back(gnssFix(sc, truth.atTime(t), et, sigma));
   }
 }
 

@@ -90,24 +90,21 @@ class Simulator::Generator {
     return true;
   }
 
-  /// The next GNSS epoch (outages included); `*has_fix` says whether `*fix` holds a fix (positions at the
-  /// resolution of gnss.pos, gnssPositionAsStored).
-  bool nextGnssEpoch(GnssFix* fix, bool* has_fix, GnssEpochTruth* epoch) {
+  /// The next GNSS epoch (outages included), without the truth: its state, error and reported σ.
+  bool nextGnssEpoch(GnssEpochTruth* epoch, Eigen::Vector3d* sigma) {
     if (!sc_.gnss.enabled || gnss_t_ > truth_.endTime()) return false;
-    *epoch = simulateGnssEpoch(sc_, truth_.atTime(gnss_t_), gnss_t_, gnss_model_, fix, has_fix);
-    if (*has_fix) fix->position = gnssPositionAsStored(fix->position);
+    *epoch = gnss_model_.next(truthTimeOf(truth_, gnss_t_), sigma);
+    epoch->t = gnss_t_;
     gnss_t_ += gnss_step_;
     return true;
   }
 
-  /// The next fix (epochs without one skipped).
-  bool nextGnss(GnssFix* fix) {
-    bool has_fix = false;
-    GnssEpochTruth epoch;
-    while (nextGnssEpoch(fix, &has_fix, &epoch)) {
-      if (has_fix) return true;
-    }
-    return false;
+  /// The fix of an epoch with a fix state, from the truth at its time; positions at the resolution of gnss.pos
+  /// (gnssPositionAsStored), as a receiver log has them.
+  GnssFix fixOf(const GnssEpochTruth& epoch, const Eigen::Vector3d& sigma) const {
+    GnssFix fix = gnssFix(sc_, truth_.atTime(epoch.t), epoch, sigma);
+    fix.position = gnssPositionAsStored(fix.position);
+    return fix;
   }
 
   /// The next sample of odometer.txt (none when the odometer rides in imu.txt or is off).
@@ -169,7 +166,7 @@ class Simulator::GeneratedStream final : public MeasurementStream {
     TimeNs true_time = 0;
     has_imu_ = gen_.nextImu(&imu_, &true_time);
     has_odo_ = gen_.nextOdometer(&odo_);
-    has_gnss_ = gen_.nextGnss(&gnss_);
+    peekGnss();
   }
   std::optional<Measurement> next() override {
     const TimeNs kEnd = INT64_MAX;
@@ -188,30 +185,46 @@ class Simulator::GeneratedStream final : public MeasurementStream {
       has_odo_ = gen_.nextOdometer(&odo_);
       return m;
     }
-    Measurement m(gnss_);
-    has_gnss_ = gen_.nextGnss(&gnss_);
+    Measurement m(gen_.fixOf(gnss_, gnss_sigma_));
+    peekGnss();
     return m;
   }
 
  private:
+  // The next epoch with a fix: its time orders the merge; the truth is asked for its position only when it is read.
+  void peekGnss() {
+    has_gnss_ = false;
+    while (gen_.nextGnssEpoch(&gnss_, &gnss_sigma_)) {
+      if (gnss_.state == GnssFixState::kNone) continue;
+      has_gnss_ = true;
+      return;
+    }
+  }
   Generator gen_;
   ImuSample imu_;
   OdometerSample odo_;
-  GnssFix gnss_;
+  GnssEpochTruth gnss_;
+  Eigen::Vector3d gnss_sigma_ = Eigen::Vector3d::Zero();
   bool has_imu_ = false, has_odo_ = false, has_gnss_ = false;
 };
 
-Simulator::Simulator(Scenario scenario, const ProgressCallback& progress, SimulatorStorage storage)
+Simulator::Simulator(Scenario scenario, const ProgressCallback& progress, SimulatorStorage storage,
+                     double streamed_window_s)
     : scenario_(std::move(scenario)), storage_(storage) {
   if (storage_ == SimulatorStorage::kStreamed && (scenario_.world.enabled || scenarioHasCamera(scenario_))) {
     throw InputError(scenario_.file, 0, "",
                      "a streamed simulation is for GNSS/INS scenarios: a camera or a generated world needs the whole "
                      "truth (simulate it whole)");
   }
+  // The IMU log is made through a lost block (its error processes go on) before the odometer or a fix inside it
+  // asks the truth: the window reaches back over the longest one too.
+  double longest_lost = 0.0;
+  for (const ClockWindow& w : scenario_.imu.clock.lost_blocks) longest_lost = std::max(longest_lost, w.length);
+  streamed_window_s += longest_lost;
   ProgressCallback truth_cb = progress;  // a mutable copy to hand through CVODE's void* user pointer
   truth_ = std::make_unique<TruthTrajectory>(
       scenario_, &truthProgress, &truth_cb,
-      storage_ == SimulatorStorage::kStreamed ? TruthStorage::kStreamed : TruthStorage::kWhole);
+      storage_ == SimulatorStorage::kStreamed ? TruthStorage::kStreamed : TruthStorage::kWhole, streamed_window_s);
   checkInsideRoute(scenario_, truth_->duration(), truth_->totalDistance());
   // A generated world's tree canopy degrades GNSS where the trees are: windows in time through s(t).
   if (scenario_.world.enabled) {
@@ -240,12 +253,11 @@ Simulator::Simulator(Scenario scenario, const ProgressCallback& progress, Simula
     }
   }
   data_.imu_log = gen.imuLog();
-  GnssFix fix;
-  bool has_fix = false;
   GnssEpochTruth epoch;
-  while (gen.nextGnssEpoch(&fix, &has_fix, &epoch)) {
+  Eigen::Vector3d sigma;
+  while (gen.nextGnssEpoch(&epoch, &sigma)) {
     data_.gnss_truth.push_back(epoch);
-    if (has_fix) data_.gnss.push_back(fix);
+    if (epoch.state != GnssFixState::kNone) data_.gnss.push_back(gen.fixOf(epoch, sigma));
   }
   if (progress) progress(0.95, "gnss");
   OdometerSample o;

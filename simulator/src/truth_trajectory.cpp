@@ -333,8 +333,12 @@ class TruthTrajectory::Integrator {
 };
 
 TruthTrajectory::TruthTrajectory(const Scenario& sc, void (*progress)(double, void*), void* progress_user,
-                                 TruthStorage storage)
-    : model_(std::make_unique<Model>()), frame_(sc.origin), start_time_(sc.start_time), storage_(storage) {
+                                 TruthStorage storage, double window_s)
+    : model_(std::make_unique<Model>()),
+      frame_(sc.origin),
+      start_time_(sc.start_time),
+      storage_(storage),
+      window_s_(window_s) {
   Model& m = *model_;
   m.sc = sc;
   m.kind = sc.route.kind;
@@ -527,7 +531,7 @@ void TruthTrajectory::advanceTo(long k) const {
   static_assert(sizeof(window_y_.front()) == kStates * sizeof(double), "a window sample holds the kStates values");
   GVINS_ASSERT(k >= window_first_,
                "truth: time " + std::to_string(k * grid_dt_) + " s is older than the streamed window (" +
-                   std::to_string(kStreamedWindowS) + " s behind the latest time asked)");
+                   std::to_string(window_s_) + " s behind the latest time asked)");
   while (window_first_ + static_cast<long>(window_y_.size()) <= k) {
     std::array<double, kStates> y, dy;
     GVINS_ASSERT(stream_->next(y.data(), dy.data()), "truth: the streamed integration ended early");
@@ -535,7 +539,7 @@ void TruthTrajectory::advanceTo(long k) const {
     window_dy_.push_back(dy);
   }
   // Forget what lies more than the window behind k (references to the samples kept stay valid: deque).
-  const long keep_from = k - static_cast<long>(std::ceil(kStreamedWindowS / grid_dt_));
+  const long keep_from = k - static_cast<long>(std::ceil(window_s_ / grid_dt_));
   while (window_first_ < keep_from) {
     window_y_.pop_front();
     window_dy_.pop_front();

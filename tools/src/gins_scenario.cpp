@@ -77,7 +77,10 @@ namespace {
 GinsSeedFigures simulateRunAndScore(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                     const std::optional<std::string>& mode,
                                     const std::optional<std::string>& config_file, bool streaming) {
-  const sim::Simulator sim(sc);
+  // Streaming scores a GNSS/INS scenario from a streamed simulation too (no truth, no record held); a camera or a
+  // generated world needs the whole truth.
+  const bool streamed_sim = streaming && !sim::scenarioHasCamera(sc) && !sc.world.enabled;
+  const sim::Simulator sim(sc, {}, streamed_sim ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
   const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
   if (rc.estimator.mode == EstimatorMode::kGins) {
     const std::unique_ptr<MeasurementStream> stream = sim.stream();

@@ -89,11 +89,14 @@ class GnssErrorModel {
   Eigen::Vector3d gm_[3];
 };
 
-/// One GNSS epoch at GPS time `t` from the truth there: the model's next error, and the fix (position at the
-/// antenna plus the error; state none: no fix, `*fix` untouched). Returns the epoch's truth record; `*has_fix`
-/// says whether `*fix` was set. simulateGnss is this at every epoch.
-GnssEpochTruth simulateGnssEpoch(const Scenario& sc, const TruthState& truth, TimeNs t, GnssErrorModel& model,
-                                 GnssFix* fix, bool* has_fix);
+/// The fix of a GNSS epoch whose state is not none: the antenna position from the truth at the epoch plus the
+/// epoch's error, the reported σ. simulateGnss makes every fix so; the streamed simulation asks the truth only when
+/// the fix is read, so that it does not run ahead through an outage.
+GnssFix gnssFix(const Scenario& sc, const TruthState& truth, const GnssEpochTruth& epoch,
+                const Eigen::Vector3d& reported_std);
+
+/// The time (s since the start) of the truth state at GPS time t: TruthTrajectory::atTime's, clamped to the data.
+double truthTimeOf(const TruthTrajectory& truth, TimeNs t);
 
 /// The GPS time of the first GNSS epoch (at or after the start; after the first IMU sample) and the epoch step.
 TimeNs firstGnssEpoch(const Scenario& sc, TimeNs start, TimeNs* step);

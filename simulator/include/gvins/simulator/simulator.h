@@ -62,8 +62,10 @@ class Simulator {
  public:
   /// Runs the scenario (truth, IMU, GNSS, odometer): whole (all of it now), or streamed (as stream() is read).
   /// Throws InputError for undrivable routes, and for a streamed scenario with a camera or a generated world.
+  /// `streamed_window_s`: how far back a streamed truth answers (TruthTrajectory's window), plus the longest lost
+  /// block of the IMU log (made through before the odometer asks the truth inside it).
   explicit Simulator(Scenario scenario, const ProgressCallback& progress = {},
-                     SimulatorStorage storage = SimulatorStorage::kWhole);
+                     SimulatorStorage storage = SimulatorStorage::kWhole, double streamed_window_s = kStreamedWindowS);
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;

@@ -56,7 +56,9 @@ enum class TruthStorage {
   kStreamed,
 };
 
-/// How far back (s) a streamed truth answers behind the latest time asked (its memory: 128 bytes per 5 ms).
+/// How far back (s) a streamed truth answers behind the latest time asked, by default (its memory: 128 bytes per
+/// 5 ms, 3 MB). The streamed simulation asks a few samples behind its newest record (the GNSS fixes are placed when
+/// read, not when their epoch is drawn) and the streaming scorer at the newest output and node: seconds.
 inline constexpr double kStreamedWindowS = 120.0;
 
 /// The ground-truth trajectory of a scenario.
@@ -65,7 +67,8 @@ class TruthTrajectory {
   /// Integrates the whole route. Throws InputError for undrivable routes or a missing replay file.
   /// `progress` (optional) is called with the fraction done.
   explicit TruthTrajectory(const Scenario& scenario, void (*progress)(double, void*) = nullptr,
-                           void* progress_user = nullptr, TruthStorage storage = TruthStorage::kWhole);
+                           void* progress_user = nullptr, TruthStorage storage = TruthStorage::kWhole,
+                           double window_s = kStreamedWindowS);
   ~TruthTrajectory();
   TruthTrajectory(const TruthTrajectory&) = delete;
   TruthTrajectory& operator=(const TruthTrajectory&) = delete;
@@ -122,6 +125,7 @@ class TruthTrajectory {
   mutable std::unique_ptr<Integrator> stream_;
   mutable std::deque<std::array<double, 8>> window_y_, window_dy_;
   mutable long window_first_ = 0;
+  double window_s_ = kStreamedWindowS;
 };
 
 }  // namespace gvins::sim

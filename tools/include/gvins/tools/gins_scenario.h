@@ -99,10 +99,11 @@ using GinsConfigAdjust = std::function<void(RunConfig&)>;
 GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust& adjust = {}, double skip_s = 0.0,
                                 const std::optional<std::string>& mode = std::nullopt,
                                 const std::optional<std::string>& config_file = std::nullopt);
-/// runGinsScenario without keeping the records: scored as the run goes (GinsRunScorer, gins_run_scorer.h), so
-/// that memory does not grow with the run's outputs (the Monte Carlo workers); the figures are the same, bit for
-/// bit, and `run` holds no record (its totals are there). Mode vins, aligned over the whole trajectory after the
-/// run, keeps its records and is scored by scoreGinsRun.
+/// runGinsScenario without keeping the records: scored as the run goes (GinsRunScorer, gins_run_scorer.h), and a
+/// scenario without camera or generated world simulated as it is read (SimulatorStorage::kStreamed), so that
+/// memory does not grow with the data (the Monte Carlo workers); the figures are the same, bit for bit, and `run`
+/// holds no record (its totals are there). Mode vins, aligned over the whole trajectory after the run, keeps its
+/// records and is scored by scoreGinsRun.
 GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                          const std::optional<std::string>& mode,
                                          const std::optional<std::string>& config_file);
