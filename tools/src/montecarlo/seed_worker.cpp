@@ -1,5 +1,6 @@
 #include "gvins/tools/montecarlo/seed_worker.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -122,6 +123,12 @@ int runWorker(const std::string& dir, uint64_t seed) {
                 r.reason.empty() ? "" : ": ", r.reason.c_str(), r.wall_s);
     std::fflush(stdout);
     writeSeedResult(dir, r);
+    // The worker's own peak (doc/memory.md: flat in the data length for a GNSS/INS scenario).
+    rusage usage{};
+    if (getrusage(RUSAGE_SELF, &usage) == 0) {
+      std::printf("worker peak resident memory: %.1f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
+      std::fflush(stdout);
+    }
     return 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "gvins montecarlo: seed %llu: %s\n", static_cast<unsigned long long>(seed), e.what());
