@@ -44,6 +44,9 @@ size_t Builder::write(const std::string& gltf_name, const std::string& generator
   std::vector<MeshPart> parts;
   size_t triangles = 0;
   for (auto& [key, p] : parts_) {
+    // A part asked for but left without triangles (e.g. a short campus stretch whose buildings all drew the other
+    // facade) is not written: a glTF mesh without faces is refused by the loader (assimp).
+    if (p.triangleCount() == 0) continue;
     triangles += p.triangleCount();
     parts.push_back(p);
   }
