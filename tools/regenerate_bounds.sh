@@ -8,7 +8,9 @@
 #   tools/regenerate_bounds.sh                       # every entry of the library list below
 #   tools/regenerate_bounds.sh ci_gins.yaml:gins:10  # one entry
 #   tools/regenerate_bounds.sh --ci                  # only the short ci_* entries (what CI checks)
-#   options: --jobs J (default 1), --work DIR (default out/bounds_studies), --fresh (delete old studies first)
+#   tools/regenerate_bounds.sh --match 'ci_*world*'   # the entries whose FILE matches the glob (here the CI cuts
+#                                                    # of the camera worlds; doc/scenario_library.md)
+#   options: --match GLOB, --jobs J (default 1), --work DIR (default out/bounds_studies), --fresh (delete old studies first)
 #   wuhan_replay replays ../shared/data/wuhan_rtk_1616s.pos: in a checkout without it there, set GVINS_DATA_DIR.
 #
 # Run it from a committed tree: the commit is recorded in every file (with "-dirty" when the tree has changes
@@ -38,6 +40,10 @@ library=(
   ci_traffic.yaml:gvins:10
   ci_camera_blackout.yaml:gvins:10
   ci_world_camera.yaml:gvins:10
+  ci_open_sky_world.yaml:gvins:10
+  ci_campus_1535_world.yaml:gvins:10
+  ci_campus_2554_world.yaml:gvins:10
+  ci_corridor_tunnel_world.yaml:gvins:10
   bumps_camera.yaml:gvins:10
   campus_traffic_camera.yaml:gvins:10
   tunnel_camera.yaml:gvins:10
@@ -53,6 +59,7 @@ jobs=1
 work=out/bounds_studies
 fresh=0
 ci_only=0
+match=''
 entries=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -60,7 +67,8 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --fresh) fresh=1; shift ;;
     --ci) ci_only=1; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --match) match="$2"; shift 2 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     -*) echo "regenerate_bounds.sh: unknown option $1" >&2; exit 2 ;;
     *) entries+=("$1"); shift ;;
   esac
@@ -68,6 +76,8 @@ done
 if [ ${#entries[@]} -eq 0 ]; then
   for e in "${library[@]}"; do
     if [ "$ci_only" = 1 ] && [[ "$e" != ci_* ]]; then continue; fi
+    # shellcheck disable=SC2053  # the glob is meant to match
+    if [ -n "$match" ] && [[ "${e%%:*}" != $match ]]; then continue; fi
     entries+=("$e")
   done
 fi
