@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "gvins/common/error.h"
 #include "gvins/simulator/render/scene_renderer.h"
 #include "../scenario/require_gl.h"
 #include "render_test_scene.h"
@@ -62,6 +64,89 @@ TEST(RenderLightZone, DarkensInsideByItsFactorAndNothingOutside) {
   EXPECT_GT(outside, 20000u);
   EXPECT_GT(inside, 10000u);
   EXPECT_GT(lit, 40000u);  // the wall is lit: the comparison is not of black against black
+}
+
+// Segment zones (a generated tunnel's chain, scene.h): the shader darkens each wall pixel by segmentZonesFactor at the
+// point it sees, and two overlapping zones give the darkest one's factor, not its square (a chain's joints).
+TEST(RenderLightZone, SegmentZonesDarkenAsTheirReferenceAndDoNotCompound) {
+  GVINS_REQUIRE_GL();
+  const auto dir = testing::freshDir("segment_zone");
+  const std::filesystem::path plain = testing::writeMarkerScene(dir, 0.6, true, 0.5);
+  std::string yaml;
+  {
+    std::ifstream in(plain);
+    yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // Along the wall (x = 20) from y = -30 to 5, and one crossing it obliquely at y = 5 (covering y = 2.8..7.2):
+  // the two overlap over y = 2.8..5.
+  const std::filesystem::path zoned = dir / "segments.yaml";
+  testing::writeText(zoned, yaml + "light_zones:\n"
+                                   "  - {from: [20, -30], to: [20, 5], half_width: 3, z: [-50, 50], factor: 0.25, soft_edge: 0.5}\n"
+                                   "  - {from: [10, 0], to: [30, 10], half_width: 2, z: [-50, 50], factor: 0.25, soft_edge: 0.5}\n");
+  const auto scene_plain = std::make_shared<Scene>(loadScene(plain.string()));
+  const auto scene_zoned = std::make_shared<Scene>(loadScene(zoned.string()));
+  ASSERT_EQ(scene_zoned->segment_zones.size(), 2u);
+  ASSERT_TRUE(scene_zoned->light_zones.empty());
+
+  PinholeView view;
+  view.width = 320;
+  view.height = 256;
+  view.fx = view.fy = 160.0;
+  view.cx = 159.5;
+  view.cy = 127.5;
+  view.T_w_c = testing::lookNorth({0.0, 0.0, 0.0});
+  RawFrame a, b;
+  SceneRenderer(scene_zoned, {}).render(view, &a);
+  SceneRenderer(scene_plain, {}).render(view, &b);
+  ASSERT_EQ(a.radiance.size(), b.radiance.size());
+  const std::vector<SegmentZone>& zones = scene_zoned->segment_zones;
+  size_t lit = 0, dark = 0, overlap = 0;
+  for (int v = 40; v < 216; ++v) {
+    for (int u = 0; u < view.width; ++u) {
+      const size_t i = static_cast<size_t>(v) * view.width + u;
+      // The wall point column u, row v sees (x = 20 m, markers 0.1 m in front); only where the factor is the same
+      // 0.3 m around it (off the soft edges: a pixel spans 0.125 m there).
+      const Eigen::Vector3d p(19.95, (u - view.cx) / view.fx * 20.0, (v - view.cy) / view.fy * 20.0);
+      const double f = segmentZonesFactor(zones, p);
+      if (segmentZonesFactor(zones, p + Eigen::Vector3d(0, 0.3, 0)) != f ||
+          segmentZonesFactor(zones, p - Eigen::Vector3d(0, 0.3, 0)) != f) {
+        continue;
+      }
+      if (f == 1.0) {
+        EXPECT_EQ(a.radiance[i], b.radiance[i]) << "u " << u << " v " << v;
+        ++lit;
+      } else {
+        ASSERT_DOUBLE_EQ(f, 0.25);
+        EXPECT_NEAR(a.radiance[i], 0.25 * b.radiance[i], 1.0) << "u " << u << " v " << v;
+        ++dark;
+        overlap += p.y() > 3.1 && p.y() < 4.6;
+      }
+    }
+  }
+  EXPECT_GT(lit, 10000u);
+  EXPECT_GT(dark, 20000u);
+  EXPECT_GT(overlap, 1000u);  // in both zones: 0.25, not 0.0625
+}
+
+TEST(RenderLightZone, SegmentZoneErrorsNameFileLineAndKey) {
+  const auto dir = testing::freshDir("segment_zone_errors");
+  const std::filesystem::path plain = testing::writeMarkerScene(dir, 0.6, true, 0.5);
+  std::string yaml;
+  {
+    std::ifstream in(plain);
+    yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::filesystem::path bad = dir / "bad.yaml";
+  testing::writeText(bad, yaml + "light_zones:\n  - {from: [20, 0], to: [20, 0], half_width: 3, z: [-5, 5], factor: 0.25}\n");
+  try {
+    loadScene(bad.string());
+    FAIL() << "a zero-length segment zone was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("light_zones[0]"), std::string::npos) << m;
+    EXPECT_NE(m.find("from and to must differ"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

@@ -362,6 +362,91 @@ TEST(WorldGenerator, EveryShippedFixedSceneScenarioDrivesClearOfItsMeshes) {
   EXPECT_GE(n, 10);
 }
 
+// Every shipped scenario with a world: section (the CI cuts) gives a world the scene loader reads (a short campus
+// stretch once left a material without triangles: a glTF mesh without faces, which assimp refuses).
+TEST(WorldGenerator, EveryShippedWorldScenarioGivesALoadableWorld) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(GVINS_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scenario sc = loadScenario(e.path().string(), GVINS_SOURCE_DIR);
+    if (!sc.world.enabled) continue;
+    SCOPED_TRACE(e.path().filename().string());
+    const TruthTrajectory truth(sc);
+    const fs::path dir = freshDir("shipped_" + sc.name);
+    world::RouteGround ground(sc, truth);
+    const world::WorldSummary summary = world::writeWorld(ground, dir.string());
+    render::Scene scene;
+    EXPECT_NO_THROW(scene = render::loadScene(summary.scene_file));
+    EXPECT_EQ(scene.triangleCount() > 0, true);
+    fs::remove_all(dir);
+    ++n;
+  }
+  EXPECT_GE(n, 5);  // ci_world_camera and the four cuts of the paper routes' worlds
+}
+
+// A tunnel through a 90° turn of radius 30 m: its light follows the route. Every point inside it (the walls' inner
+// faces, the road, the ceiling, at every 0.25 m, joints of the zone chain included) gets exactly the tunnel's
+// factor, and no point beside it (13 m from the centre line, or the turn's centre: inside the bounding box that a
+// single axis-aligned zone needed) is darkened at all.
+TEST(WorldGenerator, TunnelLightZonesFollowTheRouteThroughATurn) {
+  const std::string yaml =
+      "name: tunnel_turn\n"
+      "origin: {lat_deg: 30.46, lon_deg: 114.47, h_m: 23.0}\n"
+      "start_time: {gps_week: 2200, sow_s: 357473}\n"
+      "route:\n"
+      "  type: segments\n"
+      "  static_start_s: 10\n"
+      "  static_end_s: 1\n"
+      "  limits: {max_accel_mps2: 1.0, max_jerk_mps3: 1.0, max_yaw_rate_dps: 30, max_yaw_accel_dps2: 20}\n"
+      "  segments:\n"
+      "    - {type: straight, length_m: 40, speed_mps: 3.0}\n"
+      "    - {type: arc, radius_m: 30, angle_deg: 90, speed_mps: 3.0}\n"
+      "    - {type: straight, length_m: 40, speed_mps: 3.0}\n"
+      "vehicle: {imu_height_m: 0.3}\n"
+      "world:\n"
+      "  clear_corridor_m: 2.5\n"
+      "  environments:\n"
+      "    - {type: tunnel, from_m: 20, to_m: 107}\n"
+      "sensors:\n"
+      "  imu: {rate_hz: 200, truth: {profile: ideal}}\n";
+  const Scenario sc = parseScenario(yaml, "tunnel_turn.yaml");
+  const TruthTrajectory truth(sc);
+  world::RouteGround ground(sc, truth);
+  const fs::path dir = freshDir("tunnel_turn");
+  const render::Scene scene = render::loadScene(world::writeWorld(ground, dir.string()).scene_file);
+  EXPECT_TRUE(scene.light_zones.empty());
+  ASSERT_GE(scene.segment_zones.size(), 3u);  // the straights and several chords of the arc
+  ASSERT_LE(scene.segment_zones.size(), 17u);
+  const double factor = scene.segment_zones[0].factor;
+  EXPECT_DOUBLE_EQ(factor, 0.06);
+  // Walls stand at u = ±(clear_corridor + 0.2 .. 1.2); the ceiling 5.5 m above the road.
+  int inside = 0, beside = 0;
+  for (double s = 20.0; s <= 107.0; s += 0.25) {
+    const size_t k = ground.indexAt(s);
+    for (double u : {-2.7, 0.0, 2.7}) {
+      for (double up : {0.0, 5.5}) {
+        const V3 p = ground.point(k, u) - V3(0, 0, up);
+        EXPECT_NEAR(render::segmentZonesFactor(scene.segment_zones, p), factor, 1e-12) << "s " << s << " u " << u;
+        ++inside;
+      }
+    }
+    for (double u : {-13.0, 13.0}) {
+      EXPECT_EQ(render::segmentZonesFactor(scene.segment_zones, ground.point(k, u)), 1.0) << "s " << s << " u " << u;
+      ++beside;
+    }
+  }
+  EXPECT_GT(inside, 2000);
+  EXPECT_GT(beside, 600);
+  // The centre of the turn: 30 m from the route, inside the tunnel's bounding box.
+  const size_t k0 = ground.indexAt(40.0);
+  const V3 centre = ground.point(k0, 30.0);
+  EXPECT_EQ(render::segmentZonesFactor(scene.segment_zones, centre), 1.0);
+  // The outer corner of the turn (where a sharp corner would be): 30 (sqrt 2 - 1) = 12.4 m from the arc.
+  const V3 corner = ground.point(k0, 0.0) + 30.0 * V3(ground.forward(k0).x(), ground.forward(k0).y(), 0.0);
+  EXPECT_EQ(render::segmentZonesFactor(scene.segment_zones, corner), 1.0);
+  fs::remove_all(dir);
+}
+
 std::string errorOf(const std::string& yaml) {
   try {
     parseScenario(yaml, "w.yaml");

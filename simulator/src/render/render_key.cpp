@@ -117,6 +117,20 @@ RenderKey sceneKey(const Scene& scene) {
     h.value(z.factor);
     h.value(z.soft_edge);
   }
+  // Only hashed when present, so the keys of scenes without segment zones (and their cached frames) stay valid.
+  if (!scene.segment_zones.empty()) {
+    h.text("segment zones");
+    h.value(scene.segment_zones.size());
+    for (const SegmentZone& z : scene.segment_zones) {
+      h.matrix(z.a);
+      h.matrix(z.b);
+      h.value(z.half_width);
+      h.value(z.z_min);
+      h.value(z.z_max);
+      h.value(z.factor);
+      h.value(z.soft_edge);
+    }
+  }
   return h.key();
 }
 

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -28,6 +29,25 @@ DynamicLevel parseDynamicLevel(const std::string& name, const std::string& where
   if (name == "mid") return DynamicLevel::kMid;
   if (name == "high") return DynamicLevel::kHigh;
   throw InputError(where, 0, "dynamic_level", "unknown dynamic level '" + name + "' (none, low, mid, high)");
+}
+
+double segmentZoneWeight(const SegmentZone& z, const Eigen::Vector3d& p) {
+  const Eigen::Vector2d d = p.head<2>() - z.a;
+  const double length = (z.b - z.a).norm();
+  const Eigen::Vector2d u = (z.b - z.a) / length;
+  const double along = d.dot(u);
+  const double across = u.x() * d.y() - u.y() * d.x();
+  const double inside = std::min({along, length - along, z.half_width - std::abs(across), p.z() - z.z_min, z.z_max - p.z()});
+  return std::clamp(inside / z.soft_edge, 0.0, 1.0);
+}
+
+double segmentZonesFactor(const std::vector<SegmentZone>& zones, const Eigen::Vector3d& p) {
+  double f = 1.0;
+  for (const SegmentZone& z : zones) {
+    const double w = segmentZoneWeight(z, p);
+    f = std::min(f, 1.0 + (z.factor - 1.0) * w);
+  }
+  return f;
 }
 
 double ObjectPath::length() const {
@@ -117,6 +137,21 @@ class Reader {
       return fallback;
     }
     return vec3(node, join(path, key));
+  }
+  Eigen::Vector2d vec2(const YAML::Node& map, const std::string& path, const std::string& key,
+                       const Eigen::Vector2d& fallback, bool required = false) const {
+    const YAML::Node node = map[key];
+    if (!node.IsDefined()) {
+      if (required) fail(map, join(path, key), "missing required key");
+      return fallback;
+    }
+    if (!node.IsSequence() || node.size() != 2) fail(node, join(path, key), "expected a list of 2 numbers");
+    Eigen::Vector2d v;
+    for (int i = 0; i < 2; ++i) {
+      if (!yaml_strict::decode(node[i], &v(i))) fail(node, join(path, key), "expected numbers");
+      if (!std::isfinite(v(i))) fail(node, join(path, key), "must be finite");
+    }
+    return v;
   }
   Eigen::Vector3d vec3(const YAML::Node& node, const std::string& key_path) const {
     if (!node.IsSequence() || node.size() != 3) fail(node, key_path, "expected a list of 3 numbers");
@@ -263,9 +298,26 @@ Scene loadScene(const std::string& scene_file) {
   const YAML::Node zones = root["light_zones"];
   if (zones.IsDefined()) {
     if (!zones.IsSequence()) r.fail(zones, "light_zones", "expected a list");
-    if (zones.size() > 8) r.fail(zones, "light_zones", "at most 8 light zones");
     for (size_t i = 0; i < zones.size(); ++i) {
       const std::string path = "light_zones[" + std::to_string(i) + "]";
+      if (zones[i].IsMap() && zones[i]["from"].IsDefined()) {
+        r.checkKeys(zones[i], path, {"from", "to", "half_width", "z", "factor", "soft_edge"});
+        SegmentZone z;
+        z.a = r.vec2(zones[i], path, "from", z.a, true);
+        z.b = r.vec2(zones[i], path, "to", z.b, true);
+        const Eigen::Vector2d zr = r.vec2(zones[i], path, "z", Eigen::Vector2d(z.z_min, z.z_max), true);
+        z.z_min = zr.x();
+        z.z_max = zr.y();
+        z.half_width = r.number(zones[i], path, "half_width", z.half_width, true);
+        z.factor = r.number(zones[i], path, "factor", z.factor, true);
+        z.soft_edge = r.number(zones[i], path, "soft_edge", z.soft_edge);
+        if ((z.b - z.a).norm() <= 0.0) r.fail(zones[i], path, "from and to must differ");
+        if (z.half_width <= 0.0 || z.z_max <= z.z_min) r.fail(zones[i], path, "half_width must be > 0, z: [min, max] with max > min");
+        if (z.factor < 0.0 || z.soft_edge <= 0.0) r.fail(zones[i], path, "factor must be >= 0, soft_edge > 0");
+        if (scene.segment_zones.size() == kMaxSegmentZones) r.fail(zones[i], path, "at most 32 segment zones");
+        scene.segment_zones.push_back(z);
+        continue;
+      }
       r.checkKeys(zones[i], path, {"min", "max", "factor", "soft_edge"});
       LightZone z;
       z.min_w = r.vec3(zones[i], path, "min", z.min_w, true);
@@ -274,6 +326,7 @@ Scene loadScene(const std::string& scene_file) {
       z.factor = r.number(zones[i], path, "factor", z.factor, true);
       z.soft_edge = r.number(zones[i], path, "soft_edge", z.soft_edge);
       if (z.factor < 0.0 || z.soft_edge <= 0.0) r.fail(zones[i], path, "factor must be >= 0, soft_edge > 0");
+      if (scene.light_zones.size() == 8) r.fail(zones[i], path, "at most 8 box light zones");
       scene.light_zones.push_back(z);
     }
   }

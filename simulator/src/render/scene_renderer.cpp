@@ -35,7 +35,7 @@ out float v_light;
 uniform vec4 u_cam_z_row;  // third row of T_c_w: camera-frame z of a world point
 out float v_depth;
 #endif
-#if defined(CLOUDS) || defined(ZONES)
+#if defined(CLOUDS) || defined(ZONES) || defined(SEGMENT_ZONES)
 out vec3 v_world;
 #endif
 void main() {
@@ -47,7 +47,7 @@ void main() {
 #if defined(GROUND_TRUTH)
   v_depth = dot(u_cam_z_row, world);
 #endif
-#if defined(CLOUDS) || defined(ZONES)
+#if defined(CLOUDS) || defined(ZONES) || defined(SEGMENT_ZONES)
   v_world = world.xyz;
 #endif
   gl_Position = u_clip_from_world * world;
@@ -65,7 +65,7 @@ uniform uint u_instance;
 layout(location = 1) out float o_depth;
 layout(location = 2) out uint o_instance;
 #endif
-#if defined(CLOUDS) || defined(ZONES)
+#if defined(CLOUDS) || defined(ZONES) || defined(SEGMENT_ZONES)
 in vec3 v_world;
 #endif
 #if defined(CLOUDS)
@@ -78,6 +78,11 @@ uniform vec2 u_cloud_offset;
 uniform vec4 u_zone_min[ZONES];  // xyz min, w factor
 uniform vec4 u_zone_max[ZONES];  // xyz max, w soft edge (m)
 #endif
+#if defined(SEGMENT_ZONES)
+uniform vec4 u_seg_a[SEGMENT_ZONES];  // xy start, z min, w factor
+uniform vec4 u_seg_b[SEGMENT_ZONES];  // xy end, z max, w soft edge (m)
+uniform vec4 u_seg_u[SEGMENT_ZONES];  // xy unit direction, z length, w half width (m)
+#endif
 void main() {
   float light = v_light;
 #if defined(ZONES)
@@ -86,6 +91,20 @@ void main() {
     float w = clamp(min(inside.x, min(inside.y, inside.z)), 0.0, 1.0);
     light *= mix(1.0, u_zone_min[i].w, w);
   }
+#endif
+#if defined(SEGMENT_ZONES)
+  // Segment zones (scene.h segmentZoneWeight, segmentZonesFactor): the darkest applies, so joints do not compound.
+  float seg = 1.0;
+  for (int i = 0; i < SEGMENT_ZONES; ++i) {
+    vec2 d = v_world.xy - u_seg_a[i].xy;
+    float along = dot(d, u_seg_u[i].xy);
+    float across = u_seg_u[i].x * d.y - u_seg_u[i].y * d.x;
+    float inside = min(min(along, u_seg_u[i].z - along), u_seg_u[i].w - abs(across));
+    inside = min(inside, min(v_world.z - u_seg_a[i].z, u_seg_b[i].z - v_world.z));
+    float w = clamp(inside / u_seg_b[i].w, 0.0, 1.0);
+    seg = min(seg, mix(1.0, u_seg_a[i].w, w));
+  }
+  light *= seg;
 #endif
 #if defined(CLOUDS)
   float c = texture(u_clouds, (v_world.xy + u_cloud_offset) * u_cloud_inv_scale).r;
@@ -134,6 +153,7 @@ struct SceneRenderer::Impl {
   GLuint program = 0;                 // the one in use
   GLuint white_texture = 0;           // bound for untextured materials
   int zone_count = 0;
+  int segment_zone_count = 0;
   GLuint fbo = 0;
   GLuint color_rb = 0, depth_attachment_rb = 0, instance_rb = 0, zbuffer_rb = 0;
   int fb_width = 0, fb_height = 0;
@@ -177,6 +197,7 @@ struct SceneRenderer::Impl {
     if (variant & 1) defines += "#define CLOUDS\n";
     if (variant & 2) defines += "#define GROUND_TRUTH\n";
     if (zone_count > 0) defines += "#define ZONES " + std::to_string(zone_count) + "\n";
+    if (segment_zone_count > 0) defines += "#define SEGMENT_ZONES " + std::to_string(segment_zone_count) + "\n";
     const std::string vs_source = defines + kVertexShader;
     const std::string fs_source = defines + kFragmentShader;
     const GLuint vs = compile(GL_VERTEX_SHADER, vs_source.c_str());
@@ -451,6 +472,7 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRend
   impl_->context = createGlContext(options.context);
   impl_->gl = &impl_->context->gl();
   impl_->zone_count = static_cast<int>(scene_->light_zones.size());
+  impl_->segment_zone_count = static_cast<int>(scene_->segment_zones.size());
   for (int variant = 0; variant < 4; ++variant) impl_->programs[variant] = impl_->buildProgram(variant);
   const uint8_t white = 255;
   impl_->white_texture = impl_->uploadTexture(&white, 1, 1, true);
@@ -543,6 +565,22 @@ void SceneRenderer::draw(const PinholeView& view) {
     }
     gl.Uniform4fv(m.uniform("u_zone_min"), m.zone_count, zmin.data());
     gl.Uniform4fv(m.uniform("u_zone_max"), m.zone_count, zmax.data());
+  }
+  if (m.segment_zone_count > 0) {
+    std::vector<float> a, b, u;
+    for (const SegmentZone& z : scene_->segment_zones) {
+      const double length = (z.b - z.a).norm();
+      const Eigen::Vector2d dir = (z.b - z.a) / length;
+      a.insert(a.end(), {static_cast<float>(z.a.x()), static_cast<float>(z.a.y()), static_cast<float>(z.z_min),
+                         static_cast<float>(z.factor)});
+      b.insert(b.end(), {static_cast<float>(z.b.x()), static_cast<float>(z.b.y()), static_cast<float>(z.z_max),
+                         static_cast<float>(z.soft_edge)});
+      u.insert(u.end(), {static_cast<float>(dir.x()), static_cast<float>(dir.y()), static_cast<float>(length),
+                         static_cast<float>(z.half_width)});
+    }
+    gl.Uniform4fv(m.uniform("u_seg_a"), m.segment_zone_count, a.data());
+    gl.Uniform4fv(m.uniform("u_seg_b"), m.segment_zone_count, b.data());
+    gl.Uniform4fv(m.uniform("u_seg_u"), m.segment_zone_count, u.data());
   }
 
   // Moving objects first, then the static cells in view nearest first: llvmpipe's early depth test then skips the

@@ -269,27 +269,70 @@ void WorldLayout::addEnvironment(const WorldEnvironment& env, Builder& b, Moving
     }
     case Env::kTunnel: {
       const double ceiling = kCorridorClearance + 1.0;
-      V2 lo = V2::Constant(1e30), hi = V2::Constant(-1e30);
-      double zmin = 1e30, zmax = -1e30;
+      std::vector<Slot> centre;  // the tunnel's centre line every 2 m, for its light zones
       for (double s = from; s < to; s += 2.0) {
         for (double side : {-1.0, 1.0}) box(b.part("concrete"), slot(s + 1.0, side * (c + 0.7)), 1.0, 0.5, ceiling + 0.6, 1.0 / 8.0);
         // Ceiling slab above the clearance (not an obstacle for the corridor test).
         const Slot mid = slot(s + 1.0, 0.0);
         box(b.part("concrete"), mid, 1.05, c + 1.2, ceiling + 0.6, 1.0 / 8.0, -ceiling, false, true);
         if (std::fmod(s - from, 10.0) < 1e-9) box(b.part("lamp"), mid, 0.75, 0.4, ceiling, 0.0, -(ceiling - 0.06), false, true);
-        lo = lo.cwiseMin(mid.xy);
-        hi = hi.cwiseMax(mid.xy);
-        zmin = std::min(zmin, mid.z);
-        zmax = std::max(zmax, mid.z);
+        centre.push_back(mid);
       }
-      // One light zone over the stretch's bounding box (light zones are axis-aligned; a tunnel is best straight).
-      const double pad = c + 6.0;
-      *zones += "  - {min: [" + f2(lo.x() - pad) + ", " + f2(lo.y() - pad) + ", " + f2(zmin - ceiling - 6) +
-                "], max: [" + f2(hi.x() + pad) + ", " + f2(hi.y() + pad) + ", " + f2(zmax + 6) +
-                "], factor: 0.06, soft_edge: 4.0}\n";
+      *zones += tunnelLightZones(centre, c + 6.0, ceiling);
       return;
     }
   }
+}
+
+std::string WorldLayout::tunnelLightZones(const std::vector<Slot>& centre, double half_width, double ceiling) {
+  // A chain of segment zones (render/scene.h) along the centre line: each covers the points it is a chord of
+  // within kChordTolerance sideways, so the chain follows a turn instead of darkening a box around it. The chain's
+  // ends reach half_width beyond the tunnel (as far as its sides: the soft edge lies outside the portals). Inner
+  // joints overlap by the soft edge plus the outer corner's gap (half_width tan(turn / 2)): the darkest zone applies
+  // in an overlap, so a joint is as dark as the pieces. The tolerance doubles until the chain has at most 16 pieces.
+  constexpr double kChordTolerance = 0.25;  // m
+  constexpr double kSoftEdge = 4.0;         // m
+  if (centre.empty()) return "";
+  std::vector<size_t> knots;
+  for (double tol = kChordTolerance;; tol *= 2.0) {
+    knots = {0};
+    for (size_t k = 1; k < centre.size(); ++k) {
+      const size_t i = knots.back();
+      bool fits = true;
+      for (size_t j = i + 1; j < k && fits; ++j) {
+        const V2 d = centre[k].xy - centre[i].xy, e = centre[j].xy - centre[i].xy;
+        fits = std::abs(d.x() * e.y() - d.y() * e.x()) / d.norm() <= tol;
+      }
+      if (!fits) knots.push_back(k - 1);
+    }
+    if (knots.back() != centre.size() - 1) knots.push_back(centre.size() - 1);
+    if (knots.size() <= 17) break;
+  }
+  if (knots.size() == 1) knots.push_back(0);  // a tunnel shorter than 2 m: one zone around its one point
+  std::string out;
+  for (size_t n = 0; n + 1 < knots.size(); ++n) {
+    const Slot& p = centre[knots[n]];
+    const Slot& q = centre[knots[n + 1]];
+    V2 dir = q.xy - p.xy;
+    dir = dir.norm() > 1e-9 ? V2(dir.normalized()) : p.forward;
+    auto turn = [&](size_t other_from, size_t other_to) {  // angle to the neighbouring chord
+      const V2 e = centre[other_to].xy - centre[other_from].xy;
+      return e.norm() > 1e-9 ? std::acos(std::clamp(dir.dot(e.normalized()), -1.0, 1.0)) : 0.0;
+    };
+    const double back = n == 0 ? half_width : kSoftEdge + half_width * std::tan(0.5 * std::min(turn(knots[n - 1], knots[n]), 1.5));
+    const double ahead = n + 2 == knots.size() ? half_width
+                                               : kSoftEdge + half_width * std::tan(0.5 * std::min(turn(knots[n + 1], knots[n + 2]), 1.5));
+    double zmin = 1e30, zmax = -1e30;
+    for (size_t j = knots[n]; j <= knots[n + 1]; ++j) {
+      zmin = std::min(zmin, centre[j].z);
+      zmax = std::max(zmax, centre[j].z);
+    }
+    const V2 a = p.xy - back * dir, e = q.xy + ahead * dir;
+    out += "  - {from: [" + f2(a.x()) + ", " + f2(a.y()) + "], to: [" + f2(e.x()) + ", " + f2(e.y()) +
+           "], half_width: " + f2(half_width) + ", z: [" + f2(zmin - ceiling - 6) + ", " + f2(zmax + 6) +
+           "], factor: 0.06, soft_edge: " + f2(kSoftEdge) + "}\n";
+  }
+  return out;
 }
 
 void WorldLayout::addOpenStretches(Builder& b) {

@@ -44,6 +44,8 @@ class WorldLayout {
   // corridor. `bottom`: with its underside (ceilings, lamps: seen from below).
   bool box(MeshPart& part, const Slot& p, double half_length, double half_depth, double height, double uv_per_m,
            double sink = 0.3, bool check = true, bool bottom = false);
+  // The light zones of a tunnel along its centre line (scene-file YAML lines): a chain of segment zones.
+  static std::string tunnelLightZones(const std::vector<Slot>& centre, double half_width, double ceiling);
   bool clearRect(const Slot& p, double half_length, double half_depth) const;
   bool clearCircle(const Eigen::Vector2d& c, double r) const;
   void treeAt(Builder& b, double s, double u, double height);

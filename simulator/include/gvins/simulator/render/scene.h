@@ -21,6 +21,9 @@
 ///       level: low              # the lowest dynamic level at which the object exists: low | mid | high
 ///   light_zones:                # surfaces inside the box receive `factor` x the light (tunnels, deep shade)
 ///     - {min: [0, -5, -6], max: [80, 5, 0.5], factor: 0.06, soft_edge: 4.0}   # w, m
+///     # or a segment zone: a box from `from` to `to` (horizontal, w x/y), half_width to each side, z: [min, max];
+///     # a chain of them follows a route through a turn (a generated world's tunnel, doc/world_generator.md)
+///     - {from: [0, 0], to: [40, 10], half_width: 8.5, z: [-12, 6], factor: 0.06, soft_edge: 4.0}
 /// Unknown keys, missing required keys and bad values are InputErrors naming the file, line and key path.
 
 #include <cstdint>
@@ -128,6 +131,27 @@ struct LightZone {
   double soft_edge = 1.0;
 };
 
+/// A box along the horizontal segment from `a` to `b` (w x/y), `half_width` m to each side, from z_min to z_max (w
+/// z, down), whose surfaces get `factor` x the light, blended over `soft_edge` m inside its faces as a LightZone.
+/// Overlapping segment zones do not compound: the darkest one applies (segmentZonesFactor), so a chain of them
+/// along a route is as dark in its joints as along its pieces. At most 32 per scene.
+struct SegmentZone {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  double half_width = 1.0;
+  double z_min = 0.0;
+  double z_max = 0.0;
+  double factor = 0.1;
+  double soft_edge = 1.0;
+};
+constexpr size_t kMaxSegmentZones = 32;
+
+/// Weight in [0, 1] of zone `z` at w point p: 1 deeper than soft_edge inside every face, 0 outside (what the
+/// shader computes per fragment, scene_renderer.cpp).
+double segmentZoneWeight(const SegmentZone& z, const Eigen::Vector3d& p_w);
+/// The light factor of all segment zones at p: the smallest mix(1, factor, weight) over them (1 outside all).
+double segmentZonesFactor(const std::vector<SegmentZone>& zones, const Eigen::Vector3d& p_w);
+
 /// A complete scene, ready for the renderer.
 struct Scene {
   std::string name;
@@ -139,6 +163,7 @@ struct Scene {
   std::vector<StaticInstance> statics;
   std::vector<MovingObject> moving;
   std::vector<LightZone> light_zones;
+  std::vector<SegmentZone> segment_zones;  ///< from light_zones entries with from/to (scene file order)
 
   /// Triangles of the static world (all instances) plus one copy of each moving object.
   size_t triangleCount() const;

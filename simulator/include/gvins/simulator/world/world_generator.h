@@ -18,7 +18,7 @@
 namespace gvins::sim::world {
 
 /// Bumped whenever the generator's output changes for the same input (part of the cache key).
-inline constexpr const char* kWorldGeneratorVersion = "gvins-world-2";
+inline constexpr const char* kWorldGeneratorVersion = "gvins-world-3";
 /// Height (m) above the ground up to which the clear corridor must be free (a tunnel ceiling may be above it).
 inline constexpr double kCorridorClearance = 4.5;
 
