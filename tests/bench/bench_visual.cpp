@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,15 +30,17 @@ struct Recorded {
 };
 
 const Recorded& recorded() {
-  static const Recorded r = [] {
+  // Held by pointer: the Simulator cannot be copied or moved (its stream refers to it).
+  static const std::unique_ptr<const Recorded> r = [] {
     const char* env = std::getenv("GVINS_BENCH_SCENARIO");
     const std::string file = env ? env : std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_camera.yaml";
-    Recorded out{gvins::sim::Simulator(gvins::sim::loadScenario(file, GVINS_SOURCE_DIR)), {}};
-    gvins::sim::CameraMeasurementStream stream(out.sim);
-    out.measurements = gvins::drainStream(stream);
+    auto out = std::unique_ptr<Recorded>(
+        new Recorded{gvins::sim::Simulator(gvins::sim::loadScenario(file, GVINS_SOURCE_DIR)), {}});
+    gvins::sim::CameraMeasurementStream stream(out->sim);
+    out->measurements = gvins::drainStream(stream);
     return out;
   }();
-  return r;
+  return *r;
 }
 
 double quantile(std::vector<double> v, double q) {

@@ -126,8 +126,9 @@ TEST(VisualFrontend, RefinementRemovesAccumulatedDriftOnForwardMotion) {
 // of dropping the track. The accumulated error is then one alignment error per keyframe.
 TEST(VisualFrontend, RenewedReferenceKeepsTracksAndBoundsDrift) {
   test::Scene& scene = corridor();
-  const FrontendConfig renew;  // the default
-  ASSERT_TRUE(renew.refine.enabled && renew.refine.renew_at_keyframes);
+  FrontendConfig renew;
+  renew.refine.enabled = true;
+  ASSERT_TRUE(renew.refine.renew_at_keyframes);  // the mode refinement runs in unless told otherwise
   const test::SequenceStats lk = test::runSequence(scene, &forwardMotion, 40, lkOnly());
   const test::SequenceStats ref = test::runSequence(scene, &forwardMotion, 40, renew);
   print("forward LK only", lk);

@@ -320,19 +320,22 @@ TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
   const auto frames = renderCampus(10.0, 40, camera_sim);  // the IC-GVINS datasets' camera rate
   if (!frames) GTEST_SKIP() << "no renderer";
   const CameraModel& camera = camera_sim->camera();
-  FrontendConfig lk_only, refined;
+  FrontendConfig lk_only, refined, renewed;
   lk_only.refine.enabled = false;
+  refined.refine.enabled = true;
   refined.refine.renew_at_keyframes = false;
+  renewed.refine.enabled = true;
+  renewed.refine.renew_at_keyframes = true;
   const RenderedStats lk = runFrontend(*frames, camera, lk_only);
   const RenderedStats ref = runFrontend(*frames, camera, refined);
-  const RenderedStats def = runFrontend(*frames, camera, FrontendConfig{});
+  const RenderedStats kf = runFrontend(*frames, camera, renewed);
   print("campus 10 Hz, LK only", lk);
   print("campus 10 Hz, refined against the first patch", ref);
-  print("campus 10 Hz, default (patch renewed at keyframes)", def);
+  print("campus 10 Hz, refined against the patch renewed at keyframes", kf);
   EXPECT_GT(lk.steps, 1500);
   EXPECT_GE(lk.keyframes, 5);
   EXPECT_GT(lk.landmarks_min, 40);  // the paper's Fig. 11 level for INS-aided tracking
-  for (const RenderedStats* s : {&lk, &ref, &def}) {
+  for (const RenderedStats* s : {&lk, &ref, &kf}) {
     if (s->moving_born >= 20) {
       EXPECT_LE(s->moving_triangulated, s->moving_born / 20);
     }
@@ -340,8 +343,8 @@ TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
   // Refined (measured): accumulated wrong 57 % -> 23 % overall (nearly all of the rest within 10 px of a depth
   // edge: silhouettes and T-junctions the appearance check does not catch), 30 % -> 1.0 % for features born away
   // from depth edges (rms 0.52 -> 0.21 px); steps 7.7 % -> 1.6 % wrong. Landmarks per keyframe min 33 (LK only 57):
-  // short of the 40 of paper Fig. 11, which is why the default renews the patch at keyframes (below). Asserted
-  // with margin for platform differences in the renderer.
+  // short of the 40 of paper Fig. 11, which is why refinement renews the patch at keyframes unless told otherwise
+  // (below). Asserted with margin for platform differences in the renderer.
   EXPECT_GE(ref.keyframes, 5);
   EXPECT_LE(ref.acc_wrong * 2, lk.acc_wrong);
   EXPECT_LE(RenderedStats::pct(ref.acc_wrong, ref.acc), 30.0);
@@ -349,15 +352,15 @@ TEST(FrontendRendered, CampusAvenueAccuracyOutliersAndMovingVehicles) {
   EXPECT_LT(RenderedStats::rms(ref.interior_acc_sum2, ref.interior_acc, ref.interior_acc_wrong), 0.27);
   EXPECT_LE(RenderedStats::pct(ref.wrong_steps, ref.steps), 3.0);
   EXPECT_GT(ref.landmarks_min, 25);
-  // The default, the patch renewed at every keyframe (measured): accumulated wrong 57 % -> 34 %, for features born
+  // The patch renewed at every keyframe (measured): accumulated wrong 57 % -> 34 %, for features born
   // away from depth edges 32 % -> 7.0 % (rms 0.51 -> 0.27 px); landmarks per keyframe min 41 (LK only 54, first
   // patch 31), i.e. at the paper's Fig. 11 level of 40, asserted as such; refinement 0.7 ms per frame.
-  EXPECT_GE(def.keyframes, 5);
-  EXPECT_GE(def.landmarks_min, 40);
-  EXPECT_LE(def.acc_wrong * 4, lk.acc_wrong * 3);
-  EXPECT_LE(RenderedStats::pct(def.interior_acc_wrong, def.interior_acc), 11.0);
-  EXPECT_LT(RenderedStats::rms(def.interior_acc_sum2, def.interior_acc, def.interior_acc_wrong), 0.33);
-  EXPECT_LE(RenderedStats::pct(def.wrong_steps, def.steps), 8.5);
+  EXPECT_GE(kf.keyframes, 5);
+  EXPECT_GE(kf.landmarks_min, 40);
+  EXPECT_LE(kf.acc_wrong * 4, lk.acc_wrong * 3);
+  EXPECT_LE(RenderedStats::pct(kf.interior_acc_wrong, kf.interior_acc), 11.0);
+  EXPECT_LT(RenderedStats::rms(kf.interior_acc_sum2, kf.interior_acc, kf.interior_acc_wrong), 0.33);
+  EXPECT_LE(RenderedStats::pct(kf.wrong_steps, kf.steps), 8.5);
 }
 
 // The same at 20 Hz (half the image motion per frame, twice the frames for a track's life): reported only.

@@ -16,9 +16,7 @@ namespace gvins::tools {
 
 GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s)
     : sim_(sim), skip_until_(sim.scenario().start_time + secondsToNs(skip_s)) {
-  const sim::Scenario& sc = sim.scenario();
-  if (sc.camera.IsDefined() && !sc.camera.IsNull())
-    camera_ = sim::render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+  camera_ = trueCameraCalibration(sim);
   const RelativeErrorOptions relative;  // the options scoreGinsRun's evaluation uses
   for (double d : kRelativeDistancesM) finders_.emplace_back(d, relative.max_diff_ratio * d);
   f_.rte_percent.fill(std::numeric_limits<double>::quiet_NaN());
@@ -82,13 +80,7 @@ void GinsRunScorer::addRelative(const Scored& p) {
   for (std::size_t k = 0; k < finders_.size(); ++k) {
     settled_.clear();
     finders_[k].add(path_m_, &settled_);
-    for (const IndexPair& pr : settled_) {
-      const Scored& a = window_[pr.i - window_base_];
-      const Scored& b = window_[pr.j - window_base_];
-      const RelativePairError e = relativePairError(a.truth, b.truth, a.est, b.est, 1.0, kRelativeDistancesM[k]);
-      rte_[k].add(e.trans_percent);
-      rre_[k].add(e.rot_deg);
-    }
+    scoreSettledPairs(k);
     first_needed = std::min(first_needed, finders_[k].firstNeeded());
   }
   // Keep the newest pose whatever the finders say: the next pose's path length starts from it.
@@ -99,25 +91,19 @@ void GinsRunScorer::addRelative(const Scored& p) {
   }
 }
 
+void GinsRunScorer::scoreSettledPairs(std::size_t k) {
+  for (const IndexPair& pr : settled_) {
+    const Scored& a = window_[pr.i - window_base_];
+    const Scored& b = window_[pr.j - window_base_];
+    const RelativePairError e = relativePairError(a.truth, b.truth, a.est, b.est, 1.0, kRelativeDistancesM[k]);
+    rte_[k].add(e.trans_percent);
+    rre_[k].add(e.rot_deg);
+  }
+}
+
 void GinsRunScorer::addOptimization(const OptimizationStats& st, const NavState& node) {
   if (!node.p_w_b.allFinite() || !node.v_w_b.allFinite() || !node.q_w_b.coeffs().allFinite()) finite_ = false;
-  const sim::Scenario& sc = sim_.scenario();
-  if (camera_ && st.extrinsic) {
-    // The calibration error against the true calibration (sensors.yaml stated camera.assumed).
-    f_.calibration_time_s.push_back(nsToSeconds(st.t - sc.start_time));
-    f_.extrinsic_translation_error_m.push_back((st.extrinsic->translation() - camera_->T_b_c.translation()).norm());
-    f_.extrinsic_rotation_error_deg.push_back(
-        Eigen::AngleAxisd(camera_->T_b_c.linear().transpose() * st.extrinsic->linear()).angle() / kDegToRad);
-    f_.td_error_ms.push_back((st.td_s - camera_->td) / kMilliSecond);
-    f_.calibration_estimated.push_back(st.calibration_estimated);
-  }
-  if (!st.newest_pose_covariance) return;
-  const sim::TruthState tr = sim_.truth().atTime(node.t);
-  const PoseNees n = poseNees({node.t, node.p_w_b, node.q_w_b}, {tr.t, tr.p_w, tr.q_w_b()}, *st.newest_pose_covariance);
-  f_.nees_time_s.push_back(tr.time);
-  f_.nees_pos.push_back(n.position);
-  f_.nees_att.push_back(n.attitude);
-  f_.nees_yaw.push_back(n.yaw);
+  scoreOptimization(st, node, sim_, camera_, &f_);
 }
 
 GinsSeedFigures GinsRunScorer::finish(GinsRunResult run) {
@@ -132,13 +118,7 @@ GinsSeedFigures GinsRunScorer::finish(GinsRunResult run) {
   for (std::size_t k = 0; k < finders_.size(); ++k) {
     settled_.clear();
     finders_[k].finish(&settled_);
-    for (const IndexPair& pr : settled_) {
-      const Scored& a = window_[pr.i - window_base_];
-      const Scored& b = window_[pr.j - window_base_];
-      const RelativePairError e = relativePairError(a.truth, b.truth, a.est, b.est, 1.0, kRelativeDistancesM[k]);
-      rte_[k].add(e.trans_percent);
-      rre_[k].add(e.rot_deg);
-    }
+    scoreSettledPairs(k);
   }
   window_.clear();
   f.finite = finite_;

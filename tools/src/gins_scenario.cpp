@@ -126,23 +126,31 @@ GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream
 
 }  // namespace
 
-namespace {
-// The calibration error after every optimization that had a camera, against the true calibration (the scenario's
-// camera section; sensors.yaml stated camera.assumed).
-void scoreCalibration(const sim::Scenario& sc, GinsSeedFigures* f) {
-  if (!sc.camera.IsDefined() || sc.camera.IsNull()) return;
-  const sim::render::CameraSimConfig cam = sim::render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
-  for (const OptimizationStats& st : f->run.stats) {
-    if (!st.extrinsic) continue;
-    f->calibration_time_s.push_back(nsToSeconds(st.t - sc.start_time));
+std::optional<sim::render::CameraSimConfig> trueCameraCalibration(const sim::Simulator& sim) {
+  const sim::Scenario& sc = sim.scenario();
+  if (!sc.camera.IsDefined() || sc.camera.IsNull()) return std::nullopt;
+  return sim::render::loadCameraSimConfig(sc.camera, sc.file, "sensors.camera");
+}
+
+void scoreOptimization(const OptimizationStats& st, const NavState& node, const sim::Simulator& sim,
+                       const std::optional<sim::render::CameraSimConfig>& camera_truth, GinsSeedFigures* f) {
+  if (camera_truth && st.extrinsic) {
+    const sim::render::CameraSimConfig& cam = *camera_truth;
+    f->calibration_time_s.push_back(nsToSeconds(st.t - sim.scenario().start_time));
     f->extrinsic_translation_error_m.push_back((st.extrinsic->translation() - cam.T_b_c.translation()).norm());
     f->extrinsic_rotation_error_deg.push_back(
         Eigen::AngleAxisd(cam.T_b_c.linear().transpose() * st.extrinsic->linear()).angle() / kDegToRad);
     f->td_error_ms.push_back((st.td_s - cam.td) / kMilliSecond);
     f->calibration_estimated.push_back(st.calibration_estimated);
   }
+  if (!st.newest_pose_covariance) return;
+  const sim::TruthState tr = sim.truth().atTime(node.t);
+  const PoseNees n = poseNees({node.t, node.p_w_b, node.q_w_b}, {tr.t, tr.p_w, tr.q_w_b()}, *st.newest_pose_covariance);
+  f->nees_time_s.push_back(tr.time);
+  f->nees_pos.push_back(n.position);
+  f->nees_att.push_back(n.attitude);
+  f->nees_yaw.push_back(n.yaw);
 }
-}  // namespace
 
 GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s) {
   const sim::Scenario& sc = sim.scenario();
@@ -200,23 +208,13 @@ GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, Estim
       }
     }
   }
-  scoreCalibration(sc, &f);
   if (!outages.empty()) {
     const OutageReport drift = outageDrift(truth, est, outages);
     f.outage_drift_rms_m = drift.rms_max_horizontal_m;
     f.outages = static_cast<int>(drift.outages.size());
   }
-  for (size_t i = 0; i < f.run.stats.size(); ++i) {
-    const auto& cov = f.run.stats[i].newest_pose_covariance;
-    if (!cov) continue;
-    const NavState& est_node = f.run.node_states[i];
-    const sim::TruthState tr = sim.truth().atTime(est_node.t);
-    const PoseNees n = poseNees({est_node.t, est_node.p_w_b, est_node.q_w_b}, {tr.t, tr.p_w, tr.q_w_b()}, *cov);
-    f.nees_time_s.push_back(tr.time);
-    f.nees_pos.push_back(n.position);
-    f.nees_att.push_back(n.attitude);
-    f.nees_yaw.push_back(n.yaw);
-  }
+  const std::optional<sim::render::CameraSimConfig> camera_truth = trueCameraCalibration(sim);
+  for (size_t i = 0; i < f.run.stats.size(); ++i) scoreOptimization(f.run.stats[i], f.run.node_states[i], sim, camera_truth, &f);
   f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
   return f;
 }

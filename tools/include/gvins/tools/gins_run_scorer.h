@@ -49,6 +49,8 @@ class GinsRunScorer final : public GinsRunObserver {
     double max_horizontal_m = 0.0;
   };
   void score(const Scored& p, bool last);
+  /// The relative errors at kRelativeDistancesM[k] of the pairs in settled_ (both poses still in window_).
+  void scoreSettledPairs(std::size_t k);
   void addRelative(const Scored& p);
 
   const sim::Simulator& sim_;

@@ -12,6 +12,7 @@
 
 #include "gvins/simulator/render/render_cache.h"
 #include "gvins/simulator/scenario.h"
+#include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/run_config.h"
@@ -88,6 +89,16 @@ std::map<std::string, double> scenarioMetrics(const GinsSeedFigures& f);
 /// Scores a finished run of `sim`'s data against its truth (what runGinsScenario does after running): the
 /// alignment of `mode` (posyaw for vins), RMS values outside GNSS outages and after the first `skip_s`.
 GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s = 0.0);
+
+/// The true camera calibration of `sim`'s scenario (its camera section; sensors.yaml states camera.assumed), or
+/// none without a camera.
+std::optional<sim::render::CameraSimConfig> trueCameraCalibration(const sim::Simulator& sim);
+
+/// Appends one optimization's scores to `f`: the calibration error against `camera_truth` (when there is a camera
+/// and the optimization reports an extrinsic) and the NEES of its newest `node` against the truth (when it has a
+/// covariance). The one definition for scoring after a run (scoreGinsRun) and during it (GinsRunScorer).
+void scoreOptimization(const OptimizationStats& st, const NavState& node, const sim::Simulator& sim,
+                       const std::optional<sim::render::CameraSimConfig>& camera_truth, GinsSeedFigures* f);
 
 /// Changes a figures program makes to the configuration the route gives (covariance on, ablations of the
 /// estimator or of the front-end...).

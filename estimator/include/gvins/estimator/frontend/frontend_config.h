@@ -94,11 +94,12 @@ struct KeyframeConfig {
 /// gain/bias, inverse-compositional Gauss-Newton) and appearance monitoring (Shi & Tomasi 1994 dissimilarity);
 /// see affine_refiner.h. Disabled: the front-end behaves exactly as without it (ablation).
 struct RefineConfig {
-  /// On by default, with the patch renewed at keyframes (below): LK alone drifts along the image flow by about
-  /// 0.5 px over a track's life, which the online time offset absorbs (td +8 ms on ci_camera with an exact 0;
-  /// doc/visual_estimator.md, "Online calibration"). Against the first-detection patch only (renew off) the
-  /// drift is smallest but ~40 % of the landmarks per keyframe are lost on rendered street scenes.
-  bool enabled = true;
+  /// LK alone drifts along the image flow by about 0.5 px over a track's life, and the online time offset absorbs
+  /// that drift (td +8 ms on ci_camera with an exact 0; doc/visual_estimator.md, "Online calibration"). Enabled
+  /// with the patch renewed at keyframes (below), td comes out at +3.6 ms and vins on a route with turns diverges
+  /// on 1 of 6 seeds instead of 4. It is still off by default, because it makes ci_darkness worse: ATE median
+  /// 0.016 → 0.04 m and max 0.03 → 0.8 m in the dark tunnel.
+  bool enabled = false;
   int window_px = 15;               ///< template side (px, odd), at full resolution
   int max_iterations = 15;          ///< Gauss-Newton iterations per frame
   /// Convergence: motion of the track position in one update (px); a track whose last update still moves it by
@@ -116,7 +117,7 @@ struct RefineConfig {
   /// Minimum RMS gradient in the weakest direction over the template (gray levels / px); weaker patches get no
   /// template and are tracked by LK alone.
   double min_gradient = 1.0;
-  /// Renew every track's reference patch at each keyframe (at its refined position) instead of keeping the patch
+  /// With `enabled`: renew every track's reference patch at each keyframe (at its refined position) instead of keeping the patch
   /// of the first detection. The warp from the last keyframe stays small, so fewer tracks fail; a track whose
   /// alignment diverges or degenerates keeps its LK position until the next keyframe renews its patch (only an
   /// appearance change or a jump away from LK drops it). Drift can then grow only by one alignment error per
