@@ -98,7 +98,7 @@ struct RefineConfig {
   /// that drift (td +8 ms on ci_camera with an exact 0; doc/visual_estimator.md, "Online calibration"). Enabled
   /// with the patch renewed at keyframes (below), td comes out at +3.6 ms and vins on a route with turns diverges
   /// on 1 of 6 seeds instead of 4. It is still off by default, because it makes ci_darkness worse: ATE median
-  /// 0.016 → 0.04 m and max 0.03 → 0.8 m in the dark tunnel.
+  /// 0.018 → 0.04 m and max 0.03 → 0.8 m in the dark tunnel.
   bool enabled = false;
   int window_px = 15;               ///< template side (px, odd), at full resolution
   int max_iterations = 15;          ///< Gauss-Newton iterations per frame
