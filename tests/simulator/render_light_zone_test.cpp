@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "gvins/common/error.h"
@@ -16,33 +17,45 @@
 namespace gvins::sim::render {
 namespace {
 
-TEST(RenderLightZone, DarkensInsideByItsFactorAndNothingOutside) {
-  GVINS_REQUIRE_GL();
-  const auto dir = testing::freshDir("light_zone");
+/// The marker scene (wall at x = 20 m) rendered looking north from the origin, once plain and once with
+/// `zones_yaml` (a light_zones: list) appended to its scene file.
+struct ZonedRender {
+  std::shared_ptr<Scene> zoned_scene;
+  PinholeView view;
+  RawFrame zoned, plain;
+};
+
+ZonedRender renderWithAndWithoutZones(const std::string& name, const std::string& zones_yaml) {
+  const auto dir = testing::freshDir(name);
   const std::filesystem::path plain = testing::writeMarkerScene(dir, 0.6, true, 0.5);
-  // The same scene with a zone over the wall east of y = 2 m (factor 0.25, 0.5 m soft edge).
   std::string yaml;
   {
     std::ifstream in(plain);
     yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   const std::filesystem::path zoned = dir / "zoned.yaml";
-  testing::writeText(zoned, yaml + "light_zones:\n  - {min: [15, 2, -50], max: [25, 30, 50], factor: 0.25, "
-                                   "soft_edge: 0.5}\n");
-  const auto scene_plain = std::make_shared<Scene>(loadScene(plain.string()));
-  const auto scene_zoned = std::make_shared<Scene>(loadScene(zoned.string()));
-  ASSERT_EQ(scene_zoned->light_zones.size(), 1u);
+  testing::writeText(zoned, yaml + zones_yaml);
+  ZonedRender r;
+  r.zoned_scene = std::make_shared<Scene>(loadScene(zoned.string()));
+  r.view.width = 320;
+  r.view.height = 256;
+  r.view.fx = r.view.fy = 160.0;
+  r.view.cx = 159.5;
+  r.view.cy = 127.5;
+  r.view.T_w_c = testing::lookNorth({0.0, 0.0, 0.0});
+  SceneRenderer(r.zoned_scene, {}).render(r.view, &r.zoned);
+  SceneRenderer(std::make_shared<Scene>(loadScene(plain.string())), {}).render(r.view, &r.plain);
+  return r;
+}
 
-  PinholeView view;
-  view.width = 320;
-  view.height = 256;
-  view.fx = view.fy = 160.0;
-  view.cx = 159.5;
-  view.cy = 127.5;
-  view.T_w_c = testing::lookNorth({0.0, 0.0, 0.0});
-  RawFrame a, b;
-  SceneRenderer(scene_zoned, {}).render(view, &a);
-  SceneRenderer(scene_plain, {}).render(view, &b);
+TEST(RenderLightZone, DarkensInsideByItsFactorAndNothingOutside) {
+  GVINS_REQUIRE_GL();
+  // A zone over the wall east of y = 2 m (factor 0.25, 0.5 m soft edge).
+  const ZonedRender r = renderWithAndWithoutZones(
+      "light_zone", "light_zones:\n  - {min: [15, 2, -50], max: [25, 30, 50], factor: 0.25, soft_edge: 0.5}\n");
+  ASSERT_EQ(r.zoned_scene->light_zones.size(), 1u);
+  const PinholeView& view = r.view;
+  const RawFrame &a = r.zoned, &b = r.plain;
   ASSERT_EQ(a.radiance.size(), b.radiance.size());
 
   // Column u sees the wall (x = 20 m; markers 0.1 m in front) at east y = (u - cx) / fx * 20.
@@ -70,36 +83,19 @@ TEST(RenderLightZone, DarkensInsideByItsFactorAndNothingOutside) {
 // point it sees, and two overlapping zones give the darkest one's factor, not its square (a chain's joints).
 TEST(RenderLightZone, SegmentZonesDarkenAsTheirReferenceAndDoNotCompound) {
   GVINS_REQUIRE_GL();
-  const auto dir = testing::freshDir("segment_zone");
-  const std::filesystem::path plain = testing::writeMarkerScene(dir, 0.6, true, 0.5);
-  std::string yaml;
-  {
-    std::ifstream in(plain);
-    yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
   // Along the wall (x = 20) from y = -30 to 5, and one crossing it obliquely at y = 5 (covering y = 2.8..7.2):
   // the two overlap over y = 2.8..5.
-  const std::filesystem::path zoned = dir / "segments.yaml";
-  testing::writeText(zoned, yaml + "light_zones:\n"
-                                   "  - {from: [20, -30], to: [20, 5], half_width: 3, z: [-50, 50], factor: 0.25, soft_edge: 0.5}\n"
-                                   "  - {from: [10, 0], to: [30, 10], half_width: 2, z: [-50, 50], factor: 0.25, soft_edge: 0.5}\n");
-  const auto scene_plain = std::make_shared<Scene>(loadScene(plain.string()));
-  const auto scene_zoned = std::make_shared<Scene>(loadScene(zoned.string()));
-  ASSERT_EQ(scene_zoned->segment_zones.size(), 2u);
-  ASSERT_TRUE(scene_zoned->light_zones.empty());
-
-  PinholeView view;
-  view.width = 320;
-  view.height = 256;
-  view.fx = view.fy = 160.0;
-  view.cx = 159.5;
-  view.cy = 127.5;
-  view.T_w_c = testing::lookNorth({0.0, 0.0, 0.0});
-  RawFrame a, b;
-  SceneRenderer(scene_zoned, {}).render(view, &a);
-  SceneRenderer(scene_plain, {}).render(view, &b);
+  const ZonedRender r = renderWithAndWithoutZones(
+      "segment_zone",
+      "light_zones:\n"
+      "  - {from: [20, -30], to: [20, 5], half_width: 3, z: [-50, 50], factor: 0.25, soft_edge: 0.5}\n"
+      "  - {from: [10, 0], to: [30, 10], half_width: 2, z: [-50, 50], factor: 0.25, soft_edge: 0.5}\n");
+  ASSERT_EQ(r.zoned_scene->segment_zones.size(), 2u);
+  ASSERT_TRUE(r.zoned_scene->light_zones.empty());
+  const PinholeView& view = r.view;
+  const RawFrame &a = r.zoned, &b = r.plain;
   ASSERT_EQ(a.radiance.size(), b.radiance.size());
-  const std::vector<SegmentZone>& zones = scene_zoned->segment_zones;
+  const std::vector<SegmentZone>& zones = r.zoned_scene->segment_zones;
   size_t lit = 0, dark = 0, overlap = 0;
   for (int v = 40; v < 216; ++v) {
     for (int u = 0; u < view.width; ++u) {

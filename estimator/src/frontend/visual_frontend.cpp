@@ -323,10 +323,6 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
   std::vector<Track> kept;
   kept.reserve(tracks_.size());
   for (Track& tr : tracks_) {
-    if (config_.refine.enabled && config_.refine.renew_at_keyframes) {
-      tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(tr.pixel.x, tr.pixel.y));
-      tr.affine = Eigen::Matrix2d::Identity();
-    }
     tr.keyframe_obs.push_back({frame_id, tr.bearing});
     if (!tr.has_landmark && tr.keyframe_obs.front().frame_id < oldest) continue;
     std::erase_if(tr.keyframe_obs, [oldest](const KeyframeObservation& o) { return o.frame_id < oldest; });
@@ -359,6 +355,11 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
         result.removed_ids.push_back(tr.id);
         continue;
       }
+    }
+    // Only the tracks that stay get a new reference patch (RefineConfig::renew_at_keyframes).
+    if (config_.refine.enabled && config_.refine.renew_at_keyframes) {
+      tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(tr.pixel.x, tr.pixel.y));
+      tr.affine = Eigen::Matrix2d::Identity();
     }
     kept.push_back(std::move(tr));
   }
