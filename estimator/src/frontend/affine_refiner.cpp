@@ -42,8 +42,8 @@ bool windowInside(const AffineWarp& w, const AffineTemplate& tmpl, int cols, int
 
 AffineRefiner::AffineRefiner(const RefineConfig& config) : config_(config) { config_.validate(); }
 
-std::shared_ptr<const AffineTemplate> AffineRefiner::makeTemplate(const cv::Mat& image,
-                                                                  const Eigen::Vector2d& x0) const {
+std::shared_ptr<const AffineTemplate> AffineRefiner::makeTemplate(const cv::Mat& image, const Eigen::Vector2d& x0,
+                                                                  double noise_sigma) const {
   GVINS_ASSERT(image.type() == CV_8UC1, "refiner needs an 8-bit gray image");
   const int half = config_.window_px / 2;
   // The template lies on the integer pixel grid around x0 (exact values and central-difference gradients, no
@@ -81,14 +81,19 @@ std::shared_ptr<const AffineTemplate> AffineRefiner::makeTemplate(const cv::Mat&
   for (int k = 0; k < n; ++k) centred(k) = value[static_cast<size_t>(k)] - mean;
   const double norm2 = centred.squaredNorm();
   if (norm2 <= 0.0) return nullptr;
+  const double noise_var = config_.account_for_noise ? noise_sigma * noise_sigma : 0.0;
+  const double signal_var = norm2 / n - noise_var;
+  if (!(signal_var > config_.min_snr * noise_var)) return nullptr;  // texture drowned in noise: LK alone
   for (int c = 0; c < 6; ++c) {
     sd.col(c).array() -= sd.col(c).mean();
     sd.col(c) -= (centred.dot(sd.col(c)) / norm2) * centred;
   }
   const Eigen::Matrix<double, 6, 6> H = sd.transpose() * sd;
-  // Texture check on the translation block: the weakest direction's RMS gradient (gray levels / px).
+  // Texture check on the translation block: the weakest direction's RMS gradient (gray levels / px), less what
+  // the noise contributes (a central difference of white noise has variance sigma^2 / 2).
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> translation(H.block<2, 2>(4, 4));
-  if (translation.eigenvalues()(0) < config_.min_gradient * config_.min_gradient * n) return nullptr;
+  if (translation.eigenvalues()(0) / n - 0.5 * noise_var < config_.min_gradient * config_.min_gradient)
+    return nullptr;
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(H);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return nullptr;
   const Eigen::Matrix<double, 6, Eigen::Dynamic> G = ldlt.solve(sd.transpose());
@@ -101,10 +106,13 @@ std::shared_ptr<const AffineTemplate> AffineRefiner::makeTemplate(const cv::Mat&
   }
   tmpl->centred_norm2 = norm2;
   tmpl->mean = mean;
+  tmpl->noise_var = noise_var;
+  tmpl->signal_var = signal_var;
   return tmpl;
 }
 
-RefineResult AffineRefiner::refine(const AffineTemplate& tmpl, const cv::Mat& image, const AffineWarp& initial) const {
+RefineResult AffineRefiner::refine(const AffineTemplate& tmpl, const cv::Mat& image, const AffineWarp& initial,
+                                   double noise_sigma) const {
   GVINS_ASSERT(image.type() == CV_8UC1, "refiner needs an 8-bit gray image");
   RefineResult res;
   res.warp = initial;
@@ -171,6 +179,14 @@ RefineResult AffineRefiner::refine(const AffineTemplate& tmpl, const cv::Mat& im
     if (motion < config_.epsilon_px) break;
   }
   res.warp = w;
+  if (config_.account_for_noise && rho > 0.0 && res.gain > 0.0 && tmpl.signal_var > 0.0) {
+    // T = S + N_T and I = g S + b + N_I with independent noise: a perfect match correlates at most
+    // rho_max = 1 / sqrt((1 + var N_T / var S) (1 + var N_I / (g^2 var S))); judge rho against that.
+    const double current_noise_var = noise_sigma * noise_sigma;
+    const double rho_max = 1.0 / std::sqrt((1.0 + tmpl.noise_var / tmpl.signal_var) *
+                                           (1.0 + current_noise_var / (res.gain * res.gain * tmpl.signal_var)));
+    rho = std::min(1.0, rho / rho_max);
+  }
   res.dissimilarity = rho > 0.0 ? std::sqrt(std::max(0.0, 1.0 - rho * rho)) : 1.0;
   // Where the translation is coupled to a weakly determined linear part (edge-like patches, strong perspective)
   // Gauss-Newton converges only linearly: a last step within 5 epsilon still leaves the position within a few

@@ -69,7 +69,9 @@ Table fieldsOf(RefineConfig& c) {
           {"min_gain", &c.min_gain},
           {"max_gain", &c.max_gain},
           {"min_gradient", &c.min_gradient},
-          {"renew_at_keyframes", &c.renew_at_keyframes}};
+          {"renew_at_keyframes", &c.renew_at_keyframes},
+          {"account_for_noise", &c.account_for_noise},
+          {"min_snr", &c.min_snr}};
 }
 
 }  // namespace
@@ -129,6 +131,7 @@ void RefineConfig::validate(const std::string& where) const {
   require(min_gain > 0.0 && min_gain < 1.0, where, "min_gain", "must be in (0, 1)");
   require(max_gain > 1.0, where, "max_gain", "must be > 1");
   require(min_gradient >= 0.0, where, "min_gradient", "must be >= 0");
+  require(min_snr >= 0.0, where, "min_snr", "must be >= 0");
 }
 
 void FrontendConfig::validate(const std::string& where) const {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "gvins/common/error.h"
+#include "gvins/estimator/frontend/image_noise.h"
 
 namespace gvins {
 
@@ -102,6 +103,10 @@ FrameResult VisualFrontend::processImage(TimeNs t, const cv::Mat& gray, const Po
   stage = Clock::now();
   const ImagePyramid pyramid = tracker_.buildPyramid(image);
   result.timing.pyramid_ms = msSince(stage);
+
+  // The refiner's tests look past the pixel noise, which auto-exposure's gain raises in the dark.
+  noise_sigma_ =
+      config_.refine.enabled && config_.refine.account_for_noise ? estimateImageNoiseSigma(image) : 0.0;
 
   const bool had_tracks = !tracks_.empty();
   if (has_prev_ && had_tracks) trackFeatures(pyramid, image, T_w_c, t, result);
@@ -206,7 +211,7 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
       AffineWarp initial;
       initial.A = tracks_[i].affine;
       initial.t = Eigen::Vector2d(cur_px[i].x, cur_px[i].y);
-      const RefineResult rr = refiner_.refine(*tracks_[i].reference, image, initial);
+      const RefineResult rr = refiner_.refine(*tracks_[i].reference, image, initial, noise_sigma_);
       const bool warp_failed = rr.status == RefineStatus::kDiverged || rr.status == RefineStatus::kDegenerate;
       if (warp_failed && config_.refine.renew_at_keyframes) continue;  // LK until the next keyframe's patch
       if (rr.rejected()) {
@@ -358,7 +363,7 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
     }
     // Only the tracks that stay get a new reference patch (RefineConfig::renew_at_keyframes).
     if (config_.refine.enabled && config_.refine.renew_at_keyframes) {
-      tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(tr.pixel.x, tr.pixel.y));
+      tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(tr.pixel.x, tr.pixel.y), noise_sigma_);
       tr.affine = Eigen::Matrix2d::Identity();
     }
     kept.push_back(std::move(tr));
@@ -376,7 +381,8 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
     tr.id = next_feature_id_++;
     tr.pixel = c;
     if (!setBearing(tr)) continue;
-    if (config_.refine.enabled) tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(c.x, c.y));
+    if (config_.refine.enabled)
+      tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(c.x, c.y), noise_sigma_);
     tr.keyframe_obs.push_back({frame_id, tr.bearing});
     tr.frame_obs.push_back({frame_id, tr.bearing});
     tracks_.push_back(std::move(tr));

@@ -39,6 +39,11 @@ struct AffineTemplate {
   std::vector<float> centred;         ///< T - mean(T), row-major, (2 half + 1)^2 values
   double centred_norm2 = 0.0;         ///< sum of centred^2
   double mean = 0.0;                  ///< mean(T) (gray levels)
+  /// Per-pixel variances (gray levels^2) of the image noise where the template was taken and of the texture
+  /// under it (the window's variance minus the noise): a perfect match correlates with the template only as far
+  /// as both patches' noise allows (AffineRefiner::refine).
+  double noise_var = 0.0;
+  double signal_var = 0.0;
   /// Row k = H'^-1 SD'^T: the Gauss-Newton update is sum_x G(x) r(x). 6 values per pixel, row-major pixels:
   /// d(a11-1), d(a12), d(a21), d(a22-1), d(tx), d(ty) (SD' = steepest descent with span{T, 1} projected out).
   std::vector<float> update;
@@ -58,7 +63,9 @@ enum class RefineStatus : uint8_t {
 struct RefineResult {
   RefineStatus status = RefineStatus::kDiverged;
   AffineWarp warp;             ///< final warp (the initial one when kOutside)
-  double dissimilarity = 1.0;  ///< sqrt(1 - rho^2), rho = correlation of template and aligned patch (0 = equal)
+  /// sqrt(1 - rho^2), rho = correlation of template and aligned patch (0 = equal); with account_for_noise, rho
+  /// divided by the correlation of a perfect match under the two patches' noise (capped at 1).
+  double dissimilarity = 1.0;
   double gain = 1.0;           ///< I ~ gain T + bias over the window
   double bias = 0.0;           ///< (gray levels)
   int iterations = 0;
@@ -71,12 +78,18 @@ class AffineRefiner {
 
   /// The template of the 8-bit gray `image` around the sub-pixel point x0 (px). Null when the window (plus one
   /// pixel for the gradients) does not fit in the image or the patch has too little texture for the affine
-  /// model (ill-conditioned Hessian).
-  std::shared_ptr<const AffineTemplate> makeTemplate(const cv::Mat& image, const Eigen::Vector2d& x0) const;
+  /// model (ill-conditioned Hessian). `noise_sigma` (gray levels; estimateImageNoiseSigma of the image) is the
+  /// image's pixel noise: with RefineConfig::account_for_noise the texture tests count only what exceeds it
+  /// (a window whose texture is below min_snr times the noise variance gets no template either).
+  std::shared_ptr<const AffineTemplate> makeTemplate(const cv::Mat& image, const Eigen::Vector2d& x0,
+                                                     double noise_sigma = 0.0) const;
 
   /// Aligns `tmpl` to the 8-bit gray `image` starting from `initial` (its translation from frame-to-frame LK,
-  /// its linear part from the previous frame's refinement), and checks appearance and warp.
-  RefineResult refine(const AffineTemplate& tmpl, const cv::Mat& image, const AffineWarp& initial) const;
+  /// its linear part from the previous frame's refinement), and checks appearance and warp. `noise_sigma` is the
+  /// current image's pixel noise (gray levels): with RefineConfig::account_for_noise the appearance test judges
+  /// the correlation against the best one the two patches' noise allows, not against 1.
+  RefineResult refine(const AffineTemplate& tmpl, const cv::Mat& image, const AffineWarp& initial,
+                      double noise_sigma = 0.0) const;
 
   const RefineConfig& config() const { return config_; }
 

@@ -97,8 +97,9 @@ struct RefineConfig {
   /// LK alone drifts along the image flow by about 0.5 px over a track's life, and the online time offset absorbs
   /// that drift (td +8 ms on ci_camera with an exact 0; doc/visual_estimator.md, "Online calibration"). Enabled
   /// with the patch renewed at keyframes (below), td comes out at +3.6 ms and vins on a route with turns diverges
-  /// on 1 of 6 seeds instead of 4. It is still off by default, because it makes ci_darkness worse: ATE median
-  /// 0.018 → 0.04 m and max 0.03 → 0.8 m in the dark tunnel.
+  /// on 1 of 6 seeds instead of 4. It is still off by default, because it makes ci_darkness worse (doc/
+  /// visual_frontend.md item 5): ATE median 0.018 → 0.028 m and max 0.032 → 0.074 m over the stored seeds, even with
+  /// the noise-aware tests below (0.83 m without them).
   bool enabled = false;
   int window_px = 15;               ///< template side (px, odd), at full resolution
   int max_iterations = 15;          ///< Gauss-Newton iterations per frame
@@ -123,6 +124,14 @@ struct RefineConfig {
   /// appearance change or a jump away from LK drops it). Drift can then grow only by one alignment error per
   /// keyframe, not by one LK error per frame.
   bool renew_at_keyframes = true;
+  /// Estimate each frame's pixel noise (image_noise.h) and let the tests see past it: the appearance test
+  /// compares the correlation with the best one the two patches' noise allows, and the texture tests count only
+  /// the texture above the noise. Without it, in a dark tunnel at full gain (ci_darkness) a quarter of the
+  /// correctly aligned tracks fail the appearance test on noise alone and are dropped.
+  bool account_for_noise = true;
+  /// With account_for_noise: minimum ratio of the template's texture variance to the noise variance; a feature
+  /// below it gets no template and is tracked by LK alone.
+  double min_snr = 1.0;
 
   void validate(const std::string& where = "refine") const;
 };

@@ -171,6 +171,7 @@ class VisualFrontend {
   std::optional<Eigen::Isometry3d> prev_T_w_c_;
   TimeNs prev_t_ = 0;
   bool has_prev_ = false;
+  double noise_sigma_ = 0.0;  ///< pixel noise of the current frame (gray levels), when the refiner uses it
   uint64_t next_frame_id_ = 0;
   uint64_t next_feature_id_ = 0;
   double reference_mean_intensity_ = -1.0;
