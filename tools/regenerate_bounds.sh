@@ -44,6 +44,7 @@ library=(
   ci_campus_1535_world.yaml:gvins:10
   ci_campus_2554_world.yaml:gvins:10
   ci_corridor_tunnel_world.yaml:gvins:10
+  ci_wuhan_world.yaml:gvins:10
   ci_campus_1535_world.yaml:vins:10
   ci_campus_2554_world.yaml:vins:10
   bumps_camera.yaml:gvins:10
