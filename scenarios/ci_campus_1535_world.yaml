@@ -2,9 +2,9 @@
 # the stretch of campus with trees before the stop and the turn after it. Bounds: scenarios/bounds/ci_campus_1535_world.*.yaml
 # (doc/scenario_library.md). The route's pieces at their sizes and speed (1.5 m/s, turns of radius 8 m, 5 cm bumps): campus
 # all along (buildings, lamp posts, fences, parked and moving cars), a bump at 15 m, trees over 20-50 m whose canopy makes
-# GNSS float there, a 5 s stop, a 90° right turn, 10 m. 10 s static, 5 s static at the end (about 70 s). 640x512 at 10 Hz.
+# GNSS float there, a 5 s stop, a 90° right turn, 10 m. 10 s static, 5 s static at the end (83 s). 640x512 at 10 Hz.
 name: ci_campus_1535_world
-description: "CI cut of the paper's experiment-3a on its camera world (campus_1535_world, IC-GVINS mode): campus buildings, a 5 cm bump, trees whose canopy makes GNSS float over 20-50 m, a stop and a 90 deg turn (radius 8 m), forward camera 640x512 at 10 Hz (about 70 s)."
+description: "CI cut of the paper's experiment-3a on its camera world (campus_1535_world, IC-GVINS mode): campus buildings, a 5 cm bump, trees whose canopy makes GNSS float over 20-50 m, a stop and a 90 deg turn (radius 8 m), forward camera 640x512 at 10 Hz (83 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}

@@ -2,9 +2,9 @@
 # a stop, a left turn and the stretch of trees with a bump under them. Bounds: scenarios/bounds/ci_campus_2554_world.*.yaml
 # (doc/scenario_library.md). The route's pieces at their sizes and speed (1.5 m/s, turns of radius 8 m, 5 cm bumps): campus
 # all along, 10 m, a 5 s stop, a 90° left turn, 55 m with trees over 35-78 m whose canopy makes GNSS float there and a bump
-# under them at 45 m. 10 s static, 5 s static at the end (about 70 s). 640x512 at 10 Hz.
+# under them at 45 m. 10 s static, 5 s static at the end (86 s). 640x512 at 10 Hz.
 name: ci_campus_2554_world
-description: "CI cut of the paper's experiment-3b on its camera world (campus_2554_world, IC-GVINS mode): campus buildings, a stop, a 90 deg left turn (radius 8 m), trees whose canopy makes GNSS float over 35-78 m with a 5 cm bump under them, forward camera 640x512 at 10 Hz (about 70 s)."
+description: "CI cut of the paper's experiment-3b on its camera world (campus_2554_world, IC-GVINS mode): campus buildings, a stop, a 90 deg left turn (radius 8 m), trees whose canopy makes GNSS float over 35-78 m with a 5 cm bump under them, forward camera 640x512 at 10 Hz (86 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}

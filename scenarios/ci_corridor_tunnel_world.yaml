@@ -3,9 +3,9 @@
 # scenarios/bounds/ci_corridor_tunnel_world.*.yaml (doc/scenario_library.md). The route's pieces at their sizes and speed
 # (1.5 m/s, turns of radius 6 m, 5 cm bumps): a corridor of identical facades (0-25 m) with GNSS float between its walls,
 # a 90° right turn, then the dark tunnel with lamps from 45 m to the end, a bump inside it at 60 m, and no GNSS from the
-# tunnel entrance on (the full world's outage). 10 s static, 5 s static at the end (about 70 s). 640x512 at 10 Hz.
+# tunnel entrance on (the full world's outage). 10 s static, 5 s static at the end (76 s). 640x512 at 10 Hz.
 name: ci_corridor_tunnel_world
-description: "CI cut of the paper's experiment-1 on its camera world (corridor_tunnel_world, IC-GVINS mode): a corridor of identical facades with GNSS float, a 90 deg turn (radius 6 m), the dark tunnel with lamps and a 5 cm bump, no GNSS from the tunnel entrance on, forward camera 640x512 at 10 Hz (about 70 s)."
+description: "CI cut of the paper's experiment-1 on its camera world (corridor_tunnel_world, IC-GVINS mode): a corridor of identical facades with GNSS float, a 90 deg turn (radius 6 m), the dark tunnel with lamps and a 5 cm bump, no GNSS from the tunnel entrance on, forward camera 640x512 at 10 Hz (76 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}

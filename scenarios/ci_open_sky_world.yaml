@@ -2,9 +2,9 @@
 # its playground and hill in one short stretch. Bounds: scenarios/bounds/ci_open_sky_world.*.yaml (doc/scenario_library.md).
 # The route's pieces at their sizes and speed (1.5 m/s, turns of radius 10 m, the hill's 6 % grades): a playground all along
 # (mounds, crates, posts), 20 m, a 90° right turn, then 50 m over a hill (up 6 % at 40 m, level at 60 m, down 6 % to
-# 80 m), open sky (RTK fixed). 10 s static, 5 s static at the end (about 70 s). 640x512 at 10 Hz, as the full world.
+# 80 m), open sky (RTK fixed). 10 s static, 5 s static at the end (80 s). 640x512 at 10 Hz, as the full world.
 name: ci_open_sky_world
-description: "CI cut of the paper's experiment-2 on its camera world (open_sky_loop_world, IC-GVINS mode): a playground with mounds, a 90 deg turn (radius 10 m) and the 6 % hill up and down, open sky, forward camera 640x512 at 10 Hz (about 70 s)."
+description: "CI cut of the paper's experiment-2 on its camera world (open_sky_loop_world, IC-GVINS mode): a playground with mounds, a 90 deg turn (radius 10 m) and the 6 % hill up and down, open sky, forward camera 640x512 at 10 Hz (80 s)."
 origin: {lat_deg: 30.5278, lon_deg: 114.3556, h_m: 30.0}
 start_time: {gps_week: 2200, sow_s: 302400}
 seeds: {scenario: 1}
