@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -122,6 +124,38 @@ std::string wuhanFile() {
   return "";
 }
 
+/// How far the replayed truth lies from the recorded positions of FILE at the same SOW (scenario SOW = recorded
+/// SOW by construction), over the recorded epochs up to `until_s` seconds after the static start.
+struct TrackAgreement {
+  double mean_m = 0.0, worst_m = 0.0, max_speed_mps = 0.0;
+  int epochs = 0;
+};
+TrackAgreement compareWithRecording(const Scenario& sc, const TruthTrajectory& truth, const std::string& file,
+                                    double until_s) {
+  std::ifstream in(file);
+  std::string line;
+  const LocalFrame& f = truth.frame();
+  TrackAgreement a;
+  double sum = 0.0;
+  while (std::getline(in, line)) {
+    if (line.rfind('#', 0) == 0) continue;  // an excerpt's header
+    std::istringstream ls(line);
+    double sow, lat, lon, h;
+    if (!(ls >> sow >> lat >> lon >> h)) continue;
+    const double rel = sow - sc.start_sow;
+    if (rel > sc.route.static_start + until_s) break;
+    const TruthState s = truth.at(rel);
+    const Eigen::Vector3d rec = f.toLocal(Geodetic{lat * kDegToRad, lon * kDegToRad, h});
+    const double d = (rec.head<2>() - s.p_w.head<2>()).norm();
+    a.worst_m = std::max(a.worst_m, d);
+    sum += d;
+    a.max_speed_mps = std::max(a.max_speed_mps, s.speed);
+    ++a.epochs;
+  }
+  a.mean_m = a.epochs > 0 ? sum / a.epochs : 0.0;
+  return a;
+}
+
 TEST(WuhanReplay, FollowsTheRecordedTrack) {
   const std::string file = wuhanFile();
   if (file.empty()) GTEST_SKIP() << "wuhan_rtk_1616s.pos not found (../shared/data or $GVINS_DATA_DIR)";
@@ -129,32 +163,44 @@ TEST(WuhanReplay, FollowsTheRecordedTrack) {
   sc.route.replay_file = file;
   sc.route.replay_max_duration = 400.0;  // keeps the unit test short; the full replay is a CLI run
   const TruthTrajectory truth(sc);
-  // Compare with the recorded positions at the same SOW (scenario SOW = recorded SOW by construction).
-  std::ifstream in(file);
+  const TrackAgreement a = compareWithRecording(sc, truth, file, 380.0);
+  ASSERT_GT(a.epochs, 300);
+  std::printf("Wuhan replay (first 380 s): mean %.2f m, worst %.2f m from the recording; max speed %.1f m/s\n",
+              a.mean_m, a.worst_m, a.max_speed_mps);
+  EXPECT_LT(a.mean_m, 1.0);
+  EXPECT_LT(a.worst_m, 5.0);
+  EXPECT_GT(a.max_speed_mps, 10.0);
+}
+
+// The CI cut of the Wuhan world replays the excerpt shipped in scenarios/data (its header comment included, which
+// the .pos reader skips) and follows it as closely as the whole replay follows the whole track. Its last 3 s are
+// left out, as the whole replay's test leaves out its end: the driver brakes to a stop at the end of the path
+// while the recording still drives at 5-6 m/s (it falls 2.8 and 7.5 m behind at the last two epochs).
+TEST(WuhanReplay, CiCutFollowsItsShippedExcerpt) {
+  const Scenario sc = loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_wuhan_world.yaml");
+  const TruthTrajectory truth(sc);
+  const TrackAgreement a = compareWithRecording(sc, truth, sc.route.replay_file, 85.0);
+  EXPECT_EQ(a.epochs, 86);  // SOW 357809-357894 of the excerpt's 357809-357897
+  std::printf("ci_wuhan_world: mean %.2f m, worst %.2f m from its excerpt; max speed %.1f m/s\n", a.mean_m,
+              a.worst_m, a.max_speed_mps);
+  EXPECT_LT(a.mean_m, 1.0);
+  EXPECT_LT(a.worst_m, 5.0);
+  EXPECT_GT(a.max_speed_mps, 10.0);
+}
+
+// The shipped excerpt is what its header says: rows 337-425 of the recorded track, unchanged.
+TEST(WuhanReplay, ShippedExcerptIsRowsOfTheRecordedTrack) {
+  const std::string file = wuhanFile();
+  if (file.empty()) GTEST_SKIP() << "wuhan_rtk_1616s.pos not found (../shared/data or $GVINS_DATA_DIR)";
+  std::vector<std::string> rows, excerpt;
   std::string line;
-  const LocalFrame& f = truth.frame();
-  double worst = 0.0, sum = 0.0, vmax = 0.0;
-  int n = 0;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    double sow, lat, lon, h;
-    if (!(ls >> sow >> lat >> lon >> h)) continue;
-    const double rel = sow - sc.start_sow;
-    if (rel > sc.route.static_start + 380.0) break;
-    const TruthState s = truth.at(rel);
-    const Eigen::Vector3d rec = f.toLocal(Geodetic{lat * kDegToRad, lon * kDegToRad, h});
-    const double d = (rec.head<2>() - s.p_w.head<2>()).norm();
-    worst = std::max(worst, d);
-    sum += d;
-    vmax = std::max(vmax, s.speed);
-    ++n;
+  for (std::ifstream in(file); std::getline(in, line);) rows.push_back(line);
+  for (std::ifstream in(std::string(GVINS_SOURCE_DIR) + "/scenarios/data/wuhan_rtk_excerpt_357809_357897.pos");
+       std::getline(in, line);) {
+    if (line.rfind('#', 0) != 0) excerpt.push_back(line);
   }
-  ASSERT_GT(n, 300);
-  std::printf("Wuhan replay (first 380 s): mean %.2f m, worst %.2f m from the recording; max speed %.1f m/s\n", sum / n,
-              worst, vmax);
-  EXPECT_LT(sum / n, 1.0);
-  EXPECT_LT(worst, 5.0);
-  EXPECT_GT(vmax, 10.0);
+  ASSERT_GE(rows.size(), 425u);
+  EXPECT_EQ(excerpt, std::vector<std::string>(rows.begin() + 336, rows.begin() + 425));
 }
 
 }  // namespace
