@@ -1,11 +1,11 @@
-# Stands for: Real route with a camera: the recorded 1616 s Wuhan vehicle track (13.4 km, up to 19 m/s; not a paper
+# Stands for: Real route with a camera: the recorded 1616 s Wuhan vehicle track (13.3 km driven, up to 13.4 m/s; not a paper
 # experiment) replayed through the pure-pursuit driver, with a rendered forward camera on an urban world generated
 # along it (doc/world_generator.md): campus-style streets (buildings with window grids, lamp posts, fences, parked
 # and moving cars) all along, a tree-lined stretch over 3.0-3.4 km where GNSS is float, two open stretches.
 # A render-at-full-length input (no stored bounds, no CI test: the track file is referenced, not shipped; see
 # scenarios/wuhan_replay.yaml and GVINS_DATA_DIR).
 name: wuhan_replay_world
-description: "Real route with a camera: replay of the recorded 1616 s Wuhan vehicle track (13.4 km, up to 19 m/s) with an ADIS16465 IMU and a rendered forward camera (640x512, 10 Hz) on an urban world generated along it; GNSS float under trees over 3.0-3.4 km."
+description: "Real route with a camera: replay of the recorded 1616 s Wuhan vehicle track (13.3 km, up to 13.4 m/s) with an ADIS16465 IMU and a rendered forward camera (640x512, 10 Hz) on an urban world generated along it; GNSS float under trees over 3.0-3.4 km."
 origin: {lat_deg: 30.4604325443, lon_deg: 114.4725046685, h_m: 23.0}
 start_time: {gps_week: 2200, sow_s: 357453}
 seeds: {scenario: 1}
