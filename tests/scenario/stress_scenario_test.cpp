@@ -76,7 +76,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(StressCase{"ci_world_camera.yaml", "gvins", "generated world: a turn, a bump, canopy GNSS"},
                       StressCase{"ci_open_sky_world.yaml", "gvins", "exp-2 cut: playground, a turn, the hill"},
                       StressCase{"ci_campus_1535_world.yaml", "gvins", "exp-3a cut: campus, bump, canopy, stop, turn"},
-                      StressCase{"ci_corridor_tunnel_world.yaml", "gvins", "exp-1 cut: corridor, turn, tunnel without GNSS"}),
+                      StressCase{"ci_corridor_tunnel_world.yaml", "gvins", "exp-1 cut: corridor, turn, tunnel without GNSS"},
+                      StressCase{"ci_wuhan_world.yaml", "gvins", "Wuhan replay cut: stop, two turns, 11 m/s, canopy"}),
     [](const ::testing::TestParamInfo<StressCase>& i) {
       std::string n = i.param.file;
       return n.substr(0, n.size() - 5);
