@@ -4,10 +4,10 @@
 # (doc/scenario_library.md).
 scenario: ci_open_sky_world
 scenario_file: ci_open_sky_world.yaml
-scenario_hash: "fnv1a64:0d094600cb9e42ab"
+scenario_hash: "fnv1a64:e5bdffc9f887dabb"
 mode: gvins
 rule: "max*1.5"
-commit: "321f44793a05"
+commit: "76eb37d37a20"
 date: "2026-12-24"
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 values:  # per metric, one value per seed in the order of seeds
