@@ -4,10 +4,10 @@
 # (doc/scenario_library.md).
 scenario: ci_corridor_tunnel_world
 scenario_file: ci_corridor_tunnel_world.yaml
-scenario_hash: "fnv1a64:679811fbdf21ffcd"
+scenario_hash: "fnv1a64:f412539733c21e95"
 mode: gvins
 rule: "max*1.5"
-commit: "6ffdc00983d5-dirty"
+commit: "bb7968acc4e9"
 date: "2026-12-24"
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 values:  # per metric, one value per seed in the order of seeds
