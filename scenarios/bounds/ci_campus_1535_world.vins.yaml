@@ -4,10 +4,10 @@
 # (doc/scenario_library.md).
 scenario: ci_campus_1535_world
 scenario_file: ci_campus_1535_world.yaml
-scenario_hash: "fnv1a64:a8b1054f43eb3261"
+scenario_hash: "fnv1a64:f85256b2e5ca86ff"
 mode: vins
 rule: "max*1.5"
-commit: "7ade2945a822"
+commit: "bb7968acc4e9"
 date: "2026-12-24"
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 values:  # per metric, one value per seed in the order of seeds
