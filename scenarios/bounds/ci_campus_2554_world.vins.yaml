@@ -4,10 +4,10 @@
 # (doc/scenario_library.md).
 scenario: ci_campus_2554_world
 scenario_file: ci_campus_2554_world.yaml
-scenario_hash: "fnv1a64:c3abc7dc460efb9a"
+scenario_hash: "fnv1a64:bd545d061a82c0e6"
 mode: vins
 rule: "max*1.5"
-commit: "321f44793a05-dirty"
+commit: "eea1c8316574"
 date: "2026-12-24"
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 values:  # per metric, one value per seed in the order of seeds
