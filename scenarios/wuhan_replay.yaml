@@ -1,6 +1,6 @@
 # Stands for: Real route: replay of a recorded 1616 s vehicle track (not a paper experiment), GNSS/INS. Bounds:
 # scenarios/bounds/wuhan_replay.MODE.yaml (doc/scenario_library.md).
-# Replay of the recorded 1616 s Wuhan vehicle track (13.4 km, up to 19 m/s) through the pure-pursuit driver.
+# Replay of the recorded 1616 s Wuhan vehicle track (13.3 km driven, up to 13.4 m/s) through the pure-pursuit driver.
 # start_time.sow_s = first recorded SOW (357473) - static_start_s, so simulated and recorded SOW agree.
 # The file is referenced, not shipped: relative paths resolve against the repository root, and when the file
 # is not there the loader also looks in $GVINS_DATA_DIR.
