@@ -4,10 +4,10 @@
 # (doc/scenario_library.md).
 scenario: wuhan_replay
 scenario_file: wuhan_replay.yaml
-scenario_hash: "fnv1a64:5867abfe48628371"
+scenario_hash: "fnv1a64:3bdcdf026c0732f8"
 mode: gins
 rule: "max*1.5"
-commit: "29682275c04c"
+commit: "2403bd941873"
 date: "2026-12-24"
 seeds: [1, 2, 3]
 values:  # per metric, one value per seed in the order of seeds
