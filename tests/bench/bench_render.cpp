@@ -10,6 +10,10 @@
 //   BM_Camera/scene/width:    the whole camera (GL + radtan remap + exposure, vignetting, noise, quantization),
 //                             frames requested in order with the next stamp given (the next frame drawn ahead)
 //   BM_CameraBlur/subframes:  the whole camera at 640x512 on the campus with N motion-blur sub-frames
+//   BM_WorldCamera/world/width: the whole camera on a world generated along a paper route (scenarios/worlds/), the
+//                             paper's camera at the scenario's T_b_c, frames every 0.1 s along the truth from the
+//                             end of the static start (generated into the world cache at first use; the Wuhan
+//                             world needs the track: GVINS_DATA_DIR, else the case is skipped)
 
 #include <benchmark/benchmark.h>
 
@@ -22,10 +26,13 @@
 #include <memory>
 #include <string>
 
+#include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
+#include "gvins/simulator/camera_stream.h"
 #include "gvins/simulator/render/camera_simulator.h"
 #include "gvins/simulator/render/image_io.h"
 #include "gvins/simulator/render/scene_renderer.h"
+#include "gvins/simulator/simulator.h"
 
 namespace gvins::sim::render {
 namespace {
@@ -165,9 +172,74 @@ void BM_CameraBlur(benchmark::State& state) {
   state.counters["cpu_ms"] = (processCpuMs() - cpu0) / static_cast<double>(state.iterations());
 }
 
+const char* kWorlds[] = {"open_sky_loop_world", "campus_1535_world", "campus_2554_world", "corridor_tunnel_world",
+                         "wuhan_replay_world"};
+
+/// A paper route's world: the scenario simulated once (its truth is the camera path) and its generated scene.
+struct World {
+  std::unique_ptr<Simulator> sim;
+  std::shared_ptr<const Scene> scene;
+  std::string error;  ///< why the world is not available (the case is skipped)
+};
+
+World& world(int index) {
+  static World cache[std::size(kWorlds)];
+  World& w = cache[index];
+  if (!w.sim && w.error.empty()) {
+    try {
+      w.sim = std::make_unique<Simulator>(loadScenario(
+          std::string(GVINS_SOURCE_DIR) + "/scenarios/worlds/" + kWorlds[index] + ".yaml", GVINS_SOURCE_DIR));
+      w.scene = scenarioScene(*w.sim);
+    } catch (const InputError& e) {
+      w.error = e.what();
+    }
+  }
+  return w;
+}
+
+void BM_WorldCamera(benchmark::State& state) {
+  const int index = static_cast<int>(state.range(0));
+  const int width = static_cast<int>(state.range(1));
+  World& w = world(index);
+  if (!w.sim) {
+    state.SkipWithError(w.error.c_str());
+    return;
+  }
+  const Scenario& sc = w.sim->scenario();
+  CameraSimConfig config = camera(width);
+  config.T_b_c = scenarioCameraConfig(sc).T_b_c;  // the route's camera mounting, the paper's lens and sensor
+  CameraSimulator sim(w.scene, config, 1, w.sim->truth().startTime());
+  const PoseFunction pose = truthScenePose(*w.sim);
+  // From the end of the static start, 0.1 s apart, wrapping before the static end.
+  const TimeNs first = w.sim->truth().startTime() + secondsToNs(sc.route.static_start + 1.0);
+  const TimeNs last = w.sim->truth().startTime() + secondsToNs(w.sim->truth().duration() - sc.route.static_end - 1.0);
+  TimeNs t = first;
+  const double cpu0 = processCpuMs();
+  bool written = false;
+  for (auto _ : state) {
+    const TimeNs next = t + 100'000'000 > last ? first : t + 100'000'000;
+    const std::optional<CameraFrame> frame = sim.render(t, pose, next);
+    benchmark::DoNotOptimize(frame->image->pixels.data());
+    if (!written) {
+      maybeWrite(std::string(kWorlds[index]) + "_" + std::to_string(width), *frame->image);
+      written = true;
+    }
+    t = next;
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms"] = (processCpuMs() - cpu0) / static_cast<double>(state.iterations());
+  state.counters["triangles"] = static_cast<double>(w.scene->triangleCount());
+  state.SetLabel(kWorlds[index]);
+}
+
 BENCHMARK(BM_GlRender)->ArgsProduct({{0, 1, 2, 3}, {640, 1280}})->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 BENCHMARK(BM_Camera)->ArgsProduct({{0, 1, 2, 3}, {640, 1280}})->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 BENCHMARK(BM_CameraBlur)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_WorldCamera)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {640, 1280}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace gvins::sim::render
