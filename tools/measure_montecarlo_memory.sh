@@ -2,7 +2,9 @@
 # Peak memory of a Monte Carlo study against the length of the data (doc/memory.md, "Studies of long logs"): runs
 # `gvins montecarlo SCENARIO --runs 1 --jobs 1 --no-plots` under GNU time on ci_gins (96 s) and the long_drive
 # circuits of tools/memory/ (1 h, 3 h, 6 h; 24 h with --hours) and prints data seconds, peak RSS (the largest of the
-# study process and its worker; worker_MB: the worker's own peak, from its log), wall and CPU time. With --scenario-command, `gvins scenario SCENARIO` instead.
+# study process and its worker; worker_MB: the worker's own peak, from its log; aggregate_MB: the study process
+# reading the finished study again, `gvins montecarlo --aggregate DIR --no-plots`, which is what the study process
+# does at its end), wall and CPU time of the study. With --scenario-command, `gvins scenario SCENARIO` instead.
 # A measurement, not a test: the 24 h study takes about 25 min of CPU on this machine's cores.
 #
 # usage: tools/measure_montecarlo_memory.sh [--gvins PATH] [--work DIR] [--hours "1 3 6"] [--scenario-command]
@@ -35,7 +37,7 @@ for h in $hours; do
   [ -f "$f" ] || (cd "$root" && python3 tools/memory/make_long_drive.py "$h" >/dev/null)
   files+=("$f")
 done
-printf '%-16s %-10s %10s %12s %10s %9s %9s\n' scenario command data_s peak_rss_MB worker_MB wall_s cpu_s
+printf '%-16s %-10s %10s %12s %10s %12s %9s %9s\n' scenario command data_s peak_rss_MB worker_MB aggregate_MB wall_s cpu_s
 for f in "${files[@]}"; do
   s="$(basename "$f" .yaml)"
   log="$work/$s.$command.time"
@@ -46,8 +48,11 @@ for f in "${files[@]}"; do
     data_s=$(awk '/s of data in/ {for (i = 1; i <= NF; ++i) if ($i == "s" && $(i+1) == "of") print $(i-1)}' \
       "$out/seeds/seed_1.log" | head -1)
     worker=$(awk '/worker peak resident memory/ {print $5}' "$out/seeds/seed_1.log")
+    /usr/bin/time -v "$gvins" montecarlo --aggregate "$out" --no-plots >/dev/null 2>"$log.aggregate"
+    aggregate=$(awk -F: '/Maximum resident set size/ {gsub(/ /, "", $2); printf "%.0f", $2 / 1024}' "$log.aggregate")
   else
     worker=""
+    aggregate=""
     /usr/bin/time -v "$gvins" scenario "$f" >"$work/$s.scenario.out" 2>"$log" || true
     data_s=$(awk '/s of data,/ {for (i = 1; i <= NF; ++i) if ($i == "s" && $(i+1) == "of") print $(i-1)}' \
       "$work/$s.scenario.out" | head -1)
@@ -56,6 +61,6 @@ for f in "${files[@]}"; do
   wall=$(awk '/Elapsed \(wall clock\)/ {n = split($NF, p, ":"); w = 0; for (i = 1; i <= n; ++i) w = w * 60 + p[i]; print w}' "$log")
   user=$(awk -F: '/User time/ {print $2}' "$log")
   sys=$(awk -F: '/System time/ {print $2}' "$log")
-  awk -v s="$s" -v c="$command" -v d="${data_s:-0}" -v r="$rss_kb" -v k="${worker:--}" -v w="$wall" -v u="$user" \
-    -v y="$sys" 'BEGIN { printf "%-16s %-10s %10.0f %12.0f %10s %9.1f %9.1f\n", s, c, d, r / 1024, k, w, u + y }'
+  awk -v s="$s" -v c="$command" -v d="${data_s:-0}" -v r="$rss_kb" -v k="${worker:--}" -v a="${aggregate:--}" -v w="$wall" -v u="$user" \
+    -v y="$sys" 'BEGIN { printf "%-16s %-10s %10.0f %12.0f %10s %12s %9.1f %9.1f\n", s, c, d, r / 1024, k, a, w, u + y }'
 done

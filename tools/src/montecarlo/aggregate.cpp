@@ -47,7 +47,17 @@ bool StudySummary::allOk() const {
 StudySummary aggregateStudy(const std::string& dir) {
   StudySummary s;
   s.study = readStudy(dir);
-  s.results = readSeedResults(dir);
+  // The NEES series are added up seed by seed (in seed order, as averageNees over the seeds' vector would) and
+  // dropped: one seed's series are held at a time, not the study's (doc/memory.md, "Studies of long logs").
+  AneesAccumulator pos, att, heading;
+  s.results = readSeedResults(dir, NeesReading::kKeep, [&](SeedResult& r) {
+    if (r.status == SeedStatus::kOk && !r.nees_position.nees.empty()) {
+      pos.add(r.nees_position);
+      att.add(r.nees_attitude);
+      heading.add(r.nees_heading);
+    }
+    r.nees_position = r.nees_attitude = r.nees_heading = NeesSeries{};
+  });
   for (const auto& [seed, r] : s.results) {
     if (seed < s.study.first_seed || seed > s.study.last_seed) {
       throw InputError(seedResultPath(dir, seed), 0, "seed",
@@ -60,15 +70,9 @@ StudySummary aggregateStudy(const std::string& dir) {
     if (seed == s.study.last_seed) break;
   }
   for (SeedStatus st : kStatuses) s.counts[st] = 0;
-  std::vector<NeesSeries> pos, att, heading;
   for (const auto& [seed, r] : s.results) {
     ++s.counts[r.status];
     if (isFailure(r.status)) ++s.failures;
-    if (r.status == SeedStatus::kOk && !r.nees_position.nees.empty()) {
-      pos.push_back(r.nees_position);
-      att.push_back(r.nees_attitude);
-      heading.push_back(r.nees_heading);
-    }
   }
   for (const SeedMetric& m : seedMetrics()) {
     std::vector<double> values;
@@ -90,10 +94,10 @@ StudySummary aggregateStudy(const std::string& dir) {
     }
     s.metrics.push_back(ms);
   }
-  if (!pos.empty()) {
-    s.anees_position = averageNees(pos, 3);
-    s.anees_attitude = averageNees(att, 3);
-    s.anees_heading = averageNees(heading, 1);
+  if (pos.runs() > 0) {
+    s.anees_position = pos.report(3);
+    s.anees_attitude = att.report(3);
+    s.anees_heading = heading.report(1);
   }
   return s;
 }

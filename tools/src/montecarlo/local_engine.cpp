@@ -113,7 +113,7 @@ LocalEngineOutcome runLocalEngine(const std::string& dir, const std::vector<uint
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count();
     std::optional<SeedResult> r;
     try {
-      r = readSeedResult(dir, c.seed);
+      r = readSeedResult(dir, c.seed, NeesReading::kSkip);  // its status; the series are the aggregation's
     } catch (const InputError& e) {
       appendToLog(dir, c.seed, std::string("unreadable result: ") + e.what());
     }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "gvins/common/io/yaml_strict.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/tools/json_text.h"
+#include "gvins/tools/montecarlo/seed_file_scan.h"
 #include "gvins/tools/output_files.h"
 
 namespace gvins::tools::montecarlo {
@@ -47,15 +49,32 @@ std::string neesJson(const NeesSeries& s) {
   return "{\"time_s\": " + numberList(s.time_s) + ", \"nees\": " + numberList(s.nees) + "}";
 }
 
-NeesSeries readNees(const YAML::Node& map, const std::string& file, const std::string& key) {
+NeesSeries readNees(const YAML::Node& map, const std::string& file, const std::string& key, const SeedFileScan* scan,
+                    NeesList time_list) {
   const YAML::Node n = map[key];
   if (!n.IsMap()) throw InputError(file, ys::lineOf(map), "nees." + key, "missing or not an object");
   ys::checkKeys(n, file, "nees." + key, {"time_s", "nees"});
-  NeesSeries s{readNumberList(n["time_s"], file, "nees." + key + ".time_s"),
-               readNumberList(n["nees"], file, "nees." + key + ".nees")};
-  if (s.time_s.size() != s.nees.size()) {
-    throw InputError(file, ys::lineOf(n), "nees." + key, "time_s and nees differ in length");
+  NeesSeries s;
+  std::size_t times = 0, values = 0;
+  if (scan) {
+    // The scan found both lists where the tree has them (else the tree would not have passed the checks above
+    // with empty lists); they are read, and the tree's lists are empty.
+    const ScannedList& t = scan->list(time_list);
+    const ScannedList& v = scan->list(static_cast<NeesList>(static_cast<int>(time_list) + 1));
+    if (!t.found || !v.found || !n["time_s"].IsSequence() || !n["nees"].IsSequence() || n["time_s"].size() != 0 ||
+        n["nees"].size() != 0) {
+      throw InputError(file, ys::lineOf(n), "nees." + key, "not where the streaming reading found it");
+    }
+    s = {t.values, v.values};
+    times = t.count;
+    values = v.count;
+  } else {
+    s = {readNumberList(n["time_s"], file, "nees." + key + ".time_s"),
+         readNumberList(n["nees"], file, "nees." + key + ".nees")};
+    times = s.time_s.size();
+    values = s.nees.size();
   }
+  if (times != values) throw InputError(file, ys::lineOf(n), "nees." + key, "time_s and nees differ in length");
   return s;
 }
 
@@ -153,8 +172,10 @@ std::string seedResultJson(const SeedResult& r) {
   return j;
 }
 
-SeedResult parseSeedResult(const std::string& text, const std::string& file) {
-  const YAML::Node root = ys::parse(text, file);
+namespace {
+
+/// A result from its YAML tree; the NEES lists from `scan` when the tree is a scan's skeleton.
+SeedResult parseSeedTree(const YAML::Node& root, const std::string& file, const SeedFileScan* scan) {
   if (!root.IsMap()) throw InputError(file, 1, "", "must be a JSON object (a Monte Carlo seed result)");
   ys::checkKeys(root, file, "", {"seed", "status", "reason", "metrics", "nees", "render_cache", "wall_s"});
   SeedResult r;
@@ -185,9 +206,9 @@ SeedResult parseSeedResult(const std::string& text, const std::string& file) {
   const YAML::Node nees = root["nees"];
   if (!nees.IsMap()) throw InputError(file, ys::lineOf(root), "nees", "missing or not an object");
   ys::checkKeys(nees, file, "nees", {"position", "attitude", "heading"});
-  r.nees_position = readNees(nees, file, "position");
-  r.nees_attitude = readNees(nees, file, "attitude");
-  r.nees_heading = readNees(nees, file, "heading");
+  r.nees_position = readNees(nees, file, "position", scan, NeesList::kPositionTime);
+  r.nees_attitude = readNees(nees, file, "attitude", scan, NeesList::kAttitudeTime);
+  r.nees_heading = readNees(nees, file, "heading", scan, NeesList::kHeadingTime);
   // render_cache is optional: results written before it existed (a resumed study) have none.
   if (const YAML::Node cache = root["render_cache"]) {
     if (!cache.IsMap()) throw InputError(file, ys::lineOf(cache), "render_cache", "not an object");
@@ -197,6 +218,12 @@ SeedResult parseSeedResult(const std::string& text, const std::string& file) {
   }
   r.wall_s = ys::as<double>(root["wall_s"], file, "wall_s", "a number");
   return r;
+}
+
+}  // namespace
+
+SeedResult parseSeedResult(const std::string& text, const std::string& file) {
+  return parseSeedTree(ys::parse(text, file), file, nullptr);
 }
 
 void writeSeedResult(const std::string& dir, const SeedResult& r) {
@@ -213,39 +240,60 @@ void writeSeedResult(const std::string& dir, const SeedResult& r) {
 
 namespace {
 
-SeedResult readResultFile(const std::string& file) {
+SeedResult readResultFile(const std::string& file, NeesReading nees) {
+  const bool keep = nees == NeesReading::kKeep;
+  {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file, 0, "", "cannot read the seed result");
+    if (const std::optional<SeedFileScan> scan = scanSeedFile(in, keep)) {
+      try {
+        return parseSeedTree(ys::parse(scan->skeleton, file), file, &*scan);
+      } catch (const InputError&) {
+        // Not a valid result: the whole-file reading below gives the error, exactly as it always has.
+      }
+    }
+  }
+  // Not plain JSON (hand-edited, YAML syntax) or not valid: the whole text through the YAML tree.
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, 0, "", "cannot read the seed result");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parseSeedResult(text, file);
+  SeedResult r = parseSeedResult(text, file);
+  if (!keep) r.nees_position = r.nees_attitude = r.nees_heading = NeesSeries{};
+  return r;
 }
 
 }  // namespace
 
-std::optional<SeedResult> readSeedResult(const std::string& dir, uint64_t seed) {
+std::optional<SeedResult> readSeedResult(const std::string& dir, uint64_t seed, NeesReading nees) {
   const std::string file = seedResultPath(dir, seed);
   std::error_code ec;
   if (!fs::exists(file, ec)) return std::nullopt;
-  return readResultFile(file);
+  return readResultFile(file, nees);
 }
 
-std::map<uint64_t, SeedResult> readSeedResults(const std::string& dir) {
+std::map<uint64_t, SeedResult> readSeedResults(const std::string& dir, NeesReading nees,
+                                               const std::function<void(SeedResult&)>& visit) {
   std::map<uint64_t, SeedResult> results;
   std::error_code ec;
   if (!fs::is_directory(seedsDir(dir), ec)) return results;
+  // Listed first, then read in seed order: `visit` sees the seeds in that order (and the first bad file in it is
+  // the one reported), however the folder lists them.
+  std::map<uint64_t, std::string> files;
   for (const fs::directory_entry& e : fs::directory_iterator(seedsDir(dir), ec)) {
     const std::optional<uint64_t> seed = seedOfName(e.path().filename().string());
-    if (!seed) continue;
-    const std::string file = e.path().string();
-    SeedResult r = readResultFile(file);
-    if (r.seed != *seed) {
-      throw InputError(
-          file, 0, "seed",
-          "the file is named for seed " + std::to_string(*seed) + " but holds seed " + std::to_string(r.seed));
-    }
-    results.emplace(*seed, std::move(r));
+    if (seed) files.emplace(*seed, e.path().string());
   }
   if (ec) throw InputError(seedsDir(dir), 0, "", "cannot list the folder: " + ec.message());
+  for (const auto& [seed, file] : files) {
+    SeedResult r = readResultFile(file, nees);
+    if (r.seed != seed) {
+      throw InputError(
+          file, 0, "seed",
+          "the file is named for seed " + std::to_string(seed) + " but holds seed " + std::to_string(r.seed));
+    }
+    if (visit) visit(r);
+    results.emplace(seed, std::move(r));
+  }
   return results;
 }
 

@@ -319,7 +319,7 @@ int runSlurmTask(const std::string& dir, uint64_t chunk, uint64_t index, int job
   std::vector<uint64_t> todo;
   std::size_t kept = 0;
   for (uint64_t seed = lo;; ++seed) {
-    const std::optional<SeedResult> r = readSeedResult(dir, seed);
+    const std::optional<SeedResult> r = readSeedResult(dir, seed, NeesReading::kSkip);
     if (!r || (retry_failed && isFailure(r->status)))
       todo.push_back(seed);
     else

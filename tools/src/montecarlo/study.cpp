@@ -196,7 +196,7 @@ std::vector<uint64_t> seedsToRun(const std::string& dir, const StudySettings& re
                                  std::size_t* kept) {
   std::error_code ec;
   const std::map<uint64_t, SeedResult> done =
-      fs::is_directory(seedsDir(dir), ec) ? readSeedResults(dir) : std::map<uint64_t, SeedResult>{};
+      fs::is_directory(seedsDir(dir), ec) ? readSeedResults(dir, NeesReading::kSkip) : std::map<uint64_t, SeedResult>{};
   std::vector<uint64_t> todo;
   *kept = 0;
   for (uint64_t seed = req.first_seed;; ++seed) {

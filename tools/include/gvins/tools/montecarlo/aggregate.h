@@ -29,7 +29,7 @@ struct MetricSummary {
 /// Everything the report says.
 struct StudySummary {
   StudySettings study;
-  std::map<uint64_t, SeedResult> results;  ///< the finished seeds, by seed
+  std::map<uint64_t, SeedResult> results;  ///< the finished seeds, by seed (their NEES series left out: see anees_*)
   std::vector<uint64_t> missing;           ///< seeds of the study without a result
   std::map<SeedStatus, int> counts;        ///< finished seeds per status (every status present, maybe 0)
   int failures = 0;                        ///< no_estimate + error + crashed + timeout

@@ -4,6 +4,7 @@
 /// A seed has finished exactly when its result file exists: that is what a resume and the aggregation look at.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -70,12 +71,22 @@ SeedResult parseSeedResult(const std::string& text, const std::string& file);
 /// Writes the result atomically to seedResultPath (creating dir/seeds).
 void writeSeedResult(const std::string& dir, const SeedResult& r);
 
-/// The result of `seed` when its file exists (InputError when it does not parse).
-std::optional<SeedResult> readSeedResult(const std::string& dir, uint64_t seed);
+/// Whether a reader keeps a result's NEES series. kSkip still reads and checks every number (a file is valid or
+/// not the same way) but keeps none: the series grow with the data (48 bytes per optimization), and what only
+/// wants a seed's status (a resume, the engine) need not hold them.
+enum class NeesReading { kKeep, kSkip };
 
-/// Every result in dir/seeds (files seed_S.json; other files are ignored), by seed. InputError for a file that
-/// does not parse or whose seed differs from its name.
-std::map<uint64_t, SeedResult> readSeedResults(const std::string& dir);
+/// The result of `seed` when its file exists (InputError when it does not parse). The file is read in one
+/// streaming pass (seed_file_scan.h), its NEES lists as numbers, never as a YAML tree of them.
+std::optional<SeedResult> readSeedResult(const std::string& dir, uint64_t seed,
+                                         NeesReading nees = NeesReading::kKeep);
+
+/// Every result in dir/seeds (files seed_S.json; other files are ignored), by seed, read in seed order.
+/// `visit`, when given, sees each result as it is read, before it is stored: it may take the NEES series out
+/// (the aggregation adds them up and drops them, so that one seed's series are held at a time). InputError for
+/// a file that does not parse or whose seed differs from its name.
+std::map<uint64_t, SeedResult> readSeedResults(const std::string& dir, NeesReading nees = NeesReading::kKeep,
+                                               const std::function<void(SeedResult&)>& visit = {});
 
 /// Removes the temporary files a killed process may have left in dir and dir/seeds (NAME.partial).
 void removePartialFiles(const std::string& dir);
