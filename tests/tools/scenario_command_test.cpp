@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gvins/tools/subcommands.h"
+#include "cli_capture.h"
 
 namespace gvins::tools {
 namespace {
@@ -31,6 +32,31 @@ std::string ciGinsWithExpect(const std::string& expect_line, const std::string& 
 }
 
 TEST(ScenarioCommand, ShippedCiScenarioMeetsItsBounds) { EXPECT_EQ(runGvins({"scenario", kCiGins}), kExitOk); }
+
+/// `text` without the wall time of the run ("processed in 3.59 s (27x real time)"), which varies run to run.
+std::string withoutWallTime(std::string text) {
+  for (size_t at = text.find("processed in "); at != std::string::npos; at = text.find("processed in ", at + 1)) {
+    text.erase(at, text.find(')', at) + 1 - at);
+  }
+  return text;
+}
+
+TEST(ScenarioCommand, StreamedRunPrintsWhatTheWholeSimulationPrints) {
+  // Without --out a GNSS/INS scenario is simulated as it is read and scored as the run goes; with --out (here
+  // without a report) it is simulated whole and scored after the run, as before. ci_outage: outages, relative
+  // errors at every distance. The two print the same evaluation and the same bounds, to the last digit.
+  const std::string scenario = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_outage.yaml";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gvins_scenario_command_test" / "whole";
+  std::filesystem::remove_all(dir);
+  const std::vector<std::string> streamed_args = {scenario, "--seed", "2", "--json"};
+  std::vector<std::string> whole_args = streamed_args;
+  whole_args.insert(whole_args.end(), {"--out", dir.string(), "--no-report"});
+  const test::CliResult streamed = test::runSubcommand("scenario", streamed_args);
+  const test::CliResult whole = test::runSubcommand("scenario", whole_args);
+  EXPECT_EQ(streamed.code, whole.code);
+  EXPECT_NE(streamed.out.find("\"ate_m\""), std::string::npos) << streamed.out;
+  EXPECT_EQ(withoutWallTime(streamed.out), withoutWallTime(whole.out));
+}
 
 TEST(ScenarioCommand, MissedBoundExitsWith1) {
   // 1 µm of position RMS cannot be reached with RTK noise of 5 mm.

@@ -79,6 +79,9 @@ std::vector<std::pair<std::string, std::string>> validTexts() {
 
 TEST(SeedFileScan, EveryFileReadsAsTheWholeText) {
   for (const auto& [name, text] : validTexts()) {
+    // The plain files take the streaming way, the YAML-only ones the whole-text way: both are covered.
+    std::istringstream in(text);
+    EXPECT_EQ(mc::scanSeedFile(in, true).has_value(), name != "comment" && name != "block") << name;
     const mc::SeedResult whole = mc::parseSeedResult(text, "seed_4.json");
     const std::string dir = folderWith(name, 4, text);
     const std::optional<mc::SeedResult> read = mc::readSeedResult(dir, 4);

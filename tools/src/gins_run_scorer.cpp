@@ -26,6 +26,7 @@ GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s)
 void GinsRunScorer::addPose(const StampedPose& pose) {
   const sim::TruthState s = sim_.truth().atTime(pose.t);
   const Scored p{{pose.t, s.p_w, s.q_w_b()}, pose};
+  if (truth_out_ != nullptr) truth_out_->push_back(p.truth);
   if (first_) {
     first_ = false;
     // outagesInside: an outage counts if it starts at or after the first pose and before the end of the truth

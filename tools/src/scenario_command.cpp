@@ -16,6 +16,7 @@
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/eval_report.h"
+#include "gvins/tools/gins_run_scorer.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
 #include "gvins/tools/render_cache_option.h"
@@ -137,7 +138,12 @@ int runScenario(const ScenarioArgs& a) {
   sim::Scenario sc = sim::loadScenario(a.scenario);
   if (a.seed) sc.seed = *a.seed;
   sc.render_cache = renderCacheFolder(a.render_cache);
-  sim::Simulator simulator(sc);
+  // Without --out (no dataset, no report to write), a GNSS/INS scenario (no camera, no generated world: those need
+  // the whole truth) is simulated as the estimator reads it and scored as the run goes, as a Monte Carlo worker
+  // does (doc/memory.md, "Studies of long logs"): no simulated record is held. The run's records are still kept,
+  // for the table's medians over every pose; the truth at each pose is taken as it passes.
+  const bool streamed = !a.out && !sim::scenarioHasCamera(sc) && !sc.world.enabled;
+  sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
 
   // The configuration a run on the written dataset would get (the same sensors.yaml, the same route).
   RunConfig cfg = runConfigForDataset(simulator.sensors(), a.config);
@@ -165,14 +171,23 @@ int runScenario(const ScenarioArgs& a) {
   } else {
     stream = simulator.stream();
   }
-  GinsRunResult run = runGins(*stream, cfg);
+  std::optional<GinsRunScorer> scorer;
+  std::vector<StampedPose> truth_at_poses;
+  GinsRunOptions run_options;
+  if (streamed) {
+    scorer.emplace(simulator);
+    scorer->recordTruthInto(&truth_at_poses);
+    run_options.observer = &*scorer;
+  }
+  GinsRunResult ran = runGins(*stream, cfg, run_options);
   if (camera_stream != nullptr && !sc.render_cache.empty()) {
     std::printf("%s\n", formatRenderCacheStats(sc.render_cache, camera_stream->camera().cacheStats()).c_str());
   }
-  run.inputs.source = "scenario " + sc.name + " seed " + std::to_string(sc.seed) + ", simulated in-process";
-  run.inputs.config_source = a.config ? "estimator YAML " + *a.config + " over the scenario's settings"
+  ran.inputs.source = "scenario " + sc.name + " seed " + std::to_string(sc.seed) + ", simulated in-process";
+  ran.inputs.config_source = a.config ? "estimator YAML " + *a.config + " over the scenario's settings"
                                       : "the settings the scenario implies (no --config)";
-  if (!run.failure.empty()) {
+  if (!ran.failure.empty()) {
+    const GinsRunResult& run = ran;
     // Nothing to evaluate: not a missed bound but no estimate at all.
     if (a.out) {
       const std::filesystem::path dir(*a.out);
@@ -187,10 +202,15 @@ int runScenario(const ScenarioArgs& a) {
     return kExitUsage;
   }
 
+  // The scores (the same figures either way: tests/tools/gins_run_scorer_test.cpp); the run moves into them.
+  const GinsSeedFigures figures =
+      scorer ? scorer->finish(std::move(ran)) : scoreGinsRun(simulator, std::move(ran), cfg.estimator.mode);
+  const GinsRunResult& run = figures.run;
   const EvalOptions eval_options = scenarioEvalOptions(
       simulator, run.trajectory,
       cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw : AlignmentMode::kNone);
-  const EvalResult result = evaluateTrajectories(truthAt(simulator, run.trajectory), run.trajectory, eval_options);
+  if (!scorer) truth_at_poses = truthAt(simulator, run.trajectory);
+  const EvalResult result = evaluateTrajectories(truth_at_poses, run.trajectory, eval_options);
 
   if (a.out) {
     const std::filesystem::path dir(*a.out);
@@ -205,7 +225,6 @@ int runScenario(const ScenarioArgs& a) {
   std::printf("estimator: %s; %s\n\n", toString(run.status).c_str(),
               formatAnomalies(runAnomalies(run, cfg.estimator)).c_str());
   std::fputs(a.json ? formatEvalJson(result).c_str() : formatEvalTable(result).c_str(), stdout);
-  const GinsSeedFigures figures = scoreGinsRun(simulator, run, cfg.estimator.mode);
   if (!a.json && !figures.calibration_time_s.empty()) {
     // What sensors.yaml stated (the first solve holds it) and where the online estimation ended, against the truth.
     std::printf("\ncamera calibration minus truth   t_b_c (m)  R_b_c (deg)  td (ms)\n");

@@ -33,6 +33,11 @@ class GinsRunScorer final : public GinsRunObserver {
   /// as scoreGinsRun does (an outage inside the output without a pose).
   GinsSeedFigures finish(GinsRunResult run);
 
+  /// From now on, also appends the truth at every pose to *truth (the same StampedPose truthAt gives): for a caller
+  /// that keeps the trajectory and evaluates it whole afterwards, so that it needs no truth after the run (`gvins
+  /// scenario` on a streamed simulation, whose truth answers only near the newest time asked).
+  void recordTruthInto(std::vector<StampedPose>* truth) { truth_out_ = truth; }
+
   /// Poses held now for the relative errors (diagnostics and tests: the last max(d) metres of path).
   std::size_t heldPoses() const { return window_.size(); }
 
@@ -71,6 +76,7 @@ class GinsRunScorer final : public GinsRunObserver {
   std::array<MomentAccumulator, kRelativeDistancesM.size()> rte_, rre_;
   std::vector<IndexPair> settled_;
   GinsSeedFigures f_;  // the per-optimization series (NEES, calibration)
+  std::vector<StampedPose>* truth_out_ = nullptr;
 };
 
 }  // namespace gvins::tools
