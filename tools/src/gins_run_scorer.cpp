@@ -26,6 +26,7 @@ GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s)
 void GinsRunScorer::addPose(const StampedPose& pose) {
   const sim::TruthState s = sim_.truth().atTime(pose.t);
   const Scored p{{pose.t, s.p_w, s.q_w_b()}, pose};
+  if (est_out_ != nullptr) est_out_->push_back(pose);
   if (truth_out_ != nullptr) truth_out_->push_back(p.truth);
   if (first_) {
     first_ = false;

@@ -140,8 +140,8 @@ int runScenario(const ScenarioArgs& a) {
   sc.render_cache = renderCacheFolder(a.render_cache);
   // Without --out (no dataset, no report to write), a GNSS/INS scenario (no camera, no generated world: those need
   // the whole truth) is simulated as the estimator reads it and scored as the run goes, as a Monte Carlo worker
-  // does (doc/memory.md, "Studies of long logs"): no simulated record is held. The run's records are still kept,
-  // for the table's medians over every pose; the truth at each pose is taken as it passes.
+  // does (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records but its
+  // poses and the truth at each, taken as they pass, for the table (its medians are over every pose).
   const bool streamed = !a.out && !sim::scenarioHasCamera(sc) && !sc.world.enabled;
   sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
 
@@ -172,12 +172,13 @@ int runScenario(const ScenarioArgs& a) {
     stream = simulator.stream();
   }
   std::optional<GinsRunScorer> scorer;
-  std::vector<StampedPose> truth_at_poses;
+  std::vector<StampedPose> est_poses, truth_at_poses;  // streamed: the trajectory and its truth, for the table
   GinsRunOptions run_options;
   if (streamed) {
     scorer.emplace(simulator);
-    scorer->recordTruthInto(&truth_at_poses);
+    scorer->recordPosesInto(&est_poses, &truth_at_poses);
     run_options.observer = &*scorer;
+    run_options.keep_records = false;
   }
   GinsRunResult ran = runGins(*stream, cfg, run_options);
   if (camera_stream != nullptr && !sc.render_cache.empty()) {
@@ -206,11 +207,11 @@ int runScenario(const ScenarioArgs& a) {
   const GinsSeedFigures figures =
       scorer ? scorer->finish(std::move(ran)) : scoreGinsRun(simulator, std::move(ran), cfg.estimator.mode);
   const GinsRunResult& run = figures.run;
+  const std::vector<StampedPose>& est = scorer ? est_poses : run.trajectory;
   const EvalOptions eval_options = scenarioEvalOptions(
-      simulator, run.trajectory,
-      cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw : AlignmentMode::kNone);
-  if (!scorer) truth_at_poses = truthAt(simulator, run.trajectory);
-  const EvalResult result = evaluateTrajectories(truth_at_poses, run.trajectory, eval_options);
+      simulator, est, cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw : AlignmentMode::kNone);
+  if (!scorer) truth_at_poses = truthAt(simulator, est);
+  const EvalResult result = evaluateTrajectories(truth_at_poses, est, eval_options);
 
   if (a.out) {
     const std::filesystem::path dir(*a.out);

@@ -33,10 +33,14 @@ class GinsRunScorer final : public GinsRunObserver {
   /// as scoreGinsRun does (an outage inside the output without a pose).
   GinsSeedFigures finish(GinsRunResult run);
 
-  /// From now on, also appends the truth at every pose to *truth (the same StampedPose truthAt gives): for a caller
-  /// that keeps the trajectory and evaluates it whole afterwards, so that it needs no truth after the run (`gvins
-  /// scenario` on a streamed simulation, whose truth answers only near the newest time asked).
-  void recordTruthInto(std::vector<StampedPose>* truth) { truth_out_ = truth; }
+  /// From now on, also appends every pose to *est and the truth at it to *truth (the same StampedPose truthAt
+  /// gives): for a caller that evaluates the trajectory whole after the run without keeping the run's other records
+  /// and without asking the truth again (`gvins scenario` on a streamed simulation, whose truth answers only near
+  /// the newest time asked).
+  void recordPosesInto(std::vector<StampedPose>* est, std::vector<StampedPose>* truth) {
+    est_out_ = est;
+    truth_out_ = truth;
+  }
 
   /// Poses held now for the relative errors (diagnostics and tests: the last max(d) metres of path).
   std::size_t heldPoses() const { return window_.size(); }
@@ -76,6 +80,7 @@ class GinsRunScorer final : public GinsRunObserver {
   std::array<MomentAccumulator, kRelativeDistancesM.size()> rte_, rre_;
   std::vector<IndexPair> settled_;
   GinsSeedFigures f_;  // the per-optimization series (NEES, calibration)
+  std::vector<StampedPose>* est_out_ = nullptr;
   std::vector<StampedPose>* truth_out_ = nullptr;
 };
 
