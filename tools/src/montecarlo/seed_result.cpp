@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "gvins/common/error.h"
 #include "gvins/common/io/yaml_strict.h"
@@ -49,7 +50,7 @@ std::string neesJson(const NeesSeries& s) {
   return "{\"time_s\": " + numberList(s.time_s) + ", \"nees\": " + numberList(s.nees) + "}";
 }
 
-NeesSeries readNees(const YAML::Node& map, const std::string& file, const std::string& key, const SeedFileScan* scan,
+NeesSeries readNees(const YAML::Node& map, const std::string& file, const std::string& key, SeedFileScan* scan,
                     NeesList time_list) {
   const YAML::Node n = map[key];
   if (!n.IsMap()) throw InputError(file, ys::lineOf(map), "nees." + key, "missing or not an object");
@@ -58,14 +59,14 @@ NeesSeries readNees(const YAML::Node& map, const std::string& file, const std::s
   std::size_t times = 0, values = 0;
   if (scan) {
     // The scan found both lists where the tree has them (else the tree would not have passed the checks above
-    // with empty lists); they are read, and the tree's lists are empty.
-    const ScannedList& t = scan->list(time_list);
-    const ScannedList& v = scan->list(static_cast<NeesList>(static_cast<int>(time_list) + 1));
+    // with empty lists); they are read (and moved out of the scan), and the tree's lists are empty.
+    ScannedList& t = scan->lists[static_cast<std::size_t>(time_list)];
+    ScannedList& v = scan->lists[static_cast<std::size_t>(time_list) + 1];
     if (!t.found || !v.found || !n["time_s"].IsSequence() || !n["nees"].IsSequence() || n["time_s"].size() != 0 ||
         n["nees"].size() != 0) {
       throw InputError(file, ys::lineOf(n), "nees." + key, "not where the streaming reading found it");
     }
-    s = {t.values, v.values};
+    s = {std::move(t.values), std::move(v.values)};
     times = t.count;
     values = v.count;
   } else {
@@ -175,7 +176,7 @@ std::string seedResultJson(const SeedResult& r) {
 namespace {
 
 /// A result from its YAML tree; the NEES lists from `scan` when the tree is a scan's skeleton.
-SeedResult parseSeedTree(const YAML::Node& root, const std::string& file, const SeedFileScan* scan) {
+SeedResult parseSeedTree(const YAML::Node& root, const std::string& file, SeedFileScan* scan) {
   if (!root.IsMap()) throw InputError(file, 1, "", "must be a JSON object (a Monte Carlo seed result)");
   ys::checkKeys(root, file, "", {"seed", "status", "reason", "metrics", "nees", "render_cache", "wall_s"});
   SeedResult r;
@@ -245,7 +246,7 @@ SeedResult readResultFile(const std::string& file, NeesReading nees) {
   {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, 0, "", "cannot read the seed result");
-    if (const std::optional<SeedFileScan> scan = scanSeedFile(in, keep)) {
+    if (std::optional<SeedFileScan> scan = scanSeedFile(in, keep)) {
       try {
         return parseSeedTree(ys::parse(scan->skeleton, file), file, &*scan);
       } catch (const InputError&) {
