@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 
 #include "gvins/common/error.h"
 #include "gvins/tools/error_statistics.h"
@@ -258,18 +259,29 @@ std::string metricsCsv(const StudySummary& s) {
   return c;
 }
 
-std::string aneesCsv(const StudySummary& s) {
-  std::string c = "quantity,time_s,anees,lower,upper\n";
+namespace {
+
+/// anees.csv, handed to `out` a row at a time: a day-long study has 260,000 rows (21 MB), which the study process
+/// writes to the file as they come instead of building the text first.
+void forEachAneesCsvPiece(const StudySummary& s, const std::function<void(const std::string&)>& out) {
+  out("quantity,time_s,anees,lower,upper\n");
   const std::pair<const char*, const std::optional<AneesReport>*> rows[] = {
       {"position", &s.anees_position}, {"attitude", &s.anees_attitude}, {"heading", &s.anees_heading}};
   for (const auto& [name, rep] : rows) {
     if (!*rep) continue;
     const AneesReport& r = **rep;
     for (size_t i = 0; i < r.anees.size(); ++i) {
-      c += std::string(name) + "," + jsonNumber(r.time_s[i], "%.6f") + "," + jsonNumber(r.anees[i]) + "," +
-           jsonNumber(r.lower) + "," + jsonNumber(r.upper) + "\n";
+      out(std::string(name) + "," + jsonNumber(r.time_s[i], "%.6f") + "," + jsonNumber(r.anees[i]) + "," +
+          jsonNumber(r.lower) + "," + jsonNumber(r.upper) + "\n");
     }
   }
+}
+
+}  // namespace
+
+std::string aneesCsv(const StudySummary& s) {
+  std::string c;
+  forEachAneesCsvPiece(s, [&c](const std::string& piece) { c += piece; });
   return c;
 }
 
@@ -297,7 +309,11 @@ std::string timingsJson(const StudySummary& s) {
 
 void writeStudyReport(const std::string& dir, const StudySummary& s) {
   writeTextFileAtomically(dir + "/metrics.csv", metricsCsv(s));
-  writeTextFileAtomically(dir + "/anees.csv", aneesCsv(s));
+  writeFileAtomically(dir + "/anees.csv", [&s](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    forEachAneesCsvPiece(s, [&out](const std::string& piece) { out << piece; });
+    if (!out.flush()) throw InputError(tmp, 0, "", "write error");
+  });
   writeTextFileAtomically(dir + "/timings.json", timingsJson(s));
   writeTextFileAtomically(dir + "/summary.md", summaryMarkdown(s));
   writeTextFileAtomically(dir + "/summary.json", summaryJson(s));
