@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 
 #include "gvins/common/error.h"
 #include "gvins/tools/error_statistics.h"
@@ -47,7 +48,17 @@ bool StudySummary::allOk() const {
 StudySummary aggregateStudy(const std::string& dir) {
   StudySummary s;
   s.study = readStudy(dir);
-  s.results = readSeedResults(dir);
+  // The NEES series are added up seed by seed (in seed order, as averageNees over the seeds' vector would) and
+  // dropped: one seed's series are held at a time, not the study's (doc/memory.md, "Studies of long logs").
+  AneesAccumulator pos, att, heading;
+  s.results = readSeedResults(dir, NeesReading::kKeep, [&](SeedResult& r) {
+    if (r.status == SeedStatus::kOk && !r.nees_position.nees.empty()) {
+      pos.add(r.nees_position);
+      att.add(r.nees_attitude);
+      heading.add(r.nees_heading);
+    }
+    r.nees_position = r.nees_attitude = r.nees_heading = NeesSeries{};
+  });
   for (const auto& [seed, r] : s.results) {
     if (seed < s.study.first_seed || seed > s.study.last_seed) {
       throw InputError(seedResultPath(dir, seed), 0, "seed",
@@ -60,15 +71,9 @@ StudySummary aggregateStudy(const std::string& dir) {
     if (seed == s.study.last_seed) break;
   }
   for (SeedStatus st : kStatuses) s.counts[st] = 0;
-  std::vector<NeesSeries> pos, att, heading;
   for (const auto& [seed, r] : s.results) {
     ++s.counts[r.status];
     if (isFailure(r.status)) ++s.failures;
-    if (r.status == SeedStatus::kOk && !r.nees_position.nees.empty()) {
-      pos.push_back(r.nees_position);
-      att.push_back(r.nees_attitude);
-      heading.push_back(r.nees_heading);
-    }
   }
   for (const SeedMetric& m : seedMetrics()) {
     std::vector<double> values;
@@ -90,10 +95,10 @@ StudySummary aggregateStudy(const std::string& dir) {
     }
     s.metrics.push_back(ms);
   }
-  if (!pos.empty()) {
-    s.anees_position = averageNees(pos, 3);
-    s.anees_attitude = averageNees(att, 3);
-    s.anees_heading = averageNees(heading, 1);
+  if (pos.runs() > 0) {
+    s.anees_position = pos.report(3);
+    s.anees_attitude = att.report(3);
+    s.anees_heading = heading.report(1);
   }
   return s;
 }
@@ -254,18 +259,29 @@ std::string metricsCsv(const StudySummary& s) {
   return c;
 }
 
-std::string aneesCsv(const StudySummary& s) {
-  std::string c = "quantity,time_s,anees,lower,upper\n";
+namespace {
+
+/// anees.csv, handed to `out` a row at a time: a day-long study has 260,000 rows (21 MB), which the study process
+/// writes to the file as they come instead of building the text first.
+void forEachAneesCsvPiece(const StudySummary& s, const std::function<void(const std::string&)>& out) {
+  out("quantity,time_s,anees,lower,upper\n");
   const std::pair<const char*, const std::optional<AneesReport>*> rows[] = {
       {"position", &s.anees_position}, {"attitude", &s.anees_attitude}, {"heading", &s.anees_heading}};
   for (const auto& [name, rep] : rows) {
     if (!*rep) continue;
     const AneesReport& r = **rep;
     for (size_t i = 0; i < r.anees.size(); ++i) {
-      c += std::string(name) + "," + jsonNumber(r.time_s[i], "%.6f") + "," + jsonNumber(r.anees[i]) + "," +
-           jsonNumber(r.lower) + "," + jsonNumber(r.upper) + "\n";
+      out(std::string(name) + "," + jsonNumber(r.time_s[i], "%.6f") + "," + jsonNumber(r.anees[i]) + "," +
+          jsonNumber(r.lower) + "," + jsonNumber(r.upper) + "\n");
     }
   }
+}
+
+}  // namespace
+
+std::string aneesCsv(const StudySummary& s) {
+  std::string c;
+  forEachAneesCsvPiece(s, [&c](const std::string& piece) { c += piece; });
   return c;
 }
 
@@ -293,7 +309,11 @@ std::string timingsJson(const StudySummary& s) {
 
 void writeStudyReport(const std::string& dir, const StudySummary& s) {
   writeTextFileAtomically(dir + "/metrics.csv", metricsCsv(s));
-  writeTextFileAtomically(dir + "/anees.csv", aneesCsv(s));
+  writeFileAtomically(dir + "/anees.csv", [&s](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    forEachAneesCsvPiece(s, [&out](const std::string& piece) { out << piece; });
+    if (!out.flush()) throw InputError(tmp, 0, "", "write error");
+  });
   writeTextFileAtomically(dir + "/timings.json", timingsJson(s));
   writeTextFileAtomically(dir + "/summary.md", summaryMarkdown(s));
   writeTextFileAtomically(dir + "/summary.json", summaryJson(s));
