@@ -34,13 +34,78 @@ double smoothStepIntegral(double u) {
   return u5 * (7.0 + u * (-14.0 + u * (10.0 - 2.5 * u)));
 }
 
+void RampSum::setInitial(double v0) {
+  v0_ = v0;
+  finished_.assign(1, v0_);
+  for (const Ramp& r : ramps_) finished_.push_back(finished_.back() + (r.to - r.from));
+}
+
+void RampSum::add(const Ramp& r) {
+  if (!ramps_.empty()) ordered_ = ordered_ && r.x0 >= ramps_.back().x0 && r.x1 >= ramps_.back().x1;
+  ordered_ = ordered_ && r.x1 > r.x0;
+  ramps_.push_back(r);
+  if (finished_.empty()) finished_.push_back(v0_);
+  finished_.push_back(finished_.back() + (r.to - r.from));
+}
+
+void RampSum::activeRange(double x, size_t* first, size_t* last) const {
+  if (!ordered_) {
+    *first = 0;
+    *last = ramps_.size();
+    return;
+  }
+  // Finished: x1 <= x, so (x - x0) / (x1 - x0) >= 1 in floating point too (rounding is monotone) and the step is
+  // exactly 1. To come: x0 >= x, the step exactly 0.
+  *first = static_cast<size_t>(
+      std::partition_point(ramps_.begin(), ramps_.end(), [x](const Ramp& r) { return r.x1 <= x; }) - ramps_.begin());
+  *last = static_cast<size_t>(
+      std::partition_point(ramps_.begin(), ramps_.end(), [x](const Ramp& r) { return r.x0 < x; }) - ramps_.begin());
+}
+
 double RampSum::value(double x) const {
+  size_t first = 0, last = 0;
+  activeRange(x, &first, &last);
+  // The plain loop adds delta * 1 for each finished ramp, in order (finished_), and delta * 0 = ±0 for each ramp
+  // to come, which leaves the sum as it is.
+  double v = ordered_ ? finished_[first] : v0_;
+  for (size_t i = first; i < last; ++i) {
+    const Ramp& r = ramps_[i];
+    v += (r.to - r.from) * smoothStep((x - r.x0) / (r.x1 - r.x0));
+  }
+  return v;
+}
+
+double RampSum::derivative(double x) const {
+  size_t first = 0, last = 0;
+  activeRange(x, &first, &last);
+  double d = 0.0;  // finished ramps and ramps to come add ±0
+  for (size_t i = first; i < last; ++i) {
+    const Ramp& r = ramps_[i];
+    const double w = r.x1 - r.x0;
+    d += (r.to - r.from) * smoothStepD1((x - r.x0) / w) / w;
+  }
+  return d;
+}
+
+double RampSum::secondDerivative(double x) const {
+  size_t first = 0, last = 0;
+  activeRange(x, &first, &last);
+  double d = 0.0;
+  for (size_t i = first; i < last; ++i) {
+    const Ramp& r = ramps_[i];
+    const double w = r.x1 - r.x0;
+    d += (r.to - r.from) * smoothStepD2((x - r.x0) / w) / (w * w);
+  }
+  return d;
+}
+
+double RampSum::valueAllRamps(double x) const {
   double v = v0_;
   for (const Ramp& r : ramps_) v += (r.to - r.from) * smoothStep((x - r.x0) / (r.x1 - r.x0));
   return v;
 }
 
-double RampSum::derivative(double x) const {
+double RampSum::derivativeAllRamps(double x) const {
   double d = 0.0;
   for (const Ramp& r : ramps_) {
     const double w = r.x1 - r.x0;
@@ -49,7 +114,7 @@ double RampSum::derivative(double x) const {
   return d;
 }
 
-double RampSum::secondDerivative(double x) const {
+double RampSum::secondDerivativeAllRamps(double x) const {
   double d = 0.0;
   for (const Ramp& r : ramps_) {
     const double w = r.x1 - r.x0;

@@ -25,19 +25,36 @@ struct Ramp {
 };
 
 /// A value as a sum of ramps (a piecewise smooth function of one variable). value(x) = v0 + Σ ramp deltas.
+///
+/// A day-long route has thousands of ramps, and summing all of them at every evaluation made simulating quadratic
+/// in the route's length (67 % of a 24 h study's worker time; doc/memory.md). When the ramps come in order (x0 and
+/// x1 non-decreasing, positive widths: every route the planner makes), only those around x are evaluated: the
+/// finished ones before them contribute exactly their deltas, added up once in the same order, and the future ones
+/// exactly zero. The sums are then the same bits as the plain loop over every ramp (ramp_sum_test.cpp).
 class RampSum {
  public:
-  void setInitial(double v0) { v0_ = v0; }
-  void add(const Ramp& r) { ramps_.push_back(r); }
+  void setInitial(double v0);
+  void add(const Ramp& r);
   double value(double x) const;
   double derivative(double x) const;
   double secondDerivative(double x) const;
   /// ∫_{x_start}^{x} value (x_start = where integration starts, x >= x_start).
   const std::vector<Ramp>& ramps() const { return ramps_; }
 
+  /// The plain sums over every ramp (the definition; for the tests).
+  double valueAllRamps(double x) const;
+  double derivativeAllRamps(double x) const;
+  double secondDerivativeAllRamps(double x) const;
+
  private:
+  /// The ramps that are neither finished nor still to come at x: [first, last). The whole range when the ramps
+  /// are not in order.
+  void activeRange(double x, size_t* first, size_t* last) const;
+
   double v0_ = 0.0;
   std::vector<Ramp> ramps_;
+  bool ordered_ = true;          ///< x0 and x1 non-decreasing and x1 > x0 for every ramp
+  std::vector<double> finished_;  ///< finished_[k] = v0 + delta_0 + ... + delta_{k-1}, added in this order
 };
 
 /// The planned speed (in time) and curvature (along the path) of a segments route.
