@@ -67,7 +67,7 @@ double RampSum::value(double x) const {
   activeRange(x, &first, &last);
   // The plain loop adds delta * 1 for each finished ramp, in order (finished_), and delta * 0 = ±0 for each ramp
   // to come, which leaves the sum as it is.
-  double v = ordered_ ? finished_[first] : v0_;
+  double v = ordered_ && first < finished_.size() ? finished_[first] : v0_;  // no ramps yet: finished_ is empty
   for (size_t i = first; i < last; ++i) {
     const Ramp& r = ramps_[i];
     v += (r.to - r.from) * smoothStep((x - r.x0) / (r.x1 - r.x0));

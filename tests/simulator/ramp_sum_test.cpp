@@ -56,6 +56,15 @@ TEST(RampSum, SixHourPlanGivesTheBitsOfThePlainSum) {
   expectSameBits(plan.curvature, last.x1, 2);
 }
 
+TEST(RampSum, WithoutRampsItIsTheInitialValue) {
+  RampSum none;
+  EXPECT_EQ(none.value(3.0), 0.0);
+  EXPECT_EQ(none.derivative(3.0), 0.0);
+  none.setInitial(1.25);
+  EXPECT_EQ(none.value(-7.0), 1.25);
+  EXPECT_EQ(none.secondDerivative(-7.0), 0.0);
+}
+
 TEST(RampSum, RampsOutOfOrderAndOverlappingGiveTheBitsOfThePlainSum) {
   RampSum sum;
   sum.add({10.0, 20.0, 0.0, 3.0});
