@@ -44,7 +44,6 @@ void RampSum::add(const Ramp& r) {
   if (!ramps_.empty()) ordered_ = ordered_ && r.x0 >= ramps_.back().x0 && r.x1 >= ramps_.back().x1;
   ordered_ = ordered_ && r.x1 > r.x0;
   ramps_.push_back(r);
-  if (finished_.empty()) finished_.push_back(v0_);
   finished_.push_back(finished_.back() + (r.to - r.from));
 }
 
@@ -62,66 +61,41 @@ void RampSum::activeRange(double x, size_t* first, size_t* last) const {
       std::partition_point(ramps_.begin(), ramps_.end(), [x](const Ramp& r) { return r.x0 < x; }) - ramps_.begin());
 }
 
+double RampSum::sum(double x, int order, size_t first, size_t last, double start) const {
+  double v = start;
+  for (size_t i = first; i < last; ++i) {
+    const Ramp& r = ramps_[i];
+    const double w = r.x1 - r.x0, u = (x - r.x0) / w;
+    if (order == 0) v += (r.to - r.from) * smoothStep(u);
+    if (order == 1) v += (r.to - r.from) * smoothStepD1(u) / w;
+    if (order == 2) v += (r.to - r.from) * smoothStepD2(u) / (w * w);
+  }
+  return v;
+}
+
 double RampSum::value(double x) const {
   size_t first = 0, last = 0;
   activeRange(x, &first, &last);
-  // The plain loop adds delta * 1 for each finished ramp, in order (finished_), and delta * 0 = ±0 for each ramp
-  // to come, which leaves the sum as it is.
-  double v = ordered_ && first < finished_.size() ? finished_[first] : v0_;  // no ramps yet: finished_ is empty
-  for (size_t i = first; i < last; ++i) {
-    const Ramp& r = ramps_[i];
-    v += (r.to - r.from) * smoothStep((x - r.x0) / (r.x1 - r.x0));
-  }
-  return v;
+  // The plain sum adds delta * 1 for each finished ramp, in order (finished_), and delta * 0 = ±0 for each ramp to
+  // come, which leaves the sum as it is.
+  return sum(x, 0, first, last, ordered_ ? finished_[first] : v0_);
 }
 
 double RampSum::derivative(double x) const {
   size_t first = 0, last = 0;
   activeRange(x, &first, &last);
-  double d = 0.0;  // finished ramps and ramps to come add ±0
-  for (size_t i = first; i < last; ++i) {
-    const Ramp& r = ramps_[i];
-    const double w = r.x1 - r.x0;
-    d += (r.to - r.from) * smoothStepD1((x - r.x0) / w) / w;
-  }
-  return d;
+  return sum(x, 1, first, last, 0.0);  // finished ramps and ramps to come add ±0
 }
 
 double RampSum::secondDerivative(double x) const {
   size_t first = 0, last = 0;
   activeRange(x, &first, &last);
-  double d = 0.0;
-  for (size_t i = first; i < last; ++i) {
-    const Ramp& r = ramps_[i];
-    const double w = r.x1 - r.x0;
-    d += (r.to - r.from) * smoothStepD2((x - r.x0) / w) / (w * w);
-  }
-  return d;
+  return sum(x, 2, first, last, 0.0);
 }
 
-double RampSum::valueAllRamps(double x) const {
-  double v = v0_;
-  for (const Ramp& r : ramps_) v += (r.to - r.from) * smoothStep((x - r.x0) / (r.x1 - r.x0));
-  return v;
-}
-
-double RampSum::derivativeAllRamps(double x) const {
-  double d = 0.0;
-  for (const Ramp& r : ramps_) {
-    const double w = r.x1 - r.x0;
-    d += (r.to - r.from) * smoothStepD1((x - r.x0) / w) / w;
-  }
-  return d;
-}
-
-double RampSum::secondDerivativeAllRamps(double x) const {
-  double d = 0.0;
-  for (const Ramp& r : ramps_) {
-    const double w = r.x1 - r.x0;
-    d += (r.to - r.from) * smoothStepD2((x - r.x0) / w) / (w * w);
-  }
-  return d;
-}
+double RampSum::valueAllRamps(double x) const { return sum(x, 0, 0, ramps_.size(), v0_); }
+double RampSum::derivativeAllRamps(double x) const { return sum(x, 1, 0, ramps_.size(), 0.0); }
+double RampSum::secondDerivativeAllRamps(double x) const { return sum(x, 2, 0, ramps_.size(), 0.0); }
 
 namespace {
 

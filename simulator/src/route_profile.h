@@ -50,11 +50,13 @@ class RampSum {
   /// The ramps that are neither finished nor still to come at x: [first, last). The whole range when the ramps
   /// are not in order.
   void activeRange(double x, size_t* first, size_t* last) const;
+  /// start + the terms of ramps [first, last) in order: the value's (order 0) or a derivative's (1, 2).
+  double sum(double x, int order, size_t first, size_t last, double start) const;
 
   double v0_ = 0.0;
   std::vector<Ramp> ramps_;
-  bool ordered_ = true;          ///< x0 and x1 non-decreasing and x1 > x0 for every ramp
-  std::vector<double> finished_;  ///< finished_[k] = v0 + delta_0 + ... + delta_{k-1}, added in this order
+  bool ordered_ = true;                ///< x0 and x1 non-decreasing and x1 > x0 for every ramp
+  std::vector<double> finished_{0.0};  ///< finished_[k] = v0 + delta_0 + ... + delta_{k-1}, added in this order
 };
 
 /// The planned speed (in time) and curvature (along the path) of a segments route.
