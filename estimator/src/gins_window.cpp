@@ -222,7 +222,8 @@ std::vector<WindowFactor> GinsWindow::buildProblem(
     problem->AddParameterBlock(ext_.data(), 7, &manifold_);
     problem->AddParameterBlock(td_.data(), 1);
     if (!estimating_calibration_ || !camera_->config.estimate_extrinsic) problem->SetParameterBlockConstant(ext_.data());
-    if (!estimating_calibration_ || !camera_->config.estimate_td) problem->SetParameterBlockConstant(td_.data());
+    if (!estimating_calibration_ || !calibration_excited_ || !camera_->config.estimate_td)
+      problem->SetParameterBlockConstant(td_.data());
   }
   std::vector<WindowFactor> factors = listFactors(first_pass);
   for (size_t k = 0; k < factors.size(); ++k) {
@@ -299,6 +300,10 @@ OptimizationStats GinsWindow::optimize() {
   observation_nodes_removed_ = 0;
   chi2_rejected_.clear();
   const std::array<double, 7> ext_before = ext_;
+  if (camera_) {
+    const double gate = camera_->config.calibration_min_rotation_rad;
+    calibration_excited_ = !(gate > 0.0) || keyframeRotationRad() >= gate;
+  }
   ceres::Problem::Options po;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   // The factor list buildProblem returns owns the cost functions; it outlives the problem.
@@ -376,6 +381,7 @@ OptimizationStats GinsWindow::optimize() {
     st.extrinsic = extrinsic();
     st.td_s = td_[0];
     st.calibration_estimated = estimating_calibration_;
+    st.calibration_excited = calibration_excited_;
   }
   // Re-integrate where a bias estimate moved far from its linearization point, or the gyro error matrix by more
   // than its smaller prior σ (its first-order correction is then still exact to ~1e-7 rad per rad turned).
@@ -409,6 +415,20 @@ OptimizationStats GinsWindow::optimize() {
   newest_optimized_ = true;
   st.cpu_ms_total = threadCpuMs() - cpu0;
   return st;
+}
+
+double GinsWindow::keyframeRotationRad() const {
+  double total = 0.0;
+  const WindowNode* previous = nullptr;
+  for (const auto& n : nodes_) {
+    if (!n->frame) continue;  // GNSS-only nodes: the keyframes alone span the window
+    if (previous) {
+      const Eigen::Map<const Eigen::Quaterniond> a(previous->pose.data() + 3), b(n->pose.data() + 3);
+      total += a.angularDistance(b);
+    }
+    previous = n.get();
+  }
+  return total;
 }
 
 void GinsWindow::marginalizeOldest() {

@@ -37,6 +37,7 @@ config_fields::Table visualConfigFields(VisualConfig& v) {
       {"extrinsic_prior_position_std_m", &v.extrinsic_prior_position_std_m, 1.0, positive()},
       {"extrinsic_prior_rotation_std_deg", &v.extrinsic_prior_rotation_std_rad, kDegToRad, positive()},
       {"td_prior_std_s", &v.td_prior_std_s, 1.0, positive()},
+      {"calibration_min_rotation_deg", &v.calibration_min_rotation_rad, kDegToRad, atLeast(0.0)},
       {"extrinsic_max_jump_m", &v.extrinsic_max_jump_m, 1.0, positive()},
       {"extrinsic_max_jump_deg", &v.extrinsic_max_jump_rad, kDegToRad, positive()},
       {"vins_gnss_s", &v.vins_gnss_s, 1.0, atLeast(0.0)},

@@ -214,11 +214,11 @@ GinsConfig windowConfig(int window_keyframes) {
   return cfg;
 }
 
-WindowCameraSetup cameraSetup(const World& w, const GinsConfig& cfg) {
+WindowCameraSetup cameraSetup(const World& w, const GinsConfig& cfg, double assumed_td_s = 0.0) {
   WindowCameraSetup cam;
   cam.config = cfg.visual;
   cam.T_b_c = w.T_b_c;
-  cam.td_s = 0.0;
+  cam.td_s = assumed_td_s;
   cam.focal_px = kFocalPx;
   return cam;
 }
@@ -232,9 +232,11 @@ NodeGnss exactFix(const World& w, int k) {
 
 /// The window fed with the world's nodes and the scene's frames: start at the truth (the initial priors are
 /// centred on it), then preintegrations from the samples; each keyframe brings the landmarks it is the first to see.
-std::unique_ptr<GinsWindow> buildWindow(const World& w, const Scene& s, const GinsConfig& cfg) {
+/// `assumed_td_s`: the td the window starts from (the truth is 0).
+std::unique_ptr<GinsWindow> buildWindow(const World& w, const Scene& s, const GinsConfig& cfg,
+                                        double assumed_td_s = 0.0) {
   auto win = std::make_unique<GinsWindow>(cfg);
-  win->enableCamera(cameraSetup(w, cfg));
+  win->enableCamera(cameraSetup(w, cfg, assumed_td_s));
   std::set<uint64_t> known;
   auto attach = [&](int k) {
     const auto it = s.frames.find(k);
@@ -453,6 +455,53 @@ TEST(VisualWindow, NoiseFreeSolveReturnsToTheTruthFromPerturbedStates) {
   EXPECT_TRUE(st.landmarks_removed.empty());
   EXPECT_EQ(st.landmarks, static_cast<int>(w.landmarks.size()));
   EXPECT_EQ(st.gnss_downweighted, 0);
+}
+
+/// The excitation gate of the online td (visual.calibration_min_rotation_deg): the window measures how far its
+/// keyframes turned, and td is free only when that reaches the gate. The world turns ~40° with roll and pitch.
+TEST(VisualWindow, ExcitationGateFreesTdOnlyWhenTheKeyframesTurnedEnough) {
+  const World w = makeWorld(11, 60);
+  const Scene s = exactScene(w);
+  // The truth's sum of angles between consecutive keyframes (observation frames are keyframes here).
+  double turned = 0.0;
+  const std::vector<int> kf = w.keyframes();
+  for (size_t i = 1; i < kf.size(); ++i) turned += w.truth(kf[i - 1]).q_w_b.angularDistance(w.truth(kf[i]).q_w_b);
+  ASSERT_GT(turned, 30.0 * kDegToRad);
+  const double assumed_td = 0.005;  // 5 ms off the true 0
+  struct Case {
+    const char* what;
+    double gate_rad;
+    bool excited;
+  };
+  for (const Case& c : {Case{"gate off", 0.0, true}, Case{"gate below the turn", 0.5 * turned, true},
+                        Case{"gate above the turn", 1.5 * turned, false}}) {
+    SCOPED_TRACE(c.what);
+    GinsConfig cfg = windowConfig(13);  // all 13 keyframes: the calibration is released after the first solve
+    cfg.visual.calibration_min_rotation_rad = c.gate_rad;
+    // The extrinsic held at the truth: free, it would take up a time shift of a steady turn (a shift along the
+    // path and a turn of the camera), and td would not have to move.
+    cfg.visual.estimate_extrinsic = false;
+    // No pull back to the assumed value: this short window's image motion carries a few ms of td information,
+    // which the default 10 ms prior around the assumed td would share with it.
+    cfg.visual.td_prior_std_s = 1.0;
+    auto win = buildWindow(w, s, cfg, assumed_td);
+    ASSERT_EQ(win->keyframeCount(), 13u);
+    // At the truth (the nodes start there) the window measures the truth's turn.
+    EXPECT_NEAR(win->keyframeRotationRad(), turned, 1e-9);
+    const OptimizationStats first = win->optimize();  // calibration still held
+    EXPECT_FALSE(first.calibration_estimated);
+    EXPECT_DOUBLE_EQ(first.td_s, assumed_td);
+    OptimizationStats second = win->optimize();
+    for (int k = 0; k < 5; ++k) second = win->optimize();
+    EXPECT_TRUE(second.calibration_estimated);
+    EXPECT_EQ(second.calibration_excited, c.excited);
+    std::printf("[ figures  ] %s: td %.4f ms after six free solves\n", c.what, 1e3 * second.td_s);
+    if (c.excited) {
+      EXPECT_LT(std::abs(second.td_s), 0.1 * assumed_td);  // found from the exact image motion
+    } else {
+      EXPECT_DOUBLE_EQ(second.td_s, assumed_td);  // held exactly
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------------------------------

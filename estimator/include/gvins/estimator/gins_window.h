@@ -129,6 +129,7 @@ struct OptimizationStats {
   std::optional<Eigen::Isometry3d> extrinsic;
   double td_s = 0.0;
   bool calibration_estimated = false;
+  bool calibration_excited = false;  ///< the window turned enough for the excitation gate (visual config)
 };
 
 /// One residual of the window: the cost function, the parameter blocks it connects and what it is. The window
@@ -205,6 +206,9 @@ class GinsWindow {
   Eigen::Isometry3d extrinsic() const;
   double timeOffset() const { return td_[0]; }
   bool estimatingCalibration() const { return estimating_calibration_; }
+  /// Total rotation of the window's keyframes (sum of the angles between consecutive ones, rad): the excitation
+  /// gate of the online td (VisualConfig::calibration_min_rotation_rad).
+  double keyframeRotationRad() const;
   /// Keyframe nodes in the window; observation-frame nodes are not counted.
   size_t keyframeCount() const;
   /// Observation-frame nodes in the window.
@@ -297,6 +301,7 @@ class GinsWindow {
   std::array<double, 1> td_{};    ///< td (s)
   std::array<double, 9> gyro_k_{};  ///< gyro error matrix K, row-major: one block for the whole window
   bool estimating_calibration_ = false;
+  bool calibration_excited_ = true;   ///< this solve's excitation gate (keyframeRotationRad against the config)
   std::map<uint64_t, WindowLandmark> landmarks_;
   std::set<std::pair<uint64_t, uint64_t>> chi2_rejected_;  ///< (landmark, frame) left out of the second pass
 };

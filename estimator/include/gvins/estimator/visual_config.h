@@ -38,6 +38,15 @@ struct VisualConfig {
   double extrinsic_prior_position_std_m = 0.05;   ///< prior σ of T_b_c around sensors.yaml (m)
   double extrinsic_prior_rotation_std_rad = 1.0 * kDegToRad;  ///< (rad; YAML extrinsic_prior_rotation_std_deg)
   double td_prior_std_s = 0.01;                   ///< prior σ of td around sensors.yaml (s)
+  /// Excitation gate of td (0 = off, the default): td is free in a solve only when the window's keyframes
+  /// turned through at least this much in all (the sum of the rotation angles between consecutive keyframes).
+  /// Driving straight at constant speed a time shift is a shift of every camera along the track, which the
+  /// landmark depths and the extrinsic translation take up, so the data cannot hold td and it drifts (to ~57 ms
+  /// in ci_darkness's tunnel); observability-aware self-calibration updates a calibration only on the segments
+  /// that excite it
+  /// (Schneider et al., "Observability-Aware Self-Calibration of Visual and Inertial Sensors for Ego-Motion
+  /// Estimation", IEEE Sensors Journal 2019). (rad; YAML calibration_min_rotation_deg)
+  double calibration_min_rotation_rad = 0.0;
   double extrinsic_max_jump_m = 1.0;   ///< an estimate moving further in one solve is refused (IC-GVINS)
   double extrinsic_max_jump_rad = 5.0 * kDegToRad;  ///< (rad; YAML extrinsic_max_jump_deg)
   double vins_gnss_s = 5.0;            ///< mode vins: GNSS used this long after initialization (s)
