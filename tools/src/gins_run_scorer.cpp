@@ -26,8 +26,7 @@ GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s)
 void GinsRunScorer::addPose(const StampedPose& pose) {
   const sim::TruthState s = sim_.truth().atTime(pose.t);
   const Scored p{{pose.t, s.p_w, s.q_w_b()}, pose};
-  if (est_out_ != nullptr) est_out_->push_back(pose);
-  if (truth_out_ != nullptr) truth_out_->push_back(p.truth);
+  if (table_ != nullptr) table_->addPose(p.truth, p.est);
   if (first_) {
     first_ = false;
     // outagesInside: an outage counts if it starts at or after the first pose and before the end of the truth
@@ -37,7 +36,10 @@ void GinsRunScorer::addPose(const StampedPose& pose) {
     for (const sim::TimeWindow& w : sc.gnss.outages) {
       const TimeNs start = sc.start_time + secondsToNs(w.start);
       if (start < pose.t || start >= end) continue;
-      outages_.push_back({start, start + std::min(secondsToNs(w.length), end - start), 0, 0.0});
+      const TimeNs duration = std::min(secondsToNs(w.length), end - start);
+      Outage o{start, start + duration, {}};
+      o.drift.interval = {start, duration};
+      outages_.push_back(o);
     }
   }
   if (pending_) score(*pending_, false);
@@ -55,9 +57,15 @@ void GinsRunScorer::score(const Scored& p, bool last) {
   for (Outage& o : outages_) {
     if (t < o.start || t > o.end || (last && o.start == t)) continue;
     in_outage = true;
+    // outageDrift's rules: the first largest error and its time, the last error.
+    OutageDrift& d = o.drift;
     const double h = horizontalError(p.truth, p.est);
-    if (o.poses == 0 || h > o.max_horizontal_m) o.max_horizontal_m = h;
-    ++o.poses;
+    if (d.n == 0 || h > d.max_horizontal_m) {
+      d.max_horizontal_m = h;
+      d.t_max = t;
+    }
+    d.final_horizontal_m = h;
+    ++d.n;
   }
   if (t < skip_until_) return;
   addRelative(p);
@@ -100,7 +108,15 @@ void GinsRunScorer::scoreSettledPairs(std::size_t k) {
     const RelativePairError e = relativePairError(a.truth, b.truth, a.est, b.est, 1.0, kRelativeDistancesM[k]);
     rte_[k].add(e.trans_percent);
     rre_[k].add(e.rot_deg);
+    if (table_ != nullptr) table_->addPair(k, e);
   }
+}
+
+void GinsRunScorer::recordTableInto(StreamedEvaluation* table) {
+  GVINS_ASSERT(skip_until_ == sim_.scenario().start_time && first_, "the table covers every pose from the first");
+  GVINS_ASSERT(table->distances() == std::vector<double>(kRelativeDistancesM.begin(), kRelativeDistancesM.end()),
+               "the table's relative distances are the scorer's");
+  table_ = table;
 }
 
 void GinsRunScorer::addOptimization(const OptimizationStats& st, const NavState& node) {
@@ -142,20 +158,23 @@ GinsSeedFigures GinsRunScorer::finish(GinsRunResult run) {
     }
   }
   // outageDrift over the outages inside the output, in scenario order.
+  OutageReport drift;
   double sum_sq = 0.0;
-  int inside = 0;
   for (const Outage& o : outages_) {
     if (o.start >= back) continue;
-    ++inside;
-    if (o.poses == 0) {
-      throw InputError("outage " + std::to_string(inside) + ": no associated pose inside the outage interval");
+    if (o.drift.n == 0) {
+      throw InputError("outage " + std::to_string(drift.outages.size() + 1) +
+                       ": no associated pose inside the outage interval");
     }
-    sum_sq += o.max_horizontal_m * o.max_horizontal_m;
+    sum_sq += o.drift.max_horizontal_m * o.drift.max_horizontal_m;
+    drift.outages.push_back(o.drift);
   }
-  if (inside > 0) {
-    f.outage_drift_rms_m = std::sqrt(sum_sq / static_cast<double>(inside));
-    f.outages = inside;
+  if (!drift.outages.empty()) {
+    drift.rms_max_horizontal_m = std::sqrt(sum_sq / static_cast<double>(drift.outages.size()));
+    f.outage_drift_rms_m = drift.rms_max_horizontal_m;
+    f.outages = static_cast<int>(drift.outages.size());
   }
+  if (table_ != nullptr) table_->setOutages(std::move(drift));
   f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
   return f;
 }

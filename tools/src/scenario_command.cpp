@@ -27,6 +27,7 @@
 #include "gvins/tools/montecarlo/study.h"
 #include "gvins/tools/scenario_bounds.h"
 #include "gvins/tools/scenario_report.h"
+#include "gvins/tools/streamed_evaluation.h"
 #include "gvins/tools/subcommands.h"
 #include "gvins/tools/trajectory_metrics.h"
 
@@ -86,7 +87,7 @@ std::vector<ReportCheck> checkBounds(const sim::ExpectConfig& expect, const Eval
   }
   if (expect.rte_percent >= 0.0) {
     for (const RelativeErrorAtDistance& rel : r.relative) {
-      if (rel.pairs.empty()) continue;
+      if (rel.rte_percent.n == 0) continue;  // no pair at this distance
       char name[64];
       std::snprintf(name, sizeof name, "RTE %.0f m mean (%%)", rel.distance_m);
       checks.push_back({name, rel.rte_percent.mean, expect.rte_percent});
@@ -140,8 +141,8 @@ int runScenario(const ScenarioArgs& a) {
   sc.render_cache = renderCacheFolder(a.render_cache);
   // Without --out (no dataset, no report to write), a GNSS/INS scenario (no camera, no generated world: those need
   // the whole truth) is simulated as the estimator reads it and scored as the run goes, as a Monte Carlo worker
-  // does (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records but its
-  // poses and the truth at each, taken as they pass, for the table (its medians are over every pose).
+  // does (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records, only the
+  // errors of every pose and relative pair, taken as they pass, for the table (its medians are over all of them).
   const bool streamed = !a.out && !sim::scenarioHasCamera(sc) && !sc.world.enabled;
   sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
 
@@ -172,11 +173,12 @@ int runScenario(const ScenarioArgs& a) {
     stream = simulator.stream();
   }
   std::optional<GinsRunScorer> scorer;
-  std::vector<StampedPose> est_poses, truth_at_poses;  // streamed: the trajectory and its truth, for the table
+  std::optional<StreamedEvaluation> table;  // streamed: the table's evaluation, made as the run goes
   GinsRunOptions run_options;
   if (streamed) {
     scorer.emplace(simulator);
-    scorer->recordPosesInto(&est_poses, &truth_at_poses);
+    table.emplace();
+    scorer->recordTableInto(&*table);
     run_options.observer = &*scorer;
     run_options.keep_records = false;
   }
@@ -207,11 +209,18 @@ int runScenario(const ScenarioArgs& a) {
   const GinsSeedFigures figures =
       scorer ? scorer->finish(std::move(ran)) : scoreGinsRun(simulator, std::move(ran), cfg.estimator.mode);
   const GinsRunResult& run = figures.run;
-  const std::vector<StampedPose>& est = scorer ? est_poses : run.trajectory;
-  const EvalOptions eval_options = scenarioEvalOptions(
-      simulator, est, cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw : AlignmentMode::kNone);
-  if (!scorer) truth_at_poses = truthAt(simulator, est);
-  const EvalResult result = evaluateTrajectories(truth_at_poses, est, eval_options);
+  // The table: evaluateTrajectories of every pose against the truth at it, made as the run went (the same numbers:
+  // tests/tools/streamed_evaluation_test.cpp) or from the kept trajectory.
+  EvalOptions eval_options;
+  EvalResult result;
+  if (table) {
+    result = table->finish();
+  } else {
+    eval_options = scenarioEvalOptions(simulator, run.trajectory,
+                                       cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw
+                                                                                   : AlignmentMode::kNone);
+    result = evaluateTrajectories(truthAt(simulator, run.trajectory), run.trajectory, eval_options);
+  }
 
   if (a.out) {
     const std::filesystem::path dir(*a.out);

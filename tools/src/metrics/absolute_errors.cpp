@@ -29,6 +29,8 @@ double horizontalError(const StampedPose& truth, const StampedPose& est) {
   return std::hypot(est.p.x() - truth.p.x(), est.p.y() - truth.p.y());
 }
 
+double verticalError(const StampedPose& truth, const StampedPose& est) { return std::fabs(est.p.z() - truth.p.z()); }
+
 double translationError(const StampedPose& truth, const StampedPose& est) { return (truth.p - est.p).norm(); }
 
 double rotationErrorDeg(const StampedPose& truth, const StampedPose& est) {
@@ -76,7 +78,7 @@ PositionComponentErrors positionComponentErrors(const std::vector<StampedPose>& 
   PositionComponentErrors c;
   for (std::size_t k = 0; k < truth.size(); ++k) {
     c.horizontal_m.push_back(horizontalError(truth[k], est[k]));
-    c.vertical_m.push_back(std::fabs(est[k].p.z() - truth[k].p.z()));
+    c.vertical_m.push_back(verticalError(truth[k], est[k]));
   }
   c.horizontal = computeStatistics(c.horizontal_m);
   c.vertical = computeStatistics(c.vertical_m);

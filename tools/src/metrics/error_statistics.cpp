@@ -11,7 +11,12 @@ double MomentAccumulator::mean() const { return n_ == 0 ? 0.0 : sum_ / static_ca
 
 double MomentAccumulator::rmse() const { return n_ == 0 ? 0.0 : std::sqrt(sse_ / static_cast<double>(n_)); }
 
-ErrorStatistics computeStatistics(const std::vector<double>& errors) {
+namespace {
+
+// The statistics of `errors`, whose order is that of the sums; `sort` sorts a sequence of the same values (a copy,
+// or `errors` itself once the sums are done) for the median.
+template <class Sequence, class Sort>
+ErrorStatistics statistics(const Sequence& errors, Sort sort) {
   ErrorStatistics s;
   s.n = errors.size();
   if (errors.empty()) return s;
@@ -27,11 +32,28 @@ ErrorStatistics computeStatistics(const std::vector<double>& errors) {
   double var = 0.0;
   for (double e : errors) var += (e - s.mean) * (e - s.mean);
   s.std = std::sqrt(var / n);
-  std::vector<double> sorted = errors;
-  std::sort(sorted.begin(), sorted.end());
+  const auto& sorted = sort();
   const std::size_t mid = sorted.size() / 2;
   s.median = sorted.size() % 2 == 1 ? sorted[mid] : 0.5 * (sorted[mid - 1] + sorted[mid]);
   return s;
+}
+
+}  // namespace
+
+ErrorStatistics computeStatistics(const std::vector<double>& errors) {
+  std::vector<double> sorted;
+  return statistics(errors, [&]() -> const std::vector<double>& {
+    sorted = errors;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted;
+  });
+}
+
+ErrorStatistics computeStatisticsInPlace(std::deque<double>& errors) {
+  return statistics(errors, [&]() -> const std::deque<double>& {
+    std::sort(errors.begin(), errors.end());
+    return errors;
+  });
 }
 
 double percentile(std::vector<double> values, double fraction) {

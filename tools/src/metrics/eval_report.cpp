@@ -45,7 +45,7 @@ void appendRelativeJson(std::string& s, const std::vector<RelativeErrorAtDistanc
   for (std::size_t k = 0; k < rels.size(); ++k) {
     const RelativeErrorAtDistance& rel = rels[k];
     if (k > 0) s += ",";
-    s += "{\"distance_m\":" + num(rel.distance_m) + ",\"pairs\":" + std::to_string(rel.pairs.size()) +
+    s += "{\"distance_m\":" + num(rel.distance_m) + ",\"pairs\":" + std::to_string(rel.rte_percent.n) +
          ",\"rte_percent\":";
     appendStats(s, rel.rte_percent);
     s += ",\"rre_deg\":";

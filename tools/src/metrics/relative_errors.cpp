@@ -123,7 +123,7 @@ RelativePairError relativePairError(const StampedPose& truth_i, const StampedPos
   const Eigen::Isometry3d E = dT_gt.inverse() * dT_est;
   RelativePairError e;
   e.trans_m = E.translation().norm();
-  e.trans_percent = e.trans_m / d * 100.0;
+  e.trans_percent = relativeTranslationPercent(e.trans_m, d);
   const Eigen::Quaterniond qE(E.linear());
   const double angle = 2.0 * std::atan2(qE.vec().norm(), std::fabs(qE.w()));
   e.rot_deg = angle * kRadToDeg;

@@ -11,11 +11,12 @@ namespace gvins::tools {
 
 /// The error of one associated pose, as the per-pose vectors below hold it (they are made of these): translation
 /// ‖p_truth − p_est‖ (m), rotation angle (deg), ZYX Euler angles of R_truth⁻¹ R_est (deg, each in (−180, 180]),
-/// horizontal sqrt(dx² + dy²) of w (m). For scorers that see the poses one at a time (gins_run_scorer.h).
+/// horizontal sqrt(dx² + dy²) and vertical |dz| of w (m). For scorers that see the poses one at a time (gins_run_scorer.h).
 double translationError(const StampedPose& truth, const StampedPose& est);
 double rotationErrorDeg(const StampedPose& truth, const StampedPose& est);
 Eigen::Vector3d attitudeAxisError(const StampedPose& truth, const StampedPose& est);
 double horizontalError(const StampedPose& truth, const StampedPose& est);
+double verticalError(const StampedPose& truth, const StampedPose& est);
 
 /// Per-pose translation errors ‖p_truth − p_est‖ (m): evo APE trans_part, rpg e_trans.
 std::vector<double> translationErrors(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est);

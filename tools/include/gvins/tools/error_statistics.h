@@ -3,6 +3,7 @@
 /// rpg_trajectory_evaluation's (compute_statistics, with num_samples) statistics.
 
 #include <cstddef>
+#include <deque>
 #include <vector>
 
 namespace gvins::tools {
@@ -47,6 +48,11 @@ class MomentAccumulator {
 
 /// Computes the statistics of `errors` (may be empty).
 ErrorStatistics computeStatistics(const std::vector<double>& errors);
+
+/// computeStatistics of `errors` (the same numbers, bit for bit) for a long series not needed afterwards: sorts it in
+/// place for the median instead of sorting a copy, so that the statistics take no memory beyond the series
+/// (StreamedEvaluation, streamed_evaluation.h). `errors` is left sorted.
+ErrorStatistics computeStatisticsInPlace(std::deque<double>& errors);
 
 /// The `fraction` quantile (0..1) of `values` (not empty) by linear interpolation between the order statistics
 /// at rank (n - 1) · fraction: Hyndman & Fan's definition 7, numpy.percentile's default. fraction 0.5 is the median.

@@ -18,6 +18,7 @@
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
 #include "gvins/tools/relative_errors.h"
+#include "gvins/tools/streamed_evaluation.h"
 
 namespace gvins::tools {
 
@@ -33,14 +34,12 @@ class GinsRunScorer final : public GinsRunObserver {
   /// as scoreGinsRun does (an outage inside the output without a pose).
   GinsSeedFigures finish(GinsRunResult run);
 
-  /// From now on, also appends every pose to *est and the truth at it to *truth (the same StampedPose truthAt
-  /// gives): for a caller that evaluates the trajectory whole after the run without keeping the run's other records
-  /// and without asking the truth again (`gvins scenario` on a streamed simulation, whose truth answers only near
-  /// the newest time asked).
-  void recordPosesInto(std::vector<StampedPose>* est, std::vector<StampedPose>* truth) {
-    est_out_ = est;
-    truth_out_ = truth;
-  }
+  /// From now on, also feeds `table` (which must outlive the scorer) every pose with the truth at it, every relative
+  /// pair at kRelativeDistancesM and, at finish(), the outage drift: what evaluateTrajectories needs for the table of
+  /// `gvins scenario` (every pose against the truth at it, no alignment), without keeping the poses and without
+  /// asking the truth again (a streamed simulation's truth answers only near the newest time asked). Only with
+  /// skip_s = 0 (the table covers every pose). Call before the first pose.
+  void recordTableInto(StreamedEvaluation* table);
 
   /// Poses held now for the relative errors (diagnostics and tests: the last max(d) metres of path).
   std::size_t heldPoses() const { return window_.size(); }
@@ -54,8 +53,7 @@ class GinsRunScorer final : public GinsRunObserver {
   // decided at finish (outagesInside: start before the last pose).
   struct Outage {
     TimeNs start = 0, end = 0;
-    std::size_t poses = 0;
-    double max_horizontal_m = 0.0;
+    OutageDrift drift;  // outageDrift's figures of the poses inside so far
   };
   void score(const Scored& p, bool last);
   /// The relative errors at kRelativeDistancesM[k] of the pairs in settled_ (both poses still in window_).
@@ -80,8 +78,7 @@ class GinsRunScorer final : public GinsRunObserver {
   std::array<MomentAccumulator, kRelativeDistancesM.size()> rte_, rre_;
   std::vector<IndexPair> settled_;
   GinsSeedFigures f_;  // the per-optimization series (NEES, calibration)
-  std::vector<StampedPose>* est_out_ = nullptr;
-  std::vector<StampedPose>* truth_out_ = nullptr;
+  StreamedEvaluation* table_ = nullptr;
 };
 
 }  // namespace gvins::tools

@@ -70,7 +70,9 @@ struct RelativeErrorOptions {
 /// Relative errors at one distance.
 struct RelativeErrorAtDistance {
   double distance_m = 0.0;            ///< nominal d (m)
-  std::vector<IndexPair> pairs;       ///< pairs evaluated (empty if fewer than min_pairs)
+  /// Pairs evaluated (empty if fewer than min_pairs); rte_percent.n counts them. Empty also when made by
+  /// StreamedEvaluation (streamed_evaluation.h), which keeps the statistics only, as are the per-pair vectors.
+  std::vector<IndexPair> pairs;
   std::vector<double> trans_m;        ///< ‖t(E)‖ per pair (m), E = (T_gt,i⁻¹ T_gt,j)⁻¹ (T_est,i⁻¹ T_est,j)
   std::vector<double> trans_percent;  ///< RTE: ‖t(E)‖ / d · 100 (nominal d) per pair (%)
   std::vector<double> rot_deg;        ///< RRE: angle(R_E) per pair (deg)
@@ -92,6 +94,10 @@ struct RelativePairError {
   double trans_percent = 0.0;  ///< ‖t(E)‖ / d · 100 (%)
   double rot_deg = 0.0;        ///< angle(R_E) (deg)
 };
+/// The RTE (%) of a relative translation error of `trans_m` metres over the nominal distance `d` (m):
+/// trans_m / d · 100; the one expression for relativePairError and StreamedEvaluation (which keeps trans_m only).
+inline double relativeTranslationPercent(double trans_m, double d) { return trans_m / d * 100.0; }
+
 RelativePairError relativePairError(const StampedPose& truth_i, const StampedPose& truth_j, const StampedPose& est_i,
                                     const StampedPose& est_j, double scale, double d);
 
