@@ -27,8 +27,17 @@ std::string scenarioSceneFile(const Simulator& sim) {
 std::shared_ptr<const render::Scene> scenarioScene(const Simulator& sim) {
   const Scenario& sc = sim.scenario();
   auto scene = std::make_shared<const render::Scene>(render::loadScene(scenarioSceneFile(sim)));
-  // A fixed scene must leave room for the route (a generated world keeps its corridor clear by construction).
-  if (!sc.world.enabled) world::checkRouteClear(sc, sim.truth(), *scene);
+  // A fixed scene must leave room for the route (a generated world keeps its corridor clear by construction). The
+  // check walks the whole route: a streamed truth, which answers only near the newest time asked, must stay at the
+  // start for the stream, so the check walks a truth of its own (the same route, integrated again, kept nowhere).
+  if (!sc.world.enabled) {
+    if (sim.storage() == SimulatorStorage::kStreamed) {
+      const TruthTrajectory route(sc, nullptr, nullptr, TruthStorage::kStreamed);
+      world::checkRouteClear(sc, route, *scene);
+    } else {
+      world::checkRouteClear(sc, sim.truth(), *scene);
+    }
+  }
   return scene;
 }
 

@@ -191,6 +191,7 @@ void writeText(const std::filesystem::path& p, const std::string& text) {
 
 void writeDataset(const Simulator& sim, const std::string& dir_name, const ProgressCallback& progress) {
   namespace fs = std::filesystem;
+  GVINS_ASSERT(sim.storage() == SimulatorStorage::kWhole, "writeDataset writes a whole simulation's data");
   const fs::path dir(dir_name);
   std::error_code ec;
   fs::create_directories(dir, ec);

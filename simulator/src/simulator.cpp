@@ -211,10 +211,10 @@ class Simulator::GeneratedStream final : public MeasurementStream {
 Simulator::Simulator(Scenario scenario, const ProgressCallback& progress, SimulatorStorage storage,
                      double streamed_window_s)
     : scenario_(std::move(scenario)), storage_(storage) {
-  if (storage_ == SimulatorStorage::kStreamed && (scenario_.world.enabled || scenarioHasCamera(scenario_))) {
+  if (storage_ == SimulatorStorage::kStreamed && !canStream(scenario_)) {
     throw InputError(scenario_.file, 0, "",
-                     "a streamed simulation is for GNSS/INS scenarios: a camera or a generated world needs the whole "
-                     "truth (simulate it whole)");
+                     "a streamed simulation cannot make a generated world, which needs the whole truth (simulate it "
+                     "whole)");
   }
   // The IMU log is made through a lost block (its error processes go on) before the odometer or a fix inside it
   // asks the truth: the window reaches back over the longest one too.
@@ -314,5 +314,7 @@ std::unique_ptr<MeasurementStream> Simulator::stream() const {
 }
 
 bool scenarioHasCamera(const Scenario& sc) { return sc.camera.IsDefined() && !sc.camera.IsNull(); }
+
+bool canStream(const Scenario& sc) { return !sc.world.enabled; }
 
 }  // namespace gvins::sim

@@ -109,6 +109,46 @@ TEST(CameraMeasurementStream, FirstFrameLimitsOnlyTheFrames) {
   EXPECT_LE(images, 5u);
 }
 
+TEST(CameraMeasurementStream, StreamedSimulationGivesTheWholeOnesStream) {
+  // A streamed simulation (doc/memory.md) holds no record and a moving window of truth; the camera renders from it
+  // as the stream reaches each frame. Every record and every frame's pixels and pose are those of the whole one.
+  // A 1 s truth window: nothing asks the truth further behind its newest time (the exposure reaches ahead).
+  std::string why;
+  if (!haveGl(&why)) GTEST_SKIP() << "no GL context: " << why;
+  const Simulator whole(shortCameraScenario());
+  const Simulator streamed(shortCameraScenario(), {}, SimulatorStorage::kStreamed, 1.0);
+  EXPECT_TRUE(streamed.data().imu.empty());
+  CameraMeasurementStream a(whole);
+  CameraMeasurementStream b(streamed);
+  size_t records = 0, frames = 0;
+  for (;;) {
+    const std::optional<Measurement> x = a.next();
+    const std::optional<Measurement> y = b.next();
+    ASSERT_EQ(x.has_value(), y.has_value()) << "after " << records << " records";
+    if (!x) break;
+    ASSERT_EQ(x->index(), y->index()) << "record " << records;
+    ASSERT_EQ(measurementTime(*x), measurementTime(*y)) << "record " << records;
+    if (const auto* i = std::get_if<ImuSample>(&*x)) {
+      const auto& j = std::get<ImuSample>(*y);
+      ASSERT_TRUE(i->dtheta == j.dtheta && i->dvel == j.dvel && i->dt == j.dt) << "IMU record " << records;
+    } else if (const auto* g = std::get_if<GnssFix>(&*x)) {
+      const auto& k = std::get<GnssFix>(*y);
+      ASSERT_TRUE(g->position.lat == k.position.lat && g->position.lon == k.position.lon &&
+                  g->position.h == k.position.h && g->std_ned == k.std_ned)
+          << "GNSS fix " << records;
+    } else if (const auto* f = std::get_if<ImageFrame>(&*x)) {
+      const auto& h = std::get<ImageFrame>(*y);
+      ASSERT_TRUE(f->image && h.image);
+      ASSERT_EQ(f->image->pixels, h.image->pixels) << "frame " << frames;
+      EXPECT_TRUE(a.lastFrame()->T_w_c.matrix() == b.lastFrame()->T_w_c.matrix()) << "frame " << frames;
+      ++frames;
+    }
+    ++records;
+  }
+  EXPECT_GT(frames, 40u);
+  EXPECT_EQ(records, whole.data().imu.size() + whole.data().gnss.size() + whole.data().odometer.size() + frames);
+}
+
 TEST(CameraMeasurementStream, NoCameraIsAnInputError) {
   const Scenario sc = loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml", GVINS_SOURCE_DIR);
   EXPECT_THROW(scenarioCameraConfig(sc), InputError);

@@ -100,9 +100,13 @@ TEST_P(StreamedSimulation, StreamIsTheWholeStreamRecordForRecord) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, StreamedSimulation, ::testing::Values("ci_imu_gaps", "ci_degraded", "ci_outage"));
 
-TEST(StreamedSimulation, RefusesACamera) {
-  const Scenario sc = scenario("ci_camera");
-  EXPECT_THROW(Simulator sim(sc, {}, SimulatorStorage::kStreamed), gvins::InputError);
+TEST(StreamedSimulation, RefusesAGeneratedWorld) {
+  // A generated world is made from the whole route (tree canopy, meshes) before the first record; a camera in a
+  // fixed scene streams (tests/simulator/camera_stream_test.cpp).
+  const Scenario world = scenario("ci_world_camera");
+  EXPECT_FALSE(canStream(world));
+  EXPECT_THROW(Simulator sim(world, {}, SimulatorStorage::kStreamed), gvins::InputError);
+  EXPECT_TRUE(canStream(scenario("ci_camera")));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <memory>
 #include <utility>
 
+#include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
 #include "gvins/common/units.h"
 #include "gvins/simulator/camera_stream.h"
@@ -77,11 +78,13 @@ namespace {
 GinsSeedFigures simulateRunAndScore(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                     const std::optional<std::string>& mode,
                                     const std::optional<std::string>& config_file, bool streaming) {
-  // Streaming scores a GNSS/INS scenario from a streamed simulation too (no truth, no record held); a camera or a
-  // generated world needs the whole truth.
-  const bool streamed_sim = streaming && !sim::scenarioHasCamera(sc) && !sc.world.enabled;
+  // Streaming scores from a streamed simulation too (no truth, no record held), cameras in a fixed scene included
+  // (frames rendered as the stream reaches them); a generated world needs the whole truth, and so does mode vins,
+  // scored after the run (aligned over the whole trajectory).
+  const bool streamed_sim = streaming && sim::canStream(sc) && mode.value_or("gins") != "vins";
   const sim::Simulator sim(sc, {}, streamed_sim ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
   const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
+  GVINS_ASSERT(!streamed_sim || rc.estimator.mode != EstimatorMode::kVins, "mode vins is scored on a whole simulation");
   if (rc.estimator.mode == EstimatorMode::kGins) {
     const std::unique_ptr<MeasurementStream> stream = sim.stream();
     return runAndScore(sim, *stream, rc, skip_s, streaming);

@@ -328,10 +328,10 @@ mc::StudySettings requestedSettings(const McArgs& a, const std::optional<std::st
   mc::validateAblation(s.ablation, "command line");
   sim::Scenario sc = sim::loadScenario(s.scenario);
   mc::applyAblation(s.ablation, &sc);
-  // Only the truth's duration and the sensors are needed: a GNSS/INS scenario is not generated (streamed storage
-  // integrates the route and holds nothing; doc/memory.md).
-  const bool streamed = !sim::scenarioHasCamera(sc) && !sc.world.enabled;
-  const sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
+  // Only the truth's duration and the sensors are needed: the records are not generated (streamed storage integrates
+  // the route and holds nothing; doc/memory.md) unless a generated world needs the whole truth.
+  const sim::Simulator simulator(
+      sc, {}, sim::canStream(sc) ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
   RunConfig rc = runConfigForDataset(simulator.sensors(), config);
   applyMode(&rc, a.mode, rc.camera.has_value());
   mc::applyAblation(s.ablation, &rc);

@@ -139,11 +139,12 @@ int runScenario(const ScenarioArgs& a) {
   sim::Scenario sc = sim::loadScenario(a.scenario);
   if (a.seed) sc.seed = *a.seed;
   sc.render_cache = renderCacheFolder(a.render_cache);
-  // Without --out (no dataset, no report to write), a GNSS/INS scenario (no camera, no generated world: those need
-  // the whole truth) is simulated as the estimator reads it and scored as the run goes, as a Monte Carlo worker
-  // does (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records, only the
+  // Without --out (no dataset, no report to write), a scenario without a generated world (which needs the whole
+  // truth) is simulated as the estimator reads it (a camera's frames rendered as the stream reaches them) and scored
+  // as the run goes, as a Monte Carlo worker does, except in mode vins (aligned over the whole trajectory after the
+  // run) (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records, only the
   // errors of every pose and relative pair, taken as they pass, for the table (its medians are over all of them).
-  const bool streamed = !a.out && !sim::scenarioHasCamera(sc) && !sc.world.enabled;
+  const bool streamed = !a.out && sim::canStream(sc) && a.mode.value_or("") != "vins";
   sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
 
   // The configuration a run on the written dataset would get (the same sensors.yaml, the same route).
@@ -159,6 +160,7 @@ int runScenario(const ScenarioArgs& a) {
   }
   // The report's ±3σ bands need the window's covariance; computing it leaves the estimate bit for bit unchanged
   // (tests/scenario/report_sigma_test.cpp) and costs time (doc/reports.md).
+  GVINS_ASSERT(!streamed || cfg.estimator.mode != EstimatorMode::kVins, "mode vins is scored on a whole simulation");
   const bool report = a.out && a.report;
   if (report && a.sigma) cfg.estimator.compute_covariance = true;
 
