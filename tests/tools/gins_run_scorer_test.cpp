@@ -110,6 +110,47 @@ TEST(GinsRunScorer, SameFiguresOnCiGins) {
   expectSameFigures(batch, streamed);
 }
 
+// Mode vins is aligned after the run: on a streamed simulation (runGinsScenarioStreaming) the truth at every pose and
+// each optimization's scores are taken as the run goes (the truth answers only near the newest time asked, here a
+// 20 s window, shorter than the 95 s run; the newest node can be a few seconds behind the stream) and scoreGinsRun
+// scores on them: the figures of scoreGinsRun on the whole simulation, bit for bit.
+class TruthTaker final : public tools::GinsRunObserver {
+ public:
+  explicit TruthTaker(const sim::Simulator& sim) : sim_(sim) {}
+  void addPose(const StampedPose& pose) override { truth.push_back(tools::truthPoseAt(sim_, pose.t)); }
+  void addOptimization(const OptimizationStats& stats, const NavState& node) override {
+    tools::scoreOptimization(stats, node, sim_, std::nullopt, &optimizations);
+  }
+  std::vector<StampedPose> truth;
+  GinsSeedFigures optimizations;
+
+ private:
+  const sim::Simulator& sim_;
+};
+
+TEST(GinsRunScorer, AlignedScoresFromTheTruthTakenDuringTheRun) {
+  const sim::Simulator streamed(
+      sim::loadScenario(std::string(GVINS_TEST_DATA_DIR) + "/scenarios/scorer_two_laps.yaml", GVINS_SOURCE_DIR), {},
+      sim::SimulatorStorage::kStreamed, 20.0);
+  tools::RunConfig rc = tools::runConfigForDataset(streamed.sensors(), std::nullopt);
+  tools::applyMode(&rc, "gins", false);
+  rc.estimator.compute_covariance = true;  // the NEES series
+  TruthTaker taker(streamed);
+  tools::GinsRunOptions options;
+  options.observer = &taker;
+  const std::unique_ptr<MeasurementStream> stream = streamed.stream();
+  const tools::GinsRunResult run = tools::runGins(*stream, rc, options);
+  for (double skip_s : {0.0, 10.0}) {
+    // The whole simulation's truth (the same samples) answers after the run.
+    const GinsSeedFigures whole = tools::scoreGinsRun(twoLaps(), run, EstimatorMode::kVins, skip_s);
+    const GinsSeedFigures taken =
+        tools::scoreGinsRun(streamed, run, EstimatorMode::kVins, skip_s, taker.truth, taker.optimizations);
+    EXPECT_EQ(whole.outages, 3);
+    EXPECT_FALSE(whole.nees_pos.empty());
+    expectSameFigures(whole, taken);
+  }
+}
+
 TEST(DistancePairFinder, StreamedPairsAreThoseOfTheLinearScan) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> step(0.0, 3.0);

@@ -24,8 +24,7 @@ GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s)
 }
 
 void GinsRunScorer::addPose(const StampedPose& pose) {
-  const sim::TruthState s = sim_.truth().atTime(pose.t);
-  const Scored p{{pose.t, s.p_w, s.q_w_b()}, pose};
+  const Scored p{truthPoseAt(sim_, pose.t), pose};
   if (table_ != nullptr) table_->addPose(p.truth, p.est);
   if (first_) {
     first_ = false;

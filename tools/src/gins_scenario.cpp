@@ -17,13 +17,15 @@
 
 namespace gvins::tools {
 
+StampedPose truthPoseAt(const sim::Simulator& sim, TimeNs t) {
+  const sim::TruthState s = sim.truth().atTime(t);
+  return {t, s.p_w, s.q_w_b()};
+}
+
 std::vector<StampedPose> truthAt(const sim::Simulator& sim, const std::vector<StampedPose>& est) {
   std::vector<StampedPose> truth;
   truth.reserve(est.size());
-  for (const StampedPose& p : est) {
-    const sim::TruthState s = sim.truth().atTime(p.t);
-    truth.push_back({p.t, s.p_w, s.q_w_b()});
-  }
+  for (const StampedPose& p : est) truth.push_back(truthPoseAt(sim, p.t));
   return truth;
 }
 
@@ -78,13 +80,11 @@ namespace {
 GinsSeedFigures simulateRunAndScore(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                     const std::optional<std::string>& mode,
                                     const std::optional<std::string>& config_file, bool streaming) {
-  // Streaming scores from a streamed simulation too (no truth, no record held), cameras in a fixed scene included
-  // (frames rendered as the stream reaches them); a generated world needs the whole truth, and so does mode vins,
-  // scored after the run (aligned over the whole trajectory).
-  const bool streamed_sim = streaming && sim::canStream(sc) && mode.value_or("gins") != "vins";
+  // Streaming scores from a streamed simulation too (no simulated record held, a moving window of truth), cameras in
+  // a fixed scene included (frames rendered as the stream reaches them); a generated world needs the whole truth.
+  const bool streamed_sim = streaming && sim::canStream(sc);
   const sim::Simulator sim(sc, {}, streamed_sim ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
   const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
-  GVINS_ASSERT(!streamed_sim || rc.estimator.mode != EstimatorMode::kVins, "mode vins is scored on a whole simulation");
   if (rc.estimator.mode == EstimatorMode::kGins) {
     const std::unique_ptr<MeasurementStream> stream = sim.stream();
     return runAndScore(sim, *stream, rc, skip_s, streaming);
@@ -115,10 +115,37 @@ GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& st
 
 namespace {
 
+/// What scoreGinsRun asks the truth for, taken during the run (mode vins streaming, aligned after the run, on a
+/// streamed simulation whose truth answers only near the newest time asked): the truth at every pose, and each
+/// optimization's scores.
+class TruthRecorder final : public GinsRunObserver {
+ public:
+  explicit TruthRecorder(const sim::Simulator& sim) : sim_(sim), camera_(trueCameraCalibration(sim)) {}
+  void addPose(const StampedPose& pose) override { truth_.push_back(truthPoseAt(sim_, pose.t)); }
+  void addOptimization(const OptimizationStats& stats, const NavState& node) override {
+    scoreOptimization(stats, node, sim_, camera_, &optimizations_);
+  }
+  GinsSeedFigures score(GinsRunResult run, EstimatorMode mode, double skip_s) {
+    return scoreGinsRun(sim_, std::move(run), mode, skip_s, truth_, std::move(optimizations_));
+  }
+
+ private:
+  const sim::Simulator& sim_;
+  std::optional<sim::render::CameraSimConfig> camera_;
+  std::vector<StampedPose> truth_;
+  GinsSeedFigures optimizations_;
+};
+
 GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s,
                             bool streaming) {
-  if (!streaming || rc.estimator.mode == EstimatorMode::kVins) {
-    return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
+  if (!streaming) return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
+  if (rc.estimator.mode == EstimatorMode::kVins) {
+    // Aligned over the whole trajectory after the run: the records are kept, the truth taken as the run goes.
+    TruthRecorder recorder(sim);
+    GinsRunOptions options;
+    options.observer = &recorder;
+    GinsRunResult run = runGins(stream, rc, options);
+    return recorder.score(std::move(run), rc.estimator.mode, skip_s);
   }
   GinsRunScorer scorer(sim, skip_s);
   GinsRunOptions options;
@@ -156,13 +183,24 @@ void scoreOptimization(const OptimizationStats& st, const NavState& node, const 
 }
 
 GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s) {
+  const std::vector<StampedPose> truth = truthAt(sim, run.trajectory);
+  GinsSeedFigures optimizations;
+  const std::optional<sim::render::CameraSimConfig> camera_truth = trueCameraCalibration(sim);
+  for (size_t i = 0; i < run.stats.size(); ++i) {
+    scoreOptimization(run.stats[i], run.node_states[i], sim, camera_truth, &optimizations);
+  }
+  return scoreGinsRun(sim, std::move(run), mode, skip_s, truth, std::move(optimizations));
+}
+
+GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s,
+                             const std::vector<StampedPose>& truth, GinsSeedFigures optimizations) {
+  GVINS_ASSERT(truth.size() == run.trajectory.size(), "the truth at every pose of the run");
   const sim::Scenario& sc = sim.scenario();
-  GinsSeedFigures f;
+  GinsSeedFigures f = std::move(optimizations);
   f.run = std::move(run);
   f.rte_percent.fill(std::numeric_limits<double>::quiet_NaN());
   f.rre_deg.fill(std::numeric_limits<double>::quiet_NaN());
   const std::vector<StampedPose>& est = f.run.trajectory;
-  const std::vector<StampedPose> truth = truthAt(sim, est);
   for (size_t i = 0; i < est.size(); ++i) {
     const double e = (est[i].p - truth[i].p).norm();
     // A NaN compares false with everything: the finite flag, not the maximum, reports it.
@@ -216,8 +254,6 @@ GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, Estim
     f.outage_drift_rms_m = drift.rms_max_horizontal_m;
     f.outages = static_cast<int>(drift.outages.size());
   }
-  const std::optional<sim::render::CameraSimConfig> camera_truth = trueCameraCalibration(sim);
-  for (size_t i = 0; i < f.run.stats.size(); ++i) scoreOptimization(f.run.stats[i], f.run.node_states[i], sim, camera_truth, &f);
   f.real_time_factor = f.run.wall_seconds > 0 ? f.run.data_seconds / f.run.wall_seconds : 0.0;
   return f;
 }

@@ -20,7 +20,9 @@
 
 namespace gvins::tools {
 
-/// The simulator truth at the times of `est` (IMU centre, w frame).
+/// The simulator truth at time `t` (IMU centre, w frame).
+StampedPose truthPoseAt(const sim::Simulator& sim, TimeNs t);
+/// The simulator truth at the times of `est` (truthPoseAt of each).
 std::vector<StampedPose> truthAt(const sim::Simulator& sim, const std::vector<StampedPose>& est);
 
 /// The scenario's GNSS outages that start inside the estimator output `est`, clipped to the end of the run.
@@ -89,6 +91,12 @@ std::map<std::string, double> scenarioMetrics(const GinsSeedFigures& f);
 /// Scores a finished run of `sim`'s data against its truth (what runGinsScenario does after running): the
 /// alignment of `mode` (posyaw for vins), RMS values outside GNSS outages and after the first `skip_s`.
 GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s = 0.0);
+/// The same with what it asks the truth for already taken: `truth`, the truth at each pose of run.trajectory
+/// (truthPoseAt), and `optimizations`, scoreOptimization of every optimization of the run in order (its series
+/// only): for a streamed simulation, whose truth answers only near the newest time asked, these are taken as the run
+/// goes (mode vins in runGinsScenarioStreaming). The same figures, bit for bit.
+GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s,
+                             const std::vector<StampedPose>& truth, GinsSeedFigures optimizations);
 
 /// The true camera calibration of `sim`'s scenario (its camera section; sensors.yaml states camera.assumed), or
 /// none without a camera.
@@ -111,10 +119,11 @@ GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust&
                                 const std::optional<std::string>& mode = std::nullopt,
                                 const std::optional<std::string>& config_file = std::nullopt);
 /// runGinsScenario without keeping the records: scored as the run goes (GinsRunScorer, gins_run_scorer.h), and a
-/// scenario without camera or generated world simulated as it is read (SimulatorStorage::kStreamed), so that
-/// memory does not grow with the data (the Monte Carlo workers); the figures are the same, bit for bit, and `run`
-/// holds no record (its totals are there). Mode vins, aligned over the whole trajectory after the run, keeps its
-/// records and is scored by scoreGinsRun.
+/// scenario without a generated world simulated as it is read (SimulatorStorage::kStreamed; a camera renders each
+/// frame as the stream reaches it), so that memory does not grow with the data (the Monte Carlo workers); the
+/// figures are the same, bit for bit, and `run` holds no record (its totals are there). Mode vins, aligned over the
+/// whole trajectory after the run, keeps its records and the truth at each pose (taken as the run goes) and is
+/// scored by scoreGinsRun on them.
 GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                          const std::optional<std::string>& mode,
                                          const std::optional<std::string>& config_file);
