@@ -5,7 +5,7 @@
 # study process and its worker; worker_MB: the worker's own peak, from its log; aggregate_MB: the study process
 # reading the finished study again, `gvins montecarlo --aggregate DIR --no-plots`, which is what the study process
 # does at its end), wall and CPU time of the study. With --scenario-command, `gvins scenario SCENARIO` instead.
-# A measurement, not a test: the 24 h study took 49 min of CPU (80 min of wall time) on this shared machine.
+# A measurement, not a test: the 24 h study takes 16 min of CPU (49 min before the route profile sums were linear).
 #
 # usage: tools/measure_montecarlo_memory.sh [--gvins PATH] [--work DIR] [--hours "1 3 6"] [--scenario-command]
 #   --gvins PATH          the gvins program (default build/release/tools/gvins); give an older build to compare
