@@ -38,13 +38,23 @@ PAPER_ABSOLUTE = {  # Table III: (ARE deg, ATE m) for exp-2, exp-3a, exp-3b
 }
 EXPERIMENTS = ("exp-2", "exp-3a", "exp-3b")
 
-# Our analogs: (experiment, mode) -> scenario. The camera modes have no full-length world yet (their rows say so).
+# Our analogs: (experiment, mode) -> scenario. GNSS/INS on the full-length routes (scenarios/); the camera modes on
+# the full-length camera worlds generated along the same routes (scenarios/worlds/).
 ANALOGS = {
     ("exp-1", "gins"): "corridor_tunnel",
     ("exp-2", "gins"): "open_sky_loop",
     ("exp-3a", "gins"): "campus_1535",
     ("exp-3b", "gins"): "campus_2554",
 }
+WORLDS = {
+    "exp-1": "corridor_tunnel_world",
+    "exp-2": "open_sky_loop_world",
+    "exp-3a": "campus_1535_world",
+    "exp-3b": "campus_2554_world",
+}
+for _exp, _world in WORLDS.items():
+    ANALOGS[(_exp, "gvins")] = _world
+    ANALOGS[(_exp, "vins")] = _world
 # Paper rows and the mode that would be their analog.
 PAPER_MODES = {"IC-VINS": "vins", "IC-GVINS": "gvins"}
 # Short camera scenarios that exist (not analogs of a paper experiment's length): the camera modes' own table.
@@ -95,8 +105,15 @@ def relative_table(root, experiments, title):
         else:
             lines.append("| GNSS/INS, ours (`%s`, gins; %s) | " % (scenario, seeds_note(s)) + " | ".join(
                 "%s / %s" % (cell(s, "rre_%dm_deg" % d), cell(s, "rte_%dm_percent" % d)) for d in DISTANCES) + " |")
-        lines.append("| IC-VINS, ours | no analog yet: no full-length camera world of %s |%s" %
-                     (exp, " |" * (len(DISTANCES) - 1)))
+        for method, mode in (("IC-VINS", "vins"), ("IC-GVINS", "gvins")):
+            world = ANALOGS[(exp, mode)]
+            s = load(root, world, mode)
+            if s is None:
+                lines.append("| %s, ours (`%s`, %s) | not run |%s" % (method, world, mode, " |" * (len(DISTANCES) - 1)))
+            else:
+                lines.append("| %s, ours (`%s`, %s; %s) | " % (method, world, mode, seeds_note(s)) + " | ".join(
+                    "%s / %s" % (cell(s, "rre_%dm_deg" % d), cell(s, "rte_%dm_percent" % d)) for d in DISTANCES) +
+                    " |")
     return lines + [""]
 
 
@@ -112,9 +129,14 @@ def absolute_table(root):
         row.append("not run" if s is None else "%s / %s" % (cell(s, "are_deg"), cell(s, "ate_m")))
     lines.append("| GNSS/INS, ours (mode gins; " + ", ".join(ANALOGS[(e, "gins")] for e in EXPERIMENTS) + ") | " +
                  " | ".join(row) + " |")
-    for method in PAPER_MODES:
-        lines.append("| %s, ours | " % method +
-                     " | ".join("no analog yet" for _ in EXPERIMENTS) + " |")
+    for method, mode in PAPER_MODES.items():
+        row = []
+        for exp in EXPERIMENTS:
+            s = load(root, ANALOGS[(exp, mode)], mode)
+            row.append("not run" if s is None else "%s / %s (%s)" % (cell(s, "are_deg"), cell(s, "ate_m"),
+                                                                     seeds_note(s)))
+        lines.append("| %s, ours (mode %s; " % (method, mode) + ", ".join(ANALOGS[(e, mode)] for e in EXPERIMENTS) +
+                     ") | " + " | ".join(row) + " |")
     return lines + [""]
 
 
@@ -128,8 +150,15 @@ def experiment1_table(root):
         lines.append("| GNSS/INS, ours (`corridor_tunnel`, gins) | %s | %s | %s | %s | %s |" % (
             cell(s, "ate_m"), cell(s, "are_deg"), cell(s, "outage_drift_rms_m"), cell(s, "rte_100m_percent"),
             seeds_note(s)))
-    lines.append("| IC-VINS / IC-GVINS, ours | no full-length analog yet (`corridor_tunnel_camera` is 410 m of the "
-                 "paper's 1151 m; below) | | | | |")
+    for method, mode in (("IC-VINS", "vins"), ("IC-GVINS", "gvins")):
+        world = ANALOGS[("exp-1", mode)]
+        s = load(root, world, mode)
+        if s is None:
+            lines.append("| %s, ours (`%s`, %s) | not run | | | | |" % (method, world, mode))
+        else:
+            lines.append("| %s, ours (`%s`, %s) | %s | %s | %s | %s | %s |" % (
+                method, world, mode, cell(s, "ate_m"), cell(s, "are_deg"), cell(s, "outage_drift_rms_m"),
+                cell(s, "rte_100m_percent"), seeds_note(s)))
     return lines + [""]
 
 
@@ -159,16 +188,17 @@ def main(argv):
         sys.stderr.write(__doc__)
         return 2
     root, out = args
-    seeds = sorted({load(root, sc, m)["study"]["seeds"] for (sc, m) in
-                    [(v, "gins") for v in ANALOGS.values()] + [(c, md) for c in CAMERA_SCENARIOS
-                                                               for md in ("gvins", "vins")]
+    studies = [(sc, m) for (_, m), sc in ANALOGS.items()] + [(c, md) for c in CAMERA_SCENARIOS
+                                                                for md in ("gvins", "vins")]
+    seeds = sorted({"%s.%s %s" % (sc, m, load(root, sc, m)["study"]["seeds"]) for (sc, m) in studies
                     if load(root, sc, m) is not None})
     lines = ["# Paper-style tables: our simulated analogs next to IC-GVINS (Tang et al., RA-L 2023, Tables I-III)", "",
-             "Ours: median (p95) over the ok sensor seeds of each study (`gvins montecarlo`, seeds %s%s); studies in "
+             "Ours: median (p95) over the ok sensor seeds of each study (`gvins montecarlo`; seeds: %s%s); studies in "
              "`%s`. Relative errors are the means over 50-200 m sub-trajectories (rpg/evo); ATE/ARE unaligned for "
              "gins and gvins, position + yaw aligned for vins, as the paper scores IC-VINS. The paper's numbers come "
-             "from real data with a camera; our full-length analogs are GNSS/INS only so far (mode gins: the paper "
-             "has no such row), because full-length camera worlds do not exist yet." % (
+             "from real data with a camera; ours come from simulation: GNSS/INS on the full-length routes (mode gins: "
+             "the paper has no such row) and IC-VINS / IC-GVINS on the camera worlds generated along the same "
+             "routes (scenarios/worlds/, 640x512 at 10 Hz)." % (
                  ", ".join(seeds) if seeds else "none", (", commit " + commit) if commit else "", root), ""]
     lines += relative_table(root, ["exp-2"], "Table I form: relative rotation and translation error in experiment-2")
     lines += relative_table(root, ["exp-3a", "exp-3b"],
@@ -176,9 +206,9 @@ def main(argv):
     lines += absolute_table(root)
     lines += experiment1_table(root)
     lines += camera_table(root)
-    missing = ["IC-VINS and IC-GVINS rows of Tables I-III (exp-2, exp-3a, exp-3b): no full-length camera world",
-               "IC-VINS / IC-GVINS on experiment-1: corridor_tunnel_camera covers 410 m of 1151 m",
-               "VINS-Mono and OpenVINS rows: other systems, not part of this project"]
+    missing = ["%s (%s): study not run" % (sc, m) for (_, m), sc in sorted(ANALOGS.items())
+               if load(root, sc, m) is None]
+    missing.append("VINS-Mono and OpenVINS rows: other systems, not part of this project")
     lines += ["### Paper rows without an analog yet", ""] + ["- " + m for m in missing] + [""]
     text = "\n".join(lines)
     tmp = out + ".partial"
