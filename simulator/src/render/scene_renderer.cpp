@@ -7,6 +7,7 @@
 #include <string>
 #include <tuple>
 
+#include "cell_visibility.h"
 #include "gl_functions.h"
 #include "lsan_exemption.h"
 #include "gvins/common/error.h"
@@ -170,6 +171,9 @@ struct SceneRenderer::Impl {
   std::map<const Model*, std::vector<GpuMesh>> object_meshes;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
   TextureFilter filter = TextureFilter::kTrilinear;
+  bool pixel_centre_culling = true;
+  double world_radius = 0.0;  // m, largest distance of a static vertex from the world origin (cell_visibility.h)
+  SceneRenderer::DrawStats stats;  // of the last drawStatic
 
   GLint uniform(const char* name) {
     const auto key = std::make_pair(program, std::string(name));
@@ -338,6 +342,8 @@ struct SceneRenderer::Impl {
           mesh.max_w = mesh.max_w.cwiseMax(p);
         }
         mesh.height = mesh.max_w.z() - mesh.min_w.z();
+        world_radius = std::max(world_radius,
+                                static_cast<double>(mesh.min_w.cwiseAbs().cwiseMax(mesh.max_w.cwiseAbs()).norm()));
         static_meshes.push_back(mesh);
       }
     }
@@ -416,34 +422,21 @@ struct SceneRenderer::Impl {
     fb_height = height;
   }
 
-  // The static cells in the view (bounding box against the frustum's side and near planes), nearest first and the
-  // ground layers last, top layer first: hidden fragments then fail llvmpipe's early depth test instead of being
-  // shaded and overwritten.
+  // The static cells in the view (cell_visibility.h: bounding box against the frustum's side and near planes, and
+  // holding a pixel centre), nearest first and the ground layers last, top layer first: hidden fragments then fail
+  // llvmpipe's early depth test instead of being shaded and overwritten.
   void drawStatic(const PinholeView& view, const Eigen::Matrix4d& cam_from_world) {
-    const Eigen::Matrix3d R = cam_from_world.topLeftCorner<3, 3>();
-    const Eigen::Vector3d t = cam_from_world.topRightCorner<3, 1>();
-    const Eigen::Vector3d centre_w = -R.transpose() * t;
-    // Side planes through the camera centre at the outer pixel edges, as n·p_c >= 0 inside.
-    const double W = view.width, H = view.height;
-    const Eigen::Vector3d planes[4] = {{view.fx, 0.0, view.cx + 0.5}, {-view.fx, 0.0, W - 0.5 - view.cx},
-                                       {0.0, view.fy, view.cy + 0.5}, {0.0, -view.fy, H - 0.5 - view.cy}};
+    const CellVisibilityTest test(view, cam_from_world, world_radius, pixel_centre_culling);
+    const Eigen::Vector3d& centre_w = test.centre();
     order.clear();
+    stats = SceneRenderer::DrawStats{};
     for (size_t i = 0; i < static_meshes.size(); ++i) {
       const GpuMesh& mesh = static_meshes[i];
-      Eigen::Vector3d corners[8];
-      for (int k = 0; k < 8; ++k) {
-        const Eigen::Vector3d p((k & 1) ? mesh.max_w.x() : mesh.min_w.x(), (k & 2) ? mesh.max_w.y() : mesh.min_w.y(),
-                                (k & 4) ? mesh.max_w.z() : mesh.min_w.z());
-        corners[k] = R * p + t;
-      }
-      bool outside = true;
-      for (const Eigen::Vector3d& c : corners) outside = outside && c.z() < view.near;
-      for (const Eigen::Vector3d& n : planes) {
-        bool all_out = true;
-        for (const Eigen::Vector3d& c : corners) all_out = all_out && n.dot(c) < 0.0;
-        outside = outside || all_out;
-      }
-      if (outside) continue;
+      const CellVisibility visibility = test.classify(mesh.min_w, mesh.max_w);
+      if (visibility == CellVisibility::kOutsideFrustum) continue;
+      ++stats.cells_in_frustum;
+      stats.triangles_in_frustum += static_cast<size_t>(mesh.index_count / 3);
+      if (visibility == CellVisibility::kNoPixelCentre) continue;
       const Eigen::Vector3d nearest = centre_w.cwiseMax(mesh.min_w.cast<double>()).cwiseMin(mesh.max_w.cast<double>());
       // Flat batches (ground layers: grass under road under sidewalk) after the rest and upper layer first, so a
       // layer below fails the depth test where one above covers it; everything else nearest first.
@@ -453,7 +446,11 @@ struct SceneRenderer::Impl {
     std::stable_sort(order.begin(), order.end(), [](const DrawKey& a, const DrawKey& b) {
       return std::tie(a.group, a.layer, a.distance) < std::tie(b.group, b.layer, b.distance);
     });
-    for (const DrawKey& k : order) drawMesh(static_meshes[k.index]);
+    for (const DrawKey& k : order) {
+      drawMesh(static_meshes[k.index]);
+      ++stats.cells_drawn;
+      stats.triangles_drawn += static_cast<size_t>(static_meshes[k.index].index_count / 3);
+    }
   }
 
   void drawMesh(const GpuMesh& m) {
@@ -469,6 +466,7 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRend
   GVINS_ASSERT(scene_ != nullptr, "null scene");
   [[maybe_unused]] const ThirdPartyAllocations exempt;  // shader compilation, uploads (lsan_exemption.h)
   impl_->filter = options.texture_filter;
+  impl_->pixel_centre_culling = options.pixel_centre_culling;
   impl_->context = createGlContext(options.context);
   impl_->gl = &impl_->context->gl();
   impl_->zone_count = static_cast<int>(scene_->light_zones.size());
@@ -598,6 +596,8 @@ void SceneRenderer::draw(const PinholeView& view) {
   m.drawStatic(view, cam_from_world);
   gl.BindVertexArray(0);
 }
+
+SceneRenderer::DrawStats SceneRenderer::lastDrawStats() const { return impl_->stats; }
 
 void SceneRenderer::readBack(const PinholeView& view, RawFrame* out) {
   [[maybe_unused]] const ThirdPartyAllocations exempt;  // read-back paths built on first use (lsan_exemption.h)

@@ -66,13 +66,17 @@ enum class TextureFilter { kTrilinear, kBilinearNearestMip };
 struct SceneRendererOptions {
   GlContextOptions context;  ///< backend and GL version
   TextureFilter texture_filter = TextureFilter::kTrilinear;
+  /// Skip static cells whose image holds no pixel centre (they cannot produce a fragment, so the frames do not
+  /// change; cell_visibility.h). Off only to check exactly that (render_pixel_centre_culling_test.cpp).
+  bool pixel_centre_culling = true;
 };
 
 /// Owns a GL context and the scene's GPU resources. Not thread-safe; one render at a time.
 class SceneRenderer {
  public:
   /// Creates the context, compiles the shaders and uploads the scene (static instances are baked into world-frame
-  /// buffers, one per texture and 25 m ground cell, so a view draws only the cells in its frustum, nearest first). Throws InputError when the
+  /// buffers, one per texture and 25 m ground cell, so a view draws only the cells in its frustum whose image holds a
+  /// pixel centre, nearest first). Throws InputError when the
   /// context cannot be created or a shader fails (naming the backend / the GL log).
   SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRendererOptions& options);
   ~SceneRenderer();
@@ -90,6 +94,15 @@ class SceneRenderer {
   /// Hands what draw() queued to the rasterizer without waiting for it (llvmpipe rasterizes on its own threads, so
   /// the caller's thread is free until readBack()).
   void flush();
+
+  /// What the last draw() did with the static cells (for tests and benchmarks).
+  struct DrawStats {
+    size_t cells_in_frustum = 0;      ///< cells meeting the frustum
+    size_t triangles_in_frustum = 0;  ///< their triangles
+    size_t cells_drawn = 0;           ///< of those, drawn (their image holds a pixel centre)
+    size_t triangles_drawn = 0;       ///< their triangles
+  };
+  DrawStats lastDrawStats() const;
 
   const Scene& scene() const { return *scene_; }
   /// Context description (renderer and GL version strings).
