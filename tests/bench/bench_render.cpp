@@ -12,7 +12,8 @@
 //   BM_CameraBlur/subframes:  the whole camera at 640x512 on the campus with N motion-blur sub-frames
 //   BM_WorldCamera/world/width: the whole camera on a world generated along a paper route (scenarios/worlds/), the
 //                             paper's camera at the scenario's T_b_c, frames every 0.1 s along the truth from the
-//                             end of the static start (generated into the world cache at first use; the Wuhan
+//                             end of the static start; counters tri_frustum / tri_drawn: static triangles per frame
+//                             in the frustum and drawn (the rest culled by scene_renderer.cpp's pixel-centre test) (generated into the world cache at first use; the Wuhan
 //                             world needs the track: GVINS_DATA_DIR, else the case is skipped)
 
 #include <benchmark/benchmark.h>
@@ -216,10 +217,14 @@ void BM_WorldCamera(benchmark::State& state) {
   TimeNs t = first;
   const double cpu0 = processCpuMs();
   bool written = false;
+  double in_frustum = 0.0, drawn = 0.0;  // static triangles per frame
   for (auto _ : state) {
     const TimeNs next = t + 100'000'000 > last ? first : t + 100'000'000;
     const std::optional<CameraFrame> frame = sim.render(t, pose, next);
     benchmark::DoNotOptimize(frame->image->pixels.data());
+    const SceneRenderer::DrawStats stats = sim.lastDrawStats();  // of the frame drawn ahead: the same views shifted
+    in_frustum += static_cast<double>(stats.triangles_in_frustum);
+    drawn += static_cast<double>(stats.triangles_drawn);
     if (!written) {
       maybeWrite(std::string(kWorlds[index]) + "_" + std::to_string(width), *frame->image);
       written = true;
@@ -229,6 +234,8 @@ void BM_WorldCamera(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["cpu_ms"] = (processCpuMs() - cpu0) / static_cast<double>(state.iterations());
   state.counters["triangles"] = static_cast<double>(w.scene->triangleCount());
+  state.counters["tri_frustum"] = in_frustum / static_cast<double>(state.iterations());
+  state.counters["tri_drawn"] = drawn / static_cast<double>(state.iterations());
   state.SetLabel(kWorlds[index]);
 }
 

@@ -403,6 +403,8 @@ void CameraSimulator::setRenderCache(std::shared_ptr<RenderCache> cache) {
 
 size_t CameraSimulator::framesDrawnAhead() const { return impl_->frames_drawn_ahead; }
 
+SceneRenderer::DrawStats CameraSimulator::lastDrawStats() const { return impl_->renderer->lastDrawStats(); }
+
 RenderCache::Stats CameraSimulator::cacheStats() const {
   return impl_->cache ? impl_->cache->stats() : RenderCache::Stats{};
 }

@@ -29,6 +29,7 @@
 #include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/render/render_cache.h"
 #include "gvins/simulator/render/scene.h"
+#include "gvins/simulator/render/scene_renderer.h"
 
 namespace gvins::sim::render {
 
@@ -89,6 +90,8 @@ class CameraSimulator {
   RenderCache::Stats cacheStats() const;
   /// Frames so far whose GL draw had been issued ahead by the previous call (render's t_next) and was used.
   size_t framesDrawnAhead() const;
+  /// What the renderer's last draw did with the static cells (in the frustum, drawn; scene_renderer.h).
+  SceneRenderer::DrawStats lastDrawStats() const;
 
   const CameraModel& camera() const;
   const CameraSimConfig& config() const;
