@@ -31,6 +31,10 @@ class CellVisibilityTest {
 
   /// Camera centre in the world frame.
   const Eigen::Vector3d& centre() const { return centre_w_; }
+  const Eigen::Matrix3d& R_c_w() const { return R_; }
+  const Eigen::Vector3d& t_c_w() const { return t_; }
+  /// GL's projection error bound (pixels) times the depth (m): divide by a point's depth.
+  double floatMargin() const { return float_margin_; }
 
  private:
   PinholeView view_;

@@ -9,6 +9,7 @@
 
 #include "cell_visibility.h"
 #include "gl_functions.h"
+#include "occlusion_buffer.h"
 #include "lsan_exemption.h"
 #include "gvins/common/error.h"
 
@@ -135,6 +136,7 @@ struct GpuMesh {
   float height = 0.0f;  // vertical extent (m) of the batch, for the draw order
   Eigen::Vector3f min_w = Eigen::Vector3f::Zero();  // world bounding box, for culling and the draw order
   Eigen::Vector3f max_w = Eigen::Vector3f::Zero();
+  std::vector<std::array<Eigen::Vector3f, 3>> occluders;  // its large triangles (occlusion_buffer.h), world frame
 };
 
 // Edge of the square ground cells the static world is cut into (m): small enough that a view culls most cells and
@@ -168,10 +170,12 @@ struct SceneRenderer::Impl {
     size_t index;     // into static_meshes
   };
   std::vector<DrawKey> order;  // per draw
+  std::vector<size_t> candidates;  // per draw: cells in the frustum holding a pixel centre
   std::map<const Model*, std::vector<GpuMesh>> object_meshes;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
   TextureFilter filter = TextureFilter::kTrilinear;
   bool pixel_centre_culling = true;
+  bool occlusion_culling = true;
   double world_radius = 0.0;  // m, largest distance of a static vertex from the world origin (cell_visibility.h)
   SceneRenderer::DrawStats stats;  // of the last drawStatic
 
@@ -342,6 +346,16 @@ struct SceneRenderer::Impl {
           mesh.max_w = mesh.max_w.cwiseMax(p);
         }
         mesh.height = mesh.max_w.z() - mesh.min_w.z();
+        if (mesh.height >= kFlatHeight) {
+          for (size_t k = 0; k + 2 < local.size(); k += 3) {
+            std::array<Eigen::Vector3f, 3> tri;
+            for (size_t j = 0; j < 3; ++j) {
+              const Vertex& v = cell_vertices[local[k + j]];
+              tri[j] = Eigen::Vector3f(v.position[0], v.position[1], v.position[2]);
+            }
+            if (0.5 * (tri[1] - tri[0]).cross(tri[2] - tri[0]).norm() >= kMinOccluderArea) mesh.occluders.push_back(tri);
+          }
+        }
         world_radius = std::max(world_radius,
                                 static_cast<double>(mesh.min_w.cwiseAbs().cwiseMax(mesh.max_w.cwiseAbs()).norm()));
         static_meshes.push_back(mesh);
@@ -423,12 +437,14 @@ struct SceneRenderer::Impl {
   }
 
   // The static cells in the view (cell_visibility.h: bounding box against the frustum's side and near planes, and
-  // holding a pixel centre), nearest first and the ground layers last, top layer first: hidden fragments then fail
-  // llvmpipe's early depth test instead of being shaded and overwritten.
+  // holding a pixel centre; occlusion_buffer.h: not wholly behind the large triangles in view), nearest first and
+  // the ground layers last, top layer first: hidden fragments then fail llvmpipe's early depth test instead of
+  // being shaded and overwritten.
   void drawStatic(const PinholeView& view, const Eigen::Matrix4d& cam_from_world) {
     const CellVisibilityTest test(view, cam_from_world, world_radius, pixel_centre_culling);
     const Eigen::Vector3d& centre_w = test.centre();
     order.clear();
+    candidates.clear();
     stats = SceneRenderer::DrawStats{};
     for (size_t i = 0; i < static_meshes.size(); ++i) {
       const GpuMesh& mesh = static_meshes[i];
@@ -437,6 +453,25 @@ struct SceneRenderer::Impl {
       ++stats.cells_in_frustum;
       stats.triangles_in_frustum += static_cast<size_t>(mesh.index_count / 3);
       if (visibility == CellVisibility::kNoPixelCentre) continue;
+      candidates.push_back(i);
+    }
+    if (occlusion_culling) {
+      OcclusionBuffer occlusion(view, test.R_c_w(), test.t_c_w(), test.floatMargin());
+      for (size_t i : candidates) {
+        for (const auto& tri : static_meshes[i].occluders) occlusion.addOccluder(tri[0], tri[1], tri[2]);
+      }
+      size_t kept = 0;
+      for (size_t i : candidates) {
+        if (occlusion.hidden(static_meshes[i].min_w, static_meshes[i].max_w)) {
+          ++stats.cells_hidden;
+        } else {
+          candidates[kept++] = i;
+        }
+      }
+      candidates.resize(kept);
+    }
+    for (size_t i : candidates) {
+      const GpuMesh& mesh = static_meshes[i];
       const Eigen::Vector3d nearest = centre_w.cwiseMax(mesh.min_w.cast<double>()).cwiseMin(mesh.max_w.cast<double>());
       // Flat batches (ground layers: grass under road under sidewalk) after the rest and upper layer first, so a
       // layer below fails the depth test where one above covers it; everything else nearest first.
@@ -467,6 +502,7 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRend
   [[maybe_unused]] const ThirdPartyAllocations exempt;  // shader compilation, uploads (lsan_exemption.h)
   impl_->filter = options.texture_filter;
   impl_->pixel_centre_culling = options.pixel_centre_culling;
+  impl_->occlusion_culling = options.occlusion_culling;
   impl_->context = createGlContext(options.context);
   impl_->gl = &impl_->context->gl();
   impl_->zone_count = static_cast<int>(scene_->light_zones.size());

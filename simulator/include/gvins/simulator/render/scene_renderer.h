@@ -67,8 +67,12 @@ struct SceneRendererOptions {
   GlContextOptions context;  ///< backend and GL version
   TextureFilter texture_filter = TextureFilter::kTrilinear;
   /// Skip static cells whose image holds no pixel centre (they cannot produce a fragment, so the frames do not
-  /// change; cell_visibility.h). Off only to check exactly that (render_pixel_centre_culling_test.cpp).
+  /// change; cell_visibility.h). Off only to check exactly that (render_cell_culling_test.cpp).
   bool pixel_centre_culling = true;
+  /// Skip static cells wholly hidden behind the large triangles in view, building faces and walls (conservative,
+  /// with the depth buffer's resolution as margin: the frames do not change; occlusion_buffer.h). Off only to
+  /// check exactly that (render_cell_culling_test.cpp).
+  bool occlusion_culling = true;
 };
 
 /// Owns a GL context and the scene's GPU resources. Not thread-safe; one render at a time.
@@ -76,7 +80,7 @@ class SceneRenderer {
  public:
   /// Creates the context, compiles the shaders and uploads the scene (static instances are baked into world-frame
   /// buffers, one per texture and 25 m ground cell, so a view draws only the cells in its frustum whose image holds a
-  /// pixel centre, nearest first). Throws InputError when the
+  /// pixel centre and that are not hidden behind large triangles, nearest first). Throws InputError when the
   /// context cannot be created or a shader fails (naming the backend / the GL log).
   SceneRenderer(std::shared_ptr<const Scene> scene, const SceneRendererOptions& options);
   ~SceneRenderer();
@@ -99,7 +103,8 @@ class SceneRenderer {
   struct DrawStats {
     size_t cells_in_frustum = 0;      ///< cells meeting the frustum
     size_t triangles_in_frustum = 0;  ///< their triangles
-    size_t cells_drawn = 0;           ///< of those, drawn (their image holds a pixel centre)
+    size_t cells_hidden = 0;          ///< of those, hidden behind occluders (not drawn)
+    size_t cells_drawn = 0;           ///< of those, drawn (their image holds a pixel centre, not hidden)
     size_t triangles_drawn = 0;       ///< their triangles
   };
   DrawStats lastDrawStats() const;
