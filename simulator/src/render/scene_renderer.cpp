@@ -9,8 +9,8 @@
 
 #include "cell_visibility.h"
 #include "gl_functions.h"
-#include "occlusion_buffer.h"
 #include "lsan_exemption.h"
+#include "occlusion_buffer.h"
 #include "gvins/common/error.h"
 
 namespace gvins::sim::render {
