@@ -14,6 +14,33 @@ bool holdsPixelCentre(double lo, double hi, int n) {
 
 }  // namespace
 
+std::optional<BoxImage> boxImage(const PinholeView& view, const Eigen::Matrix3d& R_c_w, const Eigen::Vector3d& t_c_w,
+                                 double float_margin, const Eigen::Vector3f& min_w, const Eigen::Vector3f& max_w) {
+  BoxImage b;
+  b.zmin = 1e300;
+  b.umin = b.vmin = 1e300;
+  b.umax = b.vmax = -1e300;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d p((k & 1) ? max_w.x() : min_w.x(), (k & 2) ? max_w.y() : min_w.y(),
+                            (k & 4) ? max_w.z() : min_w.z());
+    const Eigen::Vector3d c = R_c_w * p + t_c_w;
+    if (c.z() < view.near) return std::nullopt;
+    b.zmin = std::min(b.zmin, c.z());
+    const double u = view.fx * c.x() / c.z() + view.cx;
+    const double v = view.fy * c.y() / c.z() + view.cy;
+    b.umin = std::min(b.umin, u);
+    b.umax = std::max(b.umax, u);
+    b.vmin = std::min(b.vmin, v);
+    b.vmax = std::max(b.vmax, v);
+  }
+  const double margin = float_margin / b.zmin + 1.0 / 64.0;
+  b.umin -= margin;
+  b.umax += margin;
+  b.vmin -= margin;
+  b.vmax += margin;
+  return b;
+}
+
 CellVisibilityTest::CellVisibilityTest(const PinholeView& view, const Eigen::Matrix4d& cam_from_world,
                                        double world_radius, bool pixel_centre_test)
     : view_(view), pixel_centre_test_(pixel_centre_test) {
@@ -53,23 +80,10 @@ CellVisibility CellVisibilityTest::classify(const Eigen::Vector3f& min_w, const 
     if (all_out) return CellVisibility::kOutsideFrustum;
   }
   if (!pixel_centre_test_) return CellVisibility::kMaybeVisible;
-  // All corners in front of the near plane: the box's image is the convex hull of the corners' images (no clipping
-  // involved), so it lies in their bounding rectangle.
-  double zmin = 1e300;
-  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
-  for (const Eigen::Vector3d& c : corners) {
-    if (c.z() < view_.near) return CellVisibility::kMaybeVisible;
-    zmin = std::min(zmin, c.z());
-    const double u = view_.fx * c.x() / c.z() + view_.cx;
-    const double v = view_.fy * c.y() / c.z() + view_.cy;
-    umin = std::min(umin, u);
-    umax = std::max(umax, u);
-    vmin = std::min(vmin, v);
-    vmax = std::max(vmax, v);
-  }
-  const double margin = float_margin_ / zmin + 1.0 / 64.0;
-  if (!holdsPixelCentre(umin - margin, umax + margin, view_.width) ||
-      !holdsPixelCentre(vmin - margin, vmax + margin, view_.height)) {
+  const std::optional<BoxImage> image = boxImage(view_, R_, t_, float_margin_, min_w, max_w);
+  if (!image) return CellVisibility::kMaybeVisible;  // reaches behind the near plane: clipped, draw it
+  if (!holdsPixelCentre(image->umin, image->umax, view_.width) ||
+      !holdsPixelCentre(image->vmin, image->vmax, view_.height)) {
     return CellVisibility::kNoPixelCentre;
   }
   return CellVisibility::kMaybeVisible;

@@ -7,11 +7,25 @@
 //    here). A 25 m ground cell seen at grazing angle beyond ~200 m spans a fraction of a pixel row: on the
 //    generated worlds most of what lies ahead within the 2 km far plane is such cells.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "gvins/simulator/render/scene_renderer.h"
 
 namespace gvins::sim::render {
+
+/// Where a world box's image can reach, for the exact culls: the bounding rectangle of its corners' images (px)
+/// widened by GL's rounding (`float_margin` / the nearest depth + 1/64 px of vertex snapping), and that depth.
+struct BoxImage {
+  double zmin = 0.0;                        ///< nearest corner depth (m)
+  double umin = 0.0, umax = 0.0, vmin = 0.0, vmax = 0.0;  ///< widened rectangle (px)
+};
+
+/// The box's image when all 8 corners lie in front of the near plane (the image is then the convex hull of the
+/// corners' images, no clipping involved, so it lies in their rectangle); nullopt otherwise.
+std::optional<BoxImage> boxImage(const PinholeView& view, const Eigen::Matrix3d& R_c_w, const Eigen::Vector3d& t_c_w,
+                                 double float_margin, const Eigen::Vector3f& min_w, const Eigen::Vector3f& max_w);
 
 enum class CellVisibility {
   kOutsideFrustum,   ///< behind the near plane or outside a side plane

@@ -1,5 +1,7 @@
 #include "occlusion_buffer.h"
 
+#include "cell_visibility.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -87,25 +89,12 @@ void OcclusionBuffer::addOccluder(const Eigen::Vector3f& a_w, const Eigen::Vecto
 }
 
 bool OcclusionBuffer::hidden(const Eigen::Vector3f& min_w, const Eigen::Vector3f& max_w) const {
-  double zmin = std::numeric_limits<double>::infinity();
-  double umin = zmin, umax = -zmin, vmin = zmin, vmax = -zmin;
-  for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d p((k & 1) ? max_w.x() : min_w.x(), (k & 2) ? max_w.y() : min_w.y(),
-                            (k & 4) ? max_w.z() : min_w.z());
-    const Eigen::Vector3d c = R_ * p + t_;
-    if (c.z() < view_.near) return false;
-    zmin = std::min(zmin, c.z());
-    const double u = view_.fx * c.x() / c.z() + view_.cx;
-    const double v = view_.fy * c.y() / c.z() + view_.cy;
-    umin = std::min(umin, u);
-    umax = std::max(umax, u);
-    vmin = std::min(vmin, v);
-    vmax = std::max(vmax, v);
-  }
   // The pixel centres the box's image may cover (its corners' rectangle, widened by GL's rounding).
-  const double margin = float_margin_ / zmin + 1.0 / 64.0;
-  const double u_lo = std::ceil(std::max(umin - margin, 0.0)), u_hi = std::floor(std::min(umax + margin, view_.width - 1.0));
-  const double v_lo = std::ceil(std::max(vmin - margin, 0.0)), v_hi = std::floor(std::min(vmax + margin, view_.height - 1.0));
+  const std::optional<BoxImage> image = boxImage(view_, R_, t_, float_margin_, min_w, max_w);
+  if (!image) return false;
+  const double zmin = image->zmin;
+  const double u_lo = std::ceil(std::max(image->umin, 0.0)), u_hi = std::floor(std::min(image->umax, view_.width - 1.0));
+  const double v_lo = std::ceil(std::max(image->vmin, 0.0)), v_hi = std::floor(std::min(image->vmax, view_.height - 1.0));
   if (u_lo > u_hi || v_lo > v_hi) return false;  // no pixel centre: the pixel-centre test's business
   const int tx0 = static_cast<int>(u_lo) / tile_, tx1 = static_cast<int>(u_hi) / tile_;
   const int ty0 = static_cast<int>(v_lo) / tile_, ty1 = static_cast<int>(v_hi) / tile_;
