@@ -71,15 +71,15 @@ INSTANTIATE_TEST_SUITE_P(
 // are checked by `gvins scenario --mode vins`). ci_campus_2554_world is not here: at this test's seed 11 its online
 // extrinsic translation error (0.043 m) exceeds its stored bound (0.038 m, 1.5 x the worst of seeds 1..10), a tail
 // of the estimator's extrinsic estimate on that cut, and seed 15 misses its ATE bound (doc/scenario_library.md); its
-// bounds are stored all the same. ci_wuhan_world is not here either, for CI time: it holds its bounds at seed 11 but
-// took 36 s in ctest (23 s alone), above the ~20 s a new CI test may cost (`gvins scenario scenarios/ci_wuhan_world.yaml
-// --seed 11` runs the same check).
+// bounds are stored all the same. ci_wuhan_world (the recorded Wuhan track's shipped excerpt on its urban world) took
+// 36 s in ctest before the renderer's exact cell culls (doc/camera_pipeline.md "Third round"); 16 s alone after.
 INSTANTIATE_TEST_SUITE_P(
     World, StressScenario,
     ::testing::Values(StressCase{"ci_world_camera.yaml", "gvins", "generated world: a turn, a bump, canopy GNSS"},
                       StressCase{"ci_open_sky_world.yaml", "gvins", "exp-2 cut: playground, a turn, the hill"},
                       StressCase{"ci_campus_1535_world.yaml", "gvins", "exp-3a cut: campus, bump, canopy, stop, turn"},
-                      StressCase{"ci_corridor_tunnel_world.yaml", "gvins", "exp-1 cut: corridor, turn, tunnel without GNSS"}),
+                      StressCase{"ci_corridor_tunnel_world.yaml", "gvins", "exp-1 cut: corridor, turn, tunnel without GNSS"},
+                      StressCase{"ci_wuhan_world.yaml", "gvins", "Wuhan replay cut: stop, two turns, canopy GNSS float"}),
     [](const ::testing::TestParamInfo<StressCase>& i) {
       std::string n = i.param.file;
       return n.substr(0, n.size() - 5);
