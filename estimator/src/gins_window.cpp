@@ -421,7 +421,7 @@ double GinsWindow::keyframeRotationRad() const {
   double total = 0.0;
   const WindowNode* previous = nullptr;
   for (const auto& n : nodes_) {
-    if (!n->frame) continue;  // GNSS-only nodes: the keyframes alone span the window
+    if (!n->frame) continue;  // GNSS-only nodes carry no camera: the camera nodes alone span the window
     if (previous) {
       const Eigen::Map<const Eigen::Quaterniond> a(previous->pose.data() + 3), b(n->pose.data() + 3);
       total += a.angularDistance(b);

@@ -42,10 +42,9 @@ struct VisualConfig {
   /// turned through at least this much in all (the sum of the rotation angles between consecutive keyframes).
   /// Driving straight at constant speed a time shift is a shift of every camera along the track, which the
   /// landmark depths and the extrinsic translation take up, so the data cannot hold td and it drifts (to ~57 ms
-  /// in ci_darkness's tunnel); observability-aware self-calibration updates a calibration only on the segments
-  /// that excite it
-  /// (Schneider et al., "Observability-Aware Self-Calibration of Visual and Inertial Sensors for Ego-Motion
-  /// Estimation", IEEE Sensors Journal 2019). (rad; YAML calibration_min_rotation_deg)
+  /// in ci_darkness's tunnel). Observability-aware self-calibration updates a calibration only on the segments
+  /// that excite it (Schneider et al., "Observability-Aware Self-Calibration of Visual and Inertial Sensors for
+  /// Ego-Motion Estimation", IEEE Sensors Journal 2019). (rad; YAML calibration_min_rotation_deg)
   double calibration_min_rotation_rad = 0.0;
   double extrinsic_max_jump_m = 1.0;   ///< an estimate moving further in one solve is refused (IC-GVINS)
   double extrinsic_max_jump_rad = 5.0 * kDegToRad;  ///< (rad; YAML extrinsic_max_jump_deg)
