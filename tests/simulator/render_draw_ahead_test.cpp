@@ -1,10 +1,15 @@
-// Drawing the next frame ahead (CameraSimulator::render's t_next): the GL draw of frame N+1 is issued before frame
-// N's sensor pass, so llvmpipe rasterizes it meanwhile. The frames (image, depth, mask, exposure state) must be
-// those rendered one by one without it, also when the promise of the next stamp is broken, when two cameras
-// alternate on one thread (two GL contexts), and around dropped and black frames.
+// Drawing the next frame ahead (CameraSimulator::render's t_next): the GL draw of frame N+1 is issued while frame
+// N's sensor pass runs on a helper thread, and llvmpipe rasterizes it while the caller goes on. The frames (image,
+// depth, mask, exposure state) must be those rendered one by one without it (the sensor pass then runs on the
+// caller's thread after the read-back), also when the promise of the next stamp is broken, when two cameras
+// alternate on one thread (two GL contexts), around dropped and black frames, and at full size on the shipped
+// campus (where the draw and the sensor pass take milliseconds each and so truly overlap).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "gvins/simulator/render/camera_simulator.h"
@@ -128,6 +133,47 @@ TEST_F(RenderDrawAhead, DroppedAndBlackFramesAndBlurAreNotDrawnAhead) {
     expectSame(blur.renderCameraPoses(kTimes[i], movingPose(), next), expected_blur[i], i);
   }
   EXPECT_EQ(blur.framesDrawnAhead(), 0u);
+}
+
+TEST(RenderDrawAheadCampus, FramesAt640EqualThoseRenderedOneByOne) {
+  GVINS_REQUIRE_GL();
+  auto scene = std::make_shared<Scene>(loadScene(std::string(GVINS_SOURCE_DIR) + "/scenes/campus/scene.yaml"));
+  CameraSimConfig config;
+  config.intrinsics.width = 640;
+  config.intrinsics.height = 512;
+  config.intrinsics.fx = 393.5;
+  config.intrinsics.fy = 393.0;
+  config.intrinsics.cx = 321.0;
+  config.intrinsics.cy = 254.4;
+  config.intrinsics.k1 = -0.12;
+  config.intrinsics.k2 = 0.06;
+  config.intrinsics.p1 = 2e-4;
+  config.photometric.auto_exposure = true;  // each frame's exposure follows the mean the last pass computed
+  config.photometric.vignetting = 0.2;
+  config.output_depth = true;
+  // Along the campus's main road, 1.5 m up, turning: every frame sees buildings, road and sky.
+  const PoseFunction pose = [](TimeNs t) {
+    const double s = static_cast<double>(t) * 1e-9;
+    return testing::lookNorth({-120.0 + 10.0 * s, 3.5, -1.5}, {0.0, 0.4 * std::sin(s), 0.0});
+  };
+  const size_t n = 5;
+  std::vector<std::optional<CameraFrame>> expected;
+  {
+    CameraSimulator sim(scene, config, 3, 0);
+    for (size_t i = 0; i < n; ++i) expected.push_back(sim.renderCameraPoses(static_cast<TimeNs>(i) * 100'000'000, pose));
+  }
+  CameraSimulator sim(scene, config, 3, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const std::optional<TimeNs> next =
+        i + 1 < n ? std::optional<TimeNs>(static_cast<TimeNs>(i + 1) * 100'000'000) : std::nullopt;
+    expectSame(sim.renderCameraPoses(static_cast<TimeNs>(i) * 100'000'000, pose, next), expected[i], i);
+  }
+  EXPECT_EQ(sim.framesDrawnAhead(), n - 1);
+  // Not a test of blank frames: the views differ and hold structure.
+  ASSERT_TRUE(expected[0] && expected[n - 1]);
+  EXPECT_NE(expected[0]->image->pixels, expected[n - 1]->image->pixels);
+  const auto [lo, hi] = std::minmax_element(expected[0]->image->pixels.begin(), expected[0]->image->pixels.end());
+  EXPECT_GT(*hi - *lo, 100);
 }
 
 }  // namespace
