@@ -1,8 +1,8 @@
 // Rendering speed of the shipped scenes (Google Benchmark). Run with 2 llvmpipe threads, e.g.
 //   LP_NUM_THREADS=2 build/release/tests/gvins_bench_render
 // (LP_NUM_THREADS defaults to 2 here when unset). GVINS_BENCH_FRAMES=DIR also writes one frame per case as PNG;
-// GVINS_BENCH_BILINEAR=1 renders BM_GlRender with bilinear-nearest-mip textures, GVINS_BENCH_NO_DRAW_AHEAD=1 makes
-// BM_Camera render frame by frame without naming the next stamp.
+// GVINS_BENCH_BILINEAR=1 renders BM_GlRender and BM_WorldCamera with bilinear-nearest-mip textures (a cost probe:
+// other frames), GVINS_BENCH_NO_DRAW_AHEAD=1 makes BM_Camera render frame by frame without naming the next stamp.
 //
 // Cases:
 //   BM_GlRender/scene/width:  the GL part only (SceneRenderer: draw + read back the R16 radiance) at the ideal render
@@ -209,6 +209,7 @@ void BM_WorldCamera(benchmark::State& state) {
   const Scenario& sc = w.sim->scenario();
   CameraSimConfig config = camera(width);
   config.T_b_c = scenarioCameraConfig(sc).T_b_c;  // the route's camera mounting, the paper's lens and sensor
+  if (std::getenv("GVINS_BENCH_BILINEAR") != nullptr) config.texture_filter = TextureFilter::kBilinearNearestMip;
   CameraSimulator sim(w.scene, config, 1, w.sim->truth().startTime());
   const PoseFunction pose = truthScenePose(*w.sim);
   // From the end of the static start, 0.1 s apart, wrapping before the static end.

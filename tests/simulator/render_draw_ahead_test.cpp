@@ -1,9 +1,8 @@
-// Drawing the next frame ahead (CameraSimulator::render's t_next): the GL draw of frame N+1 is issued while frame
-// N's sensor pass runs on a helper thread, and llvmpipe rasterizes it while the caller goes on. The frames (image,
-// depth, mask, exposure state) must be those rendered one by one without it (the sensor pass then runs on the
-// caller's thread after the read-back), also when the promise of the next stamp is broken, when two cameras
+// Drawing the next frame ahead (CameraSimulator::render's t_next): the GL draw of frame N+1 is issued before frame
+// N's sensor pass, so llvmpipe rasterizes it meanwhile. The frames (image, depth, mask, exposure state) must be
+// those rendered one by one without it, also when the promise of the next stamp is broken, when two cameras
 // alternate on one thread (two GL contexts), around dropped and black frames, and at full size on the shipped
-// campus (where the draw and the sensor pass take milliseconds each and so truly overlap).
+// campus (where the rasterization of frame N+1 takes milliseconds and truly overlaps frame N's sensor pass).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -282,56 +281,40 @@ struct CameraSimulator::Impl {
       }
     }
 
-    // Lens, vignetting, electrons, noise, gain, quantization (sensor_pipeline.h); then the ground truth, each output
-    // pixel taking the render pixel nearest to where its ray lands. Returns the image mean.
+    if (t_next && drawsAhead(*t_next)) {
+      const TimeNs t_center = subframeTime(exposureCentre(*t_next), 0);
+      renderer->draw(globalShutterView(t_center, T_w_c, true));
+      renderer->flush();
+      drawn_ahead = *t_next;
+    }
+
+    // Lens, vignetting, electrons, noise, gain, quantization (sensor_pipeline.h).
     SensorFrameParams params;
     params.exposure_ms = exposure_ms;
     params.gain = gain;
     params.noise_key = splitMix64(noise_key ^ static_cast<uint64_t>(t_cam));
-    auto develop = [&]() {
-      const double image_mean = sensor.develop(params, &image->pixels);
-      if (config.output_depth) {
-        out.depth.resize(image->pixels.size());
-        cv::Mat src(render_h, render_w, CV_32FC1, depth_render.data());
-        cv::Mat dst(k.height, k.width, CV_32FC1, out.depth.data());
-        if (identity_warp) {
-          src.copyTo(dst);
-        } else {
-          cv::remap(src, dst, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
-        }
+    const double mean = sensor.develop(params, &image->pixels);
+
+    // Ground truth: each output pixel takes the render pixel nearest to where its ray lands.
+    if (config.output_depth) {
+      out.depth.resize(image->pixels.size());
+      cv::Mat src(render_h, render_w, CV_32FC1, depth_render.data());
+      cv::Mat dst(k.height, k.width, CV_32FC1, out.depth.data());
+      if (identity_warp) {
+        src.copyTo(dst);
+      } else {
+        cv::remap(src, dst, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
       }
-      if (config.output_mask) {
-        out.mask.resize(image->pixels.size());
-        cv::Mat src(render_h, render_w, CV_16UC1, mask_render.data());
-        cv::Mat dst(k.height, k.width, CV_16UC1, out.mask.data());
-        if (identity_warp) {
-          src.copyTo(dst);
-        } else {
-          cv::remap(src, dst, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
-        }
+    }
+    if (config.output_mask) {
+      out.mask.resize(image->pixels.size());
+      cv::Mat src(render_h, render_w, CV_16UC1, mask_render.data());
+      cv::Mat dst(k.height, k.width, CV_16UC1, out.mask.data());
+      if (identity_warp) {
+        src.copyTo(dst);
+      } else {
+        cv::remap(src, dst, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
       }
-      return image_mean;
-    };
-    double mean = 0.0;
-    if (t_next && drawsAhead(*t_next)) {
-      // This frame is developed on a helper thread while this thread draws the next frame (GL calls stay on the
-      // context's thread): llvmpipe transforms and bins a draw on the calling thread while its rasterizer threads
-      // idle, so that time now also develops the frame. The development reads only this frame's read-back and the
-      // fixed maps, which the draw does not touch, and its result does not depend on the thread it runs on
-      // (sensor_pipeline.h): the frames do not change (render_draw_ahead_test.cpp).
-      std::future<double> developed = std::async(std::launch::async, develop);
-      try {
-        const TimeNs t_center = subframeTime(exposureCentre(*t_next), 0);
-        renderer->draw(globalShutterView(t_center, T_w_c, true));
-        renderer->flush();
-        drawn_ahead = *t_next;
-      } catch (...) {
-        developed.wait();  // it uses this frame's buffers: let it end before they go
-        throw;
-      }
-      mean = developed.get();
-    } else {
-      mean = develop();
     }
 
     if (config.photometric.auto_exposure) updateExposure(mean);
