@@ -1,6 +1,7 @@
-// Dataset folder writer (DESIGN §4): the shared writers of common/io (imu.txt, gnss.pos, odometer.txt,
-// sensors.yaml, truth.nav, truth_imu_err.txt), the TUM writer (truth.txt), plus the simulator's own
-// gnss_truth.txt and manifest.yaml; with a camera, the rendered frames (cam0/ + cam0.txt).
+// Dataset folder writer (DESIGN §4): the line formats of common/io (imu.txt, gnss.pos, odometer.txt, truth.nav,
+// truth_imu_err.txt), sensors.yaml's writer, the TUM line (truth.txt), plus the simulator's own gnss_truth.txt and
+// manifest.yaml; with a camera, the rendered frames (cam0/ + cam0.txt). One writer (DatasetWriter), fed record by
+// record by a streamed simulation or from a whole one's vectors.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -14,10 +15,14 @@
 
 #include "gvins/common/error.h"
 #include "gvins/common/io/dataset_writer.h"
+#include "gvins/common/io/gnss_file.h"
+#include "gvins/common/io/imu_file.h"
+#include "gvins/common/io/odometer_file.h"
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/rotation.h"
 #include "gvins/common/units.h"
 #include "gvins/simulator/camera_stream.h"
+#include "gvins/simulator/dataset_writer.h"
 #include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/render/camera_simulator.h"
 #include "gvins/simulator/render/image_io.h"
@@ -27,19 +32,6 @@
 namespace gvins::sim {
 
 namespace {
-struct FileCloser {
-  void operator()(FILE* f) const {
-    if (f) std::fclose(f);
-  }
-};
-using File = std::unique_ptr<FILE, FileCloser>;
-
-File openFile(const std::filesystem::path& p) {
-  File f(std::fopen(p.string().c_str(), "w"));
-  if (!f) throw InputError(p.string(), 0, "", "cannot open for writing");
-  return f;
-}
-
 double sowOf(TimeNs t) { return toWeekSow(t).sow; }
 
 // One error term: its continuous value with units and the per-sample value at the IMU interval dt.
@@ -186,83 +178,25 @@ void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p);
   if (!out) throw InputError(p.string(), 0, "", "cannot open for writing");
   out << text << "\n";
+  out.flush();
+  if (!out) throw InputError(p.string(), 0, "", "write failed");
 }
-}  // namespace
 
-void writeDataset(const Simulator& sim, const std::string& dir_name, const ProgressCallback& progress) {
+// What the manifest counts: known only when the data have been made.
+struct ManifestCounts {
+  ClockLogCounts imu_log;
+  size_t epochs = 0, fixes = 0;
+  bool odometer = false, images = false;
+};
+
+void writeManifest(const Simulator& sim, const std::string& dir, const ManifestCounts& c) {
   namespace fs = std::filesystem;
-  GVINS_ASSERT(sim.storage() == SimulatorStorage::kWhole, "writeDataset writes a whole simulation's data");
-  const fs::path dir(dir_name);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir_name, 0, "", "cannot create directory: " + ec.message());
   const Scenario& sc = sim.scenario();
-  const SimulatedData& d = sim.data();
   const TruthTrajectory& truth = sim.truth();
-
   const double dt = 1.0 / sc.imu.rate;
-  DatasetContents contents;
-  contents.sensors = sensorsConfigOf(sc);
-  const bool has_camera = sc.camera.IsDefined() && !sc.camera.IsNull();
-  // Without a camera the text files are the whole job; with one, rendering dominates (0.05 .. 0.9).
-  const double p_truth = has_camera ? 0.92 : 0.3;
-  const double p_files = has_camera ? 0.97 : 0.8;
+  const bool has_camera = scenarioHasCamera(sc);
   std::optional<render::CameraSimConfig> cam;
-  if (has_camera) {
-    cam = scenarioCameraConfig(sc);
-    contents.images = renderCamera(sim, *cam, dir, progress, 0.05, 0.9);  // rendered with the true calibration
-  }
-  contents.imu = d.imu;
-  contents.gnss = d.gnss;
-  contents.odometer = d.odometer;
-  std::vector<StampedPose> poses;
-  // The truth is where the sensor really sampled: at the start and at the true instant of every sample the IMU
-  // took (dropped ones included), so it depends on the world alone, never on the stamps' artefacts.
-  const size_t n = d.imu_error.size();
-  contents.truth.reserve(n + 1);
-  poses.reserve(n + 1);
-  contents.truth_imu_errors.reserve(n);
-  for (size_t k = 0; k <= n; ++k) {
-    const TimeNs t = k == 0 ? truth.startTime() : d.imu_error[k - 1].t;
-    const TruthState s = truth.atTime(t);
-    NavRecord r;
-    r.t = t;
-    r.position = s.geo;
-    r.v_ned = s.v_n;
-    r.roll_pitch_yaw = s.rpy;
-    contents.truth.push_back(r);
-    StampedPose p;
-    p.t = t;
-    p.p = s.p_w;
-    p.q = s.q_w_b().normalized();
-    poses.push_back(p);
-    // The biases move slowly: truth_imu_err.txt holds them at 10 Hz (the first sample at or after every 0.1 s of
-    // GPS time), which keeps a 30-minute dataset ~75 MB smaller; the in-process data keep every sample.
-    constexpr TimeNs kTenth = kNsPerSecond / 10;
-    if (k > 0 && t / kTenth > poses[k - 1].t / kTenth) {
-      const ImuErrorTruth& e = d.imu_error[k - 1];
-      ImuErrorRecord er;
-      er.t = e.t;
-      er.bias.gyro = e.gyro_bias;
-      er.bias.accel = e.accel_bias;
-      er.gyro_scale = e.gyro_scale;
-      er.accel_scale = e.accel_scale;
-      contents.truth_imu_errors.push_back(er);
-    }
-  }
-  if (progress) progress(p_truth, "truth");
-  gvins::writeDataset(dir.string(), contents);
-  if (progress) progress(p_files, "files");
-  writeTumTrajectory((dir / "truth.txt").string(), poses,
-                     "SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)");
-  {
-    File f = openFile(dir / "gnss_truth.txt");
-    std::fprintf(f.get(), "# SOW state(0 none,1 single,2 float,3 fixed) error_N error_E error_D (m) jump(0/1)\n");
-    for (const GnssEpochTruth& g : d.gnss_truth) {
-      std::fprintf(f.get(), "%.3f %d %.6f %.6f %.6f %d\n", sowOf(g.t), static_cast<int>(g.state), g.error_ned.x(),
-                   g.error_ned.y(), g.error_ned.z(), g.jump ? 1 : 0);
-    }
-  }
+  if (has_camera) cam = scenarioCameraConfig(sc);
   {
     YAML::Emitter e;
     e << YAML::BeginMap;
@@ -298,7 +232,7 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
     e << YAML::Key << "imu_assumed" << YAML::Value;
     emitProfile(e, sc.imu.assumed, dt);
     e << YAML::Key << "imu_clock" << YAML::Value;
-    emitClockArtifacts(e, sc.imu.clock, d.imu_log);
+    emitClockArtifacts(e, sc.imu.clock, c.imu_log);
     if (cam) {
       // The frames are rendered with camera_truth; sensors.yaml states camera_assumed.
       e << YAML::Key << "camera_truth" << YAML::Value;
@@ -309,8 +243,8 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       emitCameraCalibrationError(e, cam->truth(), cam->assumed);
     }
     e << YAML::Key << "gnss" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "epochs" << YAML::Value << d.gnss_truth.size();
-    e << YAML::Key << "valid_fixes" << YAML::Value << d.gnss.size();
+    e << YAML::Key << "epochs" << YAML::Value << c.epochs;
+    e << YAML::Key << "valid_fixes" << YAML::Value << c.fixes;
     const char* names[3] = {"fixed", "float", "single"};
     const GnssStateError* errs[3] = {&sc.gnss.fixed, &sc.gnss.floating, &sc.gnss.single};
     for (int k = 0; k < 3; ++k) {
@@ -351,13 +285,238 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
       << "truth.nav"
       << "truth.txt"
       << "truth_imu_err.txt";
-    if (!d.odometer.empty()) e << "odometer.txt";
-    if (!contents.images.empty()) e << "cam0.txt" << "cam0/";
+    if (c.odometer) e << "odometer.txt";
+    if (c.images) e << "cam0.txt" << "cam0/";
     e << YAML::EndSeq;
     e << YAML::EndMap;
-    writeText(dir / "manifest.yaml", e.c_str());
+    writeText(fs::path(dir) / "manifest.yaml", e.c_str());
   }
-  if (progress) progress(1.0, "written");
+}
+}  // namespace
+
+// One text file written line by line; a failed write or close throws InputError naming it.
+class DatasetWriter::File {
+ public:
+  File(const std::filesystem::path& path, const std::string& header) : path_(path.string()) {
+    file_ = std::fopen(path_.c_str(), "w");
+    if (file_ == nullptr) throw InputError(path_, 0, "", "cannot open for writing");
+    write(header);
+  }
+  ~File() {
+    if (file_ != nullptr) std::fclose(file_);  // an unfinished writer (exception in flight) just lets go
+  }
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  void write(const std::string& line) {
+    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+      throw InputError(path_, 0, "", "write failed");
+    }
+  }
+  void close() {
+    const bool failed = std::ferror(file_) != 0;
+    const int rc = std::fclose(file_);
+    file_ = nullptr;
+    if (failed || rc != 0) throw InputError(path_, 0, "", "write failed");
+  }
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+};
+
+namespace {
+constexpr const char* kTruthTumHeader = "# SOW x y z (m, w = NED at the origin, IMU centre) qx qy qz qw (R_w_b)\n";
+constexpr const char* kGnssTruthHeader =
+    "# SOW state(0 none,1 single,2 float,3 fixed) error_N error_E error_D (m) jump(0/1)\n";
+
+// The truth.nav record and the truth.txt pose of the truth at t.
+void truthRecords(const TruthTrajectory& truth, TimeNs t, NavRecord* nav, StampedPose* pose) {
+  const TruthState s = truth.atTime(t);
+  nav->t = t;
+  nav->position = s.geo;
+  nav->v_ned = s.v_n;
+  nav->roll_pitch_yaw = s.rpy;
+  pose->t = t;
+  pose->p = s.p_w;
+  pose->q = s.q_w_b().normalized();
+}
+}  // namespace
+
+DatasetWriter::DatasetWriter(const Simulator& sim, const std::string& dir, const ProgressCallback& progress,
+                             double p0, double p1)
+    : sim_(sim), dir_(dir), progress_(progress), p0_(p0), p1_(p1) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw InputError(dir_, 0, "", "cannot create directory: " + ec.message());
+  const fs::path root(dir_);
+  truth_nav_ = std::make_unique<File>(root / "truth.nav", navFileHeader());
+  truth_tum_ = std::make_unique<File>(root / "truth.txt", kTruthTumHeader);
+  gnss_truth_ = std::make_unique<File>(root / "gnss_truth.txt", kGnssTruthHeader);
+  // The truth is where the sensor really sampled: at the start and at the true instant of every sample the IMU
+  // took (dropped ones included), so it depends on the world alone, never on the stamps' artefacts.
+  last_truth_t_ = sim.truth().startTime();
+  NavRecord nav;
+  StampedPose pose;
+  truthRecords(sim.truth(), last_truth_t_, &nav, &pose);
+  truth_nav_->write(formatNavLine(nav));
+  truth_tum_->write(formatTumLine(pose) + "\n");
+}
+
+DatasetWriter::~DatasetWriter() = default;
+
+void DatasetWriter::imuRecord(const ImuSample& record) {
+  namespace fs = std::filesystem;
+  if (!imu_) {
+    writeSensorsConfig((fs::path(dir_) / "sensors.yaml").string(),
+                       datasetSensors(dir_, sensorsConfigOf(sim_.scenario()), record.t));
+    imu_odometer_column_ = record.odometer_speed.has_value();
+    imu_ = std::make_unique<File>(fs::path(dir_) / "imu.txt", imuFileHeader(imu_odometer_column_));
+  }
+  if (record.odometer_speed.has_value() != imu_odometer_column_) {
+    throw InputError((fs::path(dir_) / "imu.txt").string(), 0, "odometer_speed",
+                     "in some samples and not in others; imu.txt needs it in all or none");
+  }
+  imu_->write(formatImuLine(record, imu_odometer_column_));
+  ++imu_records_;
+  if (progress_) {
+    const TruthTrajectory& truth = sim_.truth();
+    const double f = std::clamp(nsToSeconds(record.t - truth.startTime()) / std::max(truth.duration(), 1e-9), 0.0, 1.0);
+    const int percent = static_cast<int>(100.0 * f);
+    if (percent != reported_percent_) {
+      reported_percent_ = percent;
+      progress_(p0_ + (p1_ - p0_) * f, "files");
+    }
+  }
+}
+
+void DatasetWriter::imuSampleTaken(const ImuErrorTruth& e) {
+  NavRecord nav;
+  StampedPose pose;
+  truthRecords(sim_.truth(), e.t, &nav, &pose);
+  truth_nav_->write(formatNavLine(nav));
+  truth_tum_->write(formatTumLine(pose) + "\n");
+  // The biases move slowly: truth_imu_err.txt holds them at 10 Hz (the first sample at or after every 0.1 s of
+  // GPS time), which keeps a 30-minute dataset ~75 MB smaller; the in-process data keep every sample.
+  constexpr TimeNs kTenth = kNsPerSecond / 10;
+  if (e.t / kTenth > last_truth_t_ / kTenth) {
+    ImuErrorRecord er;
+    er.t = e.t;
+    er.bias.gyro = e.gyro_bias;
+    er.bias.accel = e.accel_bias;
+    er.gyro_scale = e.gyro_scale;
+    er.accel_scale = e.accel_scale;
+    if (!truth_err_) {
+      truth_err_ = std::make_unique<File>(std::filesystem::path(dir_) / "truth_imu_err.txt",
+                                          imuErrorFileHeader(ImuErrorLayout::kScaleFactors));
+    }
+    truth_err_->write(formatImuErrorLine(er, ImuErrorLayout::kScaleFactors));
+  }
+  last_truth_t_ = e.t;
+}
+
+void DatasetWriter::imuLogEnded(const ClockLogCounts& counts) { imu_log_ = counts; }
+
+void DatasetWriter::odometer(const OdometerSample& sample) {
+  namespace fs = std::filesystem;
+  if (!odometer_) {
+    odometer_wheels_ = sample.wheel_speeds.size();
+    odometer_ = std::make_unique<File>(fs::path(dir_) / "odometer.txt", odometerFileHeader(odometer_wheels_));
+  }
+  if (sample.wheel_speeds.size() != odometer_wheels_) {
+    throw InputError((fs::path(dir_) / "odometer.txt").string(), 0, "wheel_speeds",
+                     "samples have " + std::to_string(odometer_wheels_) + " and " +
+                         std::to_string(sample.wheel_speeds.size()) +
+                         " wheel speeds; odometer.txt needs the same count on every line");
+  }
+  odometer_->write(formatOdometerLine(sample));
+  ++odometer_samples_;
+}
+
+void DatasetWriter::gnssEpoch(const GnssEpochTruth& g) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%.3f %d %.6f %.6f %.6f %d\n", sowOf(g.t), static_cast<int>(g.state),
+                g.error_ned.x(), g.error_ned.y(), g.error_ned.z(), g.jump ? 1 : 0);
+  gnss_truth_->write(line);
+  ++epochs_;
+}
+
+void DatasetWriter::gnssFix(const GnssFix& fix) {
+  namespace fs = std::filesystem;
+  const bool velocity = fix.velocity_ned && fix.velocity_std_ned;
+  if (!gnss_) {
+    gnss_velocity_columns_ = velocity;
+    gnss_ = std::make_unique<File>(fs::path(dir_) / "gnss.pos", gnssFileHeader(velocity));
+  }
+  if (velocity != gnss_velocity_columns_) {
+    throw InputError((fs::path(dir_) / "gnss.pos").string(), 0, "velocity_ned",
+                     "in some fixes and not in others; gnss.pos needs it in all or none");
+  }
+  gnss_->write(formatGnssLine(fix, gnss_velocity_columns_));
+  ++fixes_;
+}
+
+void DatasetWriter::setImages(const std::vector<ImageFrame>& frames) {
+  if (frames.empty()) return;
+  writeCameraFile((std::filesystem::path(dir_) / "cam0.txt").string(), frames);
+  has_images_ = true;
+}
+
+void DatasetWriter::finish() {
+  if (imu_records_ == 0) throw InputError(dir_, 0, "imu", "a dataset needs at least one IMU sample");
+  GVINS_ASSERT(imu_log_.has_value(), "the dataset is finished before the IMU log ended");
+  for (File* f : {imu_.get(), gnss_.get(), odometer_.get(), truth_nav_.get(), truth_tum_.get(), truth_err_.get(),
+                  gnss_truth_.get()}) {
+    if (f != nullptr) f->close();
+  }
+  ManifestCounts counts;
+  counts.imu_log = *imu_log_;
+  counts.epochs = epochs_;
+  counts.fixes = fixes_;
+  counts.odometer = odometer_samples_ > 0;
+  counts.images = has_images_;
+  writeManifest(sim_, dir_, counts);
+  if (progress_) progress_(1.0, "written");
+}
+
+void writeDataset(const Simulator& sim, const std::string& dir_name, const ProgressCallback& progress) {
+  namespace fs = std::filesystem;
+  GVINS_ASSERT(sim.storage() == SimulatorStorage::kWhole, "writeDataset writes a whole simulation's data");
+  const fs::path dir(dir_name);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir_name, 0, "", "cannot create directory: " + ec.message());
+  const Scenario& sc = sim.scenario();
+  const SimulatedData& d = sim.data();
+  std::vector<ImageFrame> images;
+  // Without a camera the text files are the whole job; with one, rendering dominates (0.05 .. 0.9).
+  const bool has_camera = scenarioHasCamera(sc);
+  if (has_camera) images = renderCamera(sim, scenarioCameraConfig(sc), dir, progress, 0.05, 0.9);
+  // The records through the writer a streamed simulation feeds as they are made: the same bytes either way.
+  DatasetWriter w(sim, dir_name, progress, has_camera ? 0.9 : 0.0, 0.97);
+  for (const ImuErrorTruth& e : d.imu_error) w.imuSampleTaken(e);
+  for (const ImuSample& s : d.imu) w.imuRecord(s);
+  w.imuLogEnded(d.imu_log);
+  for (const GnssEpochTruth& g : d.gnss_truth) w.gnssEpoch(g);
+  for (const GnssFix& f : d.gnss) w.gnssFix(f);
+  for (const OdometerSample& o : d.odometer) w.odometer(o);
+  w.setImages(images);
+  w.finish();
+}
+
+DatasetWriter::Counts writeStreamedDataset(const Simulator& sim, const std::string& dir,
+                                           const ProgressCallback& progress) {
+  GVINS_ASSERT(sim.storage() == SimulatorStorage::kStreamed, "writeStreamedDataset reads a streamed simulation");
+  if (scenarioHasCamera(sim.scenario())) {
+    throw InputError(sim.scenario().file, 0, "sensors.camera",
+                     "a streamed dataset writer has no camera (simulate the scenario whole)");
+  }
+  DatasetWriter w(sim, dir, progress);
+  std::unique_ptr<MeasurementStream> stream = sim.stream(&w);
+  while (stream->next()) {
+  }
+  w.finish();
+  return w.counts();
 }
 
 }  // namespace gvins::sim

@@ -162,10 +162,10 @@ class SimulatedStream final : public MeasurementStream {
 // The same merge over the generator, each sensor one record ahead: nothing is held but those three records.
 class Simulator::GeneratedStream final : public MeasurementStream {
  public:
-  GeneratedStream(const Scenario& sc, const TruthTrajectory& truth) : gen_(sc, truth) {
-    TimeNs true_time = 0;
-    has_imu_ = gen_.nextImu(&imu_, &true_time);
-    has_odo_ = gen_.nextOdometer(&odo_);
+  GeneratedStream(const Scenario& sc, const TruthTrajectory& truth, GeneratedRecordSink* sink)
+      : gen_(sc, truth), sink_(sink) {
+    nextImu();
+    nextOdometer();
     peekGnss();
   }
   std::optional<Measurement> next() override {
@@ -176,31 +176,53 @@ class Simulator::GeneratedStream final : public MeasurementStream {
     if (ti == kEnd && to == kEnd && tg == kEnd) return std::nullopt;
     if (ti <= to && ti <= tg) {
       Measurement m(imu_);
-      TimeNs true_time = 0;
-      has_imu_ = gen_.nextImu(&imu_, &true_time);
+      nextImu();
       return m;
     }
     if (to <= tg) {
       Measurement m(odo_);
-      has_odo_ = gen_.nextOdometer(&odo_);
+      nextOdometer();
       return m;
     }
-    Measurement m(gen_.fixOf(gnss_, gnss_sigma_));
+    const GnssFix fix = gen_.fixOf(gnss_, gnss_sigma_);
+    if (sink_) sink_->gnssFix(fix);
     peekGnss();
-    return m;
+    return Measurement(fix);
   }
 
  private:
+  void nextImu() {
+    TimeNs true_time = 0;
+    if (!sink_) {
+      has_imu_ = gen_.nextImu(&imu_, &true_time);
+      return;
+    }
+    errors_.clear();  // the samples taken up to this record (one, or none for a duplicate, or a lost block's)
+    has_imu_ = gen_.nextImu(&imu_, &true_time, &errors_);
+    for (const ImuErrorTruth& e : errors_) sink_->imuSampleTaken(e);
+    if (has_imu_) {
+      sink_->imuRecord(imu_);
+    } else {
+      sink_->imuLogEnded(gen_.imuLog());
+    }
+  }
+  void nextOdometer() {
+    has_odo_ = gen_.nextOdometer(&odo_);
+    if (has_odo_ && sink_) sink_->odometer(odo_);
+  }
   // The next epoch with a fix: its time orders the merge; the truth is asked for its position only when it is read.
   void peekGnss() {
     has_gnss_ = false;
     while (gen_.nextGnssEpoch(&gnss_, &gnss_sigma_)) {
+      if (sink_) sink_->gnssEpoch(gnss_);
       if (gnss_.state == GnssFixState::kNone) continue;
       has_gnss_ = true;
       return;
     }
   }
   Generator gen_;
+  GeneratedRecordSink* sink_ = nullptr;
+  std::vector<ImuErrorTruth> errors_;
   ImuSample imu_;
   OdometerSample odo_;
   GnssEpochTruth gnss_;
@@ -309,8 +331,13 @@ SensorsConfig sensorsConfigOf(const Scenario& sc) {
 }
 
 std::unique_ptr<MeasurementStream> Simulator::stream() const {
-  if (storage_ == SimulatorStorage::kStreamed) return std::make_unique<GeneratedStream>(scenario_, *truth_);
+  if (storage_ == SimulatorStorage::kStreamed) return std::make_unique<GeneratedStream>(scenario_, *truth_, nullptr);
   return std::make_unique<SimulatedStream>(data_);
+}
+
+std::unique_ptr<MeasurementStream> Simulator::stream(GeneratedRecordSink* sink) const {
+  GVINS_ASSERT(storage_ == SimulatorStorage::kStreamed, "a whole simulation's records are in data()");
+  return std::make_unique<GeneratedStream>(scenario_, *truth_, sink);
 }
 
 bool scenarioHasCamera(const Scenario& sc) { return sc.camera.IsDefined() && !sc.camera.IsNull(); }

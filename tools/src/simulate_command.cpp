@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gvins/common/error.h"
+#include "gvins/simulator/dataset_writer.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/render_cache_option.h"
@@ -87,15 +88,29 @@ int runSimulate(const Args& args) {
     if (seed) sc.seed = *seed;
     sc.render_cache = renderCacheFolder(render_cache);
     const bool bar = !quiet && isatty(fileno(stderr));
+    // Without a camera (rendered from the whole truth) and a generated world, the records go to their files as
+    // they are made and memory does not grow with the data (doc/memory.md); the files are the same bytes.
+    const bool streamed = sim::canStream(sc) && !sim::scenarioHasCamera(sc);
+    const double p_sim = streamed ? 0.1 : 0.8;  // streamed, the writing makes the data
     sim::ProgressCallback cb;
-    if (bar) cb = [](double f, const char* phase) { progressBar(0.8 * f, phase); };
-    sim::Simulator simulator(std::move(sc), cb);
+    if (bar) cb = [p_sim](double f, const char* phase) { progressBar(p_sim * f, phase); };
+    sim::Simulator simulator(std::move(sc), cb, streamed ? sim::SimulatorStorage::kStreamed
+                                                         : sim::SimulatorStorage::kWhole);
     sim::ProgressCallback wcb;
-    if (bar) wcb = [](double f, const char* phase) { progressBar(0.8 + 0.2 * f, phase); };
-    sim::writeDataset(simulator, out_dir, wcb);
+    if (bar) wcb = [p_sim](double f, const char* phase) { progressBar(p_sim + (1.0 - p_sim) * f, phase); };
+    size_t imu = 0, fixes = 0;
+    if (streamed) {
+      const sim::DatasetWriter::Counts n = sim::writeStreamedDataset(simulator, out_dir, wcb);
+      imu = n.imu_records;
+      fixes = n.gnss_fixes;
+    } else {
+      sim::writeDataset(simulator, out_dir, wcb);
+      imu = simulator.data().imu.size();
+      fixes = simulator.data().gnss.size();
+    }
     std::fprintf(stdout, "simulated %s: %.1f s, %.1f m, %zu IMU, %zu GNSS fixes -> %s\n",
                  simulator.scenario().name.c_str(), simulator.truth().duration(), simulator.truth().totalDistance(),
-                 simulator.data().imu.size(), simulator.data().gnss.size(), out_dir.c_str());
+                 imu, fixes, out_dir.c_str());
   } catch (const InputError& e) {
     std::fprintf(stderr, "gvins simulate: %s\n", e.what());
     return kExitUsage;

@@ -19,16 +19,7 @@ void writeDataset(const std::string& dir, const DatasetContents& c) {
   std::error_code ec;
   fs::create_directories(root, ec);
   if (ec) throw InputError(dir, 0, "", "cannot create folder: " + ec.message());
-  SensorsConfig sensors = c.sensors;
-  const int week = toWeekSow(c.imu.front().t).week;
-  if (!sensors.gps_week && week > 0) sensors.gps_week = week;
-  if (sensors.gps_week && *sensors.gps_week != week) {
-    // The files carry SOW only: a wrong week would shift every time on reading.
-    throw InputError(dir, 0, "sensors.gps_week",
-                     std::to_string(*sensors.gps_week) + " differs from the week of the first IMU sample, " +
-                         std::to_string(week));
-  }
-  writeSensorsConfig((root / "sensors.yaml").string(), sensors);
+  writeSensorsConfig((root / "sensors.yaml").string(), datasetSensors(dir, c.sensors, c.imu.front().t));
   writeImuFile((root / "imu.txt").string(), c.imu);
   if (!c.gnss.empty()) writeGnssFile((root / "gnss.pos").string(), c.gnss);
   if (!c.odometer.empty()) writeOdometerFile((root / "odometer.txt").string(), c.odometer);
@@ -39,6 +30,19 @@ void writeDataset(const std::string& dir, const DatasetContents& c) {
   }
   if (!c.truth.empty()) writeNavFile((root / "truth.nav").string(), c.truth);
   if (!c.truth_imu_errors.empty()) writeImuErrorFile((root / "truth_imu_err.txt").string(), c.truth_imu_errors);
+}
+
+SensorsConfig datasetSensors(const std::string& dir, const SensorsConfig& sensors, TimeNs first_imu) {
+  SensorsConfig out = sensors;
+  const int week = toWeekSow(first_imu).week;
+  if (!out.gps_week && week > 0) out.gps_week = week;
+  if (out.gps_week && *out.gps_week != week) {
+    // The files carry SOW only: a wrong week would shift every time on reading.
+    throw InputError(dir, 0, "sensors.gps_week",
+                     std::to_string(*out.gps_week) + " differs from the week of the first IMU sample, " +
+                         std::to_string(week));
+  }
+  return out;
 }
 
 }  // namespace gvins

@@ -100,21 +100,29 @@ void writeGnssFile(const std::string& path, const std::vector<GnssFix>& fixes) {
   }
   const bool vel = with_vel != 0;
   io_detail::TextFileWriter w(path);
-  w.write("# gnss.pos: antenna position, WGS84\n");
-  w.write(vel ? "# SOW(s) lat(deg) lon(deg) h(m) sigma_n sigma_e sigma_d (m) vn ve vd (m/s) sigma_vn sigma_ve "
-                "sigma_vd (m/s)\n"
-              : "# SOW(s) lat(deg) lon(deg) h(m) sigma_n sigma_e sigma_d (m)\n");
-  for (const GnssFix& f : fixes) {
-    w.printf("%s %s %.16e %.16e %.16e", io_detail::formatSow(f.t).c_str(), formatPosition(f.position).c_str(),
-             f.std_ned.x(), f.std_ned.y(), f.std_ned.z());
-    if (vel) {
-      const Eigen::Vector3d& vn = *f.velocity_ned;
-      const Eigen::Vector3d& vs = *f.velocity_std_ned;
-      w.printf(" %.16e %.16e %.16e %.16e %.16e %.16e", vn.x(), vn.y(), vn.z(), vs.x(), vs.y(), vs.z());
-    }
-    w.write("\n");
-  }
+  w.write(gnssFileHeader(vel));
+  for (const GnssFix& f : fixes) w.write(formatGnssLine(f, vel));
   w.close();
+}
+
+std::string gnssFileHeader(bool velocity_columns) {
+  return std::string("# gnss.pos: antenna position, WGS84\n") +
+         (velocity_columns ? "# SOW(s) lat(deg) lon(deg) h(m) sigma_n sigma_e sigma_d (m) vn ve vd (m/s) sigma_vn "
+                             "sigma_ve sigma_vd (m/s)\n"
+                           : "# SOW(s) lat(deg) lon(deg) h(m) sigma_n sigma_e sigma_d (m)\n");
+}
+
+std::string formatGnssLine(const GnssFix& f, bool velocity_columns) {
+  char buf[512];
+  int n = std::snprintf(buf, sizeof buf, "%s %s %.16e %.16e %.16e", io_detail::formatSow(f.t).c_str(),
+                        formatPosition(f.position).c_str(), f.std_ned.x(), f.std_ned.y(), f.std_ned.z());
+  if (velocity_columns) {
+    const Eigen::Vector3d& vn = f.velocity_ned.value();
+    const Eigen::Vector3d& vs = f.velocity_std_ned.value();
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), " %.16e %.16e %.16e %.16e %.16e %.16e",
+                       vn.x(), vn.y(), vn.z(), vs.x(), vs.y(), vs.z());
+  }
+  return std::string(buf, static_cast<std::size_t>(n)) + "\n";
 }
 
 Geodetic gnssPositionAsStored(const Geodetic& p) {

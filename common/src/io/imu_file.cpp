@@ -1,6 +1,7 @@
 #include "gvins/common/io/imu_file.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -197,16 +198,26 @@ void writeImuFile(const std::string& path, const std::vector<ImuSample>& samples
   }
   const bool odo = with_odo != 0;
   io_detail::TextFileWriter w(path);
-  w.write("# imu.txt: increments over the interval ending at SOW, body FRD\n");
-  w.write(odo ? "# SOW(s) dtheta_x dtheta_y dtheta_z (rad) dvel_x dvel_y dvel_z (m/s) odometer_speed (m/s)\n"
-              : "# SOW(s) dtheta_x dtheta_y dtheta_z (rad) dvel_x dvel_y dvel_z (m/s)\n");
-  for (const ImuSample& s : samples) {
-    w.printf("%s %.16e %.16e %.16e %.16e %.16e %.16e", io_detail::formatSow(s.t).c_str(), s.dtheta.x(),
-             s.dtheta.y(), s.dtheta.z(), s.dvel.x(), s.dvel.y(), s.dvel.z());
-    if (odo) w.printf(" %.16e", *s.odometer_speed);
-    w.write("\n");
-  }
+  w.write(imuFileHeader(odo));
+  for (const ImuSample& s : samples) w.write(formatImuLine(s, odo));
   w.close();
+}
+
+std::string imuFileHeader(bool odometer_column) {
+  return std::string("# imu.txt: increments over the interval ending at SOW, body FRD\n") +
+         (odometer_column
+              ? "# SOW(s) dtheta_x dtheta_y dtheta_z (rad) dvel_x dvel_y dvel_z (m/s) odometer_speed (m/s)\n"
+              : "# SOW(s) dtheta_x dtheta_y dtheta_z (rad) dvel_x dvel_y dvel_z (m/s)\n");
+}
+
+std::string formatImuLine(const ImuSample& s, bool odometer_column) {
+  char buf[256];
+  int n = std::snprintf(buf, sizeof buf, "%s %.16e %.16e %.16e %.16e %.16e %.16e", io_detail::formatSow(s.t).c_str(),
+                        s.dtheta.x(), s.dtheta.y(), s.dtheta.z(), s.dvel.x(), s.dvel.y(), s.dvel.z());
+  if (odometer_column) {
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), " %.16e", s.odometer_speed.value());
+  }
+  return std::string(buf, static_cast<std::size_t>(n)) + "\n";
 }
 
 }  // namespace gvins

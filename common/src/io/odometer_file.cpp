@@ -1,5 +1,8 @@
 #include "gvins/common/io/odometer_file.h"
 
+#include <cstdio>
+#include <string>
+
 #include "gvins/common/error.h"
 #include "text_table.h"
 
@@ -66,15 +69,26 @@ void writeOdometerFile(const std::string& path, const std::vector<OdometerSample
     }
   }
   io_detail::TextFileWriter w(path);
-  w.write("# odometer.txt\n# SOW(s) speed(m/s)");
-  for (std::size_t i = 0; i < wheels; ++i) w.printf(" wheel_speed_%zu(m/s)", i + 1);
-  w.write("\n");
-  for (const OdometerSample& s : samples) {
-    w.printf("%s %.16e", io_detail::formatSow(s.t).c_str(), s.speed);
-    for (double ws : s.wheel_speeds) w.printf(" %.16e", ws);
-    w.write("\n");
-  }
+  w.write(odometerFileHeader(wheels));
+  for (const OdometerSample& s : samples) w.write(formatOdometerLine(s));
   w.close();
+}
+
+std::string odometerFileHeader(std::size_t wheels) {
+  std::string s = "# odometer.txt\n# SOW(s) speed(m/s)";
+  for (std::size_t i = 0; i < wheels; ++i) s += " wheel_speed_" + std::to_string(i + 1) + "(m/s)";
+  return s + "\n";
+}
+
+std::string formatOdometerLine(const OdometerSample& sample) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s %.16e", io_detail::formatSow(sample.t).c_str(), sample.speed);
+  std::string line = buf;
+  for (double ws : sample.wheel_speeds) {
+    std::snprintf(buf, sizeof buf, " %.16e", ws);
+    line += buf;
+  }
+  return line + "\n";
 }
 
 }  // namespace gvins

@@ -64,6 +64,25 @@ bool scenarioHasCamera(const Scenario& sc);
 /// fixed scene can (the scene's route clearance check integrates the route once more, keeping nothing).
 bool canStream(const Scenario& sc);
 
+/// Sees the records of a streamed simulation as its generator makes them (Simulator::stream(sink)): what a
+/// dataset writer needs beyond the measurement stream (the true errors, the epochs without a fix, the clock's
+/// counts). Each kind comes in time order; the kinds interleave as the merged stream reads ahead (one record of
+/// each sensor), so the truth asked at a record's time is inside the streamed truth's window.
+class GeneratedRecordSink {
+ public:
+  virtual ~GeneratedRecordSink() = default;
+  /// One record of the IMU log (imu.txt's), after the true errors of the samples taken up to it.
+  virtual void imuRecord(const ImuSample& record) = 0;
+  /// The true error of one sample the sensor took (dropped and lost ones included), stamped at its true instant.
+  virtual void imuSampleTaken(const ImuErrorTruth& error) = 0;
+  /// The IMU log has ended: what the clock artefacts did to it.
+  virtual void imuLogEnded(const ClockLogCounts& counts) = 0;
+  virtual void odometer(const OdometerSample& sample) = 0;
+  /// Every GNSS epoch (outages included), and then, for one with a fix, its fix.
+  virtual void gnssEpoch(const GnssEpochTruth& epoch) = 0;
+  virtual void gnssFix(const GnssFix& fix) = 0;
+};
+
 class Simulator {
  public:
   /// Runs the scenario (truth, IMU, GNSS, odometer): whole (all of it now), or streamed (as stream() is read).
@@ -87,6 +106,9 @@ class Simulator {
   /// refers to this simulator, which must outlive it. It carries no camera frames (CameraMeasurementStream in
   /// camera_stream.h adds rendered frames in-process; writeDataset renders them to disk).
   std::unique_ptr<MeasurementStream> stream() const;
+  /// The same stream of a streamed simulator, which also hands every generated record to `sink` (which must
+  /// outlive it) as it is made; read it to its end for the sink to see every record.
+  std::unique_ptr<MeasurementStream> stream(GeneratedRecordSink* sink) const;
 
   SimulatorStorage storage() const { return storage_; }
 

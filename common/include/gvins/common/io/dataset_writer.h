@@ -33,4 +33,9 @@ struct DatasetContents {
 /// InputError, as do an empty IMU vector, inconsistent optional columns and I/O failure.
 void writeDataset(const std::string& dir, const DatasetContents& contents);
 
+/// The sensors.yaml of a dataset in `dir` whose first IMU sample is stamped `first_imu`, as writeDataset writes it:
+/// gps_week set from that sample's week when absent and > 0; a gps_week that differs from it throws InputError
+/// (the files carry SOW only: a wrong week would shift every time on reading). For writers that stream the files.
+SensorsConfig datasetSensors(const std::string& dir, const SensorsConfig& sensors, TimeNs first_imu);
+
 }  // namespace gvins

@@ -30,6 +30,12 @@ ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions&
 /// velocity_ned and velocity_std_ned, 7 if none has; a mix throws InputError, as does an I/O failure.
 void writeGnssFile(const std::string& path, const std::vector<GnssFix>& fixes);
 
+/// The `#` header lines of gnss.pos as writeGnssFile writes them ('\n' endings), with or without velocity columns.
+std::string gnssFileHeader(bool velocity_columns);
+/// One fix as writeGnssFile writes it, with its '\n' (for writers that stream fixes as they come); the velocity
+/// columns when `velocity_columns` (the fix must then carry velocity_ned and velocity_std_ned).
+std::string formatGnssLine(const GnssFix& fix, bool velocity_columns);
+
 /// A position as gnss.pos stores it: what readGnssFile returns for `p` written by writeGnssFile (lat/lon rounded
 /// to 12 decimals of a degree, height to 1 µm). A simulator reports its fixes at this resolution, like a
 /// receiver's log, so that its data in memory and in the written dataset are the same numbers.

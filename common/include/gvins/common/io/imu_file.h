@@ -81,4 +81,10 @@ void writeImuBinaryFile(const std::string& path, const std::vector<ImuSample>& s
 /// InputError, as does an I/O failure. dt is not written (the reader recomputes it from the timestamps).
 void writeImuFile(const std::string& path, const std::vector<ImuSample>& samples);
 
+/// The `#` header lines of imu.txt as writeImuFile writes them ('\n' endings), with or without the odometer column.
+std::string imuFileHeader(bool odometer_column);
+/// One sample as writeImuFile writes it, with its '\n' (for writers that stream samples as they come); the
+/// odometer column when `odometer_column` (the sample must then carry odometer_speed).
+std::string formatImuLine(const ImuSample& sample, bool odometer_column);
+
 }  // namespace gvins

@@ -45,4 +45,9 @@ ReadResult<OdometerSample> readOdometerFile(const std::string& path, const TimeR
 /// Every sample must have the same number of wheel speeds (else InputError); I/O failure throws InputError.
 void writeOdometerFile(const std::string& path, const std::vector<OdometerSample>& samples);
 
+/// The `#` header lines of odometer.txt as writeOdometerFile writes them ('\n' endings), for `wheels` wheel speeds.
+std::string odometerFileHeader(std::size_t wheels);
+/// One sample as writeOdometerFile writes it, with its '\n' (for writers that stream samples as they come).
+std::string formatOdometerLine(const OdometerSample& sample);
+
 }  // namespace gvins
