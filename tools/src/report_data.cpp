@@ -322,14 +322,15 @@ std::string reportMarkdown(const ReportInput& in, const std::vector<ReportFigure
   s += "\nRoll, pitch, yaw: ZYX angles of R_truth⁻¹ R_est, signed (their RMSE is the RMS, min and max are signed). "
        "Definitions: doc/evaluation.md.\n\n";
   bool any_relative = false;
-  for (const RelativeErrorAtDistance& d : r.relative) any_relative = any_relative || !d.pairs.empty();
+  // rte_percent.n counts the pairs (an evaluation made as the run went keeps no pair list: streamed_evaluation.h).
+  for (const RelativeErrorAtDistance& d : r.relative) any_relative = any_relative || d.rte_percent.n != 0;
   if (any_relative) {
     s += "## Relative errors over travelled distance\n\n";
     s += "| distance (m) | pairs | RTE mean (%) | RTE median (%) | RRE mean (deg) | RRE median (deg) |\n"
          "|---:|---:|---:|---:|---:|---:|\n";
     for (const RelativeErrorAtDistance& d : r.relative) {
-      if (d.pairs.empty()) continue;
-      s += "| " + fixed("%g", d.distance_m) + " | " + std::to_string(d.pairs.size()) + " | " +
+      if (d.rte_percent.n == 0) continue;
+      s += "| " + fixed("%g", d.distance_m) + " | " + std::to_string(d.rte_percent.n) + " | " +
            fixed("%.4f", d.rte_percent.mean) + " | " + fixed("%.4f", d.rte_percent.median) + " | " +
            fixed("%.4f", d.rre_deg.mean) + " | " + fixed("%.4f", d.rre_deg.median) + " |\n";
     }

@@ -12,11 +12,13 @@
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/rotation.h"
 #include "gvins/simulator/camera_stream.h"
+#include "gvins/simulator/dataset_writer.h"
 #include "gvins/simulator/random_stream.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/eval_report.h"
 #include "gvins/tools/gins_run_scorer.h"
+#include "gvins/tools/gins_output_stream.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
 #include "gvins/tools/render_cache_option.h"
@@ -125,6 +127,27 @@ std::vector<std::pair<std::string, std::string>> scenarioFacts(const ScenarioArg
   return f;
 }
 
+/// The dataset's records of a streamed `--out` run (doc/memory.md): each goes to its line of DIR/dataset as the
+/// simulation makes it, and each GNSS epoch's fix state to the report too.
+class DatasetAndReportSink final : public sim::GeneratedRecordSink {
+ public:
+  DatasetAndReportSink(sim::DatasetWriter& dataset, ScenarioReportRecorder& report)
+      : dataset_(dataset), report_(report) {}
+  void imuRecord(const ImuSample& r) override { dataset_.imuRecord(r); }
+  void imuSampleTaken(const sim::ImuErrorTruth& e) override { dataset_.imuSampleTaken(e); }
+  void imuLogEnded(const sim::ClockLogCounts& c) override { dataset_.imuLogEnded(c); }
+  void odometer(const OdometerSample& s) override { dataset_.odometer(s); }
+  void gnssEpoch(const sim::GnssEpochTruth& g) override {
+    dataset_.gnssEpoch(g);
+    report_.gnssEpoch(g);
+  }
+  void gnssFix(const GnssFix& f) override { dataset_.gnssFix(f); }
+
+ private:
+  sim::DatasetWriter& dataset_;
+  ScenarioReportRecorder& report_;
+};
+
 /// Writes the report folder and draws its figures; a figure failure is said in one line, never an error.
 /// With --json the line goes to stderr, so that stdout stays one JSON object.
 void writeReport(const std::string& dir, const ReportInput& in, bool json) {
@@ -139,12 +162,16 @@ int runScenario(const ScenarioArgs& a) {
   sim::Scenario sc = sim::loadScenario(a.scenario);
   if (a.seed) sc.seed = *a.seed;
   sc.render_cache = renderCacheFolder(a.render_cache);
-  // Without --out (no dataset, no report to write), a scenario without a generated world (which needs the whole
-  // truth) is simulated as the estimator reads it (a camera's frames rendered as the stream reaches them) and scored
-  // as the run goes, as a Monte Carlo worker does, except in mode vins (aligned over the whole trajectory after the
-  // run) (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records, only the
-  // errors of every pose and relative pair, taken as they pass, for the table (its medians are over all of them).
-  const bool streamed = !a.out && sim::canStream(sc) && a.mode.value_or("") != "vins";
+  // A scenario without a generated world (which needs the whole truth) is simulated as the estimator reads it (a
+  // camera's frames rendered as the stream reaches them) and scored as the run goes, as a Monte Carlo worker does,
+  // except in mode vins (aligned over the whole trajectory after the run) (doc/memory.md, "Studies of long logs"):
+  // no simulated record is held, nor the run's records, only the errors of every pose and relative pair, taken as
+  // they pass, for the table (its medians are over all of them). With --out (no camera: its frames are rendered
+  // from the whole truth into the dataset), the dataset's records go to DIR/dataset as they are made, the outputs
+  // to DIR/estimate as `gvins run` writes them, and the report keeps the poses and nodes with the truth at them.
+  const bool streamed =
+      sim::canStream(sc) && a.mode.value_or("") != "vins" && (!a.out || !sim::scenarioHasCamera(sc));
+  const bool streamed_out = streamed && a.out;
   sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
 
   // The configuration a run on the written dataset would get (the same sensors.yaml, the same route).
@@ -165,26 +192,45 @@ int runScenario(const ScenarioArgs& a) {
   if (report && a.sigma) cfg.estimator.compute_covariance = true;
 
   // With a camera fused, the frames are rendered in-process and streamed with the other measurements.
+  std::optional<sim::DatasetWriter> dataset;
+  std::optional<ScenarioReportRecorder> report_recorder;
+  std::optional<DatasetAndReportSink> sink;
+  std::optional<GinsOutputStream> estimate;
+  std::optional<GinsRunScorer> scorer;
+  if (streamed) scorer.emplace(simulator);
+  if (streamed_out) {
+    const std::filesystem::path dir(*a.out);
+    dataset.emplace(simulator, (dir / "dataset").string());
+    report_recorder.emplace(simulator, &*scorer);
+    sink.emplace(*dataset, *report_recorder);
+    estimate.emplace((dir / "estimate").string(), cfg);
+  }
   std::unique_ptr<MeasurementStream> stream;
   const sim::CameraMeasurementStream* camera_stream = nullptr;
-  if (cfg.estimator.mode != EstimatorMode::kGins && cfg.camera) {
+  if (streamed_out) {
+    stream = simulator.stream(&*sink);
+  } else if (cfg.estimator.mode != EstimatorMode::kGins && cfg.camera) {
     auto s = std::make_unique<sim::CameraMeasurementStream>(simulator);
     camera_stream = s.get();
     stream = std::move(s);
   } else {
     stream = simulator.stream();
   }
-  std::optional<GinsRunScorer> scorer;
   std::optional<StreamedEvaluation> table;  // streamed: the table's evaluation, made as the run goes
   GinsRunOptions run_options;
   if (streamed) {
-    scorer.emplace(simulator);
     table.emplace();
     scorer->recordTableInto(&*table);
-    run_options.observer = &*scorer;
+    run_options.observer = report_recorder ? static_cast<GinsRunObserver*>(&*report_recorder) : &*scorer;
     run_options.keep_records = false;
+    if (estimate) run_options.output = &*estimate;
   }
   GinsRunResult ran = runGins(*stream, cfg, run_options);
+  if (dataset) {
+    while (stream->next()) {  // the dataset holds every record, also those after the estimator's last
+    }
+    dataset->finish();
+  }
   if (camera_stream != nullptr && !sc.render_cache.empty()) {
     std::printf("%s\n", formatRenderCacheStats(sc.render_cache, camera_stream->camera().cacheStats()).c_str());
   }
@@ -196,8 +242,12 @@ int runScenario(const ScenarioArgs& a) {
     // Nothing to evaluate: not a missed bound but no estimate at all.
     if (a.out) {
       const std::filesystem::path dir(*a.out);
-      sim::writeDataset(simulator, (dir / "dataset").string());
-      writeGinsOutputs((dir / "estimate").string(), run, cfg);
+      if (estimate) {
+        estimate->finish(run);
+      } else {
+        sim::writeDataset(simulator, (dir / "dataset").string());
+        writeGinsOutputs((dir / "estimate").string(), run, cfg);
+      }
       if (a.report) clearReport((dir / "report").string());  // no estimate, no report: none of an earlier run
     }
     std::printf("scenario %s (seed %llu): no estimate\n%s", sc.name.c_str(),
@@ -217,6 +267,7 @@ int runScenario(const ScenarioArgs& a) {
   EvalResult result;
   if (table) {
     result = table->finish();
+    if (report_recorder) eval_options = scenarioEvalOptions(simulator, report_recorder->estimate());
   } else {
     eval_options = scenarioEvalOptions(simulator, run.trajectory,
                                        cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw
@@ -224,7 +275,9 @@ int runScenario(const ScenarioArgs& a) {
     result = evaluateTrajectories(truthAt(simulator, run.trajectory), run.trajectory, eval_options);
   }
 
-  if (a.out) {
+  if (estimate) {
+    estimate->finish(run);
+  } else if (a.out) {
     const std::filesystem::path dir(*a.out);
     sim::writeDataset(simulator, (dir / "dataset").string());
     writeGinsOutputs((dir / "estimate").string(), run, cfg);
@@ -268,7 +321,8 @@ int runScenario(const ScenarioArgs& a) {
     all_ok = all_ok && c.ok();
   }
   if (report) {
-    ReportInput in = scenarioReportInput(simulator, run, eval_options, result);
+    ReportInput in = report_recorder ? report_recorder->input(eval_options, result)
+                                     : scenarioReportInput(simulator, run, eval_options, result);
     in.title = "gvins scenario " + sc.name + ", seed " + std::to_string(sc.seed) + ", mode " +
                toString(cfg.estimator.mode);
     in.facts = scenarioFacts(a, sc, simulator, run, cfg);

@@ -4,24 +4,56 @@
 
 namespace gvins::tools {
 
+namespace {
+// One node of the report: the newest node after an optimization, the truth at its time, its covariance.
+ReportNode reportNode(const sim::Simulator& sim, const NavState& n, const OptimizationStats& stats) {
+  const sim::TruthState tr = sim.truth().atTime(n.t);
+  return {n.t, {n.t, n.p_w_b, n.q_w_b}, {n.t, tr.p_w, tr.q_w_b()}, stats.newest_pose_covariance};
+}
+
+// The epochs the report shows: those inside the data.
+bool epochShown(const sim::Simulator& sim, const sim::GnssEpochTruth& g) {
+  return g.t >= sim.scenario().start_time && g.t <= sim.truth().endTime();
+}
+}  // namespace
+
 ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& run, const EvalOptions& options,
                                 const EvalResult& result) {
   ReportInput in;
   in.truth = truthAt(sim, run.trajectory);
   // Time zero of the plots: the scenario start, to which its outage keys are relative.
-  const TimeNs start = sim.scenario().start_time;
-  in.t0 = start;
+  in.t0 = sim.scenario().start_time;
   in.est = run.trajectory;
   in.options = options;
   in.result = result;
-  for (std::size_t i = 0; i < run.stats.size() && i < run.node_states.size(); ++i) {
-    const NavState& n = run.node_states[i];
-    const sim::TruthState tr = sim.truth().atTime(n.t);
-    in.nodes.push_back({n.t, {n.t, n.p_w_b, n.q_w_b}, {n.t, tr.p_w, tr.q_w_b()}, run.stats[i].newest_pose_covariance});
-  }
+  for (std::size_t i = 0; i < run.stats.size() && i < run.node_states.size(); ++i)
+    in.nodes.push_back(reportNode(sim, run.node_states[i], run.stats[i]));
   for (const sim::GnssEpochTruth& g : sim.data().gnss_truth)
-    if (g.t >= start && g.t <= sim.truth().endTime()) in.gnss.push_back({g.t, g.state});
+    if (epochShown(sim, g)) in.gnss.push_back({g.t, g.state});
   for (const FrameRecord& f : run.frames) in.frames.push_back({f.t, f.type, f.features, f.landmarks});
+  return in;
+}
+
+void ScenarioReportRecorder::addPose(const StampedPose& pose) {
+  in_.truth.push_back(truthPoseAt(sim_, pose.t));
+  in_.est.push_back(pose);
+  if (next_ != nullptr) next_->addPose(pose);
+}
+
+void ScenarioReportRecorder::addOptimization(const OptimizationStats& stats, const NavState& node) {
+  in_.nodes.push_back(reportNode(sim_, node, stats));
+  if (next_ != nullptr) next_->addOptimization(stats, node);
+}
+
+void ScenarioReportRecorder::gnssEpoch(const sim::GnssEpochTruth& epoch) {
+  if (epochShown(sim_, epoch)) in_.gnss.push_back({epoch.t, epoch.state});
+}
+
+ReportInput ScenarioReportRecorder::input(const EvalOptions& options, const EvalResult& result) {
+  ReportInput in = std::move(in_);
+  in.t0 = sim_.scenario().start_time;
+  in.options = options;
+  in.result = result;
   return in;
 }
 
