@@ -4,14 +4,17 @@
 # circuits of tools/memory/ (1 h, 3 h, 6 h; 24 h with --hours) and prints data seconds, peak RSS (the largest of the
 # study process and its worker; worker_MB: the worker's own peak, from its log; aggregate_MB: the study process
 # reading the finished study again, `gvins montecarlo --aggregate DIR --no-plots`, which is what the study process
-# does at its end), wall and CPU time of the study. With --scenario-command, `gvins scenario SCENARIO` instead.
+# does at its end), wall and CPU time of the study. With --scenario-command, `gvins scenario SCENARIO` instead; with
+# --scenario-out, `gvins scenario SCENARIO --out DIR` (dataset, estimate and report written; DIR removed after).
 # A measurement, not a test: the 24 h study takes 16 min of CPU (49 min before the route profile sums were linear).
 #
 # usage: tools/measure_montecarlo_memory.sh [--gvins PATH] [--work DIR] [--hours "1 3 6"] [--scenario-command]
+#                                          [--scenario-out]
 #   --gvins PATH          the gvins program (default build/release/tools/gvins); give an older build to compare
 #   --work DIR            where the study folders go (default /tmp/gvins_mc_memory)
 #   --hours LIST          which long_drive circuits (tools/memory/long_drive_<H>h.yaml; default "1 3 6")
 #   --scenario-command    measure `gvins scenario` (one seed, printed table) instead of `gvins montecarlo`
+#   --scenario-out        measure `gvins scenario --out` (the folder takes ~300 MB of disk per hour of data)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 gvins="$root/build/release/tools/gvins"
@@ -24,7 +27,8 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --hours) hours="$2"; shift 2 ;;
     --scenario-command) command=scenario; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --scenario-out) command=scenario_out; shift ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "measure_montecarlo_memory: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -53,9 +57,12 @@ for f in "${files[@]}"; do
   else
     worker=""
     aggregate=""
-    /usr/bin/time -v "$gvins" scenario "$f" >"$work/$s.scenario.out" 2>"$log" || true
+    out_args=()
+    [ "$command" = scenario_out ] && out_args=(--out "$work/out_$s")
+    /usr/bin/time -v "$gvins" scenario "$f" "${out_args[@]}" >"$work/$s.$command.out" 2>"$log" || true
+    rm -rf "$work/out_$s"
     data_s=$(awk '/s of data,/ {for (i = 1; i <= NF; ++i) if ($i == "s" && $(i+1) == "of") print $(i-1)}' \
-      "$work/$s.scenario.out" | head -1)
+      "$work/$s.$command.out" | head -1)
   fi
   rss_kb=$(awk -F: '/Maximum resident set size/ {gsub(/ /, "", $2); print $2}' "$log")
   wall=$(awk '/Elapsed \(wall clock\)/ {n = split($NF, p, ":"); w = 0; for (i = 1; i <= n; ++i) w = w * 60 + p[i]; print w}' "$log")

@@ -104,104 +104,26 @@ bool inOutage(const std::vector<OutageInterval>& outages, TimeNs t) {
                      [t](const OutageInterval& o) { return t >= o.start && t <= o.start + o.duration; });
 }
 
-bool hasCovariance(const ReportInput& in) {
-  return std::any_of(in.nodes.begin(), in.nodes.end(), [](const ReportNode& n) { return n.covariance.has_value(); });
-}
-
 /// Writes `text` to `dir/name` whole or not at all.
 void writeText(const std::string& dir, const std::string& name, const std::string& text) {
   writeTextFileAtomically(dir + "/" + name, text);
 }
 
 std::string trajectoryCsv(const ReportInput& in, const AssociatedPoses& p) {
-  std::string s =
-      "sow,t_s,truth_x_m,truth_y_m,truth_z_m,est_x_m,est_y_m,est_z_m,err_x_m,err_y_m,err_z_m,err_horizontal_m,"
-      "err_3d_m,truth_roll_deg,truth_pitch_deg,truth_yaw_deg,est_roll_deg,est_pitch_deg,est_yaw_deg,err_roll_deg,"
-      "err_pitch_deg,err_yaw_deg,err_angle_deg,in_outage\n";
-  // The per-pose errors of the metrics library, so the plots show exactly what the statistics summarize.
-  const std::vector<double> err_3d = translationErrors(p.truth, p.aligned);
-  const std::vector<double> err_angle = rotationErrorsDeg(p.truth, p.aligned);
-  const AttitudeAxisErrors axis = attitudeAxisErrors(p.truth, p.aligned);
-  for (std::size_t i = 0; i < p.truth.size(); ++i) {
-    const StampedPose& g = p.truth[i];
-    const StampedPose& e = p.aligned[i];
-    const Eigen::Vector3d d = e.p - g.p;
-    const Eigen::Vector3d rpy_g = eulerFromRotation(g.q.toRotationMatrix()) * kRadToDeg;
-    const Eigen::Vector3d rpy_e = eulerFromRotation(e.q.toRotationMatrix()) * kRadToDeg;
-    s += csvTime(toWeekSow(g.t).sow);
-    s += ',';
-    s += csvTime(relativeSeconds(in, g.t));
-    for (const Eigen::Vector3d* v : {&g.p, &e.p, &d})
-      for (int k = 0; k < 3; ++k) cell(s, (*v)[k]);
-    cell(s, std::hypot(d.x(), d.y()));
-    cell(s, err_3d[i]);
-    for (const Eigen::Vector3d* v : {&rpy_g, &rpy_e})
-      for (int k = 0; k < 3; ++k) cell(s, (*v)[k]);
-    cell(s, axis.roll_deg[i]);
-    cell(s, axis.pitch_deg[i]);
-    cell(s, axis.yaw_deg[i]);
-    cell(s, err_angle[i]);
-    s += inOutage(in.options.outages, g.t) ? ",1\n" : ",0\n";
-  }
+  std::string s = trajectoryCsvHeader();
+  for (std::size_t i = 0; i < p.truth.size(); ++i) s += trajectoryCsvRow(timeZero(in), in.options.outages, p.truth[i], p.aligned[i]);
   return s;
 }
 
 std::string nodesCsv(const ReportInput& in) {
-  std::string s =
-      "sow,t_s,err_x_m,err_y_m,err_z_m,err_roll_deg,err_pitch_deg,err_yaw_deg,sigma_x_m,sigma_y_m,sigma_z_m,"
-      "sigma_roll_deg,sigma_pitch_deg,sigma_yaw_deg,nees_position,nees_attitude\n";
-  // Nodes are aligned like the poses (p' = R s p + t, R' = R R_est): the position covariance turns with R, the
-  // body-frame attitude covariance does not change.
-  const Sim3Transform& T = in.result.transform;
-  std::vector<StampedPose> truth, est;
-  for (const ReportNode& n : in.nodes) {
-    truth.push_back(n.truth);
-    est.push_back(T.apply(n.est));
-  }
-  const AttitudeAxisErrors axis = attitudeAxisErrors(truth, est);
-  for (std::size_t i = 0; i < in.nodes.size(); ++i) {
-    const ReportNode& n = in.nodes[i];
-    const Eigen::Vector3d d = est[i].p - truth[i].p;
-    s += csvTime(toWeekSow(n.t).sow);
-    s += ',';
-    s += csvTime(relativeSeconds(in, n.t));
-    for (int k = 0; k < 3; ++k) cell(s, d[k]);
-    cell(s, axis.roll_deg[i]);
-    cell(s, axis.pitch_deg[i]);
-    cell(s, axis.yaw_deg[i]);
-    Eigen::Vector3d sigma_p = Eigen::Vector3d::Constant(std::nan("")), sigma_a = sigma_p;
-    PoseNees nees{std::nan(""), std::nan(""), std::nan("")};
-    if (n.covariance) {
-      Eigen::Matrix<double, 6, 6> C = *n.covariance;
-      const Eigen::Matrix3d R = T.R * T.scale;
-      C.topLeftCorner<3, 3>() = R * C.topLeftCorner<3, 3>() * R.transpose();
-      C.topRightCorner<3, 3>() = R * C.topRightCorner<3, 3>();
-      C.bottomLeftCorner<3, 3>() = C.topRightCorner<3, 3>().transpose();
-      sigma_p = C.diagonal().head<3>().cwiseSqrt();
-      sigma_a = C.diagonal().tail<3>().cwiseSqrt() * kRadToDeg;
-      nees = poseNees(est[i], truth[i], C);
-    }
-    for (int k = 0; k < 3; ++k) cell(s, sigma_p[k]);
-    for (int k = 0; k < 3; ++k) cell(s, sigma_a[k]);
-    cell(s, nees.position);
-    cell(s, nees.attitude);
-    s += '\n';
-  }
+  std::string s = nodesCsvHeader();
+  for (const ReportNode& n : in.nodes) s += nodesCsvRow(timeZero(in), in.result.transform, n);
   return s;
 }
 
 std::string gnssCsv(const ReportInput& in) {
-  std::string s = "sow,t_s,state,state_name\n";
-  for (const ReportGnssEpoch& g : in.gnss) {
-    s += csvTime(toWeekSow(g.t).sow);
-    s += ',';
-    s += csvTime(relativeSeconds(in, g.t));
-    s += ',';
-    s += std::to_string(static_cast<int>(g.state));
-    s += ',';
-    s += fixStateName(g.state);
-    s += '\n';
-  }
+  std::string s = gnssCsvHeader();
+  for (const ReportGnssEpoch& g : in.gnss) s += gnssCsvRow(timeZero(in), g);
   return s;
 }
 
@@ -240,7 +162,7 @@ std::string reportJson(const ReportInput& in, const std::vector<ReportFigure>& f
   s += ",\"alignment\":";
   s += jsonString(alignmentModeName(in.options.alignment));
   s += ",\"sigma\":";
-  s += hasCovariance(in) ? "true" : "false";
+  s += reportTables(in).covariance ? "true" : "false";
   s += ",\"outages\":[";
   for (std::size_t i = 0; i < in.options.outages.size(); ++i) {
     const OutageInterval& o = in.options.outages[i];
@@ -252,11 +174,12 @@ std::string reportJson(const ReportInput& in, const std::vector<ReportFigure>& f
     s += '}';
   }
   s += "],\"files\":{\"trajectory\":\"trajectory.csv\",\"nodes\":";
-  s += in.nodes.empty() ? "null" : "\"nodes.csv\"";
+  const ReportTables tables = reportTables(in);
+  s += tables.nodes ? "\"nodes.csv\"" : "null";
   s += ",\"gnss\":";
-  s += in.gnss.empty() ? "null" : "\"gnss.csv\"";
+  s += tables.gnss ? "\"gnss.csv\"" : "null";
   s += ",\"frames\":";
-  s += in.frames.empty() ? "null" : "\"frames.csv\"";
+  s += tables.frames ? "\"frames.csv\"" : "null";
   s += "},\"figures\":[";
   for (std::size_t i = 0; i < figures.size(); ++i) {
     if (i) s += ',';
@@ -356,9 +279,10 @@ std::string reportMarkdown(const ReportInput& in, const std::vector<ReportFigure
   s += "## Data\n\n";
   s += "`report.json` (these metrics as `gvins eval --json` writes them, plus the figure list), `trajectory.csv` "
        "(every associated pose: truth, estimate, errors)";
-  if (!in.nodes.empty()) s += ", `nodes.csv` (estimator nodes: errors, σ, NEES)";
-  if (!in.gnss.empty()) s += ", `gnss.csv` (fix state per epoch)";
-  if (!in.frames.empty()) s += ", `frames.csv` (features and landmarks per camera frame)";
+  const ReportTables tables = reportTables(in);
+  if (tables.nodes) s += ", `nodes.csv` (estimator nodes: errors, σ, NEES)";
+  if (tables.gnss) s += ", `gnss.csv` (fix state per epoch)";
+  if (tables.frames) s += ", `frames.csv` (features and landmarks per camera frame)";
   s += ". Columns: doc/reports.md.\n";
   return s;
 }
@@ -366,7 +290,8 @@ std::string reportMarkdown(const ReportInput& in, const std::vector<ReportFigure
 }  // namespace
 
 std::vector<ReportFigure> reportFigures(const ReportInput& in) {
-  const bool sigma = hasCovariance(in);
+  const ReportTables tables = reportTables(in);
+  const bool sigma = tables.covariance;
   std::vector<ReportFigure> f;
   f.push_back({"top_view.png", "Top view: estimate and truth, start marked" +
                                    std::string(in.options.outages.empty() ? "" : ", GNSS outages coloured") + "."});
@@ -376,11 +301,104 @@ std::vector<ReportFigure> reportFigures(const ReportInput& in) {
                std::string("Attitude error roll, pitch, yaw") + (sigma ? " with the estimator's ±3σ" : "") + "."});
   if (sigma)
     f.push_back({"nees.png", "NEES of position and attitude at the estimator nodes against the χ²(3) 95 % bounds."});
-  if (!in.gnss.empty()) f.push_back({"gnss_fix.png", "GNSS fix state per epoch."});
-  if (!in.frames.empty())
+  if (tables.gnss) f.push_back({"gnss_fix.png", "GNSS fix state per epoch."});
+  if (tables.frames)
     f.push_back({"camera_tracking.png",
                  "Landmarks in the latest keyframe (the paper's Fig. 11) and features tracked per frame."});
   return f;
+}
+
+std::string trajectoryCsvHeader() {
+  return "sow,t_s,truth_x_m,truth_y_m,truth_z_m,est_x_m,est_y_m,est_z_m,err_x_m,err_y_m,err_z_m,err_horizontal_m,"
+         "err_3d_m,truth_roll_deg,truth_pitch_deg,truth_yaw_deg,est_roll_deg,est_pitch_deg,est_yaw_deg,err_roll_deg,"
+         "err_pitch_deg,err_yaw_deg,err_angle_deg,in_outage\n";
+}
+
+std::string trajectoryCsvRow(TimeNs t0, const std::vector<OutageInterval>& outages, const StampedPose& g,
+                             const StampedPose& e) {
+  // The per-pose errors of the metrics library, so the plots show exactly what the statistics summarize.
+  const Eigen::Vector3d d = e.p - g.p;
+  const Eigen::Vector3d rpy_g = eulerFromRotation(g.q.toRotationMatrix()) * kRadToDeg;
+  const Eigen::Vector3d rpy_e = eulerFromRotation(e.q.toRotationMatrix()) * kRadToDeg;
+  const Eigen::Vector3d axis = attitudeAxisError(g, e);
+  std::string s = csvTime(toWeekSow(g.t).sow);
+  s += ',';
+  s += csvTime(nsToSeconds(g.t - t0));
+  for (const Eigen::Vector3d* v : {&g.p, &e.p, &d})
+    for (int k = 0; k < 3; ++k) cell(s, (*v)[k]);
+  cell(s, std::hypot(d.x(), d.y()));
+  cell(s, translationError(g, e));
+  for (const Eigen::Vector3d* v : {&rpy_g, &rpy_e})
+    for (int k = 0; k < 3; ++k) cell(s, (*v)[k]);
+  cell(s, axis.x());
+  cell(s, axis.y());
+  cell(s, axis.z());
+  cell(s, rotationErrorDeg(g, e));
+  s += inOutage(outages, g.t) ? ",1\n" : ",0\n";
+  return s;
+}
+
+std::string nodesCsvHeader() {
+  return "sow,t_s,err_x_m,err_y_m,err_z_m,err_roll_deg,err_pitch_deg,err_yaw_deg,sigma_x_m,sigma_y_m,sigma_z_m,"
+         "sigma_roll_deg,sigma_pitch_deg,sigma_yaw_deg,nees_position,nees_attitude\n";
+}
+
+std::string nodesCsvRow(TimeNs t0, const Sim3Transform& T, const ReportNode& n) {
+  // Nodes are aligned like the poses (p' = R s p + t, R' = R R_est): the position covariance turns with R, the
+  // body-frame attitude covariance does not change.
+  const StampedPose est = T.apply(n.est);
+  const Eigen::Vector3d d = est.p - n.truth.p;
+  const Eigen::Vector3d axis = attitudeAxisError(n.truth, est);
+  std::string s = csvTime(toWeekSow(n.t).sow);
+  s += ',';
+  s += csvTime(nsToSeconds(n.t - t0));
+  for (int k = 0; k < 3; ++k) cell(s, d[k]);
+  cell(s, axis.x());
+  cell(s, axis.y());
+  cell(s, axis.z());
+  Eigen::Vector3d sigma_p = Eigen::Vector3d::Constant(std::nan("")), sigma_a = sigma_p;
+  PoseNees nees{std::nan(""), std::nan(""), std::nan("")};
+  if (n.covariance) {
+    Eigen::Matrix<double, 6, 6> C = *n.covariance;
+    const Eigen::Matrix3d R = T.R * T.scale;
+    C.topLeftCorner<3, 3>() = R * C.topLeftCorner<3, 3>() * R.transpose();
+    C.topRightCorner<3, 3>() = R * C.topRightCorner<3, 3>();
+    C.bottomLeftCorner<3, 3>() = C.topRightCorner<3, 3>().transpose();
+    sigma_p = C.diagonal().head<3>().cwiseSqrt();
+    sigma_a = C.diagonal().tail<3>().cwiseSqrt() * kRadToDeg;
+    nees = poseNees(est, n.truth, C);
+  }
+  for (int k = 0; k < 3; ++k) cell(s, sigma_p[k]);
+  for (int k = 0; k < 3; ++k) cell(s, sigma_a[k]);
+  cell(s, nees.position);
+  cell(s, nees.attitude);
+  s += '\n';
+  return s;
+}
+
+std::string gnssCsvHeader() { return "sow,t_s,state,state_name\n"; }
+
+std::string gnssCsvRow(TimeNs t0, const ReportGnssEpoch& g) {
+  std::string s = csvTime(toWeekSow(g.t).sow);
+  s += ',';
+  s += csvTime(nsToSeconds(g.t - t0));
+  s += ',';
+  s += std::to_string(static_cast<int>(g.state));
+  s += ',';
+  s += fixStateName(g.state);
+  s += '\n';
+  return s;
+}
+
+ReportTables reportTables(const ReportInput& in) {
+  if (in.streamed_tables) return *in.streamed_tables;
+  ReportTables t;
+  t.nodes = !in.nodes.empty();
+  t.covariance =
+      std::any_of(in.nodes.begin(), in.nodes.end(), [](const ReportNode& n) { return n.covariance.has_value(); });
+  t.gnss = !in.gnss.empty();
+  t.frames = !in.frames.empty();
+  return t;
 }
 
 void clearReport(const std::string& dir) {
@@ -394,7 +412,16 @@ void writeReportMarkdown(const std::string& dir, const ReportInput& in,
   writeText(dir, "report.md", reportMarkdown(in, reportFigures(in), figures_note));
 }
 
+void writeReportSummary(const std::string& dir, const ReportInput& in,
+                        const std::optional<std::string>& figures_note) {
+  GVINS_ASSERT(in.streamed_tables.has_value(), "writeReportSummary completes a report whose tables were streamed");
+  const std::vector<ReportFigure> figures = reportFigures(in);
+  writeText(dir, "report.json", reportJson(in, figures));
+  writeText(dir, "report.md", reportMarkdown(in, figures, figures_note));
+}
+
 void writeReportData(const std::string& dir, const ReportInput& in, const std::optional<std::string>& figures_note) {
+  GVINS_ASSERT(!in.streamed_tables.has_value(), "the tables of this report were written as the run went");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, 0, "", "cannot create the report folder: " + ec.message());

@@ -128,10 +128,10 @@ std::vector<std::pair<std::string, std::string>> scenarioFacts(const ScenarioArg
 }
 
 /// The dataset's records of a streamed `--out` run (doc/memory.md): each goes to its line of DIR/dataset as the
-/// simulation makes it, and each GNSS epoch's fix state to the report too.
+/// simulation makes it, and each GNSS epoch's fix state to the report too (when there is one).
 class DatasetAndReportSink final : public sim::GeneratedRecordSink {
  public:
-  DatasetAndReportSink(sim::DatasetWriter& dataset, ScenarioReportRecorder& report)
+  DatasetAndReportSink(sim::DatasetWriter& dataset, ScenarioReportRecorder* report)
       : dataset_(dataset), report_(report) {}
   void imuRecord(const ImuSample& r) override { dataset_.imuRecord(r); }
   void imuSampleTaken(const sim::ImuErrorTruth& e) override { dataset_.imuSampleTaken(e); }
@@ -139,19 +139,23 @@ class DatasetAndReportSink final : public sim::GeneratedRecordSink {
   void odometer(const OdometerSample& s) override { dataset_.odometer(s); }
   void gnssEpoch(const sim::GnssEpochTruth& g) override {
     dataset_.gnssEpoch(g);
-    report_.gnssEpoch(g);
+    if (report_ != nullptr) report_->gnssEpoch(g);
   }
   void gnssFix(const GnssFix& f) override { dataset_.gnssFix(f); }
 
  private:
   sim::DatasetWriter& dataset_;
-  ScenarioReportRecorder& report_;
+  ScenarioReportRecorder* report_;
 };
 
 /// Writes the report folder and draws its figures; a figure failure is said in one line, never an error.
 /// With --json the line goes to stderr, so that stdout stays one JSON object.
 void writeReport(const std::string& dir, const ReportInput& in, bool json) {
-  writeReportData(dir, in);
+  if (in.streamed_tables) {
+    writeReportSummary(dir, in);  // the tables were written as the run went
+  } else {
+    writeReportData(dir, in);
+  }
   const FiguresOutcome fig = drawReportFigures(dir);
   if (!fig.ok) writeReportMarkdown(dir, in, "The figures were not drawn: " + fig.message + ".");
   const std::string line = fig.ok ? fig.message : "report: " + dir + "/report.md (" + fig.message + ")";
@@ -201,8 +205,8 @@ int runScenario(const ScenarioArgs& a) {
   if (streamed_out) {
     const std::filesystem::path dir(*a.out);
     dataset.emplace(simulator, (dir / "dataset").string());
-    report_recorder.emplace(simulator, &*scorer);
-    sink.emplace(*dataset, *report_recorder);
+    if (report) report_recorder.emplace(simulator, (dir / "report").string(), &*scorer);
+    sink.emplace(*dataset, report_recorder ? &*report_recorder : nullptr);
     estimate.emplace((dir / "estimate").string(), cfg);
   }
   std::unique_ptr<MeasurementStream> stream;
@@ -267,7 +271,7 @@ int runScenario(const ScenarioArgs& a) {
   EvalResult result;
   if (table) {
     result = table->finish();
-    if (report_recorder) eval_options = scenarioEvalOptions(simulator, report_recorder->estimate());
+    if (report_recorder) eval_options = scenarioEvalOptions(simulator, report_recorder->estimateEnds());
   } else {
     eval_options = scenarioEvalOptions(simulator, run.trajectory,
                                        cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw
@@ -321,7 +325,7 @@ int runScenario(const ScenarioArgs& a) {
     all_ok = all_ok && c.ok();
   }
   if (report) {
-    ReportInput in = report_recorder ? report_recorder->input(eval_options, result)
+    ReportInput in = report_recorder ? report_recorder->finish(eval_options, result)
                                      : scenarioReportInput(simulator, run, eval_options, result);
     in.title = "gvins scenario " + sc.name + ", seed " + std::to_string(sc.seed) + ", mode " +
                toString(cfg.estimator.mode);

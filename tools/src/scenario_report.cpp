@@ -34,23 +34,39 @@ ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& 
   return in;
 }
 
+ScenarioReportRecorder::ScenarioReportRecorder(const sim::Simulator& sim, const std::string& dir,
+                                               GinsRunObserver* next)
+    : sim_(sim), next_(next), tables_(dir, sim.scenario().start_time) {}
+
 void ScenarioReportRecorder::addPose(const StampedPose& pose) {
-  in_.truth.push_back(truthPoseAt(sim_, pose.t));
-  in_.est.push_back(pose);
+  if (!first_) {
+    first_ = pose;
+    // The outages inside the data after the first pose: for every pose but the last, those of the whole estimate.
+    const StampedPose end{sim_.truth().endTime(), pose.p, pose.q};
+    outages_after_first_ = outagesInside(sim_, {pose, end});
+  }
+  last_ = pose;
+  tables_.addPose(truthPoseAt(sim_, pose.t), pose, outages_after_first_);
   if (next_ != nullptr) next_->addPose(pose);
 }
 
 void ScenarioReportRecorder::addOptimization(const OptimizationStats& stats, const NavState& node) {
-  in_.nodes.push_back(reportNode(sim_, node, stats));
+  tables_.addNode(reportNode(sim_, node, stats));
   if (next_ != nullptr) next_->addOptimization(stats, node);
 }
 
 void ScenarioReportRecorder::gnssEpoch(const sim::GnssEpochTruth& epoch) {
-  if (epochShown(sim_, epoch)) in_.gnss.push_back({epoch.t, epoch.state});
+  if (epochShown(sim_, epoch)) tables_.addGnssEpoch({epoch.t, epoch.state});
 }
 
-ReportInput ScenarioReportRecorder::input(const EvalOptions& options, const EvalResult& result) {
-  ReportInput in = std::move(in_);
+std::vector<StampedPose> ScenarioReportRecorder::estimateEnds() const {
+  if (!first_) return {};
+  return {*first_, *last_};
+}
+
+ReportInput ScenarioReportRecorder::finish(const EvalOptions& options, const EvalResult& result) {
+  ReportInput in;
+  in.streamed_tables = tables_.commit(options.outages);
   in.t0 = sim_.scenario().start_time;
   in.options = options;
   in.result = result;

@@ -49,6 +49,14 @@ struct ReportCheck {
   bool ok() const { return measured <= bound; }
 };
 
+/// Which tables of a report have rows (what its figures, report.json and report.md list besides trajectory.csv).
+struct ReportTables {
+  bool nodes = false;
+  bool covariance = false;  ///< some node carries a covariance (the ±3σ bands and the NEES)
+  bool gnss = false;
+  bool frames = false;
+};
+
 /// Everything a report shows. `truth` and `est` are the trajectories given to evaluateTrajectories with `options`,
 /// and `result` is what it returned (the caller prints the same numbers).
 struct ReportInput {
@@ -63,7 +71,13 @@ struct ReportInput {
   std::vector<ReportNode> nodes;      ///< may be empty (no estimator at hand, e.g. gvins eval)
   std::vector<ReportGnssEpoch> gnss;  ///< may be empty
   std::vector<ReportFrame> frames;    ///< empty without a camera
+  /// Set when the tables were written as the run went (ReportTableStream, report_table_stream.h): then truth, est,
+  /// nodes, gnss and frames are empty and this says which tables there are; writeReportSummary writes the rest.
+  std::optional<ReportTables> streamed_tables;
 };
+
+/// The tables `in` has: its streamed_tables, else what its vectors hold.
+ReportTables reportTables(const ReportInput& in);
 
 /// A figure of the report: its PNG file name and its caption.
 struct ReportFigure {
@@ -81,6 +95,23 @@ std::vector<ReportFigure> reportFigures(const ReportInput& in);
 /// report.md by that text (the figures could not be drawn). Throws InputError on I/O failure.
 void writeReportData(const std::string& dir, const ReportInput& in,
                      const std::optional<std::string>& figures_note = std::nullopt);
+
+/// report.json and report.md of a report whose tables were written as the run went (in.streamed_tables set), into
+/// `dir`, each whole or not at all: the same files writeReportData writes from the same data.
+void writeReportSummary(const std::string& dir, const ReportInput& in,
+                        const std::optional<std::string>& figures_note = std::nullopt);
+
+/// The table rows of a report, as writeReportData writes them (with their '\n'), for writers that stream them:
+/// the headers, one trajectory.csv row of an associated pose (truth and the estimate aligned as the absolute
+/// errors use it) whose in_outage column says whether t lies in one of `outages`, one nodes.csv row of a node
+/// aligned by `transform`, one gnss.csv row. Times relative to `t0`.
+std::string trajectoryCsvHeader();
+std::string trajectoryCsvRow(TimeNs t0, const std::vector<OutageInterval>& outages, const StampedPose& truth,
+                             const StampedPose& aligned);
+std::string nodesCsvHeader();
+std::string nodesCsvRow(TimeNs t0, const Sim3Transform& transform, const ReportNode& node);
+std::string gnssCsvHeader();
+std::string gnssCsvRow(TimeNs t0, const ReportGnssEpoch& epoch);
 
 /// Removes every file a report writes from `dir` (created if absent): a run that ends without a report leaves no
 /// earlier one looking current.

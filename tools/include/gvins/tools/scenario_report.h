@@ -4,7 +4,12 @@
 
 #include "gvins/simulator/simulator.h"
 #include "gvins/tools/gins_runner.h"
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "gvins/tools/report_data.h"
+#include "gvins/tools/report_table_stream.h"
 #include "gvins/tools/trajectory_metrics.h"
 
 namespace gvins::tools {
@@ -15,26 +20,32 @@ namespace gvins::tools {
 ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& run, const EvalOptions& options,
                                 const EvalResult& result);
 
-/// The same report input taken as a run on a streamed simulation goes (`gvins scenario --out` without a camera,
-/// doc/memory.md), whose truth answers only near the newest time asked and whose run keeps no record: the truth at
-/// each pose and node when the run yields it (a GinsRunObserver, which forwards every record to `next` when given),
-/// the fix state of each GNSS epoch when the simulation makes it (gnssEpoch, from the dataset's record sink).
-/// input() gives what scenarioReportInput gives for the same run on a whole simulation, bit for bit.
+/// The report of a run on a streamed simulation (`gvins scenario --out` without a camera, doc/memory.md), whose
+/// truth answers only near the newest time asked and whose run keeps no record, written as the run goes: the
+/// truth at each pose and node taken when the run yields it (a GinsRunObserver, which forwards every record to
+/// `next` when given), the fix state of each GNSS epoch when the simulation makes it (gnssEpoch, from the dataset's
+/// record sink), each row to its table (ReportTableStream) in `dir`. Nothing is kept but the first and the last
+/// pose. The tables are those writeReportData writes from scenarioReportInput of the same run on a whole
+/// simulation, byte for byte (tests/tools/scenario_report_stream_test.cpp).
 class ScenarioReportRecorder final : public GinsRunObserver {
  public:
-  ScenarioReportRecorder(const sim::Simulator& sim, GinsRunObserver* next) : sim_(sim), next_(next) {}
+  /// Clears an earlier report from `dir` and opens its tables.
+  ScenarioReportRecorder(const sim::Simulator& sim, const std::string& dir, GinsRunObserver* next);
   void addPose(const StampedPose& pose) override;
   void addOptimization(const OptimizationStats& stats, const NavState& node) override;
   void gnssEpoch(const sim::GnssEpochTruth& epoch);
-  /// The estimate's poses so far (for scenarioEvalOptions).
-  const std::vector<StampedPose>& estimate() const { return in_.est; }
-  /// The report input, evaluated with `options` into `result`; the recorder gives its records away.
-  ReportInput input(const EvalOptions& options, const EvalResult& result);
+  /// The first and the last pose of the estimate so far (what scenarioEvalOptions reads of it); empty before one.
+  std::vector<StampedPose> estimateEnds() const;
+  /// Commits the tables and gives the report input (no rows: ReportInput::streamed_tables), evaluated with
+  /// `options` (scenarioEvalOptions of estimateEnds()) into `result`, for writeReportSummary.
+  ReportInput finish(const EvalOptions& options, const EvalResult& result);
 
  private:
   const sim::Simulator& sim_;
   GinsRunObserver* next_ = nullptr;
-  ReportInput in_;
+  ReportTableStream tables_;
+  std::vector<OutageInterval> outages_after_first_;
+  std::optional<StampedPose> first_, last_;
 };
 
 }  // namespace gvins::tools
