@@ -9,12 +9,14 @@
 # A measurement, not a test: the 24 h study takes 16 min of CPU (49 min before the route profile sums were linear).
 #
 # usage: tools/measure_montecarlo_memory.sh [--gvins PATH] [--work DIR] [--hours "1 3 6"] [--scenario-command]
-#                                          [--scenario-out]
+#                                          [--scenario-out] [--no-figures]
 #   --gvins PATH          the gvins program (default build/release/tools/gvins); give an older build to compare
 #   --work DIR            where the study folders go (default /tmp/gvins_mc_memory)
 #   --hours LIST          which long_drive circuits (tools/memory/long_drive_<H>h.yaml; default "1 3 6")
 #   --scenario-command    measure `gvins scenario` (one seed, printed table) instead of `gvins montecarlo`
 #   --scenario-out        measure `gvins scenario --out` (the folder takes ~300 MB of disk per hour of data)
+#   --no-figures          with --scenario-out: no report figures (GVINS_PYTHON=/bin/false), so that the peak is
+#                         gvins's own, not that of the plotting script it starts (which reads the tables whole)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 gvins="$root/build/release/tools/gvins"
@@ -28,7 +30,8 @@ while [ $# -gt 0 ]; do
     --hours) hours="$2"; shift 2 ;;
     --scenario-command) command=scenario; shift ;;
     --scenario-out) command=scenario_out; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    --no-figures) export GVINS_PYTHON=/bin/false; shift ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "measure_montecarlo_memory: unknown argument $1" >&2; exit 2 ;;
   esac
 done

@@ -195,7 +195,7 @@ int runScenario(const ScenarioArgs& a) {
   const bool report = a.out && a.report;
   if (report && a.sigma) cfg.estimator.compute_covariance = true;
 
-  // With a camera fused, the frames are rendered in-process and streamed with the other measurements.
+  // Streamed with --out: the dataset, the report's tables and the estimate are written as the run goes.
   std::optional<sim::DatasetWriter> dataset;
   std::optional<ScenarioReportRecorder> report_recorder;
   std::optional<DatasetAndReportSink> sink;
@@ -214,6 +214,7 @@ int runScenario(const ScenarioArgs& a) {
   if (streamed_out) {
     stream = simulator.stream(&*sink);
   } else if (cfg.estimator.mode != EstimatorMode::kGins && cfg.camera) {
+    // With a camera fused, the frames are rendered in-process and streamed with the other measurements.
     auto s = std::make_unique<sim::CameraMeasurementStream>(simulator);
     camera_stream = s.get();
     stream = std::move(s);

@@ -2,6 +2,8 @@
 /// The data of a run report (doc/reports.md), written once, in one place, for `gvins scenario --out` and
 /// `gvins eval --report`: report.json (the metrics, as `gvins eval --json`, plus what the figures need), CSV time
 /// series and report.md. The figures and report.html are drawn from these files by tools/report/ (report_figures.h).
+/// A run of hours writes the tables row by row as it goes instead (report_table_stream.h, through the row functions
+/// below) and the rest at its end (writeReportSummary): the same bytes.
 
 #include <optional>
 #include <string>
