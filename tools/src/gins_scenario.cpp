@@ -109,8 +109,9 @@ GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConf
 }
 
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
-                                double skip_s, const std::optional<std::string>& mode) {
-  return runAndScore(sim, stream, scenarioRunConfig(sim, adjust, mode), skip_s);
+                                double skip_s, const std::optional<std::string>& mode,
+                                const std::optional<std::string>& config_file) {
+  return runAndScore(sim, stream, scenarioRunConfig(sim, adjust, mode, config_file), skip_s);
 }
 
 namespace {

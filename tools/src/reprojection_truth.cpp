@@ -82,6 +82,14 @@ ReprojectionTruthFigures checkReprojections(const std::vector<OptimizationStats>
       f.wrong += wrong;
       f.wrong_kept += wrong && r.in_second_pass;
       f.right_rejected += !wrong && !r.in_second_pass;
+      Eigen::Vector2d anchor_px = Eigen::Vector2d::Constant(-1.0);
+      const bool anchor_in_image = camera.project(r.anchor_bearing, &anchor_px);
+      f.pixels.push_back({anchor_px, predicted, tracked, (anchor->T_w_c.inverse() * *p_w).z()});
+      if (!wrong && anchor_in_image) {
+        const Eigen::Vector2d flow = predicted - anchor_px;
+        if (flow.norm() >= ReprojectionTruthFigures::kMinFlowPx)
+          f.along_flow_ratio.push_back((tracked - predicted).dot(flow) / flow.squaredNorm());
+      }
     }
   }
   return f;

@@ -53,6 +53,19 @@ struct ReprojectionTruthFigures {
   long long wrong_on_moving = 0;  ///< of `wrong`, anchored on a moving object
   std::vector<double> error_px;   ///< truth error of every factor with a known true point
   std::vector<double> chi2;       ///< the chi-square statistic of the same factors (ReprojectionRecord::chi2)
+  /// Tracking scale bias: for each right factor whose true image motion from the anchor is at least
+  /// kMinFlowPx, the tracked pixel's error along that motion as a share of it ((tracked − true)·flow / |flow|²).
+  /// A tracker that follows too little of the motion gives negative values, and a monocular estimate built on
+  /// it shrinks its scale.
+  std::vector<double> along_flow_ratio;
+  /// Per factor with a known true point (same order as error_px): anchor pixel, true and tracked pixel in the
+  /// later frame, and the true depth of the point in the anchor camera (m), for plots of where the wrong ones are.
+  struct Pixels {
+    Eigen::Vector2d anchor, predicted, tracked;
+    double anchor_depth_m = 0.0;
+  };
+  std::vector<Pixels> pixels;
+  static constexpr double kMinFlowPx = 10.0;
   /// Share of the factors in the final solve that are wrong.
   double wrongShareOfFinal() const { return kept > 0 ? static_cast<double>(wrong_kept) / kept : 0.0; }
   /// Share of the wrong factors that reached the final solve.
