@@ -1,6 +1,7 @@
 // Marginalization: eliminating a block of a linear-Gaussian problem gives the exact marginal on the kept
 // blocks (Schur complement), also with a pose block on the manifold and a rank-deficient dropped block; the prior's
-// pose-block Jacobian (right Jacobian inverse, quaternion pseudo-inverse) against central differences.
+// pose-block Jacobian (right Jacobian inverse, quaternion pseudo-inverse) against central differences; a weakly
+// known state beside a tight one keeps its information through the numerical guard.
 #include "gvins/estimator/marginalization.h"
 
 #include <array>
@@ -125,6 +126,35 @@ TEST(Marginalization, RankDeficientDroppedBlockLeavesTheExactMarginal) {
     EXPECT_NEAR(J * J, 1.0 / (0.01 + 0.04), 1e-9);
     EXPECT_NEAR(r, J * (x - 1.0), 1e-9);  // zero at the marginal's mean
   }
+}
+
+TEST(Marginalization, WeaklyKnownStateBesideATightOneKeepsItsInformation) {
+  // The dynamic range of a vins window after minutes without GNSS: the relative pose of nodes 0.1 s apart known to
+  // ~1e-7, the absolute position only to metres. Dropped d ~ N(0, (1e-7)²); kept a − d ~ N(0, (1e-7)²) and
+  // b − d ~ N(0, 10²). The exact marginal on (a, b) has covariance [[2e-14, 1e-14], [1e-14, 100 + 1e-14]], so the
+  // information Λ = [[5e13, −0.005], [−0.005, 0.01]] (to 1e-15 relative): eigenvalues ~5e13 and ~0.01. A guard
+  // relative to the largest eigenvalue of H (1e-12 · 5e13 = 50) dropped b's 0.01 whole, and with it the only
+  // thing that holds b (in the window: the absolute position); the guard on the Jacobi-scaled matrix keeps it.
+  double d[1] = {0.0}, a[1] = {3e-7}, b[1] = {4.0};
+  std::vector<MarginalizationResidual> res = {
+      {std::shared_ptr<ceres::CostFunction>(makeScalarPriorFactor(0.0, 1e-7)), {d}},
+      {std::shared_ptr<ceres::CostFunction>(makeScalarRandomWalkFactor(1e-7)), {d, a}},
+      {std::shared_ptr<ceres::CostFunction>(makeScalarRandomWalkFactor(10.0)), {d, b}}};
+  MarginalizationPrior prior;
+  ASSERT_TRUE(prior.compute(res, {d}, {}));
+  ASSERT_EQ(prior.keptBlocks().size(), 2u);
+  EXPECT_EQ(prior.rank(), 2);
+  std::unique_ptr<ceres::CostFunction> f(prior.makeCostFunction());
+  double r[2] = {0.0, 0.0}, Ja[2] = {0.0, 0.0}, Jb[2] = {0.0, 0.0};
+  const double* p[2] = {prior.keptBlocks()[0] == a ? a : b, prior.keptBlocks()[0] == a ? b : a};
+  double* j[2] = {prior.keptBlocks()[0] == a ? Ja : Jb, prior.keptBlocks()[0] == a ? Jb : Ja};
+  ASSERT_TRUE(f->Evaluate(p, r, j));
+  const double info_aa = Ja[0] * Ja[0] + Ja[1] * Ja[1];
+  const double info_bb = Jb[0] * Jb[0] + Jb[1] * Jb[1];
+  const double info_ab = Ja[0] * Jb[0] + Ja[1] * Jb[1];
+  EXPECT_NEAR(info_aa / 5e13, 1.0, 1e-9);
+  EXPECT_NEAR(info_bb / 0.01, 1.0, 1e-6);
+  EXPECT_NEAR(info_ab / -0.005, 1.0, 1e-6);
 }
 
 TEST(Marginalization, PoseBlockJacobianMatchesCentralDifferences) {

@@ -5,9 +5,10 @@
 /// The residual blocks touching the dropped parameter blocks are linearized at the current estimate,
 /// H = Jᵀ J and b = Jᵀ r are formed in the tangent spaces, the dropped part is eliminated
 ///   H_p = H_kk − H_kd H_dd⁺ H_dk,   b_p = b_k − H_kd H_dd⁺ b_d,
-/// with H_dd⁺ an eigen-decomposition pseudo-inverse that discards eigenvalues below a relative threshold
-/// (numerical guard), and the prior is stored as a residual e(x) = e0 + J0 (x ⊟ x0) with J0ᵀJ0 = H_p and
-/// J0ᵀ e0 = b_p (again via a guarded eigen-decomposition).
+/// with H_dd⁺ an eigen-decomposition pseudo-inverse that discards the directions without information (numerical
+/// guard, decided on the Jacobi-scaled matrix so that weakly known states are not dropped beside well known ones),
+/// and the prior is stored as a residual e(x) = e0 + J0 (x ⊟ x0) with J0ᵀJ0 = H_p and J0ᵀ e0 = b_p (again via a
+/// guarded eigen-decomposition).
 
 #include <map>
 #include <memory>
@@ -48,9 +49,16 @@ class MarginalizationPrior {
   int rank() const { return rank_; }
   int dimension() const { return static_cast<int>(e0_.size()); }
 
-  /// Relative eigenvalue threshold of the guard (eigenvalues < threshold · λ_max are dropped).
-  static constexpr double kEigenThreshold = 1e-12;
-  /// Absolute floor (IC-GVINS uses 1e-8) below which an eigenvalue is considered zero.
+  /// Relative eigenvalue threshold of the guard, on the Jacobi-scaled information D⁻¹ H D⁻¹ (D = diag(H)^½, unit
+  /// diagonal): its eigenvalues < threshold · λ_max are dropped, i.e. combinations of states so nearly collinear
+  /// (correlation beyond 1 − 1e-8) that their information is numerical noise or the linearization's, not data.
+  /// 1e-12 there kept such combinations too: on ci_camera_calibration (gvins, seeds 11–20) 2 seeds then ended
+  /// with GNSS fixes down-weighted against the prior and 0.13–0.17 m position errors (0.05 m at 1e-8, as before
+  /// the scaled guard); mode vins on the 10-minute avenue: ATE 1.3 m at 1e-12, 1.9 m at 1e-8, 1310 m (diverged)
+  /// with the old guard relative to H's largest eigenvalue.
+  static constexpr double kEigenThreshold = 1e-8;
+  /// Absolute floor (IC-GVINS uses 1e-8 on the eigenvalues): a state whose diagonal information is below it has
+  /// none.
   static constexpr double kEigenFloor = 1e-8;
 
  private:
