@@ -5,6 +5,7 @@
 
 #include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
+#include "gvins/simulator/random_stream.h"
 
 namespace gvins::sim::detail {
 
@@ -117,6 +118,32 @@ double transitionTime(double dv, const RouteLimits& lim) {
   return std::max(adv * kMaxFirstDerivative / lim.max_accel, std::sqrt(adv * maxSecondDerivative() / lim.max_jerk));
 }
 
+// The speed cycles of one straight's cruise at vc, from t0 for `duration` s (RouteSpeedVariation): each eases to
+// vc + a and back, then to vc − a and back (or the reverse), with equal transitions and holds, so that it adds no
+// distance (∫ of a smoothstep ramp over its width τ is half the step, the same up and down). Cycles whose
+// transitions do not fit their half period within the limits are skipped.
+void addSpeedVariation(const RouteConfig& route, double vc, double t0, double duration, RandomStream* rng,
+                       SegmentPlan* plan) {
+  const RouteSpeedVariation& var = route.speed_variation;
+  if (!(var.fraction > 0.0)) return;
+  const double period = var.period;
+  const int cycles = static_cast<int>(std::floor(duration / period));
+  for (int k = 0; k < cycles; ++k) {
+    const double amplitude = vc * var.fraction * (0.5 + 0.5 * rng->uniform());
+    const double sign = rng->uniform() < 0.5 ? 1.0 : -1.0;
+    const double tau = transitionTime(amplitude, route.limits);
+    const double hold = 0.5 * period - 2.0 * tau;
+    if (hold < 0.0) continue;
+    const double c0 = t0 + k * period;
+    for (int half = 0; half < 2; ++half) {
+      const double a = (half == 0 ? sign : -sign) * amplitude;
+      const double h0 = c0 + half * 0.5 * period;
+      plan->speed.add({h0, h0 + tau, vc, vc + a});
+      plan->speed.add({h0 + tau + hold, h0 + 2.0 * tau + hold, vc + a, vc});
+    }
+  }
+}
+
 }  // namespace
 
 SegmentPlan planSegments(const Scenario& sc) {
@@ -138,6 +165,7 @@ SegmentPlan planSegments(const Scenario& sc) {
   double t = route.static_start;
   double s = 0.0;
   double v = 0.0;
+  RandomStream variation(sc.world_seed, "route.speed_variation");
   for (size_t i = 0; i < n; ++i) {
     const RouteSegment& seg = route.segments[i];
     const std::string where = "route.segments[" + std::to_string(i) + "]";
@@ -168,6 +196,7 @@ SegmentPlan planSegments(const Scenario& sc) {
     }
     if (t_up > 0) plan.speed.add({t, t + t_up, v, vc});
     const double t_cruise = (length - d_up - d_dn) / vc;
+    if (seg.kind == RouteSegment::Kind::kStraight) addSpeedVariation(route, vc, t + t_up, t_cruise, &variation, &plan);
     const double t_dn_start = t + t_up + t_cruise;
     if (t_dn > 0) plan.speed.add({t_dn_start, t_dn_start + t_dn, vc, v_exit});
     t = t_dn_start + t_dn;

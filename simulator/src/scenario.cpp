@@ -176,6 +176,15 @@ void readRoute(const YamlMap& r, const std::string& repo_root, RouteConfig& rout
   route.limits.max_lateral_accel = lim.getDouble("max_lateral_accel_mps2", route.limits.max_lateral_accel);
   lim.checkRange("max_lateral_accel_mps2", route.limits.max_lateral_accel, 0.05, 10.0);
   lim.finish();
+  if (r.has("speed_variation")) {
+    if (type != "segments") r.fail("speed_variation", "only a segments route has it");
+    const YamlMap v = r.getMap("speed_variation");
+    route.speed_variation.fraction = v.getDouble("fraction", 0.0);
+    v.checkRange("fraction", route.speed_variation.fraction, 0.0, 0.5);
+    route.speed_variation.period = v.getDouble("period_s", route.speed_variation.period);
+    v.checkRange("period_s", route.speed_variation.period, 2.0, 600.0);
+    v.finish();
+  }
 
   if (type == "segments") {
     route.kind = RouteConfig::Kind::kSegments;

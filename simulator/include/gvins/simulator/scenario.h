@@ -41,6 +41,19 @@ struct RouteLimits {
 };
 
 /// The route: segments, waypoints with a pure-pursuit driver, or replay of a recorded position track.
+/// Speed variation on the straights of a segments route (opt-in; `route.speed_variation`). A driven vehicle never
+/// holds its speed exactly, and a monocular camera with an IMU observes the scale only through accelerations: at
+/// a constant speed nothing does. Each straight's cruise is split into cycles of `period` s; in each the speed
+/// eases (within the route's limits) to vc·(1 ± a) and back, then to vc·(1 ∓ a) and back, with the same transitions
+/// and holds, so the cycle adds no distance: segment lengths, curvature along the path and anything placed along
+/// it (terrain, the generated world) are unchanged. a is drawn per cycle, uniform in [fraction/2, fraction], with
+/// the sign, from the world seed. A real vehicle's speed varies by 7.9 % (median relative standard deviation over
+/// the 20 s straight windows of ../shared/data's Wuhan RTK track).
+struct RouteSpeedVariation {
+  double fraction = 0.0;  ///< largest relative amplitude (0 = off)
+  double period = 20.0;   ///< s per cycle (one rise and one fall)
+};
+
 struct RouteConfig {
   enum class Kind { kSegments, kWaypoints, kReplay };
   Kind kind = Kind::kSegments;
@@ -50,6 +63,7 @@ struct RouteConfig {
   Eigen::Vector2d start_ne = Eigen::Vector2d::Zero();  ///< segments: start north/east of the origin (m)
   RouteLimits limits;
   std::vector<RouteSegment> segments;         ///< kSegments
+  RouteSpeedVariation speed_variation;        ///< kSegments: on the straights
   std::vector<Eigen::Vector2d> waypoints_ne;  ///< kWaypoints: north/east (m) from the origin
   double cruise_speed = 1.5;                  ///< kWaypoints: m/s
   double lookahead_min = 3.0;                 ///< driver lookahead distance floor (m)
