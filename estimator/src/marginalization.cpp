@@ -184,15 +184,17 @@ bool MarginalizationPrior::compute(const std::vector<MarginalizationResidual>& r
   // avenue: ATE 1310 m; with the scaled guard 1.9 m). A diagonal entry under kEigenFloor is no
   // information at all and is left out (its row and column zero).
   auto guardedEigen = [](const Eigen::MatrixXd& A, Eigen::VectorXd* vals, Eigen::MatrixXd* vecs,
-                         Eigen::VectorXd* scale) {
+                         Eigen::VectorXd* scale, Eigen::VectorXd* inv_scale) {
     const Eigen::Index size = A.rows();
     *scale = Eigen::VectorXd::Zero(size);
-    for (Eigen::Index i = 0; i < size; ++i)
-      if (A(i, i) > kEigenFloor) (*scale)[i] = std::sqrt(A(i, i));
-    Eigen::VectorXd inv_scale = Eigen::VectorXd::Zero(size);
-    for (Eigen::Index i = 0; i < size; ++i)
-      if ((*scale)[i] > 0.0) inv_scale[i] = 1.0 / (*scale)[i];
-    const Eigen::MatrixXd S = inv_scale.asDiagonal() * (0.5 * (A + A.transpose())) * inv_scale.asDiagonal();
+    *inv_scale = Eigen::VectorXd::Zero(size);
+    for (Eigen::Index i = 0; i < size; ++i) {
+      if (A(i, i) > kEigenFloor) {
+        (*scale)[i] = std::sqrt(A(i, i));
+        (*inv_scale)[i] = 1.0 / (*scale)[i];
+      }
+    }
+    const Eigen::MatrixXd S = inv_scale->asDiagonal() * (0.5 * (A + A.transpose())) * inv_scale->asDiagonal();
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
     *vals = es.eigenvalues();
     *vecs = es.eigenvectors();
@@ -211,14 +213,12 @@ bool MarginalizationPrior::compute(const std::vector<MarginalizationResidual>& r
   Eigen::MatrixXd Hp;
   Eigen::VectorXd bp;
   if (m > 0) {
-    Eigen::VectorXd vals, scale;
+    Eigen::VectorXd vals, scale, inv_scale;
     Eigen::MatrixXd vecs;
-    guardedEigen(H.topLeftCorner(m, m), &vals, &vecs, &scale);
+    guardedEigen(H.topLeftCorner(m, m), &vals, &vecs, &scale, &inv_scale);
     Eigen::VectorXd inv_vals = vals;
     for (int i = 0; i < inv_vals.size(); ++i) inv_vals[i] = vals[i] > 0.0 ? 1.0 / vals[i] : 0.0;
     // A = D S D with S⁺ = V Λ⁺ Vᵀ: A⁺ = D⁻¹ V Λ⁺ Vᵀ D⁻¹ on the kept subspace.
-    Eigen::VectorXd inv_scale = Eigen::VectorXd::Zero(m);
-    for (int i = 0; i < m; ++i) inv_scale[i] = scale[i] > 0.0 ? 1.0 / scale[i] : 0.0;
     const Eigen::MatrixXd W = inv_scale.asDiagonal() * vecs;
     const Eigen::MatrixXd Hdd_inv = W * inv_vals.asDiagonal() * W.transpose();
     const Eigen::MatrixXd Hkd = H.block(m, 0, r, m);
@@ -228,14 +228,12 @@ bool MarginalizationPrior::compute(const std::vector<MarginalizationResidual>& r
     Hp = H.bottomRightCorner(r, r);
     bp = b.tail(r);
   }
-  Eigen::VectorXd vals, scale;
+  Eigen::VectorXd vals, scale, inv_scale;
   Eigen::MatrixXd vecs;
-  rank_ = guardedEigen(Hp, &vals, &vecs, &scale);
+  rank_ = guardedEigen(Hp, &vals, &vecs, &scale, &inv_scale);
   const Eigen::VectorXd s = vals.cwiseSqrt();
   Eigen::VectorXd s_inv = s;
   for (int i = 0; i < s.size(); ++i) s_inv[i] = s[i] > 0.0 ? 1.0 / s[i] : 0.0;
-  Eigen::VectorXd inv_scale = Eigen::VectorXd::Zero(r);
-  for (int i = 0; i < r; ++i) inv_scale[i] = scale[i] > 0.0 ? 1.0 / scale[i] : 0.0;
   // H_p = D V Λ Vᵀ D = J0ᵀ J0 with J0 = Λ^½ Vᵀ D, and J0ᵀ e0 = b_p with e0 = Λ^-½ Vᵀ D⁻¹ b_p.
   J0_ = s.asDiagonal() * vecs.transpose() * scale.asDiagonal();
   e0_ = s_inv.asDiagonal() * vecs.transpose() * inv_scale.asDiagonal() * bp;

@@ -18,7 +18,7 @@ namespace {
 
 using test::expectInputError;
 using test::freshDir;
-using test::readText;
+using test::fileBytes;
 using test::writeText;
 
 // Little-endian bytes of doubles, written by hand so that the test does not depend on the reader's own encoder.
@@ -82,7 +82,7 @@ TEST(IoFormats, BinaryImuReadsSevenLittleEndianDoubles) {
 
   // The writer produces the same bytes.
   writeImuBinaryFile(dir + "/back.bin", r.records);
-  EXPECT_EQ(readText(dir + "/back.bin"), readText(path));
+  EXPECT_EQ(fileBytes(dir + "/back.bin"), fileBytes(path));
 }
 
 TEST(IoFormats, BinaryImuBadRecordsNameTheRecord) {

@@ -47,7 +47,7 @@ void fuzz(const std::string& name, const std::string& valid, Reader read, Check 
       for (std::size_t k = 0; k < r.records.size(); ++k) {
         check(r.records[k]);
         if (k > 0) {
-          ASSERT_GT(r.records[k].t, r.records[k - 1].t) << test::readText(path);
+          ASSERT_GT(r.records[k].t, r.records[k - 1].t) << test::fileBytes(path);
         }
       }
       ++loaded;

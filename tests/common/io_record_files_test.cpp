@@ -188,7 +188,7 @@ TEST(ImuErrorFile, RoundTripInDatasheetUnits) {
     }
     writeImuErrorFile(dir + "/imu_err.txt", in);
     // The file is in deg/h and mGal, as the i2Nav tools write it.
-    EXPECT_NE(test::readText(dir + "/imu_err.txt").find("357473.004082000 8.7000000000000000e+01"),
+    EXPECT_NE(test::fileBytes(dir + "/imu_err.txt").find("357473.004082000 8.7000000000000000e+01"),
               std::string::npos);
     const ReadResult<ImuErrorRecord> out = readImuErrorFile(dir + "/imu_err.txt");
     ASSERT_EQ(out.records.size(), in.size());
@@ -230,7 +230,7 @@ TEST(NavSigmaFile, RoundTripIsExactInItsUnits) {
     r.accel_bias = Eigen::Vector3d(100.0, 200.0, 300.0) * kMilliGal;
   }
   writeNavSigmaFile(dir + "/gvins.std", in);
-  const std::string text = test::readText(dir + "/gvins.std");
+  const std::string text = test::fileBytes(dir + "/gvins.std");
   // The file's units: m, m/s, deg, deg/h, mGal, 16 columns.
   EXPECT_NE(text.find("357500.000000000 5.0000000000000000e-01 2.5000000000000000e-01 1.2500000000000000e-01 "
                       "2.0000000000000000e-03"),

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gvins/common/error.h"
+#include "file_contents.h"
 #include "scratch_dir.h"
 
 namespace gvins::test {
@@ -23,11 +24,6 @@ inline std::string writeText(const std::string& dir, const std::string& name, co
   std::ofstream out(path, std::ios::binary);
   out << content;
   return path;
-}
-
-inline std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 /// Message of the InputError thrown by f, or "<no error>" (so that substring checks fail visibly).

@@ -18,16 +18,12 @@
 #include "gvins/estimator/gins_config.h"
 #include "gvins/simulator/render/camera_config.h"
 #include "gvins/simulator/scenario.h"
+#include "../common/file_contents.h"
 
 namespace gvins {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 TEST(FuzzCorpus, EveryTargetHasSeedsAndReplaysThemWithoutCrashing) {
   const fs::path root = fs::path(GVINS_FUZZ_CORPUS_DIR);
@@ -41,7 +37,7 @@ TEST(FuzzCorpus, EveryTargetHasSeedsAndReplaysThemWithoutCrashing) {
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
       if (!e.is_regular_file()) continue;
       SCOPED_TRACE(e.path().string());
-      const std::string bytes = readBytes(e.path());
+      const std::string bytes = test::fileBytes(e.path());
       // A crash or sanitizer report ends the test; an exception other than InputError fails it.
       EXPECT_NO_THROW(t.run(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
       ++n;
@@ -93,7 +89,7 @@ TEST(YamlReaders, FrontendConfigRejectsBadKeys) {
 }
 
 TEST(YamlReaders, ScenarioRejectsBadKeys) {
-  const std::string base = readBytes(fs::path(GVINS_SOURCE_DIR) / "scenarios" / "ci_gins.yaml");
+  const std::string base = test::fileBytes(fs::path(GVINS_SOURCE_DIR) / "scenarios" / "ci_gins.yaml");
   const std::string next_line = std::to_string(std::count(base.begin(), base.end(), '\n') + 1) + ":";
   auto parse = [](const std::string& text) { return [text] { sim::parseScenario(text, "sc.yaml", ""); }; };
   // The shipped file parses, so that the cases below fail for their own reason.

@@ -22,6 +22,7 @@
 
 #include "gvins/tools/montecarlo/seed_result.h"
 #include "../common/scratch_dir.h"
+#include "../common/file_contents.h"
 
 namespace gvins {
 namespace {
@@ -32,13 +33,6 @@ namespace mc = tools::montecarlo;
 const std::string kScenario = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_gins.yaml";
 
 std::string freshDir(const std::string& name) { return test::clearedScratchPath("mc_study_" + name); }
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// Runs gvins montecarlo ARGS with `env` ("NAME=value" or empty) and waits; returns the exit code (-signal).
 int runGvins(const std::vector<std::string>& args, const std::string& log, const std::string& env = "") {
@@ -76,7 +70,7 @@ TEST(MontecarloProgram, KillNineHalfwayThenResumeGivesTheUninterruptedSummary) {
   const std::string a = freshDir("uninterrupted");
   std::vector<std::string> args_a = common;
   args_a.insert(args_a.end(), {"--jobs", "1", "--out", a});
-  ASSERT_EQ(runGvins(args_a, a + ".log"), 0) << readFile(a + ".log");
+  ASSERT_EQ(runGvins(args_a, a + ".log"), 0) << test::fileBytes(a + ".log");
   ASSERT_EQ(finishedSeeds(a).size(), 20u);
 
   // B: started in a process group of its own, killed with SIGKILL (the engine and its workers) halfway.
@@ -116,8 +110,8 @@ TEST(MontecarloProgram, KillNineHalfwayThenResumeGivesTheUninterruptedSummary) {
   }
 
   // The same command resumes the study.
-  ASSERT_EQ(runGvins(args_b, b + ".resumed.log"), 0) << readFile(b + ".resumed.log");
-  const std::string resumed_log = readFile(b + ".resumed.log");
+  ASSERT_EQ(runGvins(args_b, b + ".resumed.log"), 0) << test::fileBytes(b + ".resumed.log");
+  const std::string resumed_log = test::fileBytes(b + ".resumed.log");
   EXPECT_NE(resumed_log.find(std::to_string(20 - before.size()) + " to run, " + std::to_string(before.size()) +
                              " finished before"),
             std::string::npos)
@@ -139,40 +133,40 @@ TEST(MontecarloProgram, KillNineHalfwayThenResumeGivesTheUninterruptedSummary) {
   for (const std::string& f : filesIn(mc::seedsDir(b))) files.insert(f);
   EXPECT_EQ(files, expected_files);
   // Byte for byte the summary of the uninterrupted study.
-  const std::string summary_a = readFile(a + "/summary.json");
+  const std::string summary_a = test::fileBytes(a + "/summary.json");
   EXPECT_NE(summary_a.find("\"ok\": 20"), std::string::npos) << summary_a;
-  EXPECT_EQ(readFile(b + "/summary.json"), summary_a);
-  EXPECT_EQ(readFile(b + "/summary.md"), readFile(a + "/summary.md"));
+  EXPECT_EQ(test::fileBytes(b + "/summary.json"), summary_a);
+  EXPECT_EQ(test::fileBytes(b + "/summary.md"), test::fileBytes(a + "/summary.md"));
   // And --aggregate recomputes it from the files alone.
   ASSERT_EQ(runGvins({"--aggregate", b, "--no-plots"}, b + ".aggregate.log"), 0);
-  EXPECT_EQ(readFile(b + "/summary.json"), summary_a);
+  EXPECT_EQ(test::fileBytes(b + "/summary.json"), summary_a);
 }
 
 TEST(MontecarloProgram, CrashedAndTimedOutWorkersAreRecordedWithTheirLogs) {
   // Seed 2 aborts (the test hook of the worker); seed 1 runs normally.
   const std::string dir = freshDir("crash");
   const std::vector<std::string> args = {kScenario, "--seeds", "1:2", "--jobs", "2", "--no-plots", "--out", dir};
-  EXPECT_EQ(runGvins(args, dir + ".log", "GVINS_MONTECARLO_TEST_FAULT=abort:2"), 1) << readFile(dir + ".log");
+  EXPECT_EQ(runGvins(args, dir + ".log", "GVINS_MONTECARLO_TEST_FAULT=abort:2"), 1) << test::fileBytes(dir + ".log");
   std::map<uint64_t, mc::SeedResult> r = mc::readSeedResults(dir);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r.at(1).status, mc::SeedStatus::kOk);
   EXPECT_EQ(r.at(2).status, mc::SeedStatus::kCrashed);
   EXPECT_NE(r.at(2).reason.find("signal 6"), std::string::npos) << r.at(2).reason;
-  const std::string log2 = readFile(mc::seedLogPath(dir, 2));
+  const std::string log2 = test::fileBytes(mc::seedLogPath(dir, 2));
   EXPECT_NE(log2.find("test fault: aborting seed 2"), std::string::npos) << log2;
   EXPECT_NE(log2.find("worker killed by signal 6"), std::string::npos) << log2;
-  const std::string summary = readFile(dir + "/summary.json");
+  const std::string summary = test::fileBytes(dir + "/summary.json");
   EXPECT_NE(summary.find("\"crashed\": 1"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"failures\": 1"), std::string::npos) << summary;
 
   // A resume keeps the recorded crash (the fault is gone, so a rerun would succeed)...
   EXPECT_EQ(runGvins(args, dir + ".resume.log"), 1);
   EXPECT_EQ(mc::readSeedResults(dir).at(2).status, mc::SeedStatus::kCrashed);
-  EXPECT_NE(readFile(dir + ".resume.log").find("0 to run, 2 finished before"), std::string::npos);
+  EXPECT_NE(test::fileBytes(dir + ".resume.log").find("0 to run, 2 finished before"), std::string::npos);
   // ...and --retry-failed reruns it.
   std::vector<std::string> retry = args;
   retry.push_back("--retry-failed");
-  EXPECT_EQ(runGvins(retry, dir + ".retry.log"), 0) << readFile(dir + ".retry.log");
+  EXPECT_EQ(runGvins(retry, dir + ".retry.log"), 0) << test::fileBytes(dir + ".retry.log");
   EXPECT_EQ(mc::readSeedResults(dir).at(2).status, mc::SeedStatus::kOk);
 
   // A worker that hangs is killed at the time limit and recorded as timed out.
@@ -180,11 +174,11 @@ TEST(MontecarloProgram, CrashedAndTimedOutWorkersAreRecordedWithTheirLogs) {
   EXPECT_EQ(runGvins({kScenario, "--seeds", "3:3", "--timeout", "2", "--no-plots", "--out", hang}, hang + ".log",
                      "GVINS_MONTECARLO_TEST_FAULT=hang:3"),
             1)
-      << readFile(hang + ".log");
+      << test::fileBytes(hang + ".log");
   const mc::SeedResult h = mc::readSeedResults(hang).at(3);
   EXPECT_EQ(h.status, mc::SeedStatus::kTimeout);
   EXPECT_NE(h.reason.find("time limit of 2 s"), std::string::npos) << h.reason;
-  const std::string log3 = readFile(mc::seedLogPath(hang, 3));
+  const std::string log3 = test::fileBytes(mc::seedLogPath(hang, 3));
   EXPECT_NE(log3.find("test fault: seed 3 hangs"), std::string::npos) << log3;
   EXPECT_NE(log3.find("no result after the time limit"), std::string::npos) << log3;
 }
@@ -194,16 +188,16 @@ TEST(MontecarloProgram, ADivergedSeedIsRecordedAsSuch) {
   const std::string dir = freshDir("diverged");
   EXPECT_EQ(runGvins({kScenario, "--seeds", "4:4", "--divergence-m", "0.01", "--no-plots", "--out", dir}, dir + ".log"),
             1)
-      << readFile(dir + ".log");
+      << test::fileBytes(dir + ".log");
   const mc::SeedResult r = mc::readSeedResults(dir).at(4);
   EXPECT_EQ(r.status, mc::SeedStatus::kDiverged);
   EXPECT_NE(r.reason.find("above the divergence bound 0.01 m"), std::string::npos) << r.reason;
   EXPECT_GT(r.metrics.at("max_position_error_m"), 0.01);
   EXPECT_LT(r.metrics.at("max_position_error_m"), 0.2);  // a real estimate, not garbage
-  const std::string summary = readFile(dir + "/summary.json");
+  const std::string summary = test::fileBytes(dir + "/summary.json");
   EXPECT_NE(summary.find("\"diverged\": 1"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"failures\": 0"), std::string::npos) << summary;
-  EXPECT_NE(readFile(mc::seedLogPath(dir, 4)).find("seed 4: diverged"), std::string::npos);
+  EXPECT_NE(test::fileBytes(mc::seedLogPath(dir, 4)).find("seed 4: diverged"), std::string::npos);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "gvins/tools/subcommands.h"
+#include "../common/file_contents.h"
 
 namespace gvins::tools {
 namespace {
@@ -33,13 +34,6 @@ std::optional<std::string> findChromium() {
     }
   }
   return std::nullopt;
-}
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// Runs headless Chromium on `html` (its own profile folder, a time limit) with `mode` (--screenshot=... or
@@ -108,7 +102,7 @@ std::string breakImages(std::string html, std::size_t first) {
 }
 
 std::string pageTitle(const fs::path& dom) {
-  const std::string text = readText(dom);
+  const std::string text = test::fileBytes(dom);
   const std::size_t a = text.find("<title>"), b = text.find("</title>");
   return a == std::string::npos || b == std::string::npos ? std::string() : text.substr(a + 7, b - a - 7);
 }
@@ -125,17 +119,17 @@ TEST(ReportBrowser, ScenarioReportShowsItsPlotsInChromium) {
   ASSERT_EQ(runGvins({"scenario", scenario, "--out", (work / "run").string()}), kExitOk);
   const fs::path report = work / "run" / "report";
   const fs::path html = report / "report.html";
-  ASSERT_TRUE(fs::exists(html)) << readText(report / "figures.log");
+  ASSERT_TRUE(fs::exists(html)) << test::fileBytes(report / "figures.log");
   const std::size_t figures = YAML::LoadFile((report / "report.json").string())["figures"].size();
   ASSERT_GE(figures, 5u);  // top view, position, attitude, NEES, GNSS fix state
 
   // One Chromium run per page gives both the screenshot and the DOM after loading (the probe's count of decoded
   // images in the title). The report shows its plots, and the browser decoded every image.
-  writeProbe(readText(html), report / "probe.html");
+  writeProbe(test::fileBytes(html), report / "probe.html");
   ASSERT_EQ(runChromium(*chromium, report / "probe.html",
                         "--screenshot=" + (work / "report.png").string() + " --dump-dom", work, work / "dom.html"),
             0)
-      << readText(work / "chromium.log");
+      << test::fileBytes(work / "chromium.log");
   const ScreenshotCounts good = countPixels(work / "report.png");
   EXPECT_TRUE(plotsVisible(good)) << "non-white " << good.non_white << ", estimate-blue pixels " << good.estimate_blue
                                   << ", σ-band pixels " << good.sigma_band;
@@ -143,7 +137,7 @@ TEST(ReportBrowser, ScenarioReportShowsItsPlotsInChromium) {
             "images-loaded " + std::to_string(figures) + " of " + std::to_string(figures));
 
   // The same page with its images broken fails both checks: they see the pictures, not the text around them.
-  writeProbe(breakImages(readText(html), 0), report / "probe_broken.html");
+  writeProbe(breakImages(test::fileBytes(html), 0), report / "probe_broken.html");
   ASSERT_EQ(
       runChromium(*chromium, report / "probe_broken.html",
                   "--screenshot=" + (work / "broken.png").string() + " --dump-dom", work, work / "dom_broken.html"),

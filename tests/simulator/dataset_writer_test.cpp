@@ -15,6 +15,8 @@
 #include "gvins/simulator/dataset_writer.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
+#include "../common/file_contents.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins::sim {
 namespace {
@@ -25,24 +27,7 @@ Scenario scenario(const std::string& name) {
   return loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/" + name + ".yaml", GVINS_SOURCE_DIR);
 }
 
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::set<std::string> fileNames(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gvins_dataset_writer_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return test::clearedScratchPath("dataset_writer_" + name); }
 
 class StreamedDataset : public ::testing::TestWithParam<const char*> {};
 
@@ -56,14 +41,14 @@ TEST_P(StreamedDataset, IsTheWholeSimulationsFolderFileForFile) {
   EXPECT_EQ(n.imu_records, whole.data().imu.size());
   EXPECT_EQ(n.gnss_fixes, whole.data().gnss.size());
 
-  const std::set<std::string> names = fileNames(whole_dir);
-  ASSERT_EQ(names, fileNames(streamed_dir));
+  const std::set<std::string> names = test::fileNamesIn(whole_dir);
+  ASSERT_EQ(names, test::fileNamesIn(streamed_dir));
   for (const char* expected : {"imu.txt", "gnss.pos", "gnss_truth.txt", "sensors.yaml", "truth.nav", "truth.txt",
                                "truth_imu_err.txt", "manifest.yaml"}) {
     EXPECT_EQ(names.count(expected), 1u) << name << ": " << expected;
   }
   for (const std::string& f : names) {
-    const std::string a = readAll(whole_dir / f), b = readAll(streamed_dir / f);
+    const std::string a = test::fileBytes(whole_dir / f), b = test::fileBytes(streamed_dir / f);
     EXPECT_FALSE(a.empty()) << name << ": " << f;
     EXPECT_TRUE(a == b) << name << ": " << f << " differs (" << a.size() << " and " << b.size() << " bytes)";
   }

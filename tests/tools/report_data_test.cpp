@@ -14,6 +14,7 @@
 
 #include "gvins/common/rotation.h"
 #include "gvins/tools/report_data.h"
+#include "../common/file_contents.h"
 
 namespace gvins::tools {
 namespace {
@@ -50,13 +51,6 @@ std::vector<double> numbers(const std::vector<std::string>& cells) {
   std::vector<double> v;
   for (const std::string& c : cells) v.push_back(std::stod(c));
   return v;
-}
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 constexpr double kT0Sow = 1000.0;
@@ -228,7 +222,7 @@ TEST(ReportData, ReportJsonHoldsTheMetricsBitForBitAndTheFigureList) {
 TEST(ReportData, ReportMarkdownShowsBoundsMetricsAndFigures) {
   const fs::path dir = freshDir("markdown");
   writeReportData(dir.string(), handMadeReport());
-  const std::string md = readText(dir / "report.md");
+  const std::string md = test::fileBytes(dir / "report.md");
   EXPECT_EQ(md.rfind("# hand-made | report\n", 0), 0u);
   // ATE 1.15 m is within 2 m; ARE 10° is not within 5°.
   EXPECT_NE(md.find("## Accuracy bounds: MISSED"), std::string::npos) << md;
@@ -242,7 +236,7 @@ TEST(ReportData, ReportMarkdownShowsBoundsMetricsAndFigures) {
 
   // Figures that could not be drawn: a note instead of broken image links; the data stays.
   writeReportMarkdown(dir.string(), handMadeReport(), "The figures were not drawn: no python3.");
-  const std::string note = readText(dir / "report.md");
+  const std::string note = test::fileBytes(dir / "report.md");
   EXPECT_EQ(note.find("!["), std::string::npos);
   EXPECT_NE(note.find("The figures were not drawn: no python3."), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "trajectory.csv"));

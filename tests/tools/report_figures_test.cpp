@@ -17,18 +17,12 @@
 #include "gvins/common/rotation.h"
 #include "gvins/tools/report_data.h"
 #include "gvins/tools/report_figures.h"
+#include "../common/file_contents.h"
 
 namespace gvins::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// RFC 4648 base64 (the data URIs of report.html).
 std::string base64Decode(const std::string& text) {
@@ -124,7 +118,7 @@ TEST(ReportFigures, EveryFigureDrawnAndEmbeddedInASelfContainedPage) {
   const ReportInput in = everyFigureReport();
   writeReportData(dir.string(), in);
   const FiguresOutcome out = drawReportFigures(dir.string());
-  ASSERT_TRUE(out.ok) << out.message << "\n" << readBytes(dir / "figures.log");
+  ASSERT_TRUE(out.ok) << out.message << "\n" << test::fileBytes(dir / "figures.log");
   EXPECT_EQ(out.message, "report: " + dir.string() + "/report.html");
 
   const std::vector<ReportFigure> figures = reportFigures(in);
@@ -137,7 +131,7 @@ TEST(ReportFigures, EveryFigureDrawnAndEmbeddedInASelfContainedPage) {
     EXPECT_FALSE(fs::exists(dir / (f.file + ".partial.png")));
   }
 
-  const std::string html = readBytes(dir / "report.html");
+  const std::string html = test::fileBytes(dir / "report.html");
   // Every image is a data URI whose bytes are the PNG's, in the figures' order. (Searched by hand: std::regex
   // recurses per character and overflows the stack on 100 kB of base64.)
   const std::vector<std::pair<std::string, std::string>> refs = attributeValues(html);
@@ -151,7 +145,7 @@ TEST(ReportFigures, EveryFigureDrawnAndEmbeddedInASelfContainedPage) {
   }
   ASSERT_EQ(embedded.size(), figures.size());
   for (std::size_t k = 0; k < figures.size(); ++k)
-    EXPECT_TRUE(embedded[k] == readBytes(dir / figures[k].file)) << figures[k].file << " is not embedded as drawn";
+    EXPECT_TRUE(embedded[k] == test::fileBytes(dir / figures[k].file)) << figures[k].file << " is not embedded as drawn";
   // No stylesheet, script or frame either.
   for (const char* tag : {"<link", "<script", "<iframe", "@import", "url("})
     EXPECT_EQ(html.find(tag), std::string::npos) << tag;
@@ -168,8 +162,8 @@ TEST(ReportFigures, MakeHtmlRefusesAMissingImage) {
   const std::string cmd =
       reportPython() + " " + *tools + "/make_html.py " + dir.string() + " > " + (dir / "log").string() + " 2>&1";
   const int status = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << readBytes(dir / "log");
-  EXPECT_NE(readBytes(dir / "log").find("absent.png: no such file"), std::string::npos) << readBytes(dir / "log");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << test::fileBytes(dir / "log");
+  EXPECT_NE(test::fileBytes(dir / "log").find("absent.png: no such file"), std::string::npos) << test::fileBytes(dir / "log");
   EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
 
@@ -251,7 +245,7 @@ TEST(ReportFigures, EvalWithoutPythonStillWritesTheDataAndExitsZero) {
   EXPECT_NE(r.out.find("figures not drawn"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "report.json"));
   EXPECT_TRUE(fs::exists(dir / "trajectory.csv"));
-  EXPECT_NE(readBytes(dir / "report.md").find("The figures were not drawn"), std::string::npos);
+  EXPECT_NE(test::fileBytes(dir / "report.md").find("The figures were not drawn"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
 

@@ -22,19 +22,13 @@
 #include "gvins/tools/output_files.h"
 #include "gvins/tools/subcommands.h"
 #include "../common/scratch_dir.h"
+#include "../common/file_contents.h"
 
 namespace gvins {
 namespace {
 
 using test::CliResult;
 using test::runSubcommand;
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string makeDataset(const std::string& name, double seconds, double gnss_shift_s = 0.0) {
   return test::writeCiGinsDataset(name, seconds, gnss_shift_s);
@@ -68,10 +62,10 @@ TEST(RunOutputs, NoPoseIsAFailureWithTheReason) {
     // Nothing of the earlier run is left looking current; the failure is recorded.
     for (const char* f : {"gvins.nav", "trajectory.txt", "imu_err.txt", "tracking.txt"})
       EXPECT_FALSE(std::filesystem::exists(out + "/" + f)) << c.name << ": stale " << f;
-    const std::string stats = readText(out + "/statistics.txt");
+    const std::string stats = test::fileBytes(out + "/statistics.txt");
     EXPECT_NE(stats.find("# result: NO OUTPUT: "), std::string::npos) << stats;
     EXPECT_NE(stats.find(c.reason), std::string::npos) << stats;
-    EXPECT_NE(readText(out + "/config.yaml").find("gnss:"), std::string::npos);
+    EXPECT_NE(test::fileBytes(out + "/config.yaml").find("gnss:"), std::string::npos);
   }
 }
 
@@ -86,7 +80,7 @@ TEST(RunOutputs, SummaryNamesInputsSensorsAndSettings) {
   ASSERT_GT(est.size(), 10u);
   EXPECT_NE(est.front().p.x(), 1.0) << "trajectory.txt is the stale one";
   const DatasetReader reader(dir);
-  const std::string stats = readText(out + "/statistics.txt");
+  const std::string stats = test::fileBytes(out + "/statistics.txt");
   for (const std::string& text : {r.out, stats}) {
     EXPECT_NE(text.find("inputs: dataset " + dir), std::string::npos) << text;
     EXPECT_NE(text.find("imu.txt: " + std::to_string(reader.imu().size()) + " samples"), std::string::npos) << text;
@@ -98,7 +92,7 @@ TEST(RunOutputs, SummaryNamesInputsSensorsAndSettings) {
     EXPECT_NE(text.find("built-in defaults plus the dataset's sensors.yaml"), std::string::npos);
     EXPECT_NE(text.find("gnss.min_std_m 0.005"), std::string::npos);
     // The odometer line agrees with the configuration actually used, and an ignored odometer file is flagged.
-    const bool odo_enabled = readText(out + "/config.yaml").find("odometer:\n    enabled: true") != std::string::npos;
+    const bool odo_enabled = test::fileBytes(out + "/config.yaml").find("odometer:\n    enabled: true") != std::string::npos;
     EXPECT_NE(text.find(odo_enabled ? "  odometer used" : "odometer not used (odometer.enabled: false); WARNING"),
               std::string::npos)
         << text;
@@ -118,7 +112,7 @@ TEST(RunOutputs, SigmaZeroEpochsDroppedAtReadingAreCounted) {
   const std::string out = dir + "/out";
   const CliResult r = runSubcommand("run", {"--dataset", dir, "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string stats = readText(out + "/statistics.txt");
+  const std::string stats = test::fileBytes(out + "/statistics.txt");
   EXPECT_NE(stats.find("dropped_at_reading_sigma_zero 2"), std::string::npos) << stats;
   EXPECT_NE(stats.find("dropped at reading: 2 sigma = 0"), std::string::npos) << stats;
   EXPECT_NE(r.out.find("gnss_sigma_zero 2"), std::string::npos) << r.out;
@@ -149,7 +143,7 @@ TEST(RunOutputs, ScenarioWithoutEstimateExitsTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/report/report.html"));
   EXPECT_NE(r.err.find("never initialized"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/estimate/trajectory.txt"));
-  EXPECT_NE(readText(dir + "/out/estimate/statistics.txt").find("NO OUTPUT"), std::string::npos);
+  EXPECT_NE(test::fileBytes(dir + "/out/estimate/statistics.txt").find("NO OUTPUT"), std::string::npos);
 }
 
 TEST(OutputFiles, AKilledWriteNeverLeavesAHalfFileUnderTheFinalName) {
@@ -174,7 +168,7 @@ TEST(OutputFiles, AKilledWriteNeverLeavesAHalfFileUnderTheFinalName) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 9);
-  EXPECT_EQ(readText(path), "whole old file\n") << "the final name holds a half-written file";
+  EXPECT_EQ(test::fileBytes(path), "whole old file\n") << "the final name holds a half-written file";
   EXPECT_TRUE(std::filesystem::exists(path + tools::kPartialSuffix));
   // A writer that fails leaves neither the file nor its partial one.
   std::filesystem::remove(path);
@@ -187,7 +181,7 @@ TEST(OutputFiles, AKilledWriteNeverLeavesAHalfFileUnderTheFinalName) {
   EXPECT_FALSE(std::filesystem::exists(path + tools::kPartialSuffix));
   // A finished write replaces the file whole.
   tools::writeFileAtomically(path, [](const std::string& p) { std::ofstream(p) << "new\n"; });
-  EXPECT_EQ(readText(path), "new\n");
+  EXPECT_EQ(test::fileBytes(path), "new\n");
   EXPECT_FALSE(std::filesystem::exists(path + tools::kPartialSuffix));
 }
 

@@ -23,6 +23,7 @@
 #include "gvins/tools/gins_output_stream.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/run_config.h"
+#include "../common/file_contents.h"
 
 namespace gvins {
 namespace {
@@ -31,14 +32,6 @@ using tools::GinsOutputStream;
 using tools::GinsRunOptions;
 using tools::GinsRunResult;
 using tools::RunConfig;
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in.good()) << path;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// One ci_gins run (the whole 96 s, σ on) from its dataset folder streamed as `gvins run` does, the records also
 /// kept; the streamed folder and the whole-file folder written from the kept records.
@@ -76,7 +69,7 @@ TEST(RunStreaming, StreamedFilesAreTheWholeFileOutputsByteForByte) {
   const StreamedRun& r = streamedRun();
   ASSERT_GT(r.result.nav.size(), 1000u);
   for (const char* f : {"gvins.nav", "trajectory.txt", "imu_err.txt", "gvins.std", "config.yaml", "statistics.txt"}) {
-    const std::string a = readBytes(r.streamed + "/" + f), b = readBytes(r.whole + "/" + f);
+    const std::string a = test::fileBytes(r.streamed + "/" + f), b = test::fileBytes(r.whole + "/" + f);
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_TRUE(a == b) << f << " differs between the streamed and the whole-file writer";
     EXPECT_FALSE(std::filesystem::exists(r.streamed + "/" + f + ".partial")) << f;
@@ -87,10 +80,10 @@ TEST(RunStreaming, StreamedFilesAreTheWholeFileOutputsByteForByte) {
   writeTumTrajectory(dir + "/trajectory.txt", r.result.trajectory, tools::kTrajectoryHeader);
   writeImuErrorFile(dir + "/imu_err.txt", r.result.imu_errors);
   for (const char* f : {"gvins.nav", "trajectory.txt", "imu_err.txt"})
-    EXPECT_TRUE(readBytes(r.streamed + "/" + f) == readBytes(dir + "/" + f)) << f;
+    EXPECT_TRUE(test::fileBytes(r.streamed + "/" + f) == test::fileBytes(dir + "/" + f)) << f;
   // The streamed statistics count the kept records.
   EXPECT_EQ(r.result.totals.poses, static_cast<long long>(r.result.nav.size()));
-  EXPECT_NE(readBytes(r.streamed + "/statistics.txt").find("result: " + std::to_string(r.result.nav.size()) + " poses"),
+  EXPECT_NE(test::fileBytes(r.streamed + "/statistics.txt").find("result: " + std::to_string(r.result.nav.size()) + " poses"),
             std::string::npos);
 }
 
@@ -239,9 +232,9 @@ TEST(RunStreaming, RunCommandWritesSigmaOnlyWhenAsked) {
   ASSERT_EQ(without.code, 0) << without.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/without/gvins.std")) << "σ is off by default";
   // The estimate does not depend on σ.
-  const std::string nav = readBytes(dir + "/with/gvins.nav");
+  const std::string nav = test::fileBytes(dir + "/with/gvins.nav");
   EXPECT_GT(nav.size(), 1000u);
-  EXPECT_TRUE(nav == readBytes(dir + "/without/gvins.nav"));
+  EXPECT_TRUE(nav == test::fileBytes(dir + "/without/gvins.nav"));
   // A run without σ into a folder that has one leaves no stale gvins.std.
   const test::CliResult again = test::runSubcommand("run", {"--dataset", dir, "--out", dir + "/with", "--no-sigma"});
   ASSERT_EQ(again.code, 0) << again.err;

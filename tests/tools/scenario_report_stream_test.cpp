@@ -19,24 +19,13 @@
 #include "gvins/tools/run_config.h"
 #include "gvins/tools/scenario_report.h"
 #include "gvins/tools/trajectory_metrics.h"
+#include "../common/file_contents.h"
+#include "../common/scratch_dir.h"
 
 namespace gvins::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::set<std::string> fileNames(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
 
 // Hands the simulation's GNSS epochs to the report, as `gvins scenario --out` does beside its dataset writer.
 class EpochsToReport final : public sim::GeneratedRecordSink {
@@ -57,10 +46,8 @@ TEST(ScenarioReportStream, TablesAreTheWholeReportsByteForByte) {
   const std::string file = std::string(GVINS_SOURCE_DIR) + "/scenarios/ci_outage.yaml";
   const sim::Simulator whole(sim::loadScenario(file, GVINS_SOURCE_DIR));
   const sim::Simulator streamed(sim::loadScenario(file, GVINS_SOURCE_DIR), {}, sim::SimulatorStorage::kStreamed, 20.0);
-  const fs::path whole_dir = fs::temp_directory_path() / "gvins_report_stream_test_whole";
-  const fs::path streamed_dir = fs::temp_directory_path() / "gvins_report_stream_test_streamed";
-  fs::remove_all(whole_dir);
-  fs::remove_all(streamed_dir);
+  const fs::path whole_dir = test::clearedScratchPath("report_stream_whole");
+  const fs::path streamed_dir = test::clearedScratchPath("report_stream_streamed");
 
   RunConfig cfg = runConfigForDataset(streamed.sensors(), std::nullopt);
   applyMode(&cfg, std::string("gins"), false);
@@ -92,11 +79,11 @@ TEST(ScenarioReportStream, TablesAreTheWholeReportsByteForByte) {
   streamed_in.title = "t";
   writeReportSummary(streamed_dir.string(), streamed_in);
 
-  const std::set<std::string> names = fileNames(whole_dir);
+  const std::set<std::string> names = test::fileNamesIn(whole_dir);
   EXPECT_EQ(names, (std::set<std::string>{"gnss.csv", "nodes.csv", "report.json", "report.md", "trajectory.csv"}));
-  ASSERT_EQ(names, fileNames(streamed_dir));
+  ASSERT_EQ(names, test::fileNamesIn(streamed_dir));
   for (const std::string& f : names) {
-    const std::string a = readAll(whole_dir / f), b = readAll(streamed_dir / f);
+    const std::string a = test::fileBytes(whole_dir / f), b = test::fileBytes(streamed_dir / f);
     EXPECT_TRUE(a == b) << f << " differs (" << a.size() << " and " << b.size() << " bytes)";
   }
   fs::remove_all(whole_dir);
