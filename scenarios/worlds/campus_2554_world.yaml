@@ -11,6 +11,9 @@ route:
   static_start_s: 30
   static_end_s: 12
   limits: {max_accel_mps2: 0.5, max_jerk_mps3: 0.5, max_yaw_rate_dps: 30, max_yaw_accel_dps2: 20}
+  # A driven vehicle's speed varies (7.9 % on the Wuhan RTK track's straights); at a constant speed a monocular
+  # camera with an IMU cannot observe the scale (doc/scenario_schema.md, speed_variation).
+  speed_variation: {fraction: 0.1}
   segments:
     - {type: straight, length_m: 400, speed_mps: 1.5}
     - {type: arc, radius_m: 8, angle_deg: 90, speed_mps: 1.5}
