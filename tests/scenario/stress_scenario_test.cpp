@@ -68,16 +68,17 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Camera scenarios on worlds generated along their route (doc/world_generator.md): turns, bumps in the geometry.
 // The CI cuts of the paper routes' camera worlds run in mode gvins only (CI time; their vins bounds, where stored,
-// are checked by `gvins scenario --mode vins`). ci_campus_2554_world is not here: at this test's seed 11 its online
-// extrinsic translation error (0.043 m) exceeds its stored bound (0.038 m, 1.5 x the worst of seeds 1..10), a tail
-// of the estimator's extrinsic estimate on that cut, and seed 15 misses its ATE bound (doc/scenario_library.md); its
-// bounds are stored all the same. ci_wuhan_world (the recorded Wuhan track's shipped excerpt on its urban world) took
-// 36 s in ctest before the renderer's exact cell culls (doc/camera_pipeline.md "Third round"); 16 s alone after.
+// are checked by `gvins scenario --mode vins`). ci_campus_2554_world joined in session 13: with the estimator since
+// the marginalization guard's fix, its seeds 11..20 all hold the bounds regenerated from seeds 1..10 (before, seeds
+// 11 and 15 missed them; doc/scenario_library.md). ci_wuhan_world (the recorded Wuhan track's shipped excerpt on its
+// urban world) took 36 s in ctest before the renderer's exact cell culls (doc/camera_pipeline.md "Third round");
+// 16 s alone after.
 INSTANTIATE_TEST_SUITE_P(
     World, StressScenario,
     ::testing::Values(StressCase{"ci_world_camera.yaml", "gvins", "generated world: a turn, a bump, canopy GNSS"},
                       StressCase{"ci_open_sky_world.yaml", "gvins", "exp-2 cut: playground, a turn, the hill"},
                       StressCase{"ci_campus_1535_world.yaml", "gvins", "exp-3a cut: campus, bump, canopy, stop, turn"},
+                      StressCase{"ci_campus_2554_world.yaml", "gvins", "exp-3b cut: campus, stop, turn, canopy over a bump"},
                       StressCase{"ci_corridor_tunnel_world.yaml", "gvins", "exp-1 cut: corridor, turn, tunnel without GNSS"},
                       StressCase{"ci_wuhan_world.yaml", "gvins", "Wuhan replay cut: stop, two turns, canopy GNSS float"}),
     [](const ::testing::TestParamInfo<StressCase>& i) {
