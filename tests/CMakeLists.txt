@@ -128,6 +128,13 @@ target_compile_definitions(gvins_report_scenario_tests PRIVATE GVINS_SOURCE_DIR=
 gvins_target_defaults(gvins_report_scenario_tests)
 gtest_discover_tests(gvins_report_scenario_tests PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
+# gvins.std through the real `gvins` program under three heap layouts (label "scenario"; a few seconds): identical
+# files (the window's covariance, estimator/include/gvins/estimator/marginal_covariance.h).
+add_test(NAME determinism.sigma_heap_layout
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism/sigma_heap_layout_test.sh $<TARGET_FILE:gvins>
+                 ${PROJECT_SOURCE_DIR}/scenarios/ci_outage.yaml ${CMAKE_CURRENT_BINARY_DIR}/sigma_heap_layout)
+set_tests_properties(determinism.sigma_heap_layout PROPERTIES LABELS scenario TIMEOUT 300)
+
 # Fuzz targets of the readers (GVINS_FUZZ=ON with clang) and the replay of their corpus (label unit).
 add_subdirectory(fuzz)
 

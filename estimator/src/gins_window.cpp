@@ -6,7 +6,6 @@
 #include <ctime>
 #include <cmath>
 
-#include <ceres/covariance.h>
 #include <ceres/loss_function.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -14,6 +13,7 @@
 #include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
 #include "gvins/estimator/factors.h"
+#include "gvins/estimator/marginal_covariance.h"
 
 namespace gvins {
 
@@ -351,26 +351,15 @@ OptimizationStats GinsWindow::optimize() {
     st.converged = summary.termination_type == ceres::CONVERGENCE;
     st.ms_second = msSince(t0);
     if (config_.compute_covariance) {
-      ceres::Covariance::Options co;
-      // Sparse QR: the window's Jacobian is full rank (priors, marginalization prior and bias bound), and a
-      // dense SVD of the whole window costs ~100x more.
-      co.algorithm_type = ceres::SPARSE_QR;
-      co.sparse_linear_algebra_library_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
-                                                  ? ceres::SUITE_SPARSE
-                                                  : ceres::EIGEN_SPARSE;
-      ceres::Covariance cov(co);
-      double* pose = nodes_.back()->pose.data();
-      double* sb = nodes_.back()->sb.data();
-      // Both blocks of the newest node in one Compute: the factorization is shared (doc/memory.md measures it).
-      const std::vector<std::pair<const double*, const double*>> blocks = {{pose, pose}, {sb, sb}};
-      if (cov.Compute(blocks, &problem)) {
-        Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
-        if (cov.GetCovarianceBlockInTangentSpace(pose, pose, c.data())) {
-          st.newest_pose_covariance = c;
-          addCorrelatedGnssVariance(&*st.newest_pose_covariance);
-        }
-        Eigen::Matrix<double, 9, 9, Eigen::RowMajor> c_sb;
-        if (cov.GetCovarianceBlock(sb, sb, c_sb.data())) st.newest_speed_bias_covariance = c_sb;
+      // Our own computation, not ceres::Covariance, whose column order follows the blocks' heap addresses and
+      // made gvins.std differ in its last digits between runs (marginal_covariance.h). Both blocks of the newest
+      // node in one computation: the factorization is shared (doc/memory.md measures it).
+      const std::optional<Eigen::MatrixXd> c =
+          marginalCovariance(&problem, {nodes_.back()->pose.data(), nodes_.back()->sb.data()});
+      if (c) {
+        st.newest_pose_covariance = c->topLeftCorner<6, 6>();
+        addCorrelatedGnssVariance(&*st.newest_pose_covariance);
+        st.newest_speed_bias_covariance = c->bottomRightCorner<9, 9>();
       }
     }
   }
