@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <string>
 
 #include "gvins/common/io/dataset_reader.h"
 #include "gvins/common/io/dataset_writer.h"
@@ -181,7 +182,7 @@ TEST(Dataset, WriterRejectsInconsistentWeekAndEmptyImu) {
 namespace gvins {
 namespace {
 
-/// The two readers yield the same measurements: kind, time, and the values of IMU and odometer samples.
+/// The two readers yield the same measurements: kind, time, and every value of every record.
 void expectSameStreams(DatasetReader& kept, DatasetReader& streamed) {
   std::size_t n = 0;
   for (;;) {
@@ -199,6 +200,21 @@ void expectSameStreams(DatasetReader& kept, DatasetReader& streamed) {
     }
     if (const auto* o = std::get_if<OdometerSample>(&*a)) {
       EXPECT_EQ(o->speed, std::get<OdometerSample>(*b).speed);
+      EXPECT_EQ(o->wheel_speeds, std::get<OdometerSample>(*b).wheel_speeds);
+    }
+    if (const auto* g = std::get_if<GnssFix>(&*a)) {
+      const GnssFix& h = std::get<GnssFix>(*b);
+      EXPECT_EQ(g->position.lat, h.position.lat) << n;
+      EXPECT_EQ(g->position.lon, h.position.lon) << n;
+      EXPECT_EQ(g->position.h, h.position.h) << n;
+      EXPECT_EQ(g->std_ned, h.std_ned) << n;
+      EXPECT_EQ(g->state, h.state) << n;
+      EXPECT_EQ(g->velocity_ned, h.velocity_ned) << n;
+      EXPECT_EQ(g->velocity_std_ned, h.velocity_std_ned) << n;
+    }
+    if (const auto* f = std::get_if<ImageFrame>(&*a)) {
+      EXPECT_EQ(f->path, std::get<ImageFrame>(*b).path) << n;
+      EXPECT_FALSE(std::get<ImageFrame>(*b).image) << n;
     }
     ++n;
   }
@@ -220,6 +236,12 @@ TEST(Dataset, StreamedSamplesAreTheKeptOnesInTheSameOrder) {
   EXPECT_FALSE(streamed.imuSummary().any_odometer_speed);
   EXPECT_EQ(streamed.odometerSummary().count, c.odometer.size());
   EXPECT_EQ(streamed.odometerSummary().last, c.odometer.back().t);
+  EXPECT_EQ(streamed.gnssSummary().count, c.gnss.size());
+  EXPECT_EQ(streamed.gnssSummary().first, c.gnss.front().t);
+  EXPECT_EQ(streamed.gnssSummary().last, c.gnss.back().t);
+  EXPECT_EQ(streamed.imageSummary().count, c.images.size());
+  EXPECT_EQ(streamed.imageSummary().first, c.images.front().t);
+  EXPECT_EQ(streamed.imageSummary().last, c.images.back().t);
   expectSameStreams(kept, streamed);
   // rewind() starts the files again.
   kept.rewind();
@@ -267,6 +289,124 @@ TEST(Dataset, StreamedBinaryImuMatchesTheWholeFileReader) {
   o.keep_samples = false;
   DatasetReader streamed(dir, o);
   expectSameStreams(kept, streamed);
+}
+
+/// The last data line of a text file (without its newline).
+std::string lastLine(const std::string& path) {
+  const std::string text = test::fileBytes(path);
+  const std::size_t end = text.find_last_not_of('\n') + 1;
+  const std::size_t newline = text.rfind('\n', end - 1);
+  const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+  return text.substr(start, end - start);
+}
+
+void appendLines(const std::string& path, const std::string& lines) {
+  std::ofstream out(path, std::ios::app);
+  out << lines;
+}
+
+/// Both readers' reports: the same files, counts and messages.
+void expectSameReports(const DatasetReader& kept, const DatasetReader& streamed) {
+  ASSERT_EQ(kept.reports().size(), streamed.reports().size());
+  for (const auto& [file, report] : kept.reports()) {
+    ASSERT_EQ(streamed.reports().count(file), 1u) << file;
+    const ReadReport& other = streamed.reports().at(file);
+    EXPECT_EQ(report.counts, other.counts) << file;
+    EXPECT_EQ(report.messages, other.messages) << file;
+  }
+}
+
+TEST(Dataset, StreamedGnssAndFramesWithWarningsAreTheKeptOnes) {
+  const std::string dir = freshDir("dataset_streamed_warn");
+  DatasetContents c = makeContents();
+  for (std::size_t i = 0; i < c.gnss.size(); ++i) {  // 13-column gnss.pos
+    c.gnss[i].velocity_ned = Eigen::Vector3d(1.0 + 0.1 * static_cast<double>(i), -0.5, 0.02);
+    c.gnss[i].velocity_std_ned = Eigen::Vector3d(0.05, 0.05, 0.1);
+  }
+  writeDataset(dir, c);
+  // gnss.pos (the last epoch at SOW 2 of the next week, after the rollover): the last line again (duplicate,
+  // skipped), an epoch with a position σ of 0 (skipped), one with a velocity σ of 0 (velocity dropped), that one
+  // again (duplicate), then a good epoch.
+  const std::string gnss = dir + "/gnss.pos";
+  const std::string velocity_sigma_zero = "3.0 30 114 21 0.01 0.01 0.03 1 2 3 0.05 0 0.1\n";
+  appendLines(gnss, lastLine(gnss) + "\n" + "2.5 30 114 21 0.01 0 0.03 1.0 -0.5 0.02 0.05 0.05 0.1\n" +
+                        velocity_sigma_zero + velocity_sigma_zero +
+                        "3.5 30.000001 114 21.5 0.02 0.02 0.04 1.0 -0.5 0.02 0.05 0.05 0.1\n");
+  // cam0.txt (the last frame at SOW 1.8): the last line again (duplicate), then new stamps that show an earlier
+  // frame's image again (allowed: the rule is on stamps).
+  const std::string cam = dir + "/cam0.txt";
+  const std::string first_name = imageFileName(c.images.front().t);
+  appendLines(cam, lastLine(cam) + "\n2.0 " + first_name + "\n2.2 " + first_name + "\n");
+  // With check_image_files, every listed image must exist.
+  std::filesystem::create_directories(dir + "/cam0");
+  for (const ImageFrame& f : c.images) std::ofstream(dir + "/cam0/" + imageFileName(f.t)) << "png";
+
+  DatasetReaderOptions ko;
+  ko.check_image_files = true;
+  DatasetReader kept(dir, ko);
+  DatasetReaderOptions so = ko;
+  so.keep_samples = false;
+  DatasetReader streamed(dir, so);
+
+  const ReadReport& g = kept.reports().at("gnss.pos");
+  EXPECT_EQ(g.count(read_warning::kDuplicateLine), 2u);
+  EXPECT_EQ(g.count(read_warning::kGnssSigmaZero), 1u);
+  EXPECT_EQ(g.count(read_warning::kGnssVelocitySigmaZero), 1u);
+  EXPECT_EQ(kept.reports().at("cam0.txt").count(read_warning::kDuplicateLine), 1u);
+  expectSameReports(kept, streamed);
+
+  ASSERT_EQ(kept.gnss().size(), c.gnss.size() + 2);
+  EXPECT_FALSE(kept.gnss()[c.gnss.size()].velocity_ned);  // the velocity σ = 0 epoch
+  EXPECT_TRUE(kept.gnss().back().velocity_ned);
+  ASSERT_EQ(kept.images().size(), c.images.size() + 2);
+  EXPECT_EQ(kept.images().back().path, kept.images().front().path);
+  EXPECT_EQ(streamed.gnssSummary().count, kept.gnss().size());
+  EXPECT_EQ(streamed.gnssSummary().first, kept.gnss().front().t);
+  EXPECT_EQ(streamed.gnssSummary().last, kept.gnss().back().t);
+  EXPECT_EQ(streamed.imageSummary().count, kept.images().size());
+  EXPECT_EQ(streamed.imageSummary().first, kept.images().front().t);
+  EXPECT_EQ(streamed.imageSummary().last, kept.images().back().t);
+  EXPECT_EQ(streamed.size(), kept.size());
+
+  expectSameStreams(kept, streamed);
+  kept.rewind();
+  streamed.rewind();
+  expectSameStreams(kept, streamed);
+  expectSameReports(kept, streamed);  // the second read changes no report
+}
+
+TEST(Dataset, StreamedReaderRaisesGnssAndCameraErrorsAtConstruction) {
+  const std::string dir = freshDir("dataset_streamed_bad_gnss_cam");
+  DatasetReaderOptions so;
+  so.keep_samples = false;
+  // Each case: a line appended to one file, and what its error names; kept and streamed give the same error.
+  struct Case {
+    const char* file;
+    const char* line;
+    const char* location;
+    const char* field;
+  };
+  const Case cases[] = {
+      {"gnss.pos", "1.5 30 114 20 0.01 0.01 0.03\n", "gnss.pos:8:", "time goes backwards"},
+      {"gnss.pos", "3.0 30 114 20 0.01 -0.01 0.03\n", "gnss.pos:8:", "sigma_east"},
+      {"gnss.pos", "3.0 30 114 20 0.01 0.01\n", "gnss.pos:8:", "columns"},
+      {"cam0.txt", "1.7 late.png\n", "cam0.txt:23:", "time goes backwards"},
+      {"cam0.txt", "2.0 ../escape.png\n", "cam0.txt:23:", "'..'"},
+  };
+  for (const Case& k : cases) {
+    SCOPED_TRACE(std::string(k.file) + ": " + k.line);
+    writeDataset(dir, makeContents());
+    appendLines(dir + "/" + k.file, k.line);
+    const std::string whole = test::inputErrorOf([&] { DatasetReader r(dir); });
+    EXPECT_NE(whole.find(k.location), std::string::npos) << whole;
+    EXPECT_NE(whole.find(k.field), std::string::npos) << whole;
+    EXPECT_EQ(test::inputErrorOf([&] { DatasetReader r(dir, so); }), whole);
+  }
+  // A missing image (check_image_files): the constructor says so in both modes.
+  writeDataset(dir, makeContents());
+  so.check_image_files = true;
+  const std::string missing = test::inputErrorOf([&] { DatasetReader r(dir, so); });
+  EXPECT_NE(missing.find("cam0.txt:3: image: file not found"), std::string::npos) << missing;
 }
 
 }  // namespace

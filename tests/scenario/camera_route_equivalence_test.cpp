@@ -104,12 +104,12 @@ TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectori
   const std::string dir = test::scratchPath("camera_route_" + name);
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
-  // As `gvins run` reads it: IMU and odometer streamed from their files, configured by the reader's checks.
+  // As `gvins run` reads it: every file streamed, configured by the reader's checks.
   DatasetReaderOptions streamed;
   streamed.keep_samples = false;
   DatasetReader reader(dir, streamed);
   tools::RunConfig config_disk = tools::runConfigForDataset(reader, std::nullopt);
-  tools::applyMode(&config_disk, mode, !reader.images().empty());
+  tools::applyMode(&config_disk, mode, reader.imageSummary().count > 0);
   if (short_ci) halfResolutionThresholds(&config_disk.frontend);
   const tools::GinsRunResult b = tools::runGins(reader, config_disk);
   std::filesystem::remove_all(dir);

@@ -79,7 +79,7 @@ TEST_P(RouteEquivalence, InProcessAndThroughTheDiskGiveBitIdenticalTrajectories)
   const std::string dir = test::scratchPath("route_" + name);
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
-  // As `gvins run` reads it: IMU and odometer streamed from their files, configured by the reader's checks.
+  // As `gvins run` reads it: every file streamed, configured by the reader's checks.
   DatasetReaderOptions streamed;
   streamed.keep_samples = false;
   DatasetReader reader(dir, streamed);

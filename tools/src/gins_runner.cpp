@@ -205,17 +205,16 @@ GinsRunInputs describeDataset(const DatasetReader& reader, const std::optional<s
   const SampleFileSummary& imu = reader.imuSummary();
   in.files.push_back({"imu.txt", std::to_string(imu.count) + " samples" +
                                      (imu.count == 0 ? std::string() : span(imu.first, imu.last))});
-  const auto& gnss = reader.gnss();
-  in.files.push_back({"gnss.pos", gnss.empty()
-                                      ? std::string("absent or no epochs")
-                                      : std::to_string(gnss.size()) + " epochs" + span(gnss.front().t, gnss.back().t)});
+  const SampleFileSummary& gnss = reader.gnssSummary();
+  in.files.push_back({"gnss.pos", gnss.count == 0 ? std::string("absent or no epochs")
+                                                  : std::to_string(gnss.count) + " epochs" + span(gnss.first, gnss.last)});
   const SampleFileSummary& odo = reader.odometerSummary();
   in.files.push_back({"odometer.txt", odo.count == 0
                                           ? std::string("absent or no samples")
                                           : std::to_string(odo.count) + " samples" + span(odo.first, odo.last)});
-  const auto& img = reader.images();
+  const SampleFileSummary& img = reader.imageSummary();
   in.files.push_back(
-      {"cam0.txt", img.empty() ? std::string("absent or no frames") : std::to_string(img.size()) + " frames"});
+      {"cam0.txt", img.count == 0 ? std::string("absent or no frames") : std::to_string(img.count) + " frames"});
   in.files.push_back({"sensors.yaml", "read"});
   return in;
 }

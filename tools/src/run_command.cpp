@@ -87,13 +87,13 @@ int runRunCommand(const Args& args) {
       throw InputError(*dataset, 0, "--dataset",
                        "not a folder (a dataset folder holds imu.txt, gnss.pos, sensors.yaml)");
     clearGinsOutputs(*out);
-    // The IMU and odometer files are validated whole here but streamed from disk during the run, and the records
-    // go to their files as they come: nothing that grows with the log stays in memory (doc/memory.md).
+    // Every input file is validated whole here but streamed from disk during the run, and the records go to their
+    // files as they come: nothing that grows with the log stays in memory (doc/memory.md).
     DatasetReaderOptions reader_options;
     reader_options.keep_samples = false;
     DatasetReader reader(*dataset, reader_options);
     RunConfig cfg = runConfigForDataset(reader, config);
-    applyMode(&cfg, mode, !reader.images().empty());
+    applyMode(&cfg, mode, reader.imageSummary().count > 0);
     cfg.estimator.compute_covariance = sigma;
     GinsOutputStream output(*out, cfg);
     GinsRunOptions run_options;

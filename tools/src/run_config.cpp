@@ -69,7 +69,7 @@ RunConfig runConfigForDataset(const SensorsConfig& sensors, const std::optional<
 RunConfig runConfigForDataset(const DatasetReader& reader, const std::optional<std::string>& config_file) {
   const SensorsConfig& s = reader.sensors();
   const std::string yaml = reader.directory() + "/sensors.yaml";
-  if (!reader.gnss().empty() && !s.gnss)
+  if (reader.gnssSummary().count > 0 && !s.gnss)
     throw InputError(yaml, 0, "gnss",
                      "gnss.pos has fixes but sensors.yaml has no gnss section (give the antenna lever_arm, "
                      "[0, 0, 0] if unknown)");

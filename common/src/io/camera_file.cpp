@@ -1,6 +1,7 @@
 #include "gvins/common/io/camera_file.h"
 
 #include <filesystem>
+#include <utility>
 
 #include "gvins/common/error.h"
 #include "text_table.h"
@@ -20,28 +21,54 @@ void checkName(const io_detail::TextTableReader& reader, std::string_view name) 
 }
 }  // namespace
 
-ReadResult<ImageFrame> readCameraFile(const std::string& path, const CameraReadOptions& options) {
-  io_detail::checkWeekOption(path, options.week);
-  const fs::path dir = options.image_dir.empty() ? fs::path(path).parent_path() / "cam0" : fs::path(options.image_dir);
-  ReadResult<ImageFrame> out;
-  io_detail::TextTableReader reader(path);
-  SowUnwrapper unwrapper(options.week);
+struct CameraFileReader::Impl {
+  Impl(const std::string& path, const CameraReadOptions& options)
+      : dir(options.image_dir.empty() ? fs::path(path).parent_path() / "cam0" : fs::path(options.image_dir)),
+        check_files(options.check_files),
+        reader(path),
+        unwrapper(options.week) {}
+  fs::path dir;
+  bool check_files;
+  io_detail::TextTableReader reader;
+  SowUnwrapper unwrapper;
   io_detail::TimeOrderCheck order;
+  ReadReport report;
+};
+
+CameraFileReader::CameraFileReader(const std::string& path, const CameraReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
+  impl_ = std::make_unique<Impl>(path, options);
+}
+
+CameraFileReader::~CameraFileReader() = default;
+
+std::optional<ImageFrame> CameraFileReader::next() {
+  io_detail::TextTableReader& reader = impl_->reader;
   while (reader.next()) {
     reader.requireColumns({2}, "2");
     const double sow = reader.sow();
     const std::string_view name = reader.field(1);
     checkName(reader, name);
-    const TimeNs t = unwrapper.toTime(sow);
-    if (!order.accept(reader, t, {sow}, std::string(name), out.report)) continue;
+    const TimeNs t = impl_->unwrapper.toTime(sow);
+    if (!impl_->order.accept(reader, t, {sow}, std::string(name), impl_->report)) continue;
     ImageFrame f;
     f.t = t;
-    f.path = (dir / std::string(name)).string();
-    if (options.check_files && !fs::is_regular_file(f.path)) {
+    f.path = (impl_->dir / std::string(name)).string();
+    if (impl_->check_files && !fs::is_regular_file(f.path)) {
       reader.fail("image", "file not found: " + f.path);
     }
-    out.records.push_back(std::move(f));
+    return f;
   }
+  return std::nullopt;
+}
+
+const ReadReport& CameraFileReader::report() const { return impl_->report; }
+
+ReadResult<ImageFrame> readCameraFile(const std::string& path, const CameraReadOptions& options) {
+  CameraFileReader reader(path, options);
+  ReadResult<ImageFrame> out;
+  while (std::optional<ImageFrame> f = reader.next()) out.records.push_back(std::move(*f));
+  out.report = reader.report();
   return out;
 }
 

@@ -2,8 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <string>
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
@@ -33,17 +34,28 @@ std::string show(double v) {
 }
 }  // namespace
 
-ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions& options) {
-  io_detail::checkWeekOption(path, options.week);
-  ReadResult<GnssFix> out;
-  TextTableReader reader(path);
-  SowUnwrapper unwrapper(options.week);
+struct GnssFileReader::Impl {
+  Impl(const std::string& path, int week) : reader(path), unwrapper(week) {}
+  TextTableReader reader;
+  SowUnwrapper unwrapper;
   io_detail::TimeOrderCheck order;
-  std::size_t columns = 0;
+  ReadReport report;
   std::vector<double> v;
+};
+
+GnssFileReader::GnssFileReader(const std::string& path, const TimeReadOptions& options) {
+  io_detail::checkWeekOption(path, options.week);
+  impl_ = std::make_unique<Impl>(path, options.week);
+}
+
+GnssFileReader::~GnssFileReader() = default;
+
+std::optional<GnssFix> GnssFileReader::next() {
+  TextTableReader& reader = impl_->reader;
+  std::vector<double>& v = impl_->v;
   while (reader.next()) {
     reader.requireColumns({7, 13}, "7 or 13");
-    columns = reader.columns();
+    const std::size_t columns = reader.columns();
     v.resize(columns);
     v[0] = reader.sow();
     for (std::size_t i = 1; i < columns; ++i) v[i] = reader.number(i, kNames[i]);
@@ -53,14 +65,14 @@ ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions&
     for (std::size_t i : {4u, 5u, 6u, 10u, 11u, 12u}) {
       if (i < columns && v[i] < 0.0) reader.fail(kNames[i], "must be > 0, got " + show(v[i]));
     }
-    const TimeNs t = unwrapper.toTime(v[0]);
+    const TimeNs t = impl_->unwrapper.toTime(v[0]);
     // Order first, so that a duplicated σ = 0 line counts as a duplicate, not twice as σ = 0.
-    if (!order.accept(reader, t, v, "", out.report)) continue;
+    if (!impl_->order.accept(reader, t, v, "", impl_->report)) continue;
     bool skip = false;
     for (std::size_t i : {4u, 5u, 6u}) {
       if (v[i] == 0.0 && !skip) {
-        out.report.warn(read_warning::kGnssSigmaZero,
-                        reader.location(kNames[i], "must be > 0, got 0; epoch skipped"));
+        impl_->report.warn(read_warning::kGnssSigmaZero,
+                           reader.location(kNames[i], "must be > 0, got 0; epoch skipped"));
         skip = true;
       }
     }
@@ -75,8 +87,8 @@ ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions&
       bool velocity_ok = true;
       for (std::size_t i : {10u, 11u, 12u}) {
         if (v[i] == 0.0 && velocity_ok) {
-          out.report.warn(read_warning::kGnssVelocitySigmaZero,
-                          reader.location(kNames[i], "must be > 0, got 0; velocity dropped"));
+          impl_->report.warn(read_warning::kGnssVelocitySigmaZero,
+                             reader.location(kNames[i], "must be > 0, got 0; velocity dropped"));
           velocity_ok = false;
         }
       }
@@ -85,8 +97,18 @@ ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions&
         f.velocity_std_ned = Eigen::Vector3d(v[10], v[11], v[12]);
       }
     }
-    out.records.push_back(f);
+    return f;
   }
+  return std::nullopt;
+}
+
+const ReadReport& GnssFileReader::report() const { return impl_->report; }
+
+ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions& options) {
+  GnssFileReader reader(path, options);
+  ReadResult<GnssFix> out;
+  while (std::optional<GnssFix> f = reader.next()) out.records.push_back(std::move(*f));
+  out.report = reader.report();
   return out;
 }
 

@@ -12,6 +12,8 @@
 ///   and (with check_files) an image file that does not exist;
 /// - warning + skip: a line identical to the previous one (read_warning::kDuplicateLine).
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,27 @@ struct CameraReadOptions {
   int week = 0;             ///< GPS week of the first frame (SOW is unwrapped from it; 0 if unknown), [0, 10000]
   std::string image_dir;    ///< folder of the images; empty: "cam0" beside the cam0.txt file
   bool check_files = false; ///< throw InputError if an image file does not exist
+};
+
+/// Reads a cam0.txt file one frame at a time (readCameraFile is a loop over it: one parser, the same frames and
+/// warnings), so that a long frame list never sits in memory whole (doc/memory.md). Errors throw from the
+/// constructor or from next().
+class CameraFileReader {
+ public:
+  /// Opens `path`. Throws InputError.
+  explicit CameraFileReader(const std::string& path, const CameraReadOptions& options = {});
+  ~CameraFileReader();
+  CameraFileReader(const CameraFileReader&) = delete;
+  CameraFileReader& operator=(const CameraFileReader&) = delete;
+
+  /// The next accepted frame (duplicates skipped with a warning), nullopt at the end. Throws InputError.
+  std::optional<ImageFrame> next();
+  /// Warnings of the lines read so far.
+  const ReadReport& report() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Reads a cam0.txt file; ImageFrame::path = image_dir / name. Throws InputError (see the policy above).

@@ -14,6 +14,8 @@
 /// - warning, velocity dropped: a velocity σ of exactly 0 (read_warning::kGnssVelocitySigmaZero).
 /// σ that are merely large are kept: rejecting them is the estimator's decision (its own threshold).
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,28 @@
 #include "gvins/common/measurements.h"
 
 namespace gvins {
+
+/// Reads a gnss.pos file one epoch at a time (readGnssFile is a loop over it: one parser, the same epochs and
+/// warnings), so that a long log never sits in memory whole (doc/memory.md); lat/lon in rad. Errors throw from
+/// the constructor or from next().
+class GnssFileReader {
+ public:
+  /// Opens `path`. Throws InputError.
+  explicit GnssFileReader(const std::string& path, const TimeReadOptions& options = {});
+  ~GnssFileReader();
+  GnssFileReader(const GnssFileReader&) = delete;
+  GnssFileReader& operator=(const GnssFileReader&) = delete;
+
+  /// The next accepted epoch (duplicates and σ = 0 epochs skipped with a warning), nullopt at the end. Throws
+  /// InputError.
+  std::optional<GnssFix> next();
+  /// Warnings of the lines read so far.
+  const ReadReport& report() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Reads a gnss.pos file; lat/lon are returned in rad. Throws InputError (see the policy above).
 ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions& options = {});
