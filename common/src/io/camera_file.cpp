@@ -66,10 +66,7 @@ const ReadReport& CameraFileReader::report() const { return impl_->report; }
 
 ReadResult<ImageFrame> readCameraFile(const std::string& path, const CameraReadOptions& options) {
   CameraFileReader reader(path, options);
-  ReadResult<ImageFrame> out;
-  while (std::optional<ImageFrame> f = reader.next()) out.records.push_back(std::move(*f));
-  out.report = reader.report();
-  return out;
+  return readAllRecords(reader);
 }
 
 std::string imageFileName(TimeNs t) { return io_detail::formatSow(t) + ".png"; }

@@ -106,10 +106,7 @@ const ReadReport& GnssFileReader::report() const { return impl_->report; }
 
 ReadResult<GnssFix> readGnssFile(const std::string& path, const TimeReadOptions& options) {
   GnssFileReader reader(path, options);
-  ReadResult<GnssFix> out;
-  while (std::optional<GnssFix> f = reader.next()) out.records.push_back(std::move(*f));
-  out.report = reader.report();
-  return out;
+  return readAllRecords(reader);
 }
 
 void writeGnssFile(const std::string& path, const std::vector<GnssFix>& fixes) {

@@ -150,10 +150,7 @@ namespace {
 
 ReadResult<ImuSample> readWhole(const std::string& path, ImuFileFormat format, const ImuReadOptions& options) {
   ImuFileReader reader(path, format, options);
-  ReadResult<ImuSample> out;
-  while (std::optional<ImuSample> s = reader.next()) out.records.push_back(*s);
-  out.report = reader.report();
-  return out;
+  return readAllRecords(reader);
 }
 
 }  // namespace

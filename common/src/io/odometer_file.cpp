@@ -53,10 +53,7 @@ const ReadReport& OdometerFileReader::report() const { return impl_->report; }
 
 ReadResult<OdometerSample> readOdometerFile(const std::string& path, const TimeReadOptions& options) {
   OdometerFileReader reader(path, options);
-  ReadResult<OdometerSample> out;
-  while (std::optional<OdometerSample> s = reader.next()) out.records.push_back(std::move(*s));
-  out.report = reader.report();
-  return out;
+  return readAllRecords(reader);
 }
 
 void writeOdometerFile(const std::string& path, const std::vector<OdometerSample>& samples) {
