@@ -539,6 +539,19 @@ void GinsEstimator::feedBackToFrontend(const OptimizationStats& st) {
     td_ns_ = secondsToNs(window_.timeOffset());
     frontend_->setTimeOffset(td_ns_);
   }
+  if (frontend_->config().keyframe.use_backend_poses) {
+    std::vector<std::pair<uint64_t, Eigen::Isometry3d>> poses;
+    for (size_t i = 0; i < window_.size(); ++i) {
+      const WindowNode& n = window_.node(i);
+      if (!n.frame) continue;
+      const NavState s = n.nav();
+      Eigen::Isometry3d T_w_b = Eigen::Isometry3d::Identity();
+      T_w_b.linear() = s.q_w_b.toRotationMatrix();
+      T_w_b.translation() = s.p_w_b;
+      poses.emplace_back(n.frame->frame_id, T_w_b);
+    }
+    frontend_->correctPoses(std::move(poses));
+  }
 }
 
 ImuSample GinsEstimator::forMechanization(const ImuSample& x) const {

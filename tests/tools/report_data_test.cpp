@@ -84,7 +84,7 @@ ReportInput handMadeReport() {
              {at(2), GnssFixState::kNone},
              {at(3), GnssFixState::kFloat},
              {at(4), GnssFixState::kSingle}};
-  in.frames = {{at(0.5), FrameType::kKeyframe, 120, 40},
+  in.frames = {{at(0.5), FrameType::kKeyframe, 120, 40, 6, 3},
                {at(0.6), FrameType::kNone, 118, 39},
                {at(0.7), FrameType::kObservation, 110, 35}};
   in.checks = {{"ATE position RMSE (m)", in.result.ate_m.rmse, 2.0}, {"ARE RMSE (deg)", in.result.are_deg.rmse, 5.0}};
@@ -185,6 +185,8 @@ TEST(ReportData, GnssAndFramesCsvListEveryEpochAndFrame) {
   EXPECT_EQ(f.at("type"), (std::vector<std::string>{"K", "T", "O"}));
   EXPECT_EQ(f.at("features"), (std::vector<std::string>{"120", "118", "110"}));
   EXPECT_EQ(f.at("landmarks"), (std::vector<std::string>{"40", "39", "35"}));
+  EXPECT_EQ(f.at("new_landmarks"), (std::vector<std::string>{"6", "0", "0"}));
+  EXPECT_EQ(f.at("rejected_triangulation"), (std::vector<std::string>{"3", "0", "0"}));
   EXPECT_EQ(f.at("t_s"), (std::vector<std::string>{"0.500000", "0.600000", "0.700000"}));
 }
 

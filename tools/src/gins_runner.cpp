@@ -127,7 +127,9 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config, co
     }
   };
   est.on_frame = [&](const FrameResult& fr) {
-    if (keep) res.frames.push_back({fr.t, fr.type, static_cast<int>(fr.observations.size()), fr.landmarks});
+    if (keep)
+      res.frames.push_back({fr.t, fr.type, static_cast<int>(fr.observations.size()), fr.landmarks,
+                            static_cast<int>(fr.new_landmarks.size()), fr.rejected_triangulation});
   };
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<TimeNs> first_imu, last_imu;

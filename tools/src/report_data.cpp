@@ -128,7 +128,7 @@ std::string gnssCsv(const ReportInput& in) {
 }
 
 std::string framesCsv(const ReportInput& in) {
-  std::string s = "sow,t_s,type,features,landmarks\n";
+  std::string s = "sow,t_s,type,features,landmarks,new_landmarks,rejected_triangulation\n";
   for (const ReportFrame& f : in.frames) {
     s += csvTime(toWeekSow(f.t).sow);
     s += ',';
@@ -139,6 +139,10 @@ std::string framesCsv(const ReportInput& in) {
     s += std::to_string(f.features);
     s += ',';
     s += std::to_string(f.landmarks);
+    s += ',';
+    s += std::to_string(f.new_landmarks);
+    s += ',';
+    s += std::to_string(f.rejected_triangulation);
     s += '\n';
   }
   return s;

@@ -30,7 +30,7 @@ ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& 
     in.nodes.push_back(reportNode(sim, run.node_states[i], run.stats[i]));
   for (const sim::GnssEpochTruth& g : sim.data().gnss_truth)
     if (epochShown(sim, g)) in.gnss.push_back({g.t, g.state});
-  for (const FrameRecord& f : run.frames) in.frames.push_back({f.t, f.type, f.features, f.landmarks});
+  in.frames = run.frames;
   return in;
 }
 

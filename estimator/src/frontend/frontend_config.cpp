@@ -53,7 +53,8 @@ Table fieldsOf(KeyframeConfig& c) {
           {"max_reprojection_px", &c.max_reprojection_px},
           {"max_keyframe_history", &c.max_keyframe_history},
           {"use_all_frames", &c.use_all_frames},
-          {"min_triangulation_keyframes", &c.min_triangulation_keyframes}};
+          {"min_triangulation_keyframes", &c.min_triangulation_keyframes},
+          {"use_backend_poses", &c.use_backend_poses}};
 }
 
 Table fieldsOf(RefineConfig& c) {

@@ -400,4 +400,58 @@ void VisualFrontend::removeFeature(uint64_t id) {
   std::erase_if(tracks_, [id](const Track& tr) { return tr.id == id; });
 }
 
+void VisualFrontend::correctPoses(std::vector<std::pair<uint64_t, Eigen::Isometry3d>> T_w_b_of_frames) {
+  // The recorded poses are the INS's at each frame time, and the INS is reset to the newest node after every
+  // optimization: without this, a triangulation mixes poses from before and after corrections of the whole
+  // trajectory, and once the corrections exceed the reprojection test's 1 px (2.5 cm at 10 m with f = 400 px)
+  // no new landmark passes it. The window then starves and drifts (open_sky_loop_world in vins, session 14).
+  std::sort(T_w_b_of_frames.begin(), T_w_b_of_frames.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Nodes among the recorded frames: index into frames_, and the corrected camera pose.
+  std::vector<std::pair<size_t, Eigen::Isometry3d>> nodes;
+  size_t k = 0;
+  for (size_t i = 0; i < frames_.size() && k < T_w_b_of_frames.size(); ++i) {
+    while (k < T_w_b_of_frames.size() && T_w_b_of_frames[k].first < frames_[i].frame_id) ++k;
+    if (k < T_w_b_of_frames.size() && T_w_b_of_frames[k].first == frames_[i].frame_id)
+      nodes.emplace_back(i, T_w_b_of_frames[k].second * T_b_c_);
+  }
+  if (nodes.empty()) return;
+
+  // A frame keeps its INS motion relative to a node (short, so the INS's relative error is small) and moves with
+  // that node. Between two nodes the two such poses are blended by time, so that each node keeps its own pose
+  // and the correction grows smoothly, as a velocity correction does. Before the first node and after the last
+  // the frames follow that node rigidly.
+  const auto attached = [&](size_t node, const Eigen::Isometry3d& T_old) {
+    return nodes[node].second * (frames_[nodes[node].first].T_w_c.inverse() * T_old);
+  };
+  std::vector<Eigen::Isometry3d> corrected(frames_.size());
+  size_t next = 0;  // first node at or after frame i
+  for (size_t i = 0; i < frames_.size(); ++i) {
+    while (next < nodes.size() && nodes[next].first < i) ++next;
+    const Eigen::Isometry3d& T_old = frames_[i].T_w_c;
+    if (next < nodes.size() && nodes[next].first == i) {
+      corrected[i] = nodes[next].second;
+    } else if (next == 0) {
+      corrected[i] = attached(0, T_old);
+    } else if (next == nodes.size()) {
+      corrected[i] = attached(nodes.size() - 1, T_old);
+    } else {
+      const Eigen::Isometry3d a = attached(next - 1, T_old), b = attached(next, T_old);
+      const double ta = static_cast<double>(frames_[nodes[next - 1].first].t);
+      const double tb = static_cast<double>(frames_[nodes[next].first].t);
+      const double s = (static_cast<double>(frames_[i].t) - ta) / (tb - ta);
+      corrected[i].setIdentity();
+      corrected[i].linear() =
+          Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).normalized().toRotationMatrix();
+      corrected[i].translation() = (1.0 - s) * a.translation() + s * b.translation();
+    }
+  }
+  const bool prev_recorded = has_prev_ && prev_T_w_c_ && frames_.back().frame_id + 1 == next_frame_id_;
+  for (size_t i = 0; i < frames_.size(); ++i) frames_[i].T_w_c = corrected[i];
+  for (KeyframeRecord& kf : keyframes_)
+    if (const KeyframeRecord* rec = findFrame(kf.frame_id)) kf.T_w_c = rec->T_w_c;
+  // The next frame's rotation prediction compares its (corrected) INS pose with this one.
+  if (prev_recorded) prev_T_w_c_ = frames_.back().T_w_c;
+}
+
 }  // namespace gvins

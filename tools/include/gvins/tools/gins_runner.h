@@ -16,6 +16,7 @@
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/measurement_stream.h"
 #include "gvins/estimator/gins_estimator.h"
+#include "gvins/tools/frame_record.h"
 #include "gvins/tools/gins_output_stream.h"
 #include "gvins/tools/run_config.h"
 
@@ -28,14 +29,6 @@ struct GinsRunInputs {
   /// Per input file: name and a description ("24001 samples, SOW ... – ..."), absent files included.
   std::vector<std::pair<std::string, std::string>> files;
   std::map<std::string, ReadReport> reports;  ///< reader warnings per file (records dropped at reading)
-};
-
-/// What the front-end made of one camera frame (modes vins and gvins), for reports.
-struct FrameRecord {
-  TimeNs t = 0;                        ///< camera stamp (ns)
-  FrameType type = FrameType::kNone;   ///< tracked only, keyframe or observation frame
-  int features = 0;                    ///< features tracked or detected in the frame
-  int landmarks = 0;                   ///< of which with a landmark (the paper's Fig. 11 at keyframes)
 };
 
 /// What the run summary needs of the records, added up as they come (kept whether or not the records are).

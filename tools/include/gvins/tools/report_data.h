@@ -16,6 +16,7 @@
 #include "gvins/common/io/tum_trajectory.h"
 #include "gvins/common/measurements.h"
 #include "gvins/estimator/frontend/keyframe_selector.h"
+#include "gvins/tools/frame_record.h"
 #include "gvins/tools/trajectory_metrics.h"
 
 namespace gvins::tools {
@@ -36,12 +37,7 @@ struct ReportGnssEpoch {
 };
 
 /// One camera frame as the front-end saw it.
-struct ReportFrame {
-  TimeNs t = 0;
-  FrameType type = FrameType::kNone;
-  int features = 0;
-  int landmarks = 0;
-};
+using ReportFrame = FrameRecord;
 
 /// An accuracy bound checked against the run (a scenario's `expect:`).
 struct ReportCheck {

@@ -86,6 +86,9 @@ struct KeyframeConfig {
   /// forward-moving camera) fits two views but not many.
   bool use_all_frames = true;
   int min_triangulation_keyframes = 2;    ///< keyframes (anchor included) that must see a feature first
+  /// Triangulate with the poses the back-end optimized (VisualFrontend::correctPoses, after every optimization)
+  /// instead of the INS poses recorded at each frame. Off: the ablation (the behaviour before session 14).
+  bool use_backend_poses = true;
 
   void validate(const std::string& where = "keyframe") const;
 };

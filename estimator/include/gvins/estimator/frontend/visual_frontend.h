@@ -14,6 +14,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -112,6 +113,11 @@ class VisualFrontend {
   void updateLandmark(uint64_t id, const Eigen::Vector3d& p_w);
   /// Drops a feature the back-end found to be an outlier; unknown ids are ignored.
   void removeFeature(uint64_t id);
+  /// The back-end's optimized body poses T_w_b of frames it holds as nodes (frame id, pose; any order; ids the
+  /// front-end no longer records are ignored). Every recorded frame pose since the oldest keyframe is corrected
+  /// to them, so that triangulation sees one consistent trajectory (see correctPoses in the .cpp for how the
+  /// frames between nodes are moved). Uses the extrinsic set last.
+  void correctPoses(std::vector<std::pair<uint64_t, Eigen::Isometry3d>> T_w_b_of_frames);
 
   const FrontendConfig& config() const { return config_; }
 
