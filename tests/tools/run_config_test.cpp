@@ -86,6 +86,21 @@ TEST(RunConfig, ModeVinsLeavesTheOdometerOutUnlessTheFileAsksForIt) {
   EXPECT_TRUE(gvins.estimator.odometer_enabled);
 }
 
+TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesUnlessTheFileSaysSo) {
+  for (const char* mode : {"vins", "gvins", "gins"}) {
+    RunConfig plain = runConfigForDataset(sensorsWith(true, true));
+    applyMode(&plain, mode, true);
+    EXPECT_EQ(plain.frontend.keyframe.use_backend_poses, std::string(mode) == "vins") << mode;
+    for (const bool asked : {false, true}) {
+      RunConfig c = runConfigForDataset(
+          sensorsWith(true, true),
+          writeFile("poses.yaml", std::string("frontend:\n  keyframe: {use_backend_poses: ") + (asked ? "true" : "false") + "}\n"));
+      applyMode(&c, mode, true);
+      EXPECT_EQ(c.frontend.keyframe.use_backend_poses, asked) << mode;
+    }
+  }
+}
+
 TEST(RunConfig, AssumedImuNoiseReachesTheEstimatorWhole) {
   const SensorsConfig s = sensorsWith(true, false);
   // Through sensors.yaml: the same struct, field for field.

@@ -36,7 +36,11 @@ RunConfig loadRunConfig(const std::string& path, const RunConfig& base) {
     const YAML::Node odometer = root["estimator"]["odometer"];
     c.odometer_set_by_file = odometer && odometer.IsMap() && odometer["enabled"];
   }
-  if (root["frontend"]) c.frontend = loadFrontendConfig(root["frontend"], path);
+  if (root["frontend"]) {
+    c.frontend = loadFrontendConfig(root["frontend"], path);
+    const YAML::Node keyframe = root["frontend"]["keyframe"];
+    c.backend_poses_set_by_file = keyframe && keyframe.IsMap() && keyframe["use_backend_poses"];
+  }
   return c;
 }
 
@@ -86,6 +90,13 @@ void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, b
   // it), so a wheeled robot without the odometer drifts along track (doc/visual_estimator.md).
   if (config->estimator.mode == EstimatorMode::kVins && !config->odometer_set_by_file)
     config->estimator.odometer_enabled = false;
+  // Without GNSS the window's corrections at each solve are large, and a triangulation with the INS poses recorded
+  // before and after them admits no landmark: the window starves and diverges (open_sky_loop_world, ATE 2094 m;
+  // with the back-end's poses 38 m). With GNSS the corrections are small, and closing the loop estimate ->
+  // admitted landmarks -> estimate let the camera outvote the fixed RTK solution for 40 s on campus_1535_world
+  // seed 2 (ATE 0.043 -> 0.107 m; doc/visual_estimator.md, "Starving windows").
+  if (!config->backend_poses_set_by_file)
+    config->frontend.keyframe.use_backend_poses = config->estimator.mode == EstimatorMode::kVins;
 }
 
 std::string runConfigToYaml(const RunConfig& config) {

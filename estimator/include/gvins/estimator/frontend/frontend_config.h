@@ -87,7 +87,8 @@ struct KeyframeConfig {
   bool use_all_frames = true;
   int min_triangulation_keyframes = 2;    ///< keyframes (anchor included) that must see a feature first
   /// Triangulate with the poses the back-end optimized (VisualFrontend::correctPoses, after every optimization)
-  /// instead of the INS poses recorded at each frame. Off: the ablation (the behaviour before session 14).
+  /// instead of the INS poses recorded at each frame. A run's configuration sets it per mode (tools::applyMode: on
+  /// in vins only, where it keeps the window from starving; with GNSS it made the camera outvote the fixes once).
   bool use_backend_poses = true;
 
   void validate(const std::string& where = "keyframe") const;
