@@ -50,9 +50,7 @@ std::optional<Eigen::Isometry3d> InsPoseBuffer::poseAt(TimeNs t_imu) const {
   const auto lo = std::prev(hi);
   if (hi->t - lo->t > max_gap_) return std::nullopt;
   const double a = static_cast<double>(t_imu - lo->t) / static_cast<double>(hi->t - lo->t);
-  T.linear() = lo->q.slerp(a, hi->q).normalized().toRotationMatrix();
-  T.translation() = (1.0 - a) * lo->p + a * hi->p;
-  return T;
+  return interpolatePose(lo->q, lo->p, hi->q, hi->p, a);
 }
 
 }  // namespace gvins

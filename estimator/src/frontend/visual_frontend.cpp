@@ -440,10 +440,8 @@ void VisualFrontend::correctPoses(std::vector<std::pair<uint64_t, Eigen::Isometr
       const double ta = static_cast<double>(frames_[nodes[next - 1].first].t);
       const double tb = static_cast<double>(frames_[nodes[next].first].t);
       const double s = (static_cast<double>(frames_[i].t) - ta) / (tb - ta);
-      corrected[i].setIdentity();
-      corrected[i].linear() =
-          Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).normalized().toRotationMatrix();
-      corrected[i].translation() = (1.0 - s) * a.translation() + s * b.translation();
+      corrected[i] = interpolatePose(Eigen::Quaterniond(a.linear()), a.translation(), Eigen::Quaterniond(b.linear()),
+                                     b.translation(), s);
     }
   }
   const bool prev_recorded = has_prev_ && prev_T_w_c_ && frames_.back().frame_id + 1 == next_frame_id_;

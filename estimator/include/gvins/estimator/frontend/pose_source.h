@@ -9,6 +9,17 @@
 
 namespace gvins {
 
+/// The pose a fraction s ∈ [0, 1] of the way from (q_a, p_a) to (q_b, p_b): slerp of the attitude, linear
+/// interpolation of the position. One rule for every pose between two known ones (InsPoseBuffer between INS
+/// samples, VisualFrontend::correctPoses between window nodes).
+inline Eigen::Isometry3d interpolatePose(const Eigen::Quaterniond& q_a, const Eigen::Vector3d& p_a,
+                                         const Eigen::Quaterniond& q_b, const Eigen::Vector3d& p_b, double s) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q_a.slerp(s, q_b).normalized().toRotationMatrix();
+  T.translation() = (1.0 - s) * p_a + s * p_b;
+  return T;
+}
+
 /// A source of body poses T_w_b (body -> w) at arbitrary IMU times, e.g. the INS interpolated between its
 /// samples. Implementations must be deterministic; they are called from the front-end's thread only.
 class PoseSource {
