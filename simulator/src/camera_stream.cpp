@@ -60,7 +60,16 @@ CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim)
 
 CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim, const render::CameraSimConfig& config,
                                                  TimeNs first_frame)
-    : base_(sim.stream()), pose_(truthScenePose(sim)) {
+    : CameraMeasurementStream(sim, config, first_frame, nullptr, nullptr) {}
+
+CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim, GeneratedRecordSink* records,
+                                                 CameraFrameSink* frames)
+    : CameraMeasurementStream(sim, scenarioCameraConfig(sim.scenario()), INT64_MIN, records, frames) {}
+
+CameraMeasurementStream::CameraMeasurementStream(const Simulator& sim, const render::CameraSimConfig& config,
+                                                 TimeNs first_frame, GeneratedRecordSink* records,
+                                                 CameraFrameSink* frames)
+    : base_(records != nullptr ? sim.stream(records) : sim.stream()), frame_sink_(frames), pose_(truthScenePose(sim)) {
   const Scenario& sc = sim.scenario();
   const std::shared_ptr<const render::Scene> scene = scenarioScene(sim);
   camera_ = std::make_unique<render::CameraSimulator>(scene, config, sc.camera_seed, sim.truth().startTime());
@@ -85,6 +94,7 @@ std::optional<Measurement> CameraMeasurementStream::next() {
     std::optional<render::CameraFrame> f = camera_->render(t, pose_, t_next);
     if (!f) continue;  // a scheduled drop
     auto frame = std::make_shared<const render::CameraFrame>(std::move(*f));
+    if (frame_sink_ != nullptr) frame_sink_->cameraFrame(*frame);
     last_frame_ = frame;
     return Measurement(frame->toImageFrame());
   }

@@ -3,6 +3,7 @@
 // manifest.yaml; with a camera, the rendered frames (cam0/ + cam0.txt). One writer (DatasetWriter), fed record by
 // record by a streamed simulation or from a whole one's vectors.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gvins/common/error.h"
+#include "gvins/common/io/camera_file.h"
 #include "gvins/common/io/dataset_writer.h"
 #include "gvins/common/io/gnss_file.h"
 #include "gvins/common/io/imu_file.h"
@@ -143,37 +145,6 @@ void emitClockArtifacts(YAML::Emitter& e, const ClockArtifacts& a, const ClockLo
 }
 
 
-// Renders every frame of the scenario's camera into dir/cam0/ and returns the frame list for cam0.txt.
-// Scene frame = w (NED at the scenario origin) shifted so that the ground at the start is z = 0 in the scene:
-// p_scene = p_w + (0, 0, -imu_height). A generated world (`world:`) carries the truth's terrain in its ground mesh;
-// a fixed scene does not.
-std::vector<ImageFrame> renderCamera(const Simulator& sim, const render::CameraSimConfig& config,
-                                     const std::filesystem::path& dir, const ProgressCallback& progress,
-                                     double p0, double p1) {
-  const Scenario& sc = sim.scenario();
-  const TruthTrajectory& truth = sim.truth();
-  const std::shared_ptr<const render::Scene> scene = scenarioScene(sim);
-  render::CameraSimulator camera(scene, config, sc.camera_seed, truth.startTime());
-  if (!sc.render_cache.empty()) camera.setRenderCache(std::make_shared<render::RenderCache>(sc.render_cache));
-  const TimeNs t0 = truth.startTime();
-  const TimeNs t1 = truth.endTime();
-  // The exposure reaches slightly beyond the run at its ends: the pose function holds the end poses there.
-  const render::PoseFunction pose = truthScenePose(sim);
-  std::error_code ec;
-  std::filesystem::create_directories(dir / "cam0", ec);
-  if (ec) throw InputError((dir / "cam0").string(), 0, "", "cannot create directory: " + ec.message());
-  const size_t total = std::max<size_t>(camera.frameTimes(t0, t1).size(), 1);
-  std::vector<ImageFrame> frames;
-  frames.reserve(total);
-  camera.run(t0, t1, pose, [&](render::CameraFrame&& f) {
-    const std::string name = imageFileName(f.t);
-    render::writeGrayPng((dir / "cam0" / name).string(), *f.image);
-    frames.push_back(ImageFrame{f.t, nullptr, name});
-    if (progress) progress(p0 + (p1 - p0) * static_cast<double>(frames.size()) / static_cast<double>(total), "camera");
-  });
-  return frames;
-}
-
 void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p);
   if (!out) throw InputError(p.string(), 0, "", "cannot open for writing");
@@ -295,6 +266,19 @@ void writeManifest(const Simulator& sim, const std::string& dir, const ManifestC
 }  // namespace
 
 // One text file written line by line; a failed write or close throws InputError naming it.
+// Adds the time of one call to a writer's busy time (DatasetWriter::busySeconds).
+class BusyTimer {
+ public:
+  explicit BusyTimer(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~BusyTimer() { *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  BusyTimer(const BusyTimer&) = delete;
+  BusyTimer& operator=(const BusyTimer&) = delete;
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 class DatasetWriter::File {
  public:
   File(const std::filesystem::path& path, const std::string& header) : path_(path.string()) {
@@ -366,6 +350,7 @@ DatasetWriter::DatasetWriter(const Simulator& sim, const std::string& dir, const
 DatasetWriter::~DatasetWriter() = default;
 
 void DatasetWriter::imuRecord(const ImuSample& record) {
+  const BusyTimer busy(&busy_seconds_);
   namespace fs = std::filesystem;
   if (!imu_) {
     writeSensorsConfig((fs::path(dir_) / "sensors.yaml").string(),
@@ -379,18 +364,23 @@ void DatasetWriter::imuRecord(const ImuSample& record) {
   }
   imu_->write(formatImuLine(record, imu_odometer_column_));
   ++imu_records_;
-  if (progress_) {
-    const TruthTrajectory& truth = sim_.truth();
-    const double f = std::clamp(nsToSeconds(record.t - truth.startTime()) / std::max(truth.duration(), 1e-9), 0.0, 1.0);
-    const int percent = static_cast<int>(100.0 * f);
-    if (percent != reported_percent_) {
-      reported_percent_ = percent;
-      progress_(p0_ + (p1_ - p0_) * f, "files");
-    }
+  reportProgress(record.t, "files");
+}
+
+void DatasetWriter::reportProgress(TimeNs t, const char* phase) {
+  if (!progress_) return;
+  const TruthTrajectory& truth = sim_.truth();
+  const double f = std::clamp(nsToSeconds(t - truth.startTime()) / std::max(truth.duration(), 1e-9), 0.0, 1.0);
+  const int percent = static_cast<int>(100.0 * f);
+  // Forward only: a whole simulation's frames are written before its records.
+  if (percent > reported_percent_) {
+    reported_percent_ = percent;
+    progress_(p0_ + (p1_ - p0_) * f, phase);
   }
 }
 
 void DatasetWriter::imuSampleTaken(const ImuErrorTruth& e) {
+  const BusyTimer busy(&busy_seconds_);
   NavRecord nav;
   StampedPose pose;
   truthRecords(sim_.truth(), e.t, &nav, &pose);
@@ -418,6 +408,7 @@ void DatasetWriter::imuSampleTaken(const ImuErrorTruth& e) {
 void DatasetWriter::imuLogEnded(const ClockLogCounts& counts) { imu_log_ = counts; }
 
 void DatasetWriter::odometer(const OdometerSample& sample) {
+  const BusyTimer busy(&busy_seconds_);
   namespace fs = std::filesystem;
   if (!odometer_) {
     odometer_wheels_ = sample.wheel_speeds.size();
@@ -434,6 +425,7 @@ void DatasetWriter::odometer(const OdometerSample& sample) {
 }
 
 void DatasetWriter::gnssEpoch(const GnssEpochTruth& g) {
+  const BusyTimer busy(&busy_seconds_);
   char line[160];
   std::snprintf(line, sizeof line, "%.3f %d %.6f %.6f %.6f %d\n", sowOf(g.t), static_cast<int>(g.state),
                 g.error_ned.x(), g.error_ned.y(), g.error_ned.z(), g.jump ? 1 : 0);
@@ -442,6 +434,7 @@ void DatasetWriter::gnssEpoch(const GnssEpochTruth& g) {
 }
 
 void DatasetWriter::gnssFix(const GnssFix& fix) {
+  const BusyTimer busy(&busy_seconds_);
   namespace fs = std::filesystem;
   const bool velocity = fix.velocity_ned && fix.velocity_std_ned;
   if (!gnss_) {
@@ -456,17 +449,30 @@ void DatasetWriter::gnssFix(const GnssFix& fix) {
   ++fixes_;
 }
 
-void DatasetWriter::setImages(const std::vector<ImageFrame>& frames) {
-  if (frames.empty()) return;
-  writeCameraFile((std::filesystem::path(dir_) / "cam0.txt").string(), frames);
-  has_images_ = true;
+void DatasetWriter::cameraFrame(const render::CameraFrame& frame) {
+  const BusyTimer busy(&busy_seconds_);
+  namespace fs = std::filesystem;
+  const fs::path root(dir_);
+  if (!camera_) {
+    std::error_code ec;
+    fs::create_directories(root / "cam0", ec);
+    if (ec) throw InputError((root / "cam0").string(), 0, "", "cannot create directory: " + ec.message());
+    camera_ = std::make_unique<File>(root / "cam0.txt", cameraFileHeader());
+  }
+  // Scene frame = w (NED at the scenario origin) shifted so that the ground at the start is z = 0 in the scene
+  // (sceneFromW); a generated world (`world:`) carries the truth's terrain in its ground mesh, a fixed scene does not.
+  const std::string name = imageFileName(frame.t);
+  render::writeGrayPng((root / "cam0" / name).string(), *frame.image);
+  camera_->write(formatCameraLine(ImageFrame{frame.t, nullptr, name}, (root / "cam0.txt").string()));
+  ++frames_;
+  reportProgress(frame.t, "camera");
 }
 
 void DatasetWriter::finish() {
   if (imu_records_ == 0) throw InputError(dir_, 0, "imu", "a dataset needs at least one IMU sample");
   GVINS_ASSERT(imu_log_.has_value(), "the dataset is finished before the IMU log ended");
   for (File* f : {imu_.get(), gnss_.get(), odometer_.get(), truth_nav_.get(), truth_tum_.get(), truth_err_.get(),
-                  gnss_truth_.get()}) {
+                  gnss_truth_.get(), camera_.get()}) {
     if (f != nullptr) f->close();
   }
   ManifestCounts counts;
@@ -474,7 +480,7 @@ void DatasetWriter::finish() {
   counts.epochs = epochs_;
   counts.fixes = fixes_;
   counts.odometer = odometer_samples_ > 0;
-  counts.images = has_images_;
+  counts.images = frames_ > 0;
   writeManifest(sim_, dir_, counts);
   if (progress_) progress_(1.0, "written");
 }
@@ -486,33 +492,36 @@ void writeDataset(const Simulator& sim, const std::string& dir_name, const Progr
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir_name, 0, "", "cannot create directory: " + ec.message());
-  const Scenario& sc = sim.scenario();
   const SimulatedData& d = sim.data();
-  std::vector<ImageFrame> images;
-  // Without a camera the text files are the whole job; with one, rendering dominates (0.05 .. 0.9).
-  const bool has_camera = scenarioHasCamera(sc);
-  if (has_camera) images = renderCamera(sim, scenarioCameraConfig(sc), dir, progress, 0.05, 0.9);
-  // The records through the writer a streamed simulation feeds as they are made: the same bytes either way.
-  DatasetWriter w(sim, dir_name, progress, has_camera ? 0.9 : 0.0, 0.97);
+  // Without a camera the text files are the whole job; with one, rendering dominates (0 .. 0.9). The frames go
+  // through the writer as a streamed simulation's do (writeStreamedDataset): the same bytes either way.
+  const bool has_camera = scenarioHasCamera(sim.scenario());
+  DatasetWriter w(sim, dir_name, progress, 0.0, has_camera ? 0.9 : 0.97);
+  if (has_camera) {
+    CameraMeasurementStream frames(sim, nullptr, &w);
+    while (frames.next()) {
+    }
+  }
+  // The records through the writer a streamed simulation feeds as they are made.
   for (const ImuErrorTruth& e : d.imu_error) w.imuSampleTaken(e);
   for (const ImuSample& s : d.imu) w.imuRecord(s);
   w.imuLogEnded(d.imu_log);
   for (const GnssEpochTruth& g : d.gnss_truth) w.gnssEpoch(g);
   for (const GnssFix& f : d.gnss) w.gnssFix(f);
   for (const OdometerSample& o : d.odometer) w.odometer(o);
-  w.setImages(images);
   w.finish();
 }
 
 DatasetWriter::Counts writeStreamedDataset(const Simulator& sim, const std::string& dir,
                                            const ProgressCallback& progress) {
   GVINS_ASSERT(sim.storage() == SimulatorStorage::kStreamed, "writeStreamedDataset reads a streamed simulation");
-  if (scenarioHasCamera(sim.scenario())) {
-    throw InputError(sim.scenario().file, 0, "sensors.camera",
-                     "a streamed dataset writer has no camera (simulate the scenario whole)");
-  }
   DatasetWriter w(sim, dir, progress);
-  std::unique_ptr<MeasurementStream> stream = sim.stream(&w);
+  std::unique_ptr<MeasurementStream> stream;
+  if (scenarioHasCamera(sim.scenario())) {
+    stream = std::make_unique<CameraMeasurementStream>(sim, &w, &w);
+  } else {
+    stream = sim.stream(&w);
+  }
   while (stream->next()) {
   }
   w.finish();

@@ -2,7 +2,8 @@
 // doc/memory.md) against the folder writeDataset writes from the same scenario simulated whole: the same files, byte
 // for byte, on scenarios with clock artefacts and lost IMU blocks, a separate odometer.txt (ci_imu_gaps), the
 // odometer in imu.txt and GNSS fix states (ci_degraded), and GNSS outages (ci_outage). The streamed truth answers
-// only 1 s behind the newest time asked, so a writer that asked it late would fail here.
+// only 1 s behind the newest time asked, so a writer that asked it late would fail here. A camera's frames are
+// rendered as the stream reaches them and written one by one: the same PNGs and cam0.txt (a short camera scenario).
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "gvins/common/error.h"
 #include "gvins/simulator/dataset_writer.h"
@@ -17,6 +19,8 @@
 #include "gvins/simulator/simulator.h"
 #include "../common/file_contents.h"
 #include "../common/scratch_dir.h"
+#include "../scenario/require_gl.h"
+#include "short_camera_scenario.h"
 
 namespace gvins::sim {
 namespace {
@@ -80,12 +84,37 @@ TEST(StreamedDataset, ReadsWhatTheWholeStreamReads) {
   fs::remove_all(dir);
 }
 
-TEST(StreamedDataset, RefusesACamera) {
-  // The frames are rendered from the whole truth (writeDataset); a streamed writer has none to write.
-  const Simulator streamed(scenario("ci_camera"), {}, SimulatorStorage::kStreamed);
-  const fs::path dir = freshDir("camera");
-  EXPECT_THROW(writeStreamedDataset(streamed, dir.string()), InputError);
-  fs::remove_all(dir);
+TEST(StreamedDataset, WritesACamerasFramesAsTheWholeSimulationDoes) {
+  // The frames are rendered as the stream reaches them and written one at a time (DatasetWriter::cameraFrame): the
+  // same PNGs, cam0.txt and manifest as the whole simulation's folder (which goes through the same writer).
+  GVINS_REQUIRE_GL();
+  YAML::Emitter e;
+  e << test::shortCameraScenarioYaml();
+  const Scenario sc = parseScenario(e.c_str(), "ci_camera_short.yaml", GVINS_SOURCE_DIR);
+  const fs::path whole_dir = freshDir("camera_whole"), streamed_dir = freshDir("camera_streamed");
+  const Simulator whole(sc);
+  writeDataset(whole, whole_dir.string());
+  const Simulator streamed(sc, {}, SimulatorStorage::kStreamed, 1.0);
+  const DatasetWriter::Counts n = writeStreamedDataset(streamed, streamed_dir.string());
+  EXPECT_EQ(n.imu_records, whole.data().imu.size());
+  EXPECT_GT(n.frames, 40u);  // 2 Hz over the 27 s drive
+
+  for (const char* sub : {"", "cam0"}) {
+    const std::set<std::string> names = test::fileNamesIn(whole_dir / sub);
+    ASSERT_EQ(names, test::fileNamesIn(streamed_dir / sub)) << sub;
+    if (std::string(sub) == "cam0") {
+      EXPECT_EQ(names.size(), n.frames);
+    }
+    for (const std::string& f : names) {
+      if (fs::is_directory(whole_dir / sub / f)) continue;
+      const std::string a = test::fileBytes(whole_dir / sub / f), b = test::fileBytes(streamed_dir / sub / f);
+      EXPECT_FALSE(a.empty()) << sub << "/" << f;
+      EXPECT_TRUE(a == b) << sub << "/" << f << " differs (" << a.size() << " and " << b.size() << " bytes)";
+    }
+  }
+  EXPECT_EQ(test::fileNamesIn(whole_dir).count("cam0.txt"), 1u);
+  fs::remove_all(whole_dir);
+  fs::remove_all(streamed_dir);
 }
 
 }  // namespace

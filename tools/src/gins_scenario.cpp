@@ -14,6 +14,7 @@
 #include "gvins/tools/gins_run_scorer.h"
 #include "gvins/tools/pose_nees.h"
 #include "gvins/tools/run_config.h"
+#include "gvins/tools/run_truth_recorder.h"
 
 namespace gvins::tools {
 
@@ -116,33 +117,12 @@ GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& st
 
 namespace {
 
-/// What scoreGinsRun asks the truth for, taken during the run (mode vins streaming, aligned after the run, on a
-/// streamed simulation whose truth answers only near the newest time asked): the truth at every pose, and each
-/// optimization's scores.
-class TruthRecorder final : public GinsRunObserver {
- public:
-  explicit TruthRecorder(const sim::Simulator& sim) : sim_(sim), camera_(trueCameraCalibration(sim)) {}
-  void addPose(const StampedPose& pose) override { truth_.push_back(truthPoseAt(sim_, pose.t)); }
-  void addOptimization(const OptimizationStats& stats, const NavState& node) override {
-    scoreOptimization(stats, node, sim_, camera_, &optimizations_);
-  }
-  GinsSeedFigures score(GinsRunResult run, EstimatorMode mode, double skip_s) {
-    return scoreGinsRun(sim_, std::move(run), mode, skip_s, truth_, std::move(optimizations_));
-  }
-
- private:
-  const sim::Simulator& sim_;
-  std::optional<sim::render::CameraSimConfig> camera_;
-  std::vector<StampedPose> truth_;
-  GinsSeedFigures optimizations_;
-};
-
 GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s,
                             bool streaming) {
   if (!streaming) return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
   if (rc.estimator.mode == EstimatorMode::kVins) {
     // Aligned over the whole trajectory after the run: the records are kept, the truth taken as the run goes.
-    TruthRecorder recorder(sim);
+    RunTruthRecorder recorder(sim);
     GinsRunOptions options;
     options.observer = &recorder;
     GinsRunResult run = runGins(stream, rc, options);

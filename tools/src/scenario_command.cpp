@@ -28,6 +28,7 @@
 #include "gvins/tools/run_config.h"
 #include "gvins/tools/montecarlo/study.h"
 #include "gvins/tools/scenario_bounds.h"
+#include "gvins/tools/run_truth_recorder.h"
 #include "gvins/tools/scenario_report.h"
 #include "gvins/tools/streamed_evaluation.h"
 #include "gvins/tools/subcommands.h"
@@ -131,8 +132,7 @@ std::vector<std::pair<std::string, std::string>> scenarioFacts(const ScenarioArg
 /// simulation makes it, and each GNSS epoch's fix state to the report too (when there is one).
 class DatasetAndReportSink final : public sim::GeneratedRecordSink {
  public:
-  DatasetAndReportSink(sim::DatasetWriter& dataset, ScenarioReportRecorder* report)
-      : dataset_(dataset), report_(report) {}
+  DatasetAndReportSink(sim::DatasetWriter& dataset, GnssEpochObserver* report) : dataset_(dataset), report_(report) {}
   void imuRecord(const ImuSample& r) override { dataset_.imuRecord(r); }
   void imuSampleTaken(const sim::ImuErrorTruth& e) override { dataset_.imuSampleTaken(e); }
   void imuLogEnded(const sim::ClockLogCounts& c) override { dataset_.imuLogEnded(c); }
@@ -145,7 +145,7 @@ class DatasetAndReportSink final : public sim::GeneratedRecordSink {
 
  private:
   sim::DatasetWriter& dataset_;
-  ScenarioReportRecorder* report_;
+  GnssEpochObserver* report_;
 };
 
 /// Writes the report folder and draws its figures; a figure failure is said in one line, never an error.
@@ -167,14 +167,14 @@ int runScenario(const ScenarioArgs& a) {
   if (a.seed) sc.seed = *a.seed;
   sc.render_cache = renderCacheFolder(a.render_cache);
   // A scenario without a generated world (which needs the whole truth) is simulated as the estimator reads it (a
-  // camera's frames rendered as the stream reaches them) and scored as the run goes, as a Monte Carlo worker does,
-  // except in mode vins (aligned over the whole trajectory after the run) (doc/memory.md, "Studies of long logs"):
-  // no simulated record is held, nor the run's records, only the errors of every pose and relative pair, taken as
-  // they pass, for the table (its medians are over all of them). With --out (no camera: its frames are rendered
-  // from the whole truth into the dataset), the dataset's records go to DIR/dataset as they are made, the outputs
-  // to DIR/estimate as `gvins run` writes them, and the report keeps the poses and nodes with the truth at them.
-  const bool streamed =
-      sim::canStream(sc) && a.mode.value_or("") != "vins" && (!a.out || !sim::scenarioHasCamera(sc));
+  // camera's frames rendered as the stream reaches them) and scored as the run goes, as a Monte Carlo worker does
+  // (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records, only the errors of
+  // every pose and relative pair, taken as they pass, for the table (its medians are over all of them). With --out,
+  // the dataset's records and frames go to DIR/dataset as they are made, the outputs to DIR/estimate as `gvins run`
+  // writes them, and the report's tables are written row by row. Mode vins is aligned over the whole trajectory
+  // after the run: it keeps the run's records and the truth at each pose and node, taken as the run goes
+  // (RunTruthRecorder), and is scored, tabled and reported from them at the end.
+  const bool streamed = sim::canStream(sc);
   const bool streamed_out = streamed && a.out;
   sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
 
@@ -191,7 +191,7 @@ int runScenario(const ScenarioArgs& a) {
   }
   // The report's ±3σ bands need the window's covariance; computing it leaves the estimate bit for bit unchanged
   // (tests/scenario/report_sigma_test.cpp) and costs time (doc/reports.md).
-  GVINS_ASSERT(!streamed || cfg.estimator.mode != EstimatorMode::kVins, "mode vins is scored on a whole simulation");
+  const bool aligned = cfg.estimator.mode == EstimatorMode::kVins;
   const bool report = a.out && a.report;
   if (report && a.sigma) cfg.estimator.compute_covariance = true;
 
@@ -201,17 +201,28 @@ int runScenario(const ScenarioArgs& a) {
   std::optional<DatasetAndReportSink> sink;
   std::optional<GinsOutputStream> estimate;
   std::optional<GinsRunScorer> scorer;
-  if (streamed) scorer.emplace(simulator);
+  std::optional<RunTruthRecorder> kept_truth;  // streamed, mode vins: the truth the kept records are scored on
+  if (streamed && aligned) kept_truth.emplace(simulator);
+  if (streamed && !aligned) scorer.emplace(simulator);
   if (streamed_out) {
     const std::filesystem::path dir(*a.out);
     dataset.emplace(simulator, (dir / "dataset").string());
-    if (report) report_recorder.emplace(simulator, (dir / "report").string(), &*scorer);
-    sink.emplace(*dataset, report_recorder ? &*report_recorder : nullptr);
-    estimate.emplace((dir / "estimate").string(), cfg);
+    if (report && scorer) report_recorder.emplace(simulator, (dir / "report").string(), &*scorer);
+    GnssEpochObserver* epochs = nullptr;
+    if (report_recorder) epochs = &*report_recorder;
+    if (kept_truth) epochs = &*kept_truth;
+    sink.emplace(*dataset, epochs);
+    if (scorer) estimate.emplace((dir / "estimate").string(), cfg);
   }
   std::unique_ptr<MeasurementStream> stream;
   const sim::CameraMeasurementStream* camera_stream = nullptr;
-  if (streamed_out) {
+  if (streamed_out && sim::scenarioHasCamera(sc)) {
+    // The dataset's frames are rendered once, as the stream reaches them, for the dataset and (in a camera mode)
+    // the estimator alike.
+    auto s = std::make_unique<sim::CameraMeasurementStream>(simulator, &*sink, &*dataset);
+    camera_stream = s.get();
+    stream = std::move(s);
+  } else if (streamed_out) {
     stream = simulator.stream(&*sink);
   } else if (cfg.estimator.mode != EstimatorMode::kGins && cfg.camera) {
     // With a camera fused, the frames are rendered in-process and streamed with the other measurements.
@@ -223,7 +234,8 @@ int runScenario(const ScenarioArgs& a) {
   }
   std::optional<StreamedEvaluation> table;  // streamed: the table's evaluation, made as the run goes
   GinsRunOptions run_options;
-  if (streamed) {
+  if (kept_truth) run_options.observer = &*kept_truth;
+  if (scorer) {
     table.emplace();
     scorer->recordTableInto(&*table);
     run_options.observer = report_recorder ? static_cast<GinsRunObserver*>(&*report_recorder) : &*scorer;
@@ -231,6 +243,9 @@ int runScenario(const ScenarioArgs& a) {
     if (estimate) run_options.output = &*estimate;
   }
   GinsRunResult ran = runGins(*stream, cfg, run_options);
+  // The processing time is the estimator's and the simulation's, not the dataset's (written after the run when the
+  // simulation is whole).
+  if (dataset) ran.wall_seconds = std::max(0.0, ran.wall_seconds - dataset->busySeconds());
   if (dataset) {
     while (stream->next()) {  // the dataset holds every record, also those after the estimator's last
     }
@@ -250,7 +265,7 @@ int runScenario(const ScenarioArgs& a) {
       if (estimate) {
         estimate->finish(run);
       } else {
-        sim::writeDataset(simulator, (dir / "dataset").string());
+        if (!dataset) sim::writeDataset(simulator, (dir / "dataset").string());
         writeGinsOutputs((dir / "estimate").string(), run, cfg);
       }
       if (a.report) clearReport((dir / "report").string());  // no estimate, no report: none of an earlier run
@@ -263,8 +278,9 @@ int runScenario(const ScenarioArgs& a) {
   }
 
   // The scores (the same figures either way: tests/tools/gins_run_scorer_test.cpp); the run moves into them.
-  const GinsSeedFigures figures =
-      scorer ? scorer->finish(std::move(ran)) : scoreGinsRun(simulator, std::move(ran), cfg.estimator.mode);
+  const GinsSeedFigures figures = scorer       ? scorer->finish(std::move(ran))
+                                  : kept_truth ? kept_truth->score(std::move(ran), cfg.estimator.mode, 0.0)
+                                               : scoreGinsRun(simulator, std::move(ran), cfg.estimator.mode);
   const GinsRunResult& run = figures.run;
   // The table: evaluateTrajectories of every pose against the truth at it, made as the run went (the same numbers:
   // tests/tools/streamed_evaluation_test.cpp) or from the kept trajectory.
@@ -274,17 +290,17 @@ int runScenario(const ScenarioArgs& a) {
     result = table->finish();
     if (report_recorder) eval_options = scenarioEvalOptions(simulator, report_recorder->estimateEnds());
   } else {
-    eval_options = scenarioEvalOptions(simulator, run.trajectory,
-                                       cfg.estimator.mode == EstimatorMode::kVins ? AlignmentMode::kPosYaw
-                                                                                   : AlignmentMode::kNone);
-    result = evaluateTrajectories(truthAt(simulator, run.trajectory), run.trajectory, eval_options);
+    eval_options =
+        scenarioEvalOptions(simulator, run.trajectory, aligned ? AlignmentMode::kPosYaw : AlignmentMode::kNone);
+    result = evaluateTrajectories(kept_truth ? kept_truth->truth() : truthAt(simulator, run.trajectory),
+                                  run.trajectory, eval_options);
   }
 
   if (estimate) {
     estimate->finish(run);
   } else if (a.out) {
     const std::filesystem::path dir(*a.out);
-    sim::writeDataset(simulator, (dir / "dataset").string());
+    if (!dataset) sim::writeDataset(simulator, (dir / "dataset").string());
     writeGinsOutputs((dir / "estimate").string(), run, cfg);
   }
 
@@ -327,6 +343,7 @@ int runScenario(const ScenarioArgs& a) {
   }
   if (report) {
     ReportInput in = report_recorder ? report_recorder->finish(eval_options, result)
+                     : kept_truth    ? kept_truth->reportInput(run, eval_options, result)
                                      : scenarioReportInput(simulator, run, eval_options, result);
     in.title = "gvins scenario " + sc.name + ", seed " + std::to_string(sc.seed) + ", mode " +
                toString(cfg.estimator.mode);

@@ -2,36 +2,45 @@
 
 #include "gvins/tools/gins_scenario.h"
 
+#include <utility>
+
 namespace gvins::tools {
 
-namespace {
-// One node of the report: the newest node after an optimization, the truth at its time, its covariance.
 ReportNode reportNode(const sim::Simulator& sim, const NavState& n, const OptimizationStats& stats) {
   const sim::TruthState tr = sim.truth().atTime(n.t);
   return {n.t, {n.t, n.p_w_b, n.q_w_b}, {n.t, tr.p_w, tr.q_w_b()}, stats.newest_pose_covariance};
 }
 
-// The epochs the report shows: those inside the data.
-bool epochShown(const sim::Simulator& sim, const sim::GnssEpochTruth& g) {
+bool epochShownInReport(const sim::Simulator& sim, const sim::GnssEpochTruth& g) {
   return g.t >= sim.scenario().start_time && g.t <= sim.truth().endTime();
 }
-}  // namespace
 
-ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& run, const EvalOptions& options,
-                                const EvalResult& result) {
+ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& run, std::vector<StampedPose> truth,
+                                std::vector<ReportNode> nodes, std::vector<ReportGnssEpoch> gnss,
+                                const EvalOptions& options, const EvalResult& result) {
   ReportInput in;
-  in.truth = truthAt(sim, run.trajectory);
+  in.truth = std::move(truth);
   // Time zero of the plots: the scenario start, to which its outage keys are relative.
   in.t0 = sim.scenario().start_time;
   in.est = run.trajectory;
   in.options = options;
   in.result = result;
-  for (std::size_t i = 0; i < run.stats.size() && i < run.node_states.size(); ++i)
-    in.nodes.push_back(reportNode(sim, run.node_states[i], run.stats[i]));
-  for (const sim::GnssEpochTruth& g : sim.data().gnss_truth)
-    if (epochShown(sim, g)) in.gnss.push_back({g.t, g.state});
+  in.nodes = std::move(nodes);
+  in.gnss = std::move(gnss);
   in.frames = run.frames;
   return in;
+}
+
+ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& run, const EvalOptions& options,
+                                const EvalResult& result) {
+  std::vector<ReportNode> nodes;
+  for (std::size_t i = 0; i < run.stats.size() && i < run.node_states.size(); ++i)
+    nodes.push_back(reportNode(sim, run.node_states[i], run.stats[i]));
+  std::vector<ReportGnssEpoch> gnss;
+  for (const sim::GnssEpochTruth& g : sim.data().gnss_truth)
+    if (epochShownInReport(sim, g)) gnss.push_back({g.t, g.state});
+  return scenarioReportInput(sim, run, truthAt(sim, run.trajectory), std::move(nodes), std::move(gnss), options,
+                             result);
 }
 
 ScenarioReportRecorder::ScenarioReportRecorder(const sim::Simulator& sim, const std::string& dir,
@@ -56,7 +65,7 @@ void ScenarioReportRecorder::addOptimization(const OptimizationStats& stats, con
 }
 
 void ScenarioReportRecorder::gnssEpoch(const sim::GnssEpochTruth& epoch) {
-  if (epochShown(sim_, epoch)) tables_.addGnssEpoch({epoch.t, epoch.state});
+  if (epochShownInReport(sim_, epoch)) tables_.addGnssEpoch({epoch.t, epoch.state});
 }
 
 std::vector<StampedPose> ScenarioReportRecorder::estimateEnds() const {

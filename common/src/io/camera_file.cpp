@@ -71,16 +71,22 @@ ReadResult<ImageFrame> readCameraFile(const std::string& path, const CameraReadO
 
 std::string imageFileName(TimeNs t) { return io_detail::formatSow(t) + ".png"; }
 
+std::string cameraFileHeader() {
+  return "# cam0.txt: camera time (exposed at IMU time SOW + td), image file in cam0/\n# SOW(s) image\n";
+}
+
+std::string formatCameraLine(const ImageFrame& f, const std::string& path) {
+  const std::string name = f.path.empty() ? imageFileName(f.t) : fs::path(f.path).filename().string();
+  if (name.empty() || name.find_first_of(" \t\r\n#") != std::string::npos || name.front() == '-') {
+    throw InputError(path, 0, "image", "cannot write file name '" + name + "' (empty, white space, '#' or '-')");
+  }
+  return io_detail::formatSow(f.t) + " " + name + "\n";
+}
+
 void writeCameraFile(const std::string& path, const std::vector<ImageFrame>& frames) {
   io_detail::TextFileWriter w(path);
-  w.write("# cam0.txt: camera time (exposed at IMU time SOW + td), image file in cam0/\n# SOW(s) image\n");
-  for (const ImageFrame& f : frames) {
-    const std::string name = f.path.empty() ? imageFileName(f.t) : fs::path(f.path).filename().string();
-    if (name.empty() || name.find_first_of(" \t\r\n#") != std::string::npos || name.front() == '-') {
-      throw InputError(path, 0, "image", "cannot write file name '" + name + "' (empty, white space, '#' or '-')");
-    }
-    w.printf("%s %s\n", io_detail::formatSow(f.t).c_str(), name.c_str());
-  }
+  w.write(cameraFileHeader());
+  for (const ImageFrame& f : frames) w.write(formatCameraLine(f, path));
   w.close();
 }
 

@@ -37,6 +37,14 @@ Eigen::Vector3d sceneFromW(const Scenario& sc);
 /// reaches slightly beyond it). Refers to `sim`, which must outlive it.
 render::PoseFunction truthScenePose(const Simulator& sim);
 
+/// Sees every frame a CameraMeasurementStream renders, as it renders it (a scheduled drop is never rendered): the
+/// dataset writer writes its PNG and its cam0.txt line from here (sim::DatasetWriter).
+class CameraFrameSink {
+ public:
+  virtual ~CameraFrameSink() = default;
+  virtual void cameraFrame(const render::CameraFrame& frame) = 0;
+};
+
 /// IMU, odometer, GNSS and rendered frames of one simulator run in DESIGN §2 order (an image after the other
 /// measurements at its time). Frames removed by a scheduled drop are not yielded.
 class CameraMeasurementStream final : public MeasurementStream {
@@ -47,6 +55,10 @@ class CameraMeasurementStream final : public MeasurementStream {
   /// after `first_frame` (ns; the IMU, odometer and GNSS are all yielded).
   CameraMeasurementStream(const Simulator& sim, const render::CameraSimConfig& config,
                           TimeNs first_frame = INT64_MIN);
+  /// Renders with the scenario's camera section; the simulator's records go to `records` as its stream makes them
+  /// (Simulator::stream(sink): a streamed simulator only) and every rendered frame to `frames` (either may be
+  /// nullptr), so that one pass over the stream feeds the estimator and writes the dataset.
+  CameraMeasurementStream(const Simulator& sim, GeneratedRecordSink* records, CameraFrameSink* frames);
 
   std::optional<Measurement> next() override;
 
@@ -56,7 +68,11 @@ class CameraMeasurementStream final : public MeasurementStream {
   const render::CameraSimulator& camera() const { return *camera_; }
 
  private:
+  CameraMeasurementStream(const Simulator& sim, const render::CameraSimConfig& config, TimeNs first_frame,
+                          GeneratedRecordSink* records, CameraFrameSink* frames);
+
   std::unique_ptr<MeasurementStream> base_;
+  CameraFrameSink* frame_sink_ = nullptr;
   std::optional<Measurement> base_next_;
   std::unique_ptr<render::CameraSimulator> camera_;
   render::PoseFunction pose_;

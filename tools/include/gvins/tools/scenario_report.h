@@ -19,6 +19,23 @@ namespace gvins::tools {
 /// simulated GNSS fix state of every epoch, and the front-end's frames. Title, facts and checks are the caller's.
 ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& run, const EvalOptions& options,
                                 const EvalResult& result);
+/// The same with what it asks the simulation for already taken (RunTruthRecorder, on a streamed simulation): the
+/// truth at each pose of run.trajectory, the report node of each optimization (reportNode) and the epochs shown.
+ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& run, std::vector<StampedPose> truth,
+                                std::vector<ReportNode> nodes, std::vector<ReportGnssEpoch> gnss,
+                                const EvalOptions& options, const EvalResult& result);
+
+/// One node of the report: the newest node after an optimization, the truth at its time, its covariance.
+ReportNode reportNode(const sim::Simulator& sim, const NavState& node, const OptimizationStats& stats);
+/// Whether the report shows the epoch: those inside the data.
+bool epochShownInReport(const sim::Simulator& sim, const sim::GnssEpochTruth& epoch);
+
+/// Sees the simulation's GNSS epochs as they are made (fed by the dataset's record sink of a streamed run).
+class GnssEpochObserver {
+ public:
+  virtual ~GnssEpochObserver() = default;
+  virtual void gnssEpoch(const sim::GnssEpochTruth& epoch) = 0;
+};
 
 /// The report of a run on a streamed simulation (`gvins scenario --out` without a camera, doc/memory.md), whose
 /// truth answers only near the newest time asked and whose run keeps no record, written as the run goes: the
@@ -27,13 +44,13 @@ ReportInput scenarioReportInput(const sim::Simulator& sim, const GinsRunResult& 
 /// record sink), each row to its table (ReportTableStream) in `dir`. Nothing is kept but the first and the last
 /// pose. The tables are those writeReportData writes from scenarioReportInput of the same run on a whole
 /// simulation, byte for byte (tests/tools/scenario_report_stream_test.cpp).
-class ScenarioReportRecorder final : public GinsRunObserver {
+class ScenarioReportRecorder final : public GinsRunObserver, public GnssEpochObserver {
  public:
   /// Clears an earlier report from `dir` and opens its tables.
   ScenarioReportRecorder(const sim::Simulator& sim, const std::string& dir, GinsRunObserver* next);
   void addPose(const StampedPose& pose) override;
   void addOptimization(const OptimizationStats& stats, const NavState& node) override;
-  void gnssEpoch(const sim::GnssEpochTruth& epoch);
+  void gnssEpoch(const sim::GnssEpochTruth& epoch) override;
   /// The first and the last pose of the estimate so far (what scenarioEvalOptions reads of it); empty before one.
   std::vector<StampedPose> estimateEnds() const;
   /// Commits the tables and gives the report input (no rows: ReportInput::streamed_tables), evaluated with

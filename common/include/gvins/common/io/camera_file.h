@@ -61,4 +61,10 @@ std::string imageFileName(TimeNs t);
 /// component), or imageFileName(t) if the path is empty. Does not write pixels. I/O failure throws InputError.
 void writeCameraFile(const std::string& path, const std::vector<ImageFrame>& frames);
 
+/// writeCameraFile's parts, for a writer that gets one frame at a time (sim::DatasetWriter): the header lines, and
+/// one frame's line (with its newline). formatCameraLine throws InputError naming `path` for a file name
+/// writeCameraFile refuses.
+std::string cameraFileHeader();
+std::string formatCameraLine(const ImageFrame& frame, const std::string& path);
+
 }  // namespace gvins
