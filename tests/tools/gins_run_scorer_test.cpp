@@ -57,11 +57,11 @@ const sim::Simulator& twoLaps() {
 }
 
 // One run of `sim` with the records kept and the scorer watching; both scorers get the same run.
-void compareOnRun(const sim::Simulator& sim, double skip_s) {
+void compareOnRun(const sim::Simulator& sim, double skip_s, EstimatorMode mode = EstimatorMode::kGins) {
   tools::RunConfig rc = tools::runConfigForDataset(sim.sensors(), std::nullopt);
   tools::applyMode(&rc, "gins", false);
   rc.estimator.compute_covariance = true;  // the NEES series
-  tools::GinsRunScorer scorer(sim, skip_s);
+  tools::GinsRunScorer scorer(sim, skip_s, mode);
   tools::GinsRunOptions options;
   options.observer = &scorer;
   const std::unique_ptr<MeasurementStream> stream = sim.stream();
@@ -80,8 +80,13 @@ void compareOnRun(const sim::Simulator& sim, double skip_s) {
   EXPECT_EQ(scorer.heldPoses(), pending);
   EXPECT_LT(scorer.heldPoses(), run.trajectory.size() * 3 / 4);
 
-  const GinsSeedFigures batch = tools::scoreGinsRun(sim, run, EstimatorMode::kGins, skip_s);
+  const GinsSeedFigures batch = tools::scoreGinsRun(sim, run, mode, skip_s);
   const GinsSeedFigures streamed = scorer.finish(run);
+  if (mode == EstimatorMode::kVins) {
+    // The alignment must matter: a GNSS/INS run scored as vins (the scoring depends on the mode alone) aligned over
+    // all scored poses differs from the unaligned figure in its last bits at least.
+    EXPECT_NE(batch.ate_m, tools::scoreGinsRun(sim, run, EstimatorMode::kGins, skip_s).ate_m);
+  }
   // The run must exercise what is compared: outages, relative errors at every distance, the NEES.
   EXPECT_EQ(batch.outages, 3);
   for (double rte : batch.rte_percent) EXPECT_TRUE(std::isfinite(rte));
@@ -92,6 +97,12 @@ void compareOnRun(const sim::Simulator& sim, double skip_s) {
 TEST(GinsRunScorer, SameFiguresAsTheBatchScorer) { compareOnRun(twoLaps(), 0.0); }
 
 TEST(GinsRunScorer, SameFiguresAfterASkippedStart) { compareOnRun(twoLaps(), 10.0); }
+
+// Mode vins: ATE and ARE aligned (posyaw) over the scored poses, which wait in a temporary file, not in memory.
+TEST(GinsRunScorer, SameAlignedFiguresAsTheBatchScorer) {
+  compareOnRun(twoLaps(), 0.0, EstimatorMode::kVins);
+  compareOnRun(twoLaps(), 10.0, EstimatorMode::kVins);
+}
 
 // ci_gins: no outage, too short for the longer relative distances (NaN in both), every pose held.
 TEST(GinsRunScorer, SameFiguresOnCiGins) {

@@ -14,8 +14,9 @@
 
 namespace gvins::tools {
 
-GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s)
+GinsRunScorer::GinsRunScorer(const sim::Simulator& sim, double skip_s, EstimatorMode mode)
     : sim_(sim), skip_until_(sim.scenario().start_time + secondsToNs(skip_s)) {
+  if (mode == EstimatorMode::kVins) aligned_poses_ = std::make_unique<PosePairSpill>();
   camera_ = trueCameraCalibration(sim);
   const RelativeErrorOptions relative;  // the options scoreGinsRun's evaluation uses
   for (double d : kRelativeDistancesM) finders_.emplace_back(d, relative.max_diff_ratio * d);
@@ -70,11 +71,17 @@ void GinsRunScorer::score(const Scored& p, bool last) {
   addRelative(p);
   if (in_outage) return;
   horizontal_.add(horizontalError(p.truth, p.est));
-  // The modes scored here are not aligned: the identity transform, applied as evaluateTrajectories applies it.
-  const StampedPose aligned = Sim3Transform{}.apply(p.est);
-  ate_.add(translationError(p.truth, aligned));
-  are_.add(rotationErrorDeg(p.truth, aligned));
-  const Eigen::Vector3d rpy = attitudeAxisError(p.truth, aligned);
+  // The attitude components are unaligned in every mode (scoreGinsRun), and so are ATE and ARE but in mode vins,
+  // whose pairs wait in the spill for the alignment over all of them: the identity transform, applied as
+  // evaluateTrajectories applies it.
+  const StampedPose unaligned = Sim3Transform{}.apply(p.est);
+  if (aligned_poses_) {
+    aligned_poses_->add(p.truth, p.est);
+  } else {
+    ate_.add(translationError(p.truth, unaligned));
+    are_.add(rotationErrorDeg(p.truth, unaligned));
+  }
+  const Eigen::Vector3d rpy = attitudeAxisError(p.truth, unaligned);
   roll_.add(rpy.x());
   pitch_.add(rpy.y());
   yaw_.add(rpy.z());
@@ -113,6 +120,7 @@ void GinsRunScorer::scoreSettledPairs(std::size_t k) {
 
 void GinsRunScorer::recordTableInto(StreamedEvaluation* table) {
   GVINS_ASSERT(skip_until_ == sim_.scenario().start_time && first_, "the table covers every pose from the first");
+  GVINS_ASSERT(!aligned_poses_, "the table's errors are unaligned");
   GVINS_ASSERT(table->distances() == std::vector<double>(kRelativeDistancesM.begin(), kRelativeDistancesM.end()),
                "the table's relative distances are the scorer's");
   table_ = table;
@@ -140,6 +148,17 @@ GinsSeedFigures GinsRunScorer::finish(GinsRunResult run) {
   window_.clear();
   f.finite = finite_;
   f.max_position_error_m = max_position_error_m_;
+  if (aligned_poses_ && aligned_poses_->size() >= 2) {
+    // evaluateTrajectories with posyaw over the scored poses: the transform, then the errors of the aligned poses.
+    const Sim3Transform T = posYawAlignment(aligned_poses_->size(), [&](const auto& visit) {
+      aligned_poses_->forEach([&](const StampedPose& truth, const StampedPose& est) { visit(est.p, truth.p); });
+    });
+    aligned_poses_->forEach([&](const StampedPose& truth, const StampedPose& est) {
+      const StampedPose aligned = T.apply(est);
+      ate_.add(translationError(truth, aligned));
+      are_.add(rotationErrorDeg(truth, aligned));
+    });
+  }
   if (horizontal_.n() >= 2) {
     f.horiz_rms_m = horizontal_.rmse();
     f.roll_rms_deg = roll_.rmse();

@@ -14,7 +14,6 @@
 #include "gvins/tools/gins_run_scorer.h"
 #include "gvins/tools/pose_nees.h"
 #include "gvins/tools/run_config.h"
-#include "gvins/tools/run_truth_recorder.h"
 
 namespace gvins::tools {
 
@@ -120,15 +119,7 @@ namespace {
 GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s,
                             bool streaming) {
   if (!streaming) return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
-  if (rc.estimator.mode == EstimatorMode::kVins) {
-    // Aligned over the whole trajectory after the run: the records are kept, the truth taken as the run goes.
-    RunTruthRecorder recorder(sim);
-    GinsRunOptions options;
-    options.observer = &recorder;
-    GinsRunResult run = runGins(stream, rc, options);
-    return recorder.score(std::move(run), rc.estimator.mode, skip_s);
-  }
-  GinsRunScorer scorer(sim, skip_s);
+  GinsRunScorer scorer(sim, skip_s, rc.estimator.mode);
   GinsRunOptions options;
   options.keep_records = false;
   options.observer = &scorer;

@@ -85,25 +85,31 @@ Sim3Transform umeyamaAlignment(const std::vector<Eigen::Vector3d>& est, const st
 
 Sim3Transform posYawAlignment(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::Vector3d>& truth) {
   GVINS_ASSERT(est.size() == truth.size(), "posyaw alignment needs paired point sets");
-  if (est.empty()) throw InputError("--align: posyaw alignment needs at least 1 associated pose");
-  const double n = static_cast<double>(est.size());
+  return posYawAlignment(est.size(), [&](const auto& visit) {
+    for (std::size_t k = 0; k < est.size(); ++k) visit(est[k], truth[k]);
+  });
+}
+
+Sim3Transform posYawAlignment(std::size_t count, const PositionPairSource& pairs) {
+  if (count == 0) throw InputError("--align: posyaw alignment needs at least 1 associated pose");
+  const double n = static_cast<double>(count);
   Eigen::Vector3d mean_x = Eigen::Vector3d::Zero();
   Eigen::Vector3d mean_y = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < est.size(); ++k) {
-    mean_x += est[k];
-    mean_y += truth[k];
-  }
+  pairs([&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    mean_x += x;
+    mean_y += y;
+  });
   mean_x /= n;
   mean_y /= n;
   // Maximize Σ g_cᵀ Rz(θ) e_c (= trace(Rz C), C = Σ e_c g_cᵀ; rpg get_best_yaw).
   double s = 0.0;
   double c = 0.0;
-  for (std::size_t k = 0; k < est.size(); ++k) {
-    const Eigen::Vector3d e = est[k] - mean_x;
-    const Eigen::Vector3d g = truth[k] - mean_y;
+  pairs([&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    const Eigen::Vector3d e = x - mean_x;
+    const Eigen::Vector3d g = y - mean_y;
     s += e.x() * g.y() - e.y() * g.x();
     c += e.x() * g.x() + e.y() * g.y();
-  }
+  });
   const double theta = std::atan2(s, c);
   Sim3Transform T;
   T.R = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -4,11 +4,13 @@
 /// of the last stretch of path that the relative errors still need, so a Monte Carlo worker's memory does not grow
 /// with the data. The figures are those of scoreGinsRun on the kept records, bit for bit (the same per-pose and
 /// per-pair functions of the metrics library, the same pair definition, DistancePairFinder, the same sums in the
-/// same order; tests/tools/gins_run_scorer_test.cpp), for the modes scored without alignment (gins, gvins); mode
-/// vins is aligned over the whole trajectory after the run and keeps its records (runGinsScenario).
+/// same order; tests/tools/gins_run_scorer_test.cpp). Mode vins's ATE and ARE are aligned over the whole trajectory
+/// (posyaw): its scored pose pairs go to a temporary file (PosePairSpill, 128 B per pose on disk, none in memory)
+/// and are aligned and scored from there at finish(), by the alignment scoreGinsRun uses.
 
 #include <array>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "gvins/tools/error_statistics.h"
 #include "gvins/tools/gins_runner.h"
 #include "gvins/tools/gins_scenario.h"
+#include "gvins/tools/pose_pair_spill.h"
 #include "gvins/tools/relative_errors.h"
 #include "gvins/tools/streamed_evaluation.h"
 
@@ -24,8 +27,9 @@ namespace gvins::tools {
 
 class GinsRunScorer final : public GinsRunObserver {
  public:
-  /// Scores against `sim`'s truth (which must outlive the scorer); RMS values after the first `skip_s`.
-  explicit GinsRunScorer(const sim::Simulator& sim, double skip_s = 0.0);
+  /// Scores against `sim`'s truth (which must outlive the scorer); RMS values after the first `skip_s`; aligned as
+  /// scoreGinsRun aligns `mode` (posyaw for vins).
+  explicit GinsRunScorer(const sim::Simulator& sim, double skip_s = 0.0, EstimatorMode mode = EstimatorMode::kGins);
 
   void addPose(const StampedPose& pose) override;
   void addOptimization(const OptimizationStats& stats, const NavState& node) override;
@@ -38,7 +42,7 @@ class GinsRunScorer final : public GinsRunObserver {
   /// pair at kRelativeDistancesM and, at finish(), the outage drift: what evaluateTrajectories needs for the table of
   /// `gvins scenario` (every pose against the truth at it, no alignment), without keeping the poses and without
   /// asking the truth again (a streamed simulation's truth answers only near the newest time asked). Only with
-  /// skip_s = 0 (the table covers every pose). Call before the first pose.
+  /// skip_s = 0 (the table covers every pose) and a mode without alignment. Call before the first pose.
   void recordTableInto(StreamedEvaluation* table);
 
   /// Poses held now for the relative errors (diagnostics and tests: the last max(d) metres of path).
@@ -69,6 +73,7 @@ class GinsRunScorer final : public GinsRunObserver {
   bool finite_ = true;
   double max_position_error_m_ = 0.0;
   MomentAccumulator horizontal_, roll_, pitch_, yaw_, ate_, are_;
+  std::unique_ptr<PosePairSpill> aligned_poses_;  // mode vins: the poses ate_ and are_ score once aligned
   // Relative errors: the poses after skip_s from index window_base_ on, their truth path length, one pair finder
   // and the mean's sums per distance.
   std::deque<Scored> window_;

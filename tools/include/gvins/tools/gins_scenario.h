@@ -94,7 +94,7 @@ GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, Estim
 /// The same with what it asks the truth for already taken: `truth`, the truth at each pose of run.trajectory
 /// (truthPoseAt), and `optimizations`, scoreOptimization of every optimization of the run in order (its series
 /// only): for a streamed simulation, whose truth answers only near the newest time asked, these are taken as the run
-/// goes (mode vins in runGinsScenarioStreaming). The same figures, bit for bit.
+/// goes (mode vins in `gvins scenario`: RunTruthRecorder). The same figures, bit for bit.
 GinsSeedFigures scoreGinsRun(const sim::Simulator& sim, GinsRunResult run, EstimatorMode mode, double skip_s,
                              const std::vector<StampedPose>& truth, GinsSeedFigures optimizations);
 
@@ -122,8 +122,7 @@ GinsSeedFigures runGinsScenario(const sim::Scenario& sc, const GinsConfigAdjust&
 /// scenario without a generated world simulated as it is read (SimulatorStorage::kStreamed; a camera renders each
 /// frame as the stream reaches it), so that memory does not grow with the data (the Monte Carlo workers); the
 /// figures are the same, bit for bit, and `run` holds no record (its totals are there). Mode vins, aligned over the
-/// whole trajectory after the run, keeps its records and the truth at each pose (taken as the run goes) and is
-/// scored by scoreGinsRun on them.
+/// whole trajectory after the run, keeps its scored poses in a temporary file for that (GinsRunScorer).
 GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConfigAdjust& adjust, double skip_s,
                                          const std::optional<std::string>& mode,
                                          const std::optional<std::string>& config_file);

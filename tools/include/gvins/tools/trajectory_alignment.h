@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <functional>
 #include <vector>
 
 #include "gvins/common/io/tum_trajectory.h"
@@ -46,6 +47,13 @@ Sim3Transform umeyamaAlignment(const std::vector<Eigen::Vector3d>& est, const st
 /// w and the translation that best map the centred est positions onto the centred truth positions;
 /// θ = atan2(Σ (e_x g_y − e_y g_x), Σ (e_x g_x + e_y g_y)). Throws InputError for fewer than 1 point.
 Sim3Transform posYawAlignment(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::Vector3d>& truth);
+
+/// Visits `n` position pairs (estimate, truth) in one fixed order, as often as asked.
+using PositionPairSource =
+    std::function<void(const std::function<void(const Eigen::Vector3d& est, const Eigen::Vector3d& truth)>&)>;
+/// The same alignment over pairs that are not held in vectors (a spilled trajectory: PosePairSpill), in two passes
+/// over `pairs` (the means, then the centred sums): the vector form above is this one, so both give the same bits.
+Sim3Transform posYawAlignment(std::size_t n, const PositionPairSource& pairs);
 
 /// First-pose alignment: T = T_truth,0 · T_est,0⁻¹ (orientation included).
 Sim3Transform originAlignment(const StampedPose& est0, const StampedPose& truth0);
