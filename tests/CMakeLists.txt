@@ -135,6 +135,11 @@ add_test(NAME determinism.sigma_heap_layout
                  ${PROJECT_SOURCE_DIR}/scenarios/ci_outage.yaml ${CMAKE_CURRENT_BINARY_DIR}/sigma_heap_layout)
 set_tests_properties(determinism.sigma_heap_layout PROPERTIES LABELS scenario TIMEOUT 300)
 
+# The report's table reader (tools/report/run_figures.py): large tables decimated to a bounded envelope (label unit).
+# Debian's python3, which has python3-matplotlib and python3-numpy (tools/setup_debian.sh), as report_figures.cpp.
+add_test(NAME report.read_csv COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/report/test_read_csv.py)
+set_tests_properties(report.read_csv PROPERTIES LABELS unit TIMEOUT 120)
+
 # Fuzz targets of the readers (GVINS_FUZZ=ON with clang) and the replay of their corpus (label unit).
 add_subdirectory(fuzz)
 

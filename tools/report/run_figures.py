@@ -26,11 +26,55 @@ plt.rcParams.update({"font.size": 10, "axes.grid": True, "grid.alpha": 0.35, "ax
                      "legend.fontsize": 9, "legend.framealpha": 0.9})
 
 
-def read_csv(path):
-    """Columns of a report CSV as numpy arrays (numbers) or lists (text), keyed by header name."""
+# At most this many rows of one table are plotted: a figure 1600 px wide cannot show more, and a 6 h run's trajectory
+# (435,000 rows) read whole would make the plotting script's memory grow with the data (doc/memory.md).
+MAX_PLOTTED_ROWS = 40000
+
+
+def _numeric(v):
+    try:
+        return float(v)
+    except ValueError:
+        return None
+
+
+def _envelope(bucket):
+    """The rows of one bucket that keep its shape in every plot: the first and the last row and, per numeric column,
+    the row of its smallest and of its largest value (a spike stays visible), in their order in the file."""
+    keep = {0, len(bucket) - 1}
+    ncols = len(bucket[0][1])
+    for k in range(ncols):
+        values = [(x, i) for i, (_, row) in enumerate(bucket) if k < len(row) and (x := _numeric(row[k])) is not None
+                  and not math.isnan(x)]
+        if values:
+            keep.add(min(values)[1])
+            keep.add(max(values)[1])
+    return [bucket[i][1] for i in sorted(keep)]
+
+
+def read_csv(path, max_rows=MAX_PLOTTED_ROWS):
+    """Columns of a report CSV as numpy arrays (numbers) or lists (text), keyed by header name. A table of more than
+    max_rows rows is read in one streaming pass and decimated to a min/max envelope per bucket of consecutive rows
+    (at most max_rows kept), so that memory does not grow with the data; smaller tables are read whole."""
     with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, body = rows[0], rows[1:]
+        n = sum(1 for _ in f) - 1
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        if n <= max_rows:
+            body = list(reader)
+        else:
+            # Each bucket keeps at most 2 + 2 per column rows.
+            per_bucket = 2 + 2 * len(header)
+            size = max(per_bucket, math.ceil(n * per_bucket / max_rows))
+            body, bucket = [], []
+            for i, row in enumerate(reader):
+                bucket.append((i, row))
+                if len(bucket) == size:
+                    body.extend(_envelope(bucket))
+                    bucket = []
+            if bucket:
+                body.extend(_envelope(bucket))
     cols = {}
     for k, name in enumerate(header):
         values = [r[k] for r in body]
