@@ -477,7 +477,14 @@ void GinsEstimator::enableCamera(const CameraModel& camera, const Eigen::Isometr
   if (config_.mode == EstimatorMode::kGins) return;  // mode gins ignores the camera
   config_.visual.validate("estimator.visual");
   td_ns_ = secondsToNs(td_s);
-  frontend_ = std::make_unique<VisualFrontend>(frontend, camera, T_b_c, td_ns_);
+  FrontendConfig resolved = frontend;
+  // Without GNSS the window's corrections at each solve are large, and a triangulation with the INS poses recorded
+  // before and after them admits no landmark: the window starves and diverges (open_sky_loop_world, ATE 2094 m; with
+  // the back-end's poses 38 m). With GNSS the corrections are small, and closing the loop estimate -> admitted
+  // landmarks -> estimate let the camera outvote the fixed RTK solution for 40 s on campus_1535_world seed 2 (ATE
+  // 0.043 -> 0.107 m; doc/visual_estimator.md, "Starving windows").
+  if (!resolved.keyframe.use_backend_poses) resolved.keyframe.use_backend_poses = config_.mode == EstimatorMode::kVins;
+  frontend_ = std::make_unique<VisualFrontend>(resolved, camera, T_b_c, td_ns_);
   WindowCameraSetup setup;
   setup.config = config_.visual;
   setup.T_b_c = T_b_c;
@@ -539,7 +546,7 @@ void GinsEstimator::feedBackToFrontend(const OptimizationStats& st) {
     td_ns_ = secondsToNs(window_.timeOffset());
     frontend_->setTimeOffset(td_ns_);
   }
-  if (frontend_->config().keyframe.use_backend_poses) {
+  if (frontend_->config().keyframe.use_backend_poses.value_or(false)) {  // resolved by enableCamera
     std::vector<std::pair<uint64_t, Eigen::Isometry3d>> poses;
     for (size_t i = 0; i < window_.size(); ++i) {
       const WindowNode& n = window_.node(i);

@@ -26,7 +26,7 @@ std::vector<double> valuesOf(const Field& f) {
         } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3d>*>) {
           if (!target->has_value()) return {};
           return {(*target)->x(), (*target)->y(), (*target)->z()};
-        } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
+        } else if constexpr (std::is_same_v<T, std::optional<int>*> || std::is_same_v<T, std::optional<bool>*>) {
           if (!target->has_value()) return {};
           return {static_cast<double>(**target)};
         } else if constexpr (std::is_same_v<T, config_fields::Custom>) {
@@ -63,6 +63,8 @@ void changeEveryField(const Table& table) {
             *target = Eigen::Vector3d(1.5, -0.5, 0.25);
           } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
             *target = target->value_or(1) + 2;
+          } else if constexpr (std::is_same_v<T, std::optional<bool>*>) {
+            *target = !target->value_or(false);
           } else if constexpr (std::is_same_v<T, config_fields::Custom>) {
             ADD_FAILURE() << "a custom row: this test cannot change it";
           } else {

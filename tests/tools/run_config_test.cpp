@@ -3,6 +3,7 @@
 // and misalignment included); the file has the sections estimator and frontend, and config.yaml loads back.
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "gvins/common/error.h"
 #include "gvins/common/io/dataset_writer.h"
 #include "gvins/common/rotation.h"
+#include "gvins/estimator/gins_estimator.h"
 #include "gvins/tools/run_config.h"
 
 namespace gvins::tools {
@@ -86,17 +88,32 @@ TEST(RunConfig, ModeVinsLeavesTheOdometerOutUnlessTheFileAsksForIt) {
   EXPECT_TRUE(gvins.estimator.odometer_enabled);
 }
 
+// What the estimator's front-end ends up with: the estimator resolves the unset flag by its mode, so a run and a
+// program that builds the estimator itself get the same.
+std::optional<bool> frontendUsesBackendPoses(const RunConfig& c) {
+  GinsEstimator est(c.estimator);
+  est.enableCamera(c.camera->model, c.camera->T_b_c, c.camera->td_s, c.frontend);
+  return est.frontend()->config().keyframe.use_backend_poses;
+}
+
 TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesUnlessTheFileSaysSo) {
-  for (const char* mode : {"vins", "gvins", "gins"}) {
+  for (const char* mode : {"vins", "gvins"}) {
     RunConfig plain = runConfigForDataset(sensorsWith(true, true));
     applyMode(&plain, mode, true);
-    EXPECT_EQ(plain.frontend.keyframe.use_backend_poses, std::string(mode) == "vins") << mode;
+    EXPECT_FALSE(plain.frontend.keyframe.use_backend_poses.has_value()) << mode;  // config.yaml leaves it out
+    EXPECT_EQ(frontendUsesBackendPoses(plain), std::string(mode) == "vins") << mode;
+    FrontendConfig library;  // the library's default, without a run configuration
+    EXPECT_FALSE(library.keyframe.use_backend_poses.has_value());
     for (const bool asked : {false, true}) {
       RunConfig c = runConfigForDataset(
           sensorsWith(true, true),
           writeFile("poses.yaml", std::string("frontend:\n  keyframe: {use_backend_poses: ") + (asked ? "true" : "false") + "}\n"));
       applyMode(&c, mode, true);
       EXPECT_EQ(c.frontend.keyframe.use_backend_poses, asked) << mode;
+      EXPECT_EQ(frontendUsesBackendPoses(c), asked) << mode;
+      // Written back and read again: the same choice (an optional key round-trips).
+      EXPECT_NE(runConfigToYaml(c).find(std::string("use_backend_poses: ") + (asked ? "true" : "false")),
+                std::string::npos);
     }
   }
 }

@@ -38,8 +38,6 @@ RunConfig loadRunConfig(const std::string& path, const RunConfig& base) {
   }
   if (root["frontend"]) {
     c.frontend = loadFrontendConfig(root["frontend"], path);
-    const YAML::Node keyframe = root["frontend"]["keyframe"];
-    c.backend_poses_set_by_file = keyframe && keyframe.IsMap() && keyframe["use_backend_poses"];
   }
   return c;
 }
@@ -90,13 +88,8 @@ void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, b
   // it), so a wheeled robot without the odometer drifts along track (doc/visual_estimator.md).
   if (config->estimator.mode == EstimatorMode::kVins && !config->odometer_set_by_file)
     config->estimator.odometer_enabled = false;
-  // Without GNSS the window's corrections at each solve are large, and a triangulation with the INS poses recorded
-  // before and after them admits no landmark: the window starves and diverges (open_sky_loop_world, ATE 2094 m;
-  // with the back-end's poses 38 m). With GNSS the corrections are small, and closing the loop estimate ->
-  // admitted landmarks -> estimate let the camera outvote the fixed RTK solution for 40 s on campus_1535_world
-  // seed 2 (ATE 0.043 -> 0.107 m; doc/visual_estimator.md, "Starving windows").
-  if (!config->backend_poses_set_by_file)
-    config->frontend.keyframe.use_backend_poses = config->estimator.mode == EstimatorMode::kVins;
+  // frontend.keyframe.use_backend_poses, unset unless the file sets it, is resolved by the estimator's mode
+  // (GinsEstimator::enableCamera), for a run and for a program that builds the estimator itself alike.
 }
 
 std::string runConfigToYaml(const RunConfig& config) {

@@ -125,6 +125,8 @@ void readValue(const Field& f, const YAML::Node& n, const std::string& source, c
           *target = Eigen::Vector3d(readVector3(n, source, key_path) * s);
         } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
           *target = yaml_strict::as<int>(n, source, key_path, "an integer");
+        } else if constexpr (std::is_same_v<T, std::optional<bool>*>) {
+          *target = yaml_strict::as<bool>(n, source, key_path, "true or false");
         } else if constexpr (std::is_same_v<T, Vector3View>) {
           target.set(readVector3(n, source, key_path) * s);
         } else {
@@ -300,7 +302,7 @@ void writeFields(const Table& table, YAML::Node* out) {
             map[name] = flowVector(*target, s);
           } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3d>*>) {
             if (target->has_value()) map[name] = flowVector(**target, s);
-          } else if constexpr (std::is_same_v<T, std::optional<int>*>) {
+          } else if constexpr (std::is_same_v<T, std::optional<int>*> || std::is_same_v<T, std::optional<bool>*>) {
             if (target->has_value()) map[name] = **target;
           } else if constexpr (std::is_same_v<T, Vector3View>) {
             map[name] = flowVector(target.get(), s);

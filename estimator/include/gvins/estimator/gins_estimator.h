@@ -100,6 +100,8 @@ class GinsEstimator {
   /// INS has passed its exposure time t + td; the INS output never waits for it. Ignored in mode gins.
   void addImage(const ImageFrame& frame);
   bool hasCamera() const { return frontend_ != nullptr; }
+  /// The front-end (nullptr without a camera), with the configuration enableCamera resolved.
+  const VisualFrontend* frontend() const { return frontend_.get(); }
 
   GinsStatus status() const { return initializer_.status(); }
   const GinsCounters& counters() const { return counters_; }

@@ -36,8 +36,6 @@ struct RunConfig {
   std::optional<RunCamera> camera;
   /// The user's file set estimator.odometer.enabled: mode vins then keeps that choice (see applyMode).
   bool odometer_set_by_file = false;
-  /// The user's file set frontend.keyframe.use_backend_poses: every mode then keeps that choice (see applyMode).
-  bool backend_poses_set_by_file = false;
 };
 
 /// The configuration of a run on a dataset: built-in defaults, then what the dataset says (`sensors`: IMU rate,
@@ -57,8 +55,8 @@ RunConfig runConfigForDataset(const DatasetReader& reader, const std::optional<s
 /// gvins if the dataset has a camera and frames (`has_frames`), else gins. Mode vins is visual-inertial after its
 /// initial GNSS period, so it also leaves the odometer out, unless the user's file set
 /// estimator.odometer.enabled (RunConfig::odometer_set_by_file): IC-VINS with the wheel odometer, as the paper
-/// allows for wheeled robots. The front-end triangulates with the back-end's poses in mode vins only
-/// (frontend.keyframe.use_backend_poses, unless the user's file set it; RunConfig::backend_poses_set_by_file).
+/// allows for wheeled robots. (Whether the front-end triangulates with the back-end's poses,
+/// frontend.keyframe.use_backend_poses, is the estimator's to resolve by its mode: GinsEstimator::enableCamera.)
 void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, bool has_frames);
 
 /// The YAML text of a configuration (both sections), as written to config.yaml.

@@ -86,7 +86,7 @@ struct Custom {
 
 /// What a row reads and writes. An optional is written only when set and set when given.
 using Target = std::variant<double*, int*, bool*, Eigen::Vector3d*, std::optional<Eigen::Vector3d>*,
-                            std::optional<int>*, Vector3View, Custom>;
+                            std::optional<int>*, std::optional<bool>*, Vector3View, Custom>;
 
 /// Whether a file must give a key. A missing required key is the error yaml_strict::failMissing gives (which also
 /// names a misspelt key beside it). The maps on a required key's path are required too, and each must be a map:

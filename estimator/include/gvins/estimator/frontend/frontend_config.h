@@ -3,6 +3,7 @@
 /// IC-GVINS implementation's tracking constants: 200 px grid, 21x21 LK window over 3 pyramid levels, 0.5 px
 /// backward check, 20 px keyframe parallax, 10 px triangulation parallax).
 
+#include <optional>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -87,9 +88,11 @@ struct KeyframeConfig {
   bool use_all_frames = true;
   int min_triangulation_keyframes = 2;    ///< keyframes (anchor included) that must see a feature first
   /// Triangulate with the poses the back-end optimized (VisualFrontend::correctPoses, after every optimization)
-  /// instead of the INS poses recorded at each frame. A run's configuration sets it per mode (tools::applyMode: on
-  /// in vins only, where it keeps the window from starving; with GNSS it made the camera outvote the fixes once).
-  bool use_backend_poses = true;
+  /// instead of the INS poses recorded at each frame. Unset (the default): the estimator's mode decides
+  /// (GinsEstimator::enableCamera): on in vins only, where it keeps the window from starving; with GNSS it made the
+  /// camera outvote the fixed RTK solution once (doc/visual_estimator.md, "Starving windows"). Set, every mode
+  /// keeps it. config.yaml leaves it out while unset.
+  std::optional<bool> use_backend_poses;
 
   void validate(const std::string& where = "keyframe") const;
 };
