@@ -551,11 +551,7 @@ void GinsEstimator::feedBackToFrontend(const OptimizationStats& st) {
     for (size_t i = 0; i < window_.size(); ++i) {
       const WindowNode& n = window_.node(i);
       if (!n.frame) continue;
-      const NavState s = n.nav();
-      Eigen::Isometry3d T_w_b = Eigen::Isometry3d::Identity();
-      T_w_b.linear() = s.q_w_b.toRotationMatrix();
-      T_w_b.translation() = s.p_w_b;
-      poses.emplace_back(n.frame->frame_id, T_w_b);
+      poses.emplace_back(n.frame->frame_id, n.nav().pose());
     }
     frontend_->correctPoses(std::move(poses));
   }

@@ -29,12 +29,7 @@ void InsPoseBuffer::add(TimeNs t, const Eigen::Isometry3d& T_w_b) {
   while (poses_.size() > 2 && poses_.front().t < t - max_span_) poses_.pop_front();
 }
 
-void InsPoseBuffer::add(const NavState& s) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = s.q_w_b.normalized().toRotationMatrix();
-  T.translation() = s.p_w_b;
-  add(s.t, T);
-}
+void InsPoseBuffer::add(const NavState& s) { add(s.t, s.pose()); }
 
 std::optional<Eigen::Isometry3d> InsPoseBuffer::poseAt(TimeNs t_imu) const {
   if (poses_.empty() || t_imu < poses_.front().t || t_imu > poses_.back().t) return std::nullopt;

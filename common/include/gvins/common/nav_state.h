@@ -21,6 +21,13 @@ struct NavState {
   NavState boxplus(const Eigen::Matrix<double, 9, 1>& d) const;
   /// The error vector d with other.boxplus(d) == *this, i.e. this ⊟ other.
   Eigen::Matrix<double, 9, 1> boxminus(const NavState& other) const;
+  /// The body pose T_w_b (attitude from the normalized quaternion).
+  Eigen::Isometry3d pose() const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = q_w_b.normalized().toRotationMatrix();
+    T.translation() = p_w_b;
+    return T;
+  }
 };
 
 /// IMU biases in body FRD.
