@@ -18,7 +18,11 @@ render::CameraSimConfig scenarioCameraConfig(const Scenario& sc) {
 
 std::string scenarioSceneFile(const Simulator& sim) {
   const Scenario& sc = sim.scenario();
-  if (sc.world.enabled) return world::ensureWorld(sc, sim.truth()).scene_file;
+  // A streamed truth must stay at its start for the stream: the ground then comes from truths of its own.
+  if (sc.world.enabled) {
+    if (sim.storage() == SimulatorStorage::kStreamed) return world::ensureWorld(sc, world::routeGroundOf(sc)).scene_file;
+    return world::ensureWorld(sc, sim.truth()).scene_file;
+  }
   if (sc.scene.empty())
     throw InputError(sc.file, sc.lineOf("sensors.camera"), "scene", "a rendered camera needs a scene file or a world");
   return sc.scene;

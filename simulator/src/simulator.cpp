@@ -233,11 +233,6 @@ class Simulator::GeneratedStream final : public MeasurementStream {
 Simulator::Simulator(Scenario scenario, const ProgressCallback& progress, SimulatorStorage storage,
                      double streamed_window_s)
     : scenario_(std::move(scenario)), storage_(storage) {
-  if (storage_ == SimulatorStorage::kStreamed && !canStream(scenario_)) {
-    throw InputError(scenario_.file, 0, "",
-                     "a streamed simulation cannot make a generated world, which needs the whole truth (simulate it "
-                     "whole)");
-  }
   // The IMU log is made through a lost block (its error processes go on) before the odometer or a fix inside it
   // asks the truth: the window reaches back over the longest one too.
   double longest_lost = 0.0;
@@ -248,9 +243,13 @@ Simulator::Simulator(Scenario scenario, const ProgressCallback& progress, Simula
       scenario_, &truthProgress, &truth_cb,
       storage_ == SimulatorStorage::kStreamed ? TruthStorage::kStreamed : TruthStorage::kWhole, streamed_window_s);
   checkInsideRoute(scenario_, truth_->duration(), truth_->totalDistance());
-  // A generated world's tree canopy degrades GNSS where the trees are: windows in time through s(t).
+  // A generated world's tree canopy degrades GNSS where the trees are: windows in time through s(t), found in one
+  // forward walk; a streamed truth must stay at its start for the stream, so that walk takes a truth of its own.
   if (scenario_.world.enabled) {
-    for (const GnssDegraded& w : world::canopyWindows(scenario_, *truth_)) scenario_.gnss.degraded.push_back(w);
+    const std::vector<GnssDegraded> canopy = storage_ == SimulatorStorage::kStreamed
+                                                 ? world::canopyWindows(scenario_)
+                                                 : world::canopyWindows(scenario_, *truth_);
+    for (const GnssDegraded& w : canopy) scenario_.gnss.degraded.push_back(w);
   }
   sensors_ = parseSensorsConfig(sensorsConfigToYaml(sensorsConfigOf(scenario_)), scenario_.file + " (sensors.yaml)");
   if (storage_ == SimulatorStorage::kStreamed) {
@@ -341,7 +340,5 @@ std::unique_ptr<MeasurementStream> Simulator::stream(GeneratedRecordSink* sink) 
 }
 
 bool scenarioHasCamera(const Scenario& sc) { return sc.camera.IsDefined() && !sc.camera.IsNull(); }
-
-bool canStream(const Scenario& sc) { return !sc.world.enabled; }
 
 }  // namespace gvins::sim

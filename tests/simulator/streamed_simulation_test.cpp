@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include "gvins/common/error.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
 #include "gvins/simulator/truth_trajectory.h"
@@ -100,14 +99,7 @@ TEST_P(StreamedSimulation, StreamIsTheWholeStreamRecordForRecord) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, StreamedSimulation, ::testing::Values("ci_imu_gaps", "ci_degraded", "ci_outage"));
 
-TEST(StreamedSimulation, RefusesAGeneratedWorld) {
-  // A generated world is made from the whole route (tree canopy, meshes) before the first record; a camera in a
-  // fixed scene streams (tests/simulator/camera_stream_test.cpp).
-  const Scenario world = scenario("ci_world_camera");
-  EXPECT_FALSE(canStream(world));
-  EXPECT_THROW(Simulator sim(world, {}, SimulatorStorage::kStreamed), gvins::InputError);
-  EXPECT_TRUE(canStream(scenario("ci_camera")));
-}
+// A generated world streams too: tests/simulator/streamed_world_test.cpp.
 
 }  // namespace
 }  // namespace gvins::sim

@@ -81,8 +81,8 @@ GinsSeedFigures simulateRunAndScore(const sim::Scenario& sc, const GinsConfigAdj
                                     const std::optional<std::string>& mode,
                                     const std::optional<std::string>& config_file, bool streaming) {
   // Streaming scores from a streamed simulation too (no simulated record held, a moving window of truth), cameras in
-  // a fixed scene included (frames rendered as the stream reaches them); a generated world needs the whole truth.
-  const bool streamed_sim = streaming && sim::canStream(sc);
+  // a fixed scene or a generated world included (frames rendered as the stream reaches them).
+  const bool streamed_sim = streaming;
   const sim::Simulator sim(sc, {}, streamed_sim ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
   const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
   if (rc.estimator.mode == EstimatorMode::kGins) {

@@ -329,9 +329,8 @@ mc::StudySettings requestedSettings(const McArgs& a, const std::optional<std::st
   sim::Scenario sc = sim::loadScenario(s.scenario);
   mc::applyAblation(s.ablation, &sc);
   // Only the truth's duration and the sensors are needed: the records are not generated (streamed storage integrates
-  // the route and holds nothing; doc/memory.md) unless a generated world needs the whole truth.
-  const sim::Simulator simulator(
-      sc, {}, sim::canStream(sc) ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
+  // the route and holds nothing; doc/memory.md).
+  const sim::Simulator simulator(sc, {}, sim::SimulatorStorage::kStreamed);
   RunConfig rc = runConfigForDataset(simulator.sensors(), config);
   applyMode(&rc, a.mode, rc.camera.has_value());
   mc::applyAblation(s.ablation, &rc);

@@ -166,15 +166,15 @@ int runScenario(const ScenarioArgs& a) {
   sim::Scenario sc = sim::loadScenario(a.scenario);
   if (a.seed) sc.seed = *a.seed;
   sc.render_cache = renderCacheFolder(a.render_cache);
-  // A scenario without a generated world (which needs the whole truth) is simulated as the estimator reads it (a
-  // camera's frames rendered as the stream reaches them) and scored as the run goes, as a Monte Carlo worker does,
+  // A scenario is simulated as the estimator reads it (a camera's frames rendered as the stream reaches them, a
+  // generated world made from truths of its own) and scored as the run goes, as a Monte Carlo worker does,
   // except in mode vins (aligned over the whole trajectory after the run) (doc/memory.md, "Studies of long logs"):
   // no simulated record is held, nor the run's records, only the errors of every pose and relative pair, taken as
   // they pass, for the table (its medians are over all of them). With --out (no camera: its frames are rendered
   // from the whole truth into the dataset), the dataset's records go to DIR/dataset as they are made, the outputs
   // to DIR/estimate as `gvins run` writes them, and the report keeps the poses and nodes with the truth at them.
   const bool streamed =
-      sim::canStream(sc) && a.mode.value_or("") != "vins" && (!a.out || !sim::scenarioHasCamera(sc));
+      a.mode.value_or("") != "vins" && (!a.out || !sim::scenarioHasCamera(sc));
   const bool streamed_out = streamed && a.out;
   sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
 

@@ -88,9 +88,9 @@ int runSimulate(const Args& args) {
     if (seed) sc.seed = *seed;
     sc.render_cache = renderCacheFolder(render_cache);
     const bool bar = !quiet && isatty(fileno(stderr));
-    // Without a camera (rendered from the whole truth) and a generated world, the records go to their files as
-    // they are made and memory does not grow with the data (doc/memory.md); the files are the same bytes.
-    const bool streamed = sim::canStream(sc) && !sim::scenarioHasCamera(sc);
+    // Without a camera (rendered from the whole truth), the records go to their files as they are made and memory
+    // does not grow with the data (doc/memory.md); the files are the same bytes.
+    const bool streamed = !sim::scenarioHasCamera(sc);
     const double p_sim = streamed ? 0.1 : 0.8;  // streamed, the writing makes the data
     sim::ProgressCallback cb;
     if (bar) cb = [p_sim](double f, const char* phase) { progressBar(p_sim * f, phase); };

@@ -214,10 +214,14 @@ std::string worldCacheRoot() {
 }
 
 WorldSummary ensureWorld(const Scenario& sc, const TruthTrajectory& truth, const std::string& cache_root) {
+  if (!sc.world.enabled) throw InputError(sc.file, 0, "world", "the scenario has no world section");
+  return ensureWorld(sc, RouteGround(sc, truth), cache_root);
+}
+
+WorldSummary ensureWorld(const Scenario& sc, const RouteGround& ground, const std::string& cache_root) {
   namespace fs = std::filesystem;
   if (!sc.world.enabled) throw InputError(sc.file, 0, "world", "the scenario has no world section");
   const auto start = std::chrono::steady_clock::now();
-  const RouteGround ground(sc, truth);
   const fs::path root(cache_root.empty() ? worldCacheRoot() : cache_root);
   const fs::path dir = root / (sc.name + "-" + worldKey(sc, ground).hex());
   WorldSummary out;
@@ -244,28 +248,56 @@ WorldSummary ensureWorld(const Scenario& sc, const TruthTrajectory& truth, const
   return out;
 }
 
-double timeAtDistance(const TruthTrajectory& truth, double s) {
-  double lo = 0.0, hi = truth.duration();
-  if (truth.at(hi).s < s) return hi;
-  while (hi - lo > 1e-6) {
-    const double t = 0.5 * (lo + hi);
-    (truth.at(t).s < s ? lo : hi) = t;
-  }
-  return hi;
-}
+double timeAtDistance(const TruthTrajectory& truth, double s) { return timesAtDistances(truth, {s}).front(); }
 
-std::vector<GnssDegraded> canopyWindows(const Scenario& sc, const TruthTrajectory& truth) {
-  std::vector<GnssDegraded> out;
+namespace {
+// The campus stretches with a canopy that degrades the fix.
+std::vector<const WorldEnvironment*> canopyStretches(const Scenario& sc) {
+  std::vector<const WorldEnvironment*> out;
   if (!sc.world.enabled) return out;
   for (const WorldEnvironment& e : sc.world.environments) {
-    if (e.type != Env::kCampus || !e.canopy || e.canopy_state == GnssFixState::kFixed) continue;
+    if (e.type == Env::kCampus && e.canopy && e.canopy_state != GnssFixState::kFixed) out.push_back(&e);
+  }
+  return out;
+}
+
+// The windows of `stretches` from the instants at their ends (from, to of each).
+std::vector<GnssDegraded> canopyWindowsAt(const std::vector<const WorldEnvironment*>& stretches,
+                                          const std::vector<double>& t) {
+  std::vector<GnssDegraded> out;
+  for (size_t i = 0; i < stretches.size(); ++i) {
     GnssDegraded d;
-    d.start = timeAtDistance(truth, e.from);
-    d.length = timeAtDistance(truth, e.to) - d.start;
-    d.state = e.canopy_state;
+    d.start = t[2 * i];
+    d.length = t[2 * i + 1] - d.start;
+    d.state = stretches[i]->canopy_state;
     if (d.length > 0.0) out.push_back(d);
   }
   return out;
+}
+}  // namespace
+
+std::vector<GnssDegraded> canopyWindows(const Scenario& sc, const TruthTrajectory& truth) {
+  const std::vector<const WorldEnvironment*> stretches = canopyStretches(sc);
+  std::vector<double> ends;  // from, to of each stretch: all found in one forward walk
+  for (const WorldEnvironment* e : stretches) ends.insert(ends.end(), {e->from, e->to});
+  return canopyWindowsAt(stretches, stretches.empty() ? std::vector<double>{} : timesAtDistances(truth, ends));
+}
+
+std::vector<GnssDegraded> canopyWindows(const Scenario& sc) {
+  const std::vector<const WorldEnvironment*> stretches = canopyStretches(sc);
+  if (stretches.empty()) return {};
+  // A truth of its own, kept nowhere, whose default window (kStreamedWindowS) holds every bracket but a stop longer
+  // than that at a stretch's very end; then the table's walk tells the window and a third truth keeps it.
+  std::vector<double> ends;
+  for (const WorldEnvironment* e : stretches) ends.insert(ends.end(), {e->from, e->to});
+  std::vector<double> times;
+  if (!tryTimesAtDistances(TruthTrajectory(sc, nullptr, nullptr, TruthStorage::kStreamed), ends, &times)) {
+    const RouteDistanceTable table(TruthTrajectory(sc, nullptr, nullptr, TruthStorage::kStreamed, 1.0));
+    times = timesAtDistances(TruthTrajectory(sc, nullptr, nullptr, TruthStorage::kStreamed,
+                                             timesAtDistancesWindow(table, ends)),
+                             ends);
+  }
+  return canopyWindowsAt(stretches, times);
 }
 
 }  // namespace gvins::sim::world

@@ -50,19 +50,15 @@ enum class SimulatorStorage {
   kWhole,
   /// Nothing but the scenario: the truth is integrated in a moving window (TruthStorage::kStreamed) and stream()
   /// generates the records as they are read, the same records as kWhole's, bit for bit. data() is empty and the
-  /// truth answers only within kStreamedWindowS behind the latest time asked; one stream() per simulator. For
-  /// scenarios without a generated world (canStream): memory does not grow with the data. A camera renders from it
-  /// as the stream reaches each frame (CameraMeasurementStream); writeDataset needs kWhole.
+  /// truth answers only within kStreamedWindowS behind the latest time asked; one stream() per simulator. Memory
+  /// does not grow with the data; a generated world's canopy windows and ground are made from truths of their own,
+  /// walked forward (world::canopyWindows, world::routeGroundOf). A camera renders from it as the stream reaches
+  /// each frame (CameraMeasurementStream); writeDataset needs kWhole.
   kStreamed,
 };
 
 /// Whether the scenario has a camera section (sensors.camera, not null).
 bool scenarioHasCamera(const Scenario& sc);
-
-/// Whether SimulatorStorage::kStreamed can simulate the scenario: not with a generated world (`world:`), whose
-/// tree canopy and mesh are made from the whole route before the first record. GNSS/INS scenarios and cameras in a
-/// fixed scene can (the scene's route clearance check integrates the route once more, keeping nothing).
-bool canStream(const Scenario& sc);
 
 /// Sees the records of a streamed simulation as its generator makes them (Simulator::stream(sink)): what a
 /// dataset writer needs beyond the measurement stream (the true errors, the epochs without a fix, the clock's
@@ -86,7 +82,7 @@ class GeneratedRecordSink {
 class Simulator {
  public:
   /// Runs the scenario (truth, IMU, GNSS, odometer): whole (all of it now), or streamed (as stream() is read).
-  /// Throws InputError for undrivable routes, and for a streamed scenario that cannot be (canStream).
+  /// Throws InputError for undrivable routes.
   /// `streamed_window_s`: how far back a streamed truth answers (TruthTrajectory's window), plus the longest lost
   /// block of the IMU log (made through before the odometer asks the truth inside it).
   explicit Simulator(Scenario scenario, const ProgressCallback& progress = {},

@@ -78,6 +78,9 @@ class TruthTrajectory {
   TimeNs startTime() const { return start_time_; }
   TimeNs endTime() const;
   const LocalFrame& frame() const { return frame_; }
+  /// How the grid is kept, and (kStreamed) how far back (s) it answers behind the latest time asked.
+  TruthStorage storage() const { return storage_; }
+  double windowS() const { return window_s_; }
 
   /// State at a time (s since start, clamped to [0, duration]). `derivatives` adds a_w, alpha_b and f_b by
   /// central differences of the dense output (5e-6 s step: truncation ~1e-9 relative at speed bumps, round-off ~1e-10

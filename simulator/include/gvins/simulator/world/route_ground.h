@@ -6,7 +6,8 @@
 /// the point at geodetic height h0 - imu_height + z(s, u), z = the left track height for u <= -track/2, the right
 /// one for u >= +track/2 and linear between them (the truth's left/right wheel tracks run at u = ∓track/2).
 /// Stations are spaced finely where the terrain curves or the route turns (chord error of a linear ribbon below
-/// 0.3 mm in height and 2 mm sideways) and at most 1 m apart elsewhere. doc/world_generator.md.
+/// 0.3 mm in height and 2 mm sideways) and at most 1 m apart elsewhere. Made from truths walked forward (a whole
+/// one, or streamed ones of its own: routeGroundOf), the same stations either way. doc/world_generator.md.
 
 #include <vector>
 
@@ -14,6 +15,7 @@
 
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/truth_trajectory.h"
+#include "gvins/simulator/world/route_distance.h"
 
 namespace gvins::sim::world {
 
@@ -35,8 +37,16 @@ struct GroundStation {
 
 class RouteGround {
  public:
-  /// Samples the route of `truth` (built from `scenario`). Throws InputError when the route does not move.
+  /// Samples the route of a whole `truth` (TruthStorage::kWhole, built from `scenario`): the table walk, then the
+  /// refinement walk. Throws InputError when the route does not move.
   RouteGround(const Scenario& scenario, const TruthTrajectory& truth);
+  /// Samples the route of `truth` with the s(t) `table` of the same route: `truth` is walked forward once (a
+  /// streamed truth must be at its start, with a window of at least windowNeeded(scenario, table)).
+  RouteGround(const Scenario& scenario, const RouteDistanceTable& table, const TruthTrajectory& truth);
+
+  /// How far back (s) the refinement asks a truth behind the newest time asked: the longest coarse interval's time
+  /// span (a stop inside one counts whole), plus a margin; at least 1 s.
+  static double windowNeeded(const Scenario& scenario, const RouteDistanceTable& table);
 
   const std::vector<GroundStation>& stations() const { return stations_; }
   /// Ground point (scene frame, m) of station `k` at lateral offset u (m, + right), `drop` m below the terrain.
@@ -51,16 +61,23 @@ class RouteGround {
   size_t indexAt(double s) const;
   double length() const { return stations_.back().s; }
   const Scenario& scenario() const { return sc_; }
-  const TruthTrajectory& truth() const { return truth_; }
+  /// The w frame of the truth the stations came from.
+  const LocalFrame& frame() const { return frame_; }
 
  private:
-  GroundStation station(double s, double t_lo, double t_hi) const;
+  GroundStation station(const TruthTrajectory& truth, double s, double t_lo, double t_hi) const;
 
   const Scenario& sc_;
-  const TruthTrajectory& truth_;
+  LocalFrame frame_;
   std::vector<GroundStation> stations_;
   std::vector<Eigen::Vector3d> centre_;  // scene-frame centre points (for forward())
   double ground_h_ = 0.0;                // h0 - imu_height
 };
+
+/// The ground of `scenario`'s route from truths of its own (TruthStorage::kStreamed, each integrated twice and
+/// dropped): a simulation's streamed truth stays at its start. Memory: the table (320 B per second of route) and
+/// a truth window of windowNeeded (25.6 kB per second of it), never the route's grid. The stations of
+/// RouteGround(scenario, whole truth), bit for bit.
+RouteGround routeGroundOf(const Scenario& scenario);
 
 }  // namespace gvins::sim::world

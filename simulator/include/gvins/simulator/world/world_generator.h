@@ -13,6 +13,7 @@
 #include "gvins/simulator/render/scene.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/truth_trajectory.h"
+#include "gvins/simulator/world/route_distance.h"
 #include "gvins/simulator/world/route_ground.h"
 
 namespace gvins::sim::world {
@@ -41,16 +42,24 @@ WorldSummary writeWorld(const RouteGround& ground, const std::string& dir);
 /// The cache folder: $GVINS_WORLD_CACHE, else $XDG_CACHE_HOME/gvins/worlds, else $HOME/.cache/gvins/worlds.
 std::string worldCacheRoot();
 
-/// The scenario's generated world, from `cache_root` (empty: worldCacheRoot()) or generated there now (into a
-/// temporary folder renamed into place, so concurrent processes never see a partial world). Throws InputError
-/// when the scenario has no world section or the cache cannot be written.
+/// The scenario's generated world along `ground`, from `cache_root` (empty: worldCacheRoot()) or generated there
+/// now (into a temporary folder renamed into place, so concurrent processes never see a partial world). Throws
+/// InputError when the scenario has no world section or the cache cannot be written.
+WorldSummary ensureWorld(const Scenario& scenario, const RouteGround& ground, const std::string& cache_root = "");
+/// The same along RouteGround(scenario, truth), `truth` whole (a streamed simulation: routeGroundOf(scenario)).
 WorldSummary ensureWorld(const Scenario& scenario, const TruthTrajectory& truth, const std::string& cache_root = "");
 
-/// GNSS degraded windows (time since start) of the campus stretches with canopy: from the first instant the
-/// vehicle reaches `from_m` to the first instant it reaches `to_m`.
+/// GNSS degraded windows (time since start) of the campus stretches with canopy: from the instant the vehicle
+/// reaches `from_m` to the instant it reaches `to_m` (timesAtDistances: one forward walk of `truth`, which a
+/// streamed truth must start at its beginning, with a window of timesAtDistancesWindow).
 std::vector<GnssDegraded> canopyWindows(const Scenario& scenario, const TruthTrajectory& truth);
+/// The same from a truth of its own (streamed, integrated twice, with the default window; only when a stop longer
+/// than that lies at a stretch's very end, the table's truth and one with timesAtDistancesWindow), made only when
+/// there is a canopy stretch: for a streamed simulation, whose own truth must stay at its start.
+std::vector<GnssDegraded> canopyWindows(const Scenario& scenario);
 
-/// The first instant (s since the start) the truth has travelled `s` m (the duration if never).
+/// The first instant (s since the start) the truth has travelled `s` m (the duration if never): timesAtDistances
+/// (a walk of the whole route).
 double timeAtDistance(const TruthTrajectory& truth, double s);
 
 /// Checks the vehicle's footprint (wheelbase x track, up to kCorridorClearance above the ground) against the
