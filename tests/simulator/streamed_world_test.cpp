@@ -4,7 +4,7 @@
 // records, GNSS degradation and world files. Scenario: scenarios/ci_campus_1535_world.yaml cut short (30 m with a
 // canopy over 10-30 m, a 3 s stop at the end of it, inside a coarse ground interval; a bump; the turn; 6 m), its
 // camera at 320x256 and 1 Hz; and the full ci_campus_1535_world, whose canopy ends at the very distance of its stop
-// (the bracket holds the stop).
+// (the bracket holds the stop), ci_open_sky_world and ci_wuhan_world (a replay route).
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
@@ -200,7 +200,7 @@ TEST(StreamedWorld, CanopyWindowsHoldAStopLongerThanTheDefaultWindow) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, StreamedWorld,
-                         ::testing::Values("short", "ci_campus_1535_world", "ci_open_sky_world"));
+                         ::testing::Values("short", "ci_campus_1535_world", "ci_open_sky_world", "ci_wuhan_world"));
 
 TEST(StreamedWorld, TheRefinementWindowHoldsAStopInsideACoarseInterval) {
   // The short route stops 3 s at 30 m, inside a coarse interval of its ground (spaced total / n, not at 30 m): the
