@@ -166,17 +166,15 @@ int runScenario(const ScenarioArgs& a) {
   sim::Scenario sc = sim::loadScenario(a.scenario);
   if (a.seed) sc.seed = *a.seed;
   sc.render_cache = renderCacheFolder(a.render_cache);
-  // A scenario without a generated world (which needs the whole truth) is simulated as the estimator reads it (a
-  // camera's frames rendered as the stream reaches them) and scored as the run goes, as a Monte Carlo worker does
+  // Every scenario is simulated as the estimator reads it (a camera's frames rendered as the stream reaches them, a
+  // generated world made from truths of its own) and scored as the run goes, as a Monte Carlo worker does
   // (doc/memory.md, "Studies of long logs"): no simulated record is held, nor the run's records, only the errors of
   // every pose and relative pair, taken as they pass, for the table (its medians are over all of them). With --out,
   // the dataset's records and frames go to DIR/dataset as they are made, the outputs to DIR/estimate as `gvins run`
   // writes them, and the report's tables are written row by row. Mode vins is aligned over the whole trajectory
   // after the run: it keeps the run's records and the truth at each pose and node, taken as the run goes
   // (RunTruthRecorder), and is scored, tabled and reported from them at the end.
-  const bool streamed = sim::canStream(sc);
-  const bool streamed_out = streamed && a.out;
-  sim::Simulator simulator(sc, {}, streamed ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
+  sim::Simulator simulator(sc, {}, sim::SimulatorStorage::kStreamed);
 
   // The configuration a run on the written dataset would get (the same sensors.yaml, the same route).
   RunConfig cfg = runConfigForDataset(simulator.sensors(), a.config);
@@ -195,16 +193,19 @@ int runScenario(const ScenarioArgs& a) {
   const bool report = a.out && a.report;
   if (report && a.sigma) cfg.estimator.compute_covariance = true;
 
-  // Streamed with --out: the dataset, the report's tables and the estimate are written as the run goes.
+  // With --out: the dataset, the report's tables and the estimate (but mode vins's) are written as the run goes.
   std::optional<sim::DatasetWriter> dataset;
   std::optional<ScenarioReportRecorder> report_recorder;
   std::optional<DatasetAndReportSink> sink;
   std::optional<GinsOutputStream> estimate;
   std::optional<GinsRunScorer> scorer;
-  std::optional<RunTruthRecorder> kept_truth;  // streamed, mode vins: the truth the kept records are scored on
-  if (streamed && aligned) kept_truth.emplace(simulator);
-  if (streamed && !aligned) scorer.emplace(simulator);
-  if (streamed_out) {
+  std::optional<RunTruthRecorder> kept_truth;  // mode vins: the truth the kept records are scored on
+  if (aligned) {
+    kept_truth.emplace(simulator);
+  } else {
+    scorer.emplace(simulator);
+  }
+  if (a.out) {
     const std::filesystem::path dir(*a.out);
     dataset.emplace(simulator, (dir / "dataset").string());
     if (report && scorer) report_recorder.emplace(simulator, (dir / "report").string(), &*scorer);
@@ -216,13 +217,13 @@ int runScenario(const ScenarioArgs& a) {
   }
   std::unique_ptr<MeasurementStream> stream;
   const sim::CameraMeasurementStream* camera_stream = nullptr;
-  if (streamed_out && sim::scenarioHasCamera(sc)) {
+  if (a.out && sim::scenarioHasCamera(sc)) {
     // The dataset's frames are rendered once, as the stream reaches them, for the dataset and (in a camera mode)
     // the estimator alike.
     auto s = std::make_unique<sim::CameraMeasurementStream>(simulator, &*sink, &*dataset);
     camera_stream = s.get();
     stream = std::move(s);
-  } else if (streamed_out) {
+  } else if (a.out) {
     stream = simulator.stream(&*sink);
   } else if (cfg.estimator.mode != EstimatorMode::kGins && cfg.camera) {
     // With a camera fused, the frames are rendered in-process and streamed with the other measurements.
@@ -232,7 +233,7 @@ int runScenario(const ScenarioArgs& a) {
   } else {
     stream = simulator.stream();
   }
-  std::optional<StreamedEvaluation> table;  // streamed: the table's evaluation, made as the run goes
+  std::optional<StreamedEvaluation> table;  // but in mode vins: the table's evaluation, made as the run goes
   GinsRunOptions run_options;
   if (kept_truth) run_options.observer = &*kept_truth;
   if (scorer) {
@@ -243,8 +244,7 @@ int runScenario(const ScenarioArgs& a) {
     if (estimate) run_options.output = &*estimate;
   }
   GinsRunResult ran = runGins(*stream, cfg, run_options);
-  // The processing time is the estimator's and the simulation's, not the dataset's (written after the run when the
-  // simulation is whole).
+  // The processing time is the estimator's and the simulation's, not the dataset's.
   if (dataset) ran.wall_seconds = std::max(0.0, ran.wall_seconds - dataset->busySeconds());
   if (dataset) {
     while (stream->next()) {  // the dataset holds every record, also those after the estimator's last
@@ -265,7 +265,6 @@ int runScenario(const ScenarioArgs& a) {
       if (estimate) {
         estimate->finish(run);
       } else {
-        if (!dataset) sim::writeDataset(simulator, (dir / "dataset").string());
         writeGinsOutputs((dir / "estimate").string(), run, cfg);
       }
       if (a.report) clearReport((dir / "report").string());  // no estimate, no report: none of an earlier run
@@ -278,9 +277,8 @@ int runScenario(const ScenarioArgs& a) {
   }
 
   // The scores (the same figures either way: tests/tools/gins_run_scorer_test.cpp); the run moves into them.
-  const GinsSeedFigures figures = scorer       ? scorer->finish(std::move(ran))
-                                  : kept_truth ? kept_truth->score(std::move(ran), cfg.estimator.mode, 0.0)
-                                               : scoreGinsRun(simulator, std::move(ran), cfg.estimator.mode);
+  const GinsSeedFigures figures =
+      scorer ? scorer->finish(std::move(ran)) : kept_truth->score(std::move(ran), cfg.estimator.mode, 0.0);
   const GinsRunResult& run = figures.run;
   // The table: evaluateTrajectories of every pose against the truth at it, made as the run went (the same numbers:
   // tests/tools/streamed_evaluation_test.cpp) or from the kept trajectory.
@@ -290,18 +288,14 @@ int runScenario(const ScenarioArgs& a) {
     result = table->finish();
     if (report_recorder) eval_options = scenarioEvalOptions(simulator, report_recorder->estimateEnds());
   } else {
-    eval_options =
-        scenarioEvalOptions(simulator, run.trajectory, aligned ? AlignmentMode::kPosYaw : AlignmentMode::kNone);
-    result = evaluateTrajectories(kept_truth ? kept_truth->truth() : truthAt(simulator, run.trajectory),
-                                  run.trajectory, eval_options);
+    eval_options = scenarioEvalOptions(simulator, run.trajectory, AlignmentMode::kPosYaw);
+    result = evaluateTrajectories(kept_truth->truth(), run.trajectory, eval_options);
   }
 
   if (estimate) {
     estimate->finish(run);
   } else if (a.out) {
-    const std::filesystem::path dir(*a.out);
-    if (!dataset) sim::writeDataset(simulator, (dir / "dataset").string());
-    writeGinsOutputs((dir / "estimate").string(), run, cfg);
+    writeGinsOutputs((std::filesystem::path(*a.out) / "estimate").string(), run, cfg);
   }
 
   std::printf("scenario %s (seed %llu): %.1f s of data, %.1f m, processed in %.2f s (%.0fx real time)\n",
@@ -343,8 +337,7 @@ int runScenario(const ScenarioArgs& a) {
   }
   if (report) {
     ReportInput in = report_recorder ? report_recorder->finish(eval_options, result)
-                     : kept_truth    ? kept_truth->reportInput(run, eval_options, result)
-                                     : scenarioReportInput(simulator, run, eval_options, result);
+                                     : kept_truth->reportInput(run, eval_options, result);
     in.title = "gvins scenario " + sc.name + ", seed " + std::to_string(sc.seed) + ", mode " +
                toString(cfg.estimator.mode);
     in.facts = scenarioFacts(a, sc, simulator, run, cfg);

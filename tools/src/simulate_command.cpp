@@ -88,29 +88,18 @@ int runSimulate(const Args& args) {
     if (seed) sc.seed = *seed;
     sc.render_cache = renderCacheFolder(render_cache);
     const bool bar = !quiet && isatty(fileno(stderr));
-    // Without a generated world, the records and frames go to their files as they are made and memory does not
-    // grow with the data (doc/memory.md); the files are the same bytes.
-    const bool streamed = sim::canStream(sc);
-    const double p_sim = streamed ? 0.1 : 0.8;  // streamed, the writing makes the data
+    // The records and frames go to their files as they are made and memory does not grow with the data
+    // (doc/memory.md); the files are the same bytes as a whole simulation's (writeDataset).
+    constexpr double p_sim = 0.1;  // the setup (the truth's first walk); the writing makes the data
     sim::ProgressCallback cb;
-    if (bar) cb = [p_sim](double f, const char* phase) { progressBar(p_sim * f, phase); };
-    sim::Simulator simulator(std::move(sc), cb, streamed ? sim::SimulatorStorage::kStreamed
-                                                         : sim::SimulatorStorage::kWhole);
+    if (bar) cb = [](double f, const char* phase) { progressBar(p_sim * f, phase); };
+    sim::Simulator simulator(std::move(sc), cb, sim::SimulatorStorage::kStreamed);
     sim::ProgressCallback wcb;
-    if (bar) wcb = [p_sim](double f, const char* phase) { progressBar(p_sim + (1.0 - p_sim) * f, phase); };
-    size_t imu = 0, fixes = 0;
-    if (streamed) {
-      const sim::DatasetWriter::Counts n = sim::writeStreamedDataset(simulator, out_dir, wcb);
-      imu = n.imu_records;
-      fixes = n.gnss_fixes;
-    } else {
-      sim::writeDataset(simulator, out_dir, wcb);
-      imu = simulator.data().imu.size();
-      fixes = simulator.data().gnss.size();
-    }
+    if (bar) wcb = [](double f, const char* phase) { progressBar(p_sim + (1.0 - p_sim) * f, phase); };
+    const sim::DatasetWriter::Counts n = sim::writeStreamedDataset(simulator, out_dir, wcb);
     std::fprintf(stdout, "simulated %s: %.1f s, %.1f m, %zu IMU, %zu GNSS fixes -> %s\n",
                  simulator.scenario().name.c_str(), simulator.truth().duration(), simulator.truth().totalDistance(),
-                 imu, fixes, out_dir.c_str());
+                 n.imu_records, n.gnss_fixes, out_dir.c_str());
   } catch (const InputError& e) {
     std::fprintf(stderr, "gvins simulate: %s\n", e.what());
     return kExitUsage;
