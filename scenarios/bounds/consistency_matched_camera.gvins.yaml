@@ -27,7 +27,7 @@ bounds:  # max*1.5 of the values above
   are_deg: 0.385975
   ate_m: 0.0246277
   extrinsic_rotation_error_deg: 0.338265
-  extrinsic_translation_error_m: 0.000449772
+  extrinsic_translation_error_m: 0.001
   horiz_rms_m: 0.0193626
   max_position_error_m: 0.0675083
   pitch_rms_deg: 0.0864476

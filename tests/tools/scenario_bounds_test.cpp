@@ -107,6 +107,18 @@ TEST(ScenarioBounds, DerivedFromTheDistributionByTheRuleAndReadBackExactly) {
   EXPECT_FALSE(findBounds(scenario, "vins"));
 }
 
+TEST(ScenarioBounds, NoBoundIsBelowTheMetricsResolution) {
+  // The camera calibration metrics have a resolution (1 mm, 0.01°, 0.1 ms): a distribution of well-held priors
+  // (here 0.02-0.08 mm) gets that, not worst × 1.5; a distribution above it keeps worst × 1.5; other metrics have none.
+  const BoundsRule rule = *parseBoundsRule("max*1.5");
+  EXPECT_DOUBLE_EQ(derivedBound("extrinsic_translation_error_m", {2e-5, 8e-5, 5e-5}, rule), 1e-3);
+  EXPECT_DOUBLE_EQ(derivedBound("extrinsic_translation_error_m", {0.02, 0.01}, rule), 0.03);
+  EXPECT_DOUBLE_EQ(derivedBound("extrinsic_rotation_error_deg", {0.001, 0.002}, rule), 0.01);
+  EXPECT_DOUBLE_EQ(derivedBound("td_abs_error_ms", {0.01, 0.03}, rule), 0.1);
+  EXPECT_DOUBLE_EQ(derivedBound("td_abs_error_ms", {5.0, 8.0}, rule), 12.0);
+  EXPECT_DOUBLE_EQ(derivedBound("ate_m", {2e-5, 8e-5}, rule), 1.2e-4);
+}
+
 TEST(ScenarioBounds, NoBoundsFromAStudyWithFailuresOrTooFewSeeds) {
   const std::string dir = test::freshScratchDir("bounds_refused");
   const std::string scenario = copyScenario(dir);

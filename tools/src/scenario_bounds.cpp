@@ -60,6 +60,13 @@ std::optional<BoundsRule> parseBoundsRule(const std::string& text) {
   return r;
 }
 
+double derivedBound(const std::string& metric, const std::vector<double>& values, const BoundsRule& rule) {
+  double resolution = 0.0;
+  for (const mc::SeedMetric& m : mc::seedMetrics())
+    if (metric == m.name) resolution = m.resolution;
+  return std::max(roundUp(statisticOf(values, rule.statistic) * rule.factor, kBoundDigits), resolution);
+}
+
 std::string boundsPath(const std::string& scenario_path, const std::string& mode) {
   const fs::path p(scenario_path);
   return (p.parent_path() / "bounds" / (p.stem().string() + "." + mode + ".yaml")).string();
@@ -113,7 +120,7 @@ StoredBounds deriveBounds(const std::string& dir, const mc::StudySummary& study,
     std::vector<double> stored;
     for (double x : v) stored.push_back(std::strtod(number(x, 9).c_str(), nullptr));
     b.values[name] = stored;
-    b.bounds[name] = roundUp(statisticOf(stored, rule.statistic) * rule.factor, kBoundDigits);
+    b.bounds[name] = derivedBound(name, stored, rule);
   }
   return b;
 }
@@ -206,7 +213,7 @@ StoredBounds loadBounds(const std::string& path) {
     const auto it = b.values.find(name);
     if (it == b.values.end()) throw InputError(path, ys::lineOf(kv.second), key, "has no values to come from");
     // One way through: the bound is the rule applied to the stored distribution, never a number typed in.
-    const double derived = roundUp(statisticOf(it->second, b.rule.statistic) * b.rule.factor, kBoundDigits);
+    const double derived = derivedBound(name, it->second, b.rule);
     if (std::abs(bound - derived) > kBoundRelativeTolerance * std::abs(derived) + 1e-12) {
       throw InputError(path, ys::lineOf(kv.second), key,
                        "is " + number(bound, 9) + " but the rule " + b.rule.text() + " of the stored values gives " +

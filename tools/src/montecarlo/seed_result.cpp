@@ -134,9 +134,11 @@ const std::vector<SeedMetric>& seedMetrics() {
       {"rre_200m_deg", "deg", "mean RRE over 200 m"},
       // Camera runs: the online calibration at the end of the run against the true one the frames were rendered
       // with (sensors.yaml states sensors.camera.assumed).
-      {"extrinsic_translation_error_m", "m", "final |t_b_c estimated - true| (camera runs)"},
-      {"extrinsic_rotation_error_deg", "deg", "final angle of R_b_c_true^T R_b_c_estimated (camera runs)"},
-      {"td_abs_error_ms", "ms", "final |td estimated - true| (camera runs)"},
+      // Their resolutions: a calibration known to 1 mm, 0.01° and 0.1 ms is known; the spread of a well-held prior
+      // (ci_camera vins: 0.02-0.14 mm over seeds 1-11) is not a finding.
+      {"extrinsic_translation_error_m", "m", "final |t_b_c estimated - true| (camera runs)", 1e-3},
+      {"extrinsic_rotation_error_deg", "deg", "final angle of R_b_c_true^T R_b_c_estimated (camera runs)", 0.01},
+      {"td_abs_error_ms", "ms", "final |td estimated - true| (camera runs)", 0.1},
   };
   return kMetrics;
 }

@@ -28,6 +28,11 @@ struct BoundsRule {
 /// Parses "max*1.5" or "p95*1.2" (statistic max or p95, factor a number > 1); nullopt when malformed.
 std::optional<BoundsRule> parseBoundsRule(const std::string& text);
 
+/// The bound of `metric` from its stored `values` by `rule`: the statistic × factor, rounded up to 6 significant
+/// digits, and at least the metric's resolution (montecarlo::SeedMetric::resolution). The one derivation that
+/// writing a bounds file and checking one both use.
+double derivedBound(const std::string& metric, const std::vector<double>& values, const BoundsRule& rule);
+
 /// A stored distribution and the bounds derived from it.
 struct StoredBounds {
   std::string scenario;       ///< the scenario's name (its `name:`)

@@ -36,6 +36,9 @@ struct SeedMetric {
   const char* name;
   const char* unit;
   const char* description;
+  /// The smallest bound a stored distribution gives the metric (in its unit; 0: none): below it a bound would test
+  /// rounding noise, not the estimator (scenario_bounds.h, derivedBound).
+  double resolution = 0.0;
 };
 
 /// The metrics of a seed, in report order (absent from a seed where they do not apply, e.g. no outage).
