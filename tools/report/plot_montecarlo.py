@@ -10,6 +10,7 @@ and 95th percentile) and DIR/plots/anees.png (ANEES of position, attitude and he
 """
 
 import csv
+import json
 import os
 import sys
 
@@ -18,14 +19,27 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-UNITS = {"_m": "m", "_deg": "deg"}
+# The units of the metrics by their name's suffix, as the metric table of the study names them
+# (tools/src/montecarlo/seed_result.cpp; summary.json carries them too, read first in main()).
+UNITS = {"_m": "m", "_deg": "deg", "_percent": "%", "_ms": "ms"}
 
 
-def unit_of(name):
+def unit_of(name, units=None):
+    if units and units.get(name):
+        return units[name]
     for suffix, unit in UNITS.items():
         if name.endswith(suffix):
             return unit
-    return ""
+    return "-"
+
+
+def read_units(path):
+    """The unit of every metric from summary.json (written before the plots), or {} without one."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            return {k: v.get("unit", "") for k, v in json.load(f).get("metrics", {}).items()}
+    except (OSError, ValueError, AttributeError):
+        return {}
 
 
 def percentile(values, fraction):
@@ -59,7 +73,7 @@ def read_metrics(path):
     return data, len(rows), len(ok)
 
 
-def plot_metrics(data, n_rows, n_ok, out):
+def plot_metrics(data, n_rows, n_ok, out, units=None):
     if not data:
         return False
     names = list(data)
@@ -67,7 +81,7 @@ def plot_metrics(data, n_rows, n_ok, out):
                              gridspec_kw={"width_ratios": [3, 1]})
     for row, name in enumerate(names):
         v = data[name]
-        unit = unit_of(name)
+        unit = unit_of(name, units)
         mean, median, p95 = sum(v) / len(v), percentile(v, 0.5), percentile(v, 0.95)
         ax = axes[row][0]
         ax.hist(v, bins=max(5, min(30, len(v) // 2)), color="#4c72b0", alpha=0.8, label=f"{len(v)} ok seeds")
@@ -123,7 +137,8 @@ def main():
     os.makedirs(os.path.join(d, "plots"), exist_ok=True)
     data, n_rows, n_ok = read_metrics(os.path.join(d, "metrics.csv"))
     drawn = []
-    if plot_metrics(data, n_rows, n_ok, os.path.join(d, "plots", "metrics.png")):
+    units = read_units(os.path.join(d, "summary.json"))
+    if plot_metrics(data, n_rows, n_ok, os.path.join(d, "plots", "metrics.png"), units):
         drawn.append("plots/metrics.png")
     if plot_anees(os.path.join(d, "anees.csv"), os.path.join(d, "plots", "anees.png")):
         drawn.append("plots/anees.png")
