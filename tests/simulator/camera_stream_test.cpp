@@ -13,6 +13,7 @@
 #include "gvins/common/io/camera_file.h"
 #include "gvins/simulator/render/gl_context.h"
 #include "gvins/simulator/render/image_io.h"
+#include "camera_stream_comparison.h"
 #include "short_camera_scenario.h"
 
 namespace gvins::sim {
@@ -120,31 +121,10 @@ TEST(CameraMeasurementStream, StreamedSimulationGivesTheWholeOnesStream) {
   EXPECT_TRUE(streamed.data().imu.empty());
   CameraMeasurementStream a(whole);
   CameraMeasurementStream b(streamed);
-  size_t records = 0, frames = 0;
-  for (;;) {
-    const std::optional<Measurement> x = a.next();
-    const std::optional<Measurement> y = b.next();
-    ASSERT_EQ(x.has_value(), y.has_value()) << "after " << records << " records";
-    if (!x) break;
-    ASSERT_EQ(x->index(), y->index()) << "record " << records;
-    ASSERT_EQ(measurementTime(*x), measurementTime(*y)) << "record " << records;
-    if (const auto* i = std::get_if<ImuSample>(&*x)) {
-      const auto& j = std::get<ImuSample>(*y);
-      ASSERT_TRUE(i->dtheta == j.dtheta && i->dvel == j.dvel && i->dt == j.dt) << "IMU record " << records;
-    } else if (const auto* g = std::get_if<GnssFix>(&*x)) {
-      const auto& k = std::get<GnssFix>(*y);
-      ASSERT_TRUE(g->position.lat == k.position.lat && g->position.lon == k.position.lon &&
-                  g->position.h == k.position.h && g->std_ned == k.std_ned)
-          << "GNSS fix " << records;
-    } else if (const auto* f = std::get_if<ImageFrame>(&*x)) {
-      const auto& h = std::get<ImageFrame>(*y);
-      ASSERT_TRUE(f->image && h.image);
-      ASSERT_EQ(f->image->pixels, h.image->pixels) << "frame " << frames;
-      EXPECT_TRUE(a.lastFrame()->T_w_c.matrix() == b.lastFrame()->T_w_c.matrix()) << "frame " << frames;
-      ++frames;
-    }
-    ++records;
-  }
+  test::StreamCounts n;
+  test::expectSameCameraStreams(a, b, &n);
+  if (HasFatalFailure()) return;
+  const size_t records = n.records, frames = n.frames;
   EXPECT_GT(frames, 40u);
   EXPECT_EQ(records, whole.data().imu.size() + whole.data().gnss.size() + whole.data().odometer.size() + frames);
 }

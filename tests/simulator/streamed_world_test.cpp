@@ -27,6 +27,7 @@
 #include "gvins/simulator/world/route_distance.h"
 #include "gvins/simulator/world/route_ground.h"
 #include "gvins/simulator/world/world_generator.h"
+#include "camera_stream_comparison.h"
 #include "short_camera_scenario.h"
 
 namespace gvins::sim {
@@ -57,10 +58,7 @@ Scenario shortWorldScenario() {
   return parseScenario(e.c_str(), "ci_campus_1535_world_short.yaml", GVINS_SOURCE_DIR);
 }
 
-template <typename T>
-bool sameBits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
+using test::sameBits;
 
 // The random-access search the world generator used before (a bisection of s(t) over [0, duration] to 1 µs).
 double randomAccessTimeAtDistance(const TruthTrajectory& truth, double s) {
@@ -242,38 +240,10 @@ TEST(StreamedWorld, StreamedSimulationGivesTheWholeOnesRecordsAndWorld) {
   EXPECT_TRUE(sameBits(da[0].start, db[0].start) && sameBits(da[0].length, db[0].length) && da[0].state == db[0].state);
   CameraMeasurementStream a(whole);
   CameraMeasurementStream b(streamed);
-  size_t records = 0, frames = 0, fixes = 0, float_fixes = 0;
-  for (;;) {
-    const std::optional<Measurement> x = a.next();
-    const std::optional<Measurement> y = b.next();
-    ASSERT_EQ(x.has_value(), y.has_value()) << "after " << records << " records";
-    if (!x) break;
-    ASSERT_EQ(x->index(), y->index()) << "record " << records;
-    ASSERT_EQ(measurementTime(*x), measurementTime(*y)) << "record " << records;
-    if (const auto* i = std::get_if<ImuSample>(&*x)) {
-      const auto& j = std::get<ImuSample>(*y);
-      ASSERT_TRUE(i->dtheta == j.dtheta && i->dvel == j.dvel && i->dt == j.dt &&
-                  i->odometer_speed.has_value() == j.odometer_speed.has_value() &&
-                  (!i->odometer_speed || sameBits(*i->odometer_speed, *j.odometer_speed)))
-          << "IMU record " << records;
-    } else if (const auto* g = std::get_if<GnssFix>(&*x)) {
-      const auto& k = std::get<GnssFix>(*y);
-      ASSERT_TRUE(sameBits(g->position, k.position) && g->std_ned == k.std_ned && g->state == k.state)
-          << "GNSS fix " << records;
-      ++fixes;
-      if (g->state == GnssFixState::kFloat) ++float_fixes;
-    } else if (const auto* o = std::get_if<OdometerSample>(&*x)) {
-      ASSERT_TRUE(sameBits(o->speed, std::get<OdometerSample>(*y).speed)) << "odometer sample " << records;
-    } else {
-      const auto& f = std::get<ImageFrame>(*x);
-      const auto& h = std::get<ImageFrame>(*y);
-      ASSERT_TRUE(f.image && h.image);
-      ASSERT_EQ(f.image->pixels, h.image->pixels) << "frame " << frames;
-      EXPECT_TRUE(a.lastFrame()->T_w_c.matrix() == b.lastFrame()->T_w_c.matrix()) << "frame " << frames;
-      ++frames;
-    }
-    ++records;
-  }
+  test::StreamCounts n;
+  test::expectSameCameraStreams(a, b, &n);
+  if (HasFatalFailure()) return;
+  const size_t records = n.records, frames = n.frames, fixes = n.fixes, float_fixes = n.float_fixes;
   EXPECT_GT(frames, 20u);
   EXPECT_GT(float_fixes, 3u);  // the canopy made the fix float there
   EXPECT_GT(fixes, float_fixes);
