@@ -13,6 +13,7 @@
 #include "gvins/common/io/camera_file.h"
 #include "gvins/simulator/render/gl_context.h"
 #include "gvins/simulator/render/image_io.h"
+#include "../scenario/require_gl.h"
 #include "camera_stream_comparison.h"
 #include "short_camera_scenario.h"
 
@@ -25,19 +26,9 @@ Scenario shortCameraScenario() {
   return parseScenario(e.c_str(), "ci_camera_short.yaml", GVINS_SOURCE_DIR);
 }
 
-bool haveGl(std::string* why) {
-  try {
-    const std::unique_ptr<render::GlContext> context = render::createGlContext({});
-    return true;
-  } catch (const InputError& e) {
-    *why = e.what();
-    return false;
-  }
-}
 
 TEST(CameraMeasurementStream, OrderTruthAndSameFramesAsTheDataset) {
-  std::string why;
-  if (!haveGl(&why)) GTEST_SKIP() << "no GL context: " << why;
+  GVINS_REQUIRE_GL();
   const Simulator sim(shortCameraScenario());
   render::CameraSimConfig config = scenarioCameraConfig(sim.scenario());
   config.output_depth = true;
@@ -92,8 +83,7 @@ TEST(CameraMeasurementStream, OrderTruthAndSameFramesAsTheDataset) {
 }
 
 TEST(CameraMeasurementStream, FirstFrameLimitsOnlyTheFrames) {
-  std::string why;
-  if (!haveGl(&why)) GTEST_SKIP() << "no GL context: " << why;
+  GVINS_REQUIRE_GL();
   const Simulator sim(shortCameraScenario());
   const TimeNs first = sim.truth().endTime() - secondsToNs(2.0);
   CameraMeasurementStream stream(sim, scenarioCameraConfig(sim.scenario()), first);
@@ -114,8 +104,7 @@ TEST(CameraMeasurementStream, StreamedSimulationGivesTheWholeOnesStream) {
   // A streamed simulation (doc/memory.md) holds no record and a moving window of truth; the camera renders from it
   // as the stream reaches each frame. Every record and every frame's pixels and pose are those of the whole one.
   // A 1 s truth window: nothing asks the truth further behind its newest time (the exposure reaches ahead).
-  std::string why;
-  if (!haveGl(&why)) GTEST_SKIP() << "no GL context: " << why;
+  GVINS_REQUIRE_GL();
   const Simulator whole(shortCameraScenario());
   const Simulator streamed(shortCameraScenario(), {}, SimulatorStorage::kStreamed, 1.0);
   EXPECT_TRUE(streamed.data().imu.empty());

@@ -27,6 +27,7 @@
 #include "gvins/simulator/world/route_distance.h"
 #include "gvins/simulator/world/route_ground.h"
 #include "gvins/simulator/world/world_generator.h"
+#include "../scenario/require_gl.h"
 #include "camera_stream_comparison.h"
 #include "short_camera_scenario.h"
 
@@ -105,15 +106,6 @@ fs::path freshDir(const std::string& name) {
   return d;
 }
 
-bool haveGl(std::string* why) {
-  try {
-    const std::unique_ptr<render::GlContext> context = render::createGlContext({});
-    return true;
-  } catch (const InputError& e) {
-    *why = e.what();
-    return false;
-  }
-}
 
 class StreamedWorld : public ::testing::TestWithParam<const char*> {
  protected:
@@ -226,8 +218,7 @@ TEST(StreamedWorld, StreamedSimulationGivesTheWholeOnesRecordsAndWorld) {
   // A streamed simulation with a 1 s truth window: the canopy's GNSS degradation windows, every record and every
   // frame (pixels and pose), and the world (the same cache folder; generated again into another cache, the same
   // files byte for byte) are the whole simulation's.
-  std::string why;
-  if (!haveGl(&why)) GTEST_SKIP() << "no GL context: " << why;
+  GVINS_REQUIRE_GL();
   const fs::path cache = freshDir("cache"), other = freshDir("other");
   ::setenv("GVINS_WORLD_CACHE", cache.c_str(), 1);
   const Simulator whole(shortWorldScenario());
