@@ -8,10 +8,10 @@
 #include "gvins/common/error.h"
 #include "gvins/common/rotation.h"
 #include "gvins/simulator/render/camera_simulator.h"
-#include "gvins/simulator/render/gl_context.h"
 #include "gvins/simulator/scenario.h"
 #include "gvins/simulator/simulator.h"
 #include "render_test_scene.h"
+#include "../scenario/require_gl.h"
 
 namespace gvins::sim::render {
 namespace {
@@ -82,11 +82,7 @@ TEST(AssumedCameraCalibration, BadKeysAndValuesNameFileLineAndKey) {
 // assumed calibration differs in focal length, principal point, extrinsic (5 cm, 2 deg) and td (0 ms); the
 // markers must sit where the true calibration predicts.
 TEST(AssumedCameraCalibration, FramesAreRenderedWithTheTrueCalibration) {
-  try {
-    const std::unique_ptr<GlContext> context = createGlContext({});
-  } catch (const InputError& e) {
-    GTEST_SKIP() << "no GL context: " << e.what();
-  }
+  GVINS_REQUIRE_GL();
   const auto dir = testing::freshDir("assumed_calibration");
   auto scene = std::make_shared<Scene>(loadScene(testing::writeMarkerScene(dir).string()));
   CameraSimConfig c =

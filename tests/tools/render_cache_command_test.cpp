@@ -11,10 +11,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gvins/common/error.h"
-#include "gvins/simulator/render/gl_context.h"
 #include "gvins/tools/render_cache_option.h"
 #include "gvins/tools/subcommands.h"
 #include "../simulator/short_camera_scenario.h"
+#include "../scenario/require_gl.h"
 
 namespace gvins::tools {
 namespace {
@@ -58,11 +58,7 @@ TEST(RenderCacheCommand, OptionBeatsTheEnvironmentVariable) {
 }
 
 TEST(RenderCacheCommand, SimulateStoresOnceAndReusesAcrossSensorSeeds) {
-  try {
-    const std::unique_ptr<sim::render::GlContext> context = sim::render::createGlContext({});
-  } catch (const InputError& e) {
-    GTEST_SKIP() << "no GL context: " << e.what();
-  }
+  GVINS_REQUIRE_GL();
   const fs::path out = fs::temp_directory_path() / "gvins_render_cache_command_test";
   fs::remove_all(out);
   fs::create_directories(out);

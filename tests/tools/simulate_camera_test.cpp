@@ -16,10 +16,10 @@
 #include "gvins/common/rotation.h"
 #include "gvins/common/units.h"
 #include "gvins/simulator/render/camera_config.h"
-#include "gvins/simulator/render/gl_context.h"
 #include "gvins/simulator/render/image_io.h"
 #include "gvins/tools/subcommands.h"
 #include "../simulator/short_camera_scenario.h"
+#include "../scenario/require_gl.h"
 
 namespace gvins::tools {
 namespace {
@@ -47,11 +47,7 @@ double pixelStd(const GrayImage& im) {
 }
 
 TEST(SimulateCamera, WritesFramesCalibrationAndReadableDataset) {
-  try {
-    const std::unique_ptr<sim::render::GlContext> context = sim::render::createGlContext({});
-  } catch (const InputError& e) {
-    GTEST_SKIP() << "no GL context: " << e.what();
-  }
+  GVINS_REQUIRE_GL();
   const fs::path out = fs::temp_directory_path() / "gvins_simulate_camera_test";
   fs::remove_all(out);
   fs::create_directories(out);
