@@ -82,8 +82,7 @@ GinsSeedFigures simulateRunAndScore(const sim::Scenario& sc, const GinsConfigAdj
                                     const std::optional<std::string>& config_file, bool streaming) {
   // Streaming scores from a streamed simulation too (no simulated record held, a moving window of truth), cameras in
   // a fixed scene or a generated world included (frames rendered as the stream reaches them).
-  const bool streamed_sim = streaming;
-  const sim::Simulator sim(sc, {}, streamed_sim ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
+  const sim::Simulator sim(sc, {}, streaming ? sim::SimulatorStorage::kStreamed : sim::SimulatorStorage::kWhole);
   const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
   if (rc.estimator.mode == EstimatorMode::kGins) {
     const std::unique_ptr<MeasurementStream> stream = sim.stream();

@@ -244,9 +244,9 @@ int runScenario(const ScenarioArgs& a) {
     if (estimate) run_options.output = &*estimate;
   }
   GinsRunResult ran = runGins(*stream, cfg, run_options);
-  // The processing time is the estimator's and the simulation's, not the dataset's.
-  if (dataset) ran.wall_seconds = std::max(0.0, ran.wall_seconds - dataset->busySeconds());
   if (dataset) {
+    // The processing time is the estimator's and the simulation's, not the dataset's.
+    ran.wall_seconds = std::max(0.0, ran.wall_seconds - dataset->busySeconds());
     while (stream->next()) {  // the dataset holds every record, also those after the estimator's last
     }
     dataset->finish();
