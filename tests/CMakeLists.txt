@@ -69,6 +69,9 @@ gvins_target_defaults(gvins_gins_figures)
 add_executable(gvins_reprojection_truth_figures bench/reprojection_truth_figures.cpp)
 target_link_libraries(gvins_reprojection_truth_figures PRIVATE gvins_tools)
 gvins_target_defaults(gvins_reprojection_truth_figures)
+add_executable(gvins_oracle_tracking_figures bench/oracle_tracking_figures.cpp)
+target_link_libraries(gvins_oracle_tracking_figures PRIVATE gvins_tools)
+gvins_target_defaults(gvins_oracle_tracking_figures)
 
 # Stress cases of the scenario library (label "scenario"): each ci_ version against its stored distribution's bounds
 # (scenarios/bounds/, doc/scenario_library.md); the rendered ones skip without GL.
@@ -93,7 +96,7 @@ gtest_discover_tests(gvins_frontend_scenario_tests PROPERTIES LABELS scenario DI
 
 # Camera-mode scenario tests (label "scenario"): modes gvins and vins on a rendered scenario.
 add_executable(gvins_camera_scenario_tests scenario/camera_scenario_test.cpp scenario/camera_route_equivalence_test.cpp
-               scenario/calibration_scenario_test.cpp)
+               scenario/calibration_scenario_test.cpp scenario/noise_free_camera_test.cpp)
 target_link_libraries(gvins_camera_scenario_tests PRIVATE gvins_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(gvins_camera_scenario_tests PRIVATE GVINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gvins_target_defaults(gvins_camera_scenario_tests)

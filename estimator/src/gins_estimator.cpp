@@ -344,7 +344,8 @@ bool GinsEstimator::intervalAtRest(const ImuInterval& iv, const WindowNode& last
     return true;
   if (frontend_) {
     // The newest frame within 0.3 s of t (a camera that stopped delivering says nothing), 20 common features.
-    const std::optional<double> moved_px = image_stillness_.medianDisplacementPx(last.t, t, 0.3, 20);
+    const std::optional<double> moved_px =
+        image_stillness_.displacementQuantilePx(last.t, t, config_.zupt_still_quantile, 0.3, 20);
     if (moved_px && *moved_px < config_.zupt_still_pixels) return true;
   }
   if (iv.samples.empty()) return false;
@@ -539,6 +540,7 @@ void GinsEstimator::processFrame(const ImageFrame& frame) {
 
 void GinsEstimator::feedBackToFrontend(const OptimizationStats& st) {
   for (uint64_t id : st.landmarks_removed) frontend_->removeFeature(id);
+  for (uint64_t id : st.landmarks_marginalized) frontend_->removeFeature(id);
   if (!initialized_) return;
   for (const auto& [id, p_w] : window_.landmarkPositions()) frontend_->updateLandmark(id, p_w);
   if (window_.estimatingCalibration()) {

@@ -392,7 +392,7 @@ OptimizationStats GinsWindow::optimize() {
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  while (windowOverfull()) marginalizeOldest();
+  while (windowOverfull()) marginalizeOldest(&st.landmarks_marginalized);
   if (camera_) {
     st.keyframes = static_cast<int>(keyframeCount());
     st.observation_nodes = static_cast<int>(observationNodeCount());
@@ -420,12 +420,24 @@ double GinsWindow::keyframeRotationRad() const {
   return total;
 }
 
-void GinsWindow::marginalizeOldest() {
+void GinsWindow::marginalizeOldest(std::vector<uint64_t>* marginalized) {
   GVINS_ASSERT(nodes_.size() >= 2 && !pre_.empty(), "marginalization needs two nodes");
   WindowNode& n0 = *nodes_[0];
   // Landmarks anchored here that later keyframes still see move their anchor first (their node-0 factors then
-  // are no longer listed with node 0); the others are marginalized with the node.
-  if (camera_) reanchorLandmarksOfOldest();
+  // are no longer listed with node 0), unless the configuration marginalizes them; the others are marginalized
+  // with the node.
+  if (camera_ && camera_->config.reanchor_landmarks) reanchorLandmarksOfOldest();
+  if (camera_ && !camera_->config.reanchor_landmarks && n0.frame) {
+    for (const auto& [id, l] : landmarks_) {
+      if (l.anchor_frame != n0.frame->frame_id) continue;
+      for (size_t j = 1; j < nodes_.size(); ++j) {
+        if (nodes_[j]->frame && nodes_[j]->frame->features.count(id) > 0) {
+          marginalized->push_back(id);
+          break;
+        }
+      }
+    }
+  }
   // The oldest node's factors are exactly those touching it (no factor reaches further back), plus the prior.
   std::vector<MarginalizationResidual> res;
   if (!marg_.empty()) res.push_back({std::shared_ptr<ceres::CostFunction>(marg_.makeCostFunction()), marg_.keptBlocks()});

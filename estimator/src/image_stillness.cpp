@@ -18,8 +18,8 @@ const ImageStillness::Frame* ImageStillness::lastAtOrBefore(TimeNs t) const {
   return it == frames_.begin() ? nullptr : &*std::prev(it);
 }
 
-std::optional<double> ImageStillness::medianDisplacementPx(TimeNs t0, TimeNs t1, double max_lag_s,
-                                                           std::size_t min_features) const {
+std::optional<double> ImageStillness::displacementQuantilePx(TimeNs t0, TimeNs t1, double quantile, double max_lag_s,
+                                                             std::size_t min_features) const {
   const Frame* a = lastAtOrBefore(t0);
   const Frame* b = lastAtOrBefore(t1);
   if (a == nullptr || b == nullptr || a == b || t1 - b->t > secondsToNs(max_lag_s)) return std::nullopt;
@@ -30,9 +30,10 @@ std::optional<double> ImageStillness::medianDisplacementPx(TimeNs t0, TimeNs t1,
     if (it != b->pixels.end()) d.push_back((it->second - p).norm());
   }
   if (d.size() < std::max<std::size_t>(min_features, 1)) return std::nullopt;
-  const auto mid = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
-  std::nth_element(d.begin(), mid, d.end());
-  return *mid;
+  const double q = std::clamp(quantile, 0.0, 1.0);
+  const auto k = d.begin() + static_cast<std::ptrdiff_t>(std::min(d.size() - 1, static_cast<std::size_t>(q * static_cast<double>(d.size()))));
+  std::nth_element(d.begin(), k, d.end());
+  return *k;
 }
 
 }  // namespace gvins

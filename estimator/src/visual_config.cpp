@@ -41,6 +41,7 @@ config_fields::Table visualConfigFields(VisualConfig& v) {
       {"extrinsic_max_jump_m", &v.extrinsic_max_jump_m, 1.0, positive()},
       {"extrinsic_max_jump_deg", &v.extrinsic_max_jump_rad, kDegToRad, positive()},
       {"vins_gnss_s", &v.vins_gnss_s, 1.0, atLeast(0.0)},
+      {"reanchor_landmarks", &v.reanchor_landmarks},
   };
 }
 

@@ -105,6 +105,7 @@ GinsRunResult runGins(MeasurementStream& stream, const RunConfig& run_config, co
                        " needs a camera: the dataset has none (no camera section in "
                        "sensors.yaml)");
     est.enableCamera(run_config.camera->model, run_config.camera->T_b_c, run_config.camera->td_s, run_config.frontend);
+    est.setTrackOracle(options.track_oracle);
   }
   const bool keep = options.keep_records;
   est.on_optimization = [&](const OptimizationStats& st, const WindowNode& node) {

@@ -109,8 +109,11 @@ GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConf
 
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
                                 double skip_s, const std::optional<std::string>& mode,
-                                const std::optional<std::string>& config_file) {
-  return runAndScore(sim, stream, scenarioRunConfig(sim, adjust, mode, config_file), skip_s);
+                                const std::optional<std::string>& config_file, TrackOracle* track_oracle) {
+  const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
+  GinsRunOptions options;
+  options.track_oracle = track_oracle;
+  return scoreGinsRun(sim, runGins(stream, rc, options), rc.estimator.mode, skip_s);
 }
 
 namespace {

@@ -234,6 +234,24 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
     result.timing.refine_ms = msSince(refine_start);
   }
 
+  if (oracle_ != nullptr) {
+    // Perfect tracking (the ablation of track_oracle.h): the track lives as long as the images let it, at the
+    // true pixel.
+    const float b = static_cast<float>(config_.tracker.border_px);
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      if (status[i] != TrackStatus::kOk) continue;
+      const std::optional<Eigen::Vector2d> truth = oracle_->truePixel(tracks_[i].id, t);
+      const cv::Point2f p = truth ? cv::Point2f(static_cast<float>(truth->x()), static_cast<float>(truth->y()))
+                                  : cv::Point2f(-1.0F, -1.0F);
+      if (!truth || !(p.x >= b && p.y >= b && p.x <= static_cast<float>(image.cols - 1) - b &&
+                      p.y <= static_cast<float>(image.rows - 1) - b)) {
+        status[i] = TrackStatus::kLost;
+        continue;
+      }
+      cur_px[i] = p;
+    }
+  }
+
   const double dt = nsToSeconds(t - prev_t_);
   std::vector<Track> survivors;
   survivors.reserve(tracks_.size());
@@ -381,6 +399,7 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
     tr.id = next_feature_id_++;
     tr.pixel = c;
     if (!setBearing(tr)) continue;
+    if (oracle_ != nullptr) oracle_->born(tr.id, t, Eigen::Vector2d(c.x, c.y));
     if (config_.refine.enabled)
       tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(c.x, c.y), noise_sigma_);
     tr.keyframe_obs.push_back({frame_id, tr.bearing});

@@ -115,10 +115,17 @@ struct GinsConfig {
   bool zupt_enabled = true;              ///< YAML zupt.enabled
   double zupt_velocity_std = 0.01;       ///< m/s (YAML zupt.velocity_std_m_per_s)
   double zupt_still_speed = 0.02;        ///< m/s: GNSS antenna / odometer slower than this = still (YAML zupt.still_speed_m_per_s)
-  /// px: with a camera, the features moving less than this (median, between the frames at the two ends of a node
-  /// interval) = still, when GNSS and odometer cannot tell (YAML zupt.still_pixels). 0.5 px is what 0.02 m/s moves
-  /// a point 10 m away in 1 s at the edge of a 640-px image (f 400 px), and 3x the tracking noise of a static view.
+  /// px: with a camera, the features moving less than this (zupt_still_quantile of them, between the frames at the
+  /// two ends of a node interval) = still, when GNSS and odometer cannot tell (YAML zupt.still_pixels). 0.5 px is
+  /// what 0.02 m/s moves a point 10 m away in 1 s at the edge of a 640-px image (f 400 px), and 3x the tracking
+  /// noise of a static view.
   double zupt_still_pixels = 0.5;
+  /// Which quantile of the features' displacements is held to zupt_still_pixels (YAML zupt.still_quantile). Not the
+  /// median: driving towards distant features (an avenue, a corridor, the horizon) most of them hardly move, so
+  /// the median read "still" at 1 m/s while decelerating, and the zero-velocity factor then pulled the estimate back
+  /// by 20 cm at a stop (noise-free ci_camera, mode vins, tests/scenario/noise_free_camera_test.cpp). The near
+  /// features at the image's edge move most, and 90 % of the features must stand still.
+  double zupt_still_quantile = 0.9;
   /// Zero-rotation factor between nodes at rest (YAML zupt.zero_rotation). Off by default: a vehicle creeping to
   /// a stop (a few mm/s, still turning slowly) passes the still test, and a tight zero rotation then moves the
   /// gyro bias (0.16° yaw error on the Wuhan replay with an ideal IMU).

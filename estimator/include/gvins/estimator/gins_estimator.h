@@ -102,6 +102,10 @@ class GinsEstimator {
   bool hasCamera() const { return frontend_ != nullptr; }
   /// The front-end (nullptr without a camera), with the configuration enableCamera resolved.
   const VisualFrontend* frontend() const { return frontend_.get(); }
+  /// The perfect-tracking ablation for the front-end (VisualFrontend::setTrackOracle); after enableCamera.
+  void setTrackOracle(TrackOracle* oracle) {
+    if (frontend_) frontend_->setTrackOracle(oracle);
+  }
 
   GinsStatus status() const { return initializer_.status(); }
   const GinsCounters& counters() const { return counters_; }

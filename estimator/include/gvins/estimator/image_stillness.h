@@ -24,10 +24,12 @@ class ImageStillness {
 
   /// The tracked features of one frame (time on the IMU clock). Frames must come in time order.
   void addFrame(TimeNs t, const std::vector<FeatureObservation>& observations);
-  /// The median pixel displacement of the features seen both in the last frame at or before `t0` and in the last
-  /// frame at or before `t1`; nullopt when either frame is missing, they are the same frame, the second is not
-  /// within `max_lag_s` of `t1` (frames stopped) or fewer than `min_features` features are common to both.
-  std::optional<double> medianDisplacementPx(TimeNs t0, TimeNs t1, double max_lag_s, std::size_t min_features) const;
+  /// The `quantile` (0..1) of the pixel displacements of the features seen both in the last frame at or before
+  /// `t0` and in the last frame at or before `t1`; nullopt when either frame is missing, they are the same frame,
+  /// the second is not within `max_lag_s` of `t1` (frames stopped) or fewer than `min_features` features are
+  /// common to both.
+  std::optional<double> displacementQuantilePx(TimeNs t0, TimeNs t1, double quantile, double max_lag_s,
+                                               std::size_t min_features) const;
   void clear() { frames_.clear(); }
 
  private:

@@ -49,6 +49,12 @@ struct VisualConfig {
   double extrinsic_max_jump_m = 1.0;   ///< an estimate moving further in one solve is refused (IC-GVINS)
   double extrinsic_max_jump_rad = 5.0 * kDegToRad;  ///< (rad; YAML extrinsic_max_jump_deg)
   double vins_gnss_s = 5.0;            ///< mode vins: GNSS used this long after initialization (s)
+  /// What becomes of a landmark anchored in the oldest keyframe when that keyframe is marginalized while later
+  /// keyframes still see it. true: it moves its anchor to the next keyframe that sees it and stays in the window;
+  /// its observation in the marginalized keyframe is dropped, not marginalized, so the prior keeps nothing of it.
+  /// false (IC-GVINS, ic_gvins.cc): it is marginalized with all its observations and leaves the map (the front-end
+  /// drops the track), so what it said about the scale stays in the prior.
+  bool reanchor_landmarks = true;
 
   /// Throws InputError naming `source` for values out of range.
   void validate(const std::string& source) const;

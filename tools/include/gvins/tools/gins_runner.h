@@ -72,6 +72,8 @@ struct GinsRunOptions {
   GinsOutputStream* output = nullptr;
   /// When set, sees every record as it is produced (alongside `output` and the kept records).
   GinsRunObserver* observer = nullptr;
+  /// When set (and a camera is fused), the front-end tracks perfectly: the ablation of track_oracle.h.
+  TrackOracle* track_oracle = nullptr;
 };
 
 /// Everything one run produced.

@@ -128,8 +128,10 @@ GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConf
                                          const std::optional<std::string>& config_file);
 /// The same on a given stream of `sim`'s measurements: for several modes or variants over one rendering (frames
 /// rendered once, kept in a VectorStream and replayed), or with a stream that records what it passes on.
+/// `track_oracle`: the perfect-tracking ablation (track_oracle.h), or nullptr.
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
                                 double skip_s, const std::optional<std::string>& mode,
-                                const std::optional<std::string>& config_file = std::nullopt);
+                                const std::optional<std::string>& config_file = std::nullopt,
+                                TrackOracle* track_oracle = nullptr);
 
 }  // namespace gvins::tools

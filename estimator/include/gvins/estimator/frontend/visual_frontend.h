@@ -31,6 +31,7 @@
 #include "gvins/estimator/frontend/frontend_config.h"
 #include "gvins/estimator/frontend/keyframe_selector.h"
 #include "gvins/estimator/frontend/pose_source.h"
+#include "gvins/estimator/frontend/track_oracle.h"
 #include "gvins/estimator/frontend/triangulator.h"
 
 namespace gvins {
@@ -120,6 +121,9 @@ class VisualFrontend {
   void correctPoses(std::vector<std::pair<uint64_t, Eigen::Isometry3d>> T_w_b_of_frames);
 
   const FrontendConfig& config() const { return config_; }
+  /// The perfect-tracking ablation (track_oracle.h): every tracked pixel is replaced by the oracle's true one.
+  /// Not owned; nullptr (the default) tracks the images.
+  void setTrackOracle(TrackOracle* oracle) { oracle_ = oracle; }
 
  private:
   struct KeyframeObservation {
@@ -182,6 +186,7 @@ class VisualFrontend {
   uint64_t next_feature_id_ = 0;
   double reference_mean_intensity_ = -1.0;
   int skipped_in_row_ = 0;
+  TrackOracle* oracle_ = nullptr;
 };
 
 }  // namespace gvins
