@@ -485,6 +485,9 @@ void GinsEstimator::enableCamera(const CameraModel& camera, const Eigen::Isometr
   // landmarks -> estimate let the camera outvote the fixed RTK solution for 40 s on campus_1535_world seed 2 (ATE
   // 0.043 -> 0.107 m; doc/visual_estimator.md, "Starving windows").
   if (!resolved.keyframe.use_backend_poses) resolved.keyframe.use_backend_poses = config_.mode == EstimatorMode::kVins;
+  // Without GNSS the lag of LK tracks along the image flow reads as a scale error that nothing corrects; the
+  // affine refinement against each track's reference patch takes it out (RefineConfig::enabled).
+  if (!resolved.refine.enabled) resolved.refine.enabled = config_.mode == EstimatorMode::kVins;
   frontend_ = std::make_unique<VisualFrontend>(resolved, camera, T_b_c, td_ns_);
   WindowCameraSetup setup;
   setup.config = config_.visual;

@@ -240,11 +240,11 @@ TEST(AffineRefiner, ConfigValidation) {
   c.min_scale = 1.2;
   EXPECT_THROW(c.validate(), InputError);
   const FrontendConfig f = loadFrontendConfig(YAML::Load("refine: {enabled: false, window_px: 11}"), "cfg.yaml");
-  EXPECT_FALSE(f.refine.enabled);
+  EXPECT_EQ(f.refine.enabled, std::optional<bool>(false));
   EXPECT_EQ(f.refine.window_px, 11);
   EXPECT_THROW(loadFrontendConfig(YAML::Load("refine: {windw_px: 11}"), "cfg.yaml"), InputError);
   const FrontendConfig back = loadFrontendConfig(toYaml(f), "roundtrip");
-  EXPECT_FALSE(back.refine.enabled);
+  EXPECT_EQ(back.refine.enabled, std::optional<bool>(false));
   EXPECT_EQ(back.refine.window_px, 11);
 }
 

@@ -118,6 +118,29 @@ TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesUnlessTheFileSaysSo)
   }
 }
 
+std::optional<bool> frontendRefines(const RunConfig& c) {
+  GinsEstimator est(c.estimator);
+  est.enableCamera(c.camera->model, c.camera->T_b_c, c.camera->td_s, c.frontend);
+  return est.frontend()->config().refine.enabled;
+}
+
+TEST(RunConfig, OnlyModeVinsRefinesItsTracksUnlessTheFileSaysSo) {
+  for (const char* mode : {"vins", "gvins"}) {
+    RunConfig plain = runConfigForDataset(sensorsWith(true, true));
+    applyMode(&plain, mode, true);
+    EXPECT_FALSE(plain.frontend.refine.enabled.has_value()) << mode;  // config.yaml leaves it out
+    EXPECT_EQ(frontendRefines(plain), std::string(mode) == "vins") << mode;
+    EXPECT_FALSE(FrontendConfig{}.refine.on());  // a front-end built without the estimator: off
+    for (const bool asked : {false, true}) {
+      RunConfig c = runConfigForDataset(
+          sensorsWith(true, true),
+          writeFile("refine.yaml", std::string("frontend:\n  refine: {enabled: ") + (asked ? "true" : "false") + "}\n"));
+      applyMode(&c, mode, true);
+      EXPECT_EQ(frontendRefines(c), asked) << mode;
+    }
+  }
+}
+
 TEST(RunConfig, AssumedImuNoiseReachesTheEstimatorWhole) {
   const SensorsConfig s = sensorsWith(true, false);
   // Through sensors.yaml: the same struct, field for field.

@@ -88,7 +88,7 @@ void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, b
   // it), so a wheeled robot without the odometer drifts along track (doc/visual_estimator.md).
   if (config->estimator.mode == EstimatorMode::kVins && !config->odometer_set_by_file)
     config->estimator.odometer_enabled = false;
-  // frontend.keyframe.use_backend_poses, unset unless the file sets it, is resolved by the estimator's mode
+  // frontend.keyframe.use_backend_poses and frontend.refine.enabled, unset unless the file sets them, are resolved by the estimator's mode
   // (GinsEstimator::enableCamera), for a run and for a program that builds the estimator itself alike.
 }
 

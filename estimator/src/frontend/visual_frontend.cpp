@@ -106,7 +106,7 @@ FrameResult VisualFrontend::processImage(TimeNs t, const cv::Mat& gray, const Po
 
   // The refiner's tests look past the pixel noise, which auto-exposure's gain raises in the dark.
   noise_sigma_ =
-      config_.refine.enabled && config_.refine.account_for_noise ? estimateImageNoiseSigma(image) : 0.0;
+      config_.refine.on() && config_.refine.account_for_noise ? estimateImageNoiseSigma(image) : 0.0;
 
   const bool had_tracks = !tracks_.empty();
   if (has_prev_ && had_tracks) trackFeatures(pyramid, image, T_w_c, t, result);
@@ -203,7 +203,7 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
   // drop those whose appearance no longer matches it (Shi & Tomasi 1994). The LK step only initializes.
   std::vector<Eigen::Matrix2d> affine(tracks_.size(), Eigen::Matrix2d::Identity());
   std::vector<double> dissimilarity(tracks_.size(), 0.0);
-  if (config_.refine.enabled) {
+  if (config_.refine.on()) {
     const Clock::time_point refine_start = Clock::now();
     for (size_t i = 0; i < tracks_.size(); ++i) {
       affine[i] = tracks_[i].affine;
@@ -380,7 +380,7 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
       }
     }
     // Only the tracks that stay get a new reference patch (RefineConfig::renew_at_keyframes).
-    if (config_.refine.enabled && config_.refine.renew_at_keyframes) {
+    if (config_.refine.on() && config_.refine.renew_at_keyframes) {
       tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(tr.pixel.x, tr.pixel.y), noise_sigma_);
       tr.affine = Eigen::Matrix2d::Identity();
     }
@@ -400,7 +400,7 @@ void VisualFrontend::insertKeyframe(uint64_t frame_id, TimeNs t, const Eigen::Is
     tr.pixel = c;
     if (!setBearing(tr)) continue;
     if (oracle_ != nullptr) oracle_->born(tr.id, t, Eigen::Vector2d(c.x, c.y));
-    if (config_.refine.enabled)
+    if (config_.refine.on())
       tr.reference = refiner_.makeTemplate(image, Eigen::Vector2d(c.x, c.y), noise_sigma_);
     tr.keyframe_obs.push_back({frame_id, tr.bearing});
     tr.frame_obs.push_back({frame_id, tr.bearing});

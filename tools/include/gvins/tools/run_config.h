@@ -56,7 +56,8 @@ RunConfig runConfigForDataset(const DatasetReader& reader, const std::optional<s
 /// initial GNSS period, so it also leaves the odometer out, unless the user's file set
 /// estimator.odometer.enabled (RunConfig::odometer_set_by_file): IC-VINS with the wheel odometer, as the paper
 /// allows for wheeled robots. (Whether the front-end triangulates with the back-end's poses,
-/// frontend.keyframe.use_backend_poses, is the estimator's to resolve by its mode: GinsEstimator::enableCamera.)
+/// frontend.keyframe.use_backend_poses, and refines its tracks, frontend.refine.enabled, is the estimator's to
+/// resolve by its mode: GinsEstimator::enableCamera.)
 void applyMode(RunConfig* config, const std::optional<std::string>& mode_text, bool has_frames);
 
 /// The YAML text of a configuration (both sections), as written to config.yaml.

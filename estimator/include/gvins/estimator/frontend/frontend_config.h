@@ -104,10 +104,14 @@ struct RefineConfig {
   /// LK alone drifts along the image flow by about 0.5 px over a track's life, and the online time offset absorbs
   /// that drift (td +8 ms on ci_camera with an exact 0; doc/visual_estimator.md, "Online calibration"). Enabled
   /// with the patch renewed at keyframes (below), td comes out at +3.6 ms and vins on a route with turns diverges
-  /// on 1 of 6 seeds instead of 4. It is still off by default, because it makes ci_darkness worse
-  /// (doc/visual_frontend.md item 5): ATE median 0.018 → 0.028 m and max 0.032 → 0.074 m over the stored
-  /// seeds, even with the noise-aware tests below (0.83 m without them).
-  bool enabled = false;
+  /// on 1 of 6 seeds instead of 4. Unset (the default), the estimator's mode decides (GinsEstimator::enableCamera):
+  /// on in mode vins, where the drift of LK tracks reads as a scale error that nothing corrects (a 480 m straight of
+  /// open_sky_loop_world: RTE 200 m 23 → 8 %, doc/visual_estimator.md "Perfect tracking"); off in gvins, where it
+  /// makes ci_darkness worse (doc/visual_frontend.md item 5): ATE median 0.018 → 0.028 m and max 0.032 → 0.074 m
+  /// over the stored seeds, even with the noise-aware tests below (0.83 m without them). A front-end built
+  /// directly (not by the estimator) leaves it off unless set.
+  std::optional<bool> enabled;
+  bool on() const { return enabled.value_or(false); }
   int window_px = 15;               ///< template side (px, odd), at full resolution
   int max_iterations = 15;          ///< Gauss-Newton iterations per frame
   /// Convergence: motion of the track position in one update (px); a track whose last update still moves it by
