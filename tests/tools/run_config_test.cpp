@@ -90,11 +90,13 @@ TEST(RunConfig, ModeVinsLeavesTheOdometerOutUnlessTheFileAsksForIt) {
 
 // What the estimator's front-end ends up with: the estimator resolves the unset flag by its mode, so a run and a
 // program that builds the estimator itself get the same.
-std::optional<bool> frontendUsesBackendPoses(const RunConfig& c) {
+FrontendConfig resolvedFrontend(const RunConfig& c) {
   GinsEstimator est(c.estimator);
   est.enableCamera(c.camera->model, c.camera->T_b_c, c.camera->td_s, c.frontend);
-  return est.frontend()->config().keyframe.use_backend_poses;
+  return est.frontend()->config();
 }
+std::optional<bool> frontendUsesBackendPoses(const RunConfig& c) { return resolvedFrontend(c).keyframe.use_backend_poses; }
+std::optional<bool> frontendRefines(const RunConfig& c) { return resolvedFrontend(c).refine.enabled; }
 
 TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesUnlessTheFileSaysSo) {
   for (const char* mode : {"vins", "gvins"}) {
@@ -116,12 +118,6 @@ TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesUnlessTheFileSaysSo)
                 std::string::npos);
     }
   }
-}
-
-std::optional<bool> frontendRefines(const RunConfig& c) {
-  GinsEstimator est(c.estimator);
-  est.enableCamera(c.camera->model, c.camera->T_b_c, c.camera->td_s, c.frontend);
-  return est.frontend()->config().refine.enabled;
 }
 
 TEST(RunConfig, OnlyModeVinsRefinesItsTracksUnlessTheFileSaysSo) {
