@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gvins/common/error.h"
 #include "gvins/simulator/camera_stream.h"
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("seed oracle ate_m are_deg yaw_rms_deg max_err_m rte50 rte100 rte200 td_err_ms ext_t_err_m born_known born_unknown occluded\n");
+  std::printf("seed oracle ate_m are_deg yaw_rms_deg max_err_m rte50 rte100 rte200 td_err_ms ext_t_err_m born_known born_unknown occluded mean_nees_pos mean_nees_att\n");
   try {
     for (int seed = seed_a; seed <= seed_b; ++seed) {
       sim::Scenario sc = sim::loadScenario(scenario_file);
@@ -56,8 +57,15 @@ int main(int argc, char** argv) {
       cam.output_depth = true;
       sim::CameraMeasurementStream frames(simulator, cam);
       tools::TrackTruthOracle oracle(frames, noise_px, static_cast<uint64_t>(seed));
-      const tools::GinsSeedFigures f =
-          tools::runGinsScenario(simulator, oracle, {}, 0.0, mode, config_file, oracle_on ? &oracle : nullptr);
+      // Covariances on for the NEES columns (the estimate is the same with or without them).
+      const auto with_covariance = [](tools::RunConfig& rc) { rc.estimator.compute_covariance = true; };
+      const tools::GinsSeedFigures f = tools::runGinsScenario(simulator, oracle, with_covariance, 0.0, mode, config_file,
+                                                              oracle_on ? &oracle : nullptr);
+      const auto mean = [](const std::vector<double>& v) {
+        double s = 0.0;
+        for (double x : v) s += x;
+        return v.empty() ? NAN : s / static_cast<double>(v.size());
+      };
       if (dump) {
         // Unaligned position error (estimate − truth, w frame, m) and speed error at every output pose.
         FILE* out = std::fopen((*dump + "_seed" + std::to_string(seed) + ".txt").c_str(), "w");
@@ -81,9 +89,10 @@ int main(int argc, char** argv) {
       }
       const double td = f.td_error_ms.empty() ? NAN : f.td_error_ms.back();
       const double ext = f.extrinsic_translation_error_m.empty() ? NAN : f.extrinsic_translation_error_m.back();
-      std::printf("%d %s %.4f %.4f %.4f %.3f %.3f %.3f %.3f %.2f %.4f %lld %lld %lld\n", seed, oracle_on ? "on" : "off",
-                  f.ate_m, f.are_deg, f.yaw_rms_deg, f.max_position_error_m, f.rte_percent[0], f.rte_percent[1],
-                  f.rte_percent[3], td, ext, oracle.bornKnown(), oracle.bornUnknown(), oracle.occluded());
+      std::printf("%d %s %.4f %.4f %.4f %.3f %.3f %.3f %.3f %.2f %.4f %lld %lld %lld %.2f %.2f\n", seed,
+                  oracle_on ? "on" : "off", f.ate_m, f.are_deg, f.yaw_rms_deg, f.max_position_error_m, f.rte_percent[0],
+                  f.rte_percent[1], f.rte_percent[3], td, ext, oracle.bornKnown(), oracle.bornUnknown(),
+                  oracle.occluded(), mean(f.nees_pos), mean(f.nees_att));
       std::fflush(stdout);
     }
   } catch (const InputError& e) {
