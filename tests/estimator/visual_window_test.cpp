@@ -876,6 +876,61 @@ TEST(VisualWindowMarginalization, PriorCarriesTheInformationOfTheFullProblem) {
   EXPECT_GT(wrong, 0.05);
 }
 
+// visual.reanchor_landmarks: false (IC-GVINS): a landmark anchored in the marginalized keyframe that later keyframes
+// still see is marginalized with all its observations and leaves the map (its id reported, for the front-end),
+// instead of moving its anchor and dropping the marginalized keyframe's observation. So the prior keeps what those
+// tracks said, and the remaining nodes are known better: what carries vins's scale from window to window
+// (doc/visual_estimator.md "Perfect tracking").
+TEST(VisualWindowMarginalization, WithoutReanchoringTheLongTracksStayInThePrior) {
+  const World w = marginalizationWorld();
+  std::mt19937 rng(3);
+  Scene s = exactScene(w);
+  addPixelNoise(&s, 0.5, &rng);
+  const uint64_t first = World::frameId(w.keyframes()[0]);
+  struct Run {
+    std::unique_ptr<GinsWindow> win;
+    OptimizationStats st;
+    double position_variance = 0.0;  ///< trace of the remaining nodes' position covariance (m²)
+  };
+  const auto run = [&](bool reanchor) {
+    GinsConfig cfg = windowConfig(12);  // 13 keyframes: the first is marginalized at the end of the solve
+    cfg.visual.reanchor_landmarks = reanchor;
+    Run r;
+    r.win = buildWindow(w, s, cfg);
+    r.st = r.win->optimize();
+    const WindowBlocks b = blocksOf(r.win.get());
+    std::vector<const double*> blocks(b.pose.begin(), b.pose.end());
+    FactorProblem problem(r.win->factors(), cfg.visual.huber_delta);
+    const std::optional<Eigen::MatrixXd> c = problem.covariance(blocks);
+    EXPECT_TRUE(c.has_value());
+    for (size_t i = 0; c && i < blocks.size(); ++i) r.position_variance += c->block<3, 3>(6 * i, 6 * i).trace();
+    return r;
+  };
+  const Run moved = run(true), marginalized = run(false);
+  ASSERT_EQ(moved.win->size(), marginalized.win->size());
+  // Re-anchoring keeps some of the first keyframe's landmarks (with a new anchor) and reports none.
+  EXPECT_TRUE(moved.st.landmarks_marginalized.empty());
+  int reanchored = 0;
+  for (const auto& [id, l] : moved.win->landmarks()) reanchored += marginalized.win->landmarks().count(id) == 0;
+  EXPECT_GE(reanchored, 5);
+  // Without it: none of them is left, and each one a later keyframe saw is reported.
+  for (const auto& [id, l] : marginalized.win->landmarks()) EXPECT_NE(l.anchor_frame, first) << id;
+  // Reported: every one a later frame still saw (also those seen only once more, which re-anchoring marginalizes
+  // too), so every re-anchored one among them.
+  const std::set<uint64_t> reported(marginalized.st.landmarks_marginalized.begin(),
+                                    marginalized.st.landmarks_marginalized.end());
+  for (const auto& [id, l] : moved.win->landmarks()) {
+    if (marginalized.win->landmarks().count(id) == 0) {
+      EXPECT_EQ(reported.count(id), 1u) << id;
+    }
+  }
+  for (uint64_t id : reported) EXPECT_EQ(marginalized.win->landmarks().count(id), 0u) << id;
+  std::printf("[ figures  ] %d landmarks of the first keyframe re-anchored, %zu marginalized; position variance of "
+              "the remaining nodes %.3e (re-anchored) vs %.3e (marginalized) m^2\n",
+              reanchored, reported.size(), moved.position_variance, marginalized.position_variance);
+  EXPECT_LT(marginalized.position_variance, moved.position_variance);
+}
+
 TEST(VisualWindowMarginalization, ReducedProblemTakesTheGaussNewtonStepOfTheFullOne) {
   // The linear case of "the marginalized problem gives the solution of the full one": from x*, with new
   // information (a GNSS fix on the newest node 3–4 cm off its estimate, σ 1 cm), the Gauss-Newton step of the
