@@ -81,7 +81,7 @@ Table ownFields(GinsConfig& c) {
       {"zupt.velocity_std_m_per_s", &c.zupt_velocity_std, 1.0, positive()},
       {"zupt.still_speed_m_per_s", &c.zupt_still_speed, 1.0, positive()},
       {"zupt.still_pixels", &c.zupt_still_pixels, 1.0, positive()},
-      {"zupt.still_quantile", &c.zupt_still_quantile, 1.0, inRange(0.0, 1.0 + 1e-12, "a quantile")},
+      {"zupt.still_quantile", &c.zupt_still_quantile, 1.0, inRange(0.5, 1.0, "at least the median; below 1, so that one moving feature cannot veto every stop")},
       {"zupt.zero_rotation", &c.zupt_zero_rotation},
       {"zupt.rotation_std_deg", &c.zupt_rotation_std, kDegToRad, positive()},
       {"bias_bound.gyro_deg_per_hr", &c.bias_bound_gyro_rad_per_s, kDegPerHour, positive()},

@@ -428,15 +428,9 @@ void GinsWindow::marginalizeOldest(std::vector<uint64_t>* marginalized) {
   // with the node.
   if (camera_ && camera_->config.reanchor_landmarks) reanchorLandmarksOfOldest();
   if (camera_ && !camera_->config.reanchor_landmarks && n0.frame) {
-    for (const auto& [id, l] : landmarks_) {
-      if (l.anchor_frame != n0.frame->frame_id) continue;
-      for (size_t j = 1; j < nodes_.size(); ++j) {
-        if (nodes_[j]->frame && nodes_[j]->frame->features.count(id) > 0) {
-          marginalized->push_back(id);
-          break;
-        }
-      }
-    }
+    // Every one leaves the map; the front-end drops its track, which would otherwise go on without a landmark.
+    for (const auto& [id, l] : landmarks_)
+      if (l.anchor_frame == n0.frame->frame_id) marginalized->push_back(id);
   }
   // The oldest node's factors are exactly those touching it (no factor reaches further back), plus the prior.
   std::vector<MarginalizationResidual> res;

@@ -30,8 +30,8 @@ std::optional<double> ImageStillness::displacementQuantilePx(TimeNs t0, TimeNs t
     if (it != b->pixels.end()) d.push_back((it->second - p).norm());
   }
   if (d.size() < std::max<std::size_t>(min_features, 1)) return std::nullopt;
-  const double q = std::clamp(quantile, 0.0, 1.0);
-  const auto k = d.begin() + static_cast<std::ptrdiff_t>(std::min(d.size() - 1, static_cast<std::size_t>(q * static_cast<double>(d.size()))));
+  const double rank = std::clamp(quantile, 0.0, 1.0) * static_cast<double>(d.size());
+  const auto k = d.begin() + static_cast<std::ptrdiff_t>(std::min(d.size() - 1, static_cast<std::size_t>(rank)));
   std::nth_element(d.begin(), k, d.end());
   return *k;
 }

@@ -915,8 +915,8 @@ TEST(VisualWindowMarginalization, WithoutReanchoringTheLongTracksStayInThePrior)
   EXPECT_GE(reanchored, 5);
   // Without it: none of them is left, and each one a later keyframe saw is reported.
   for (const auto& [id, l] : marginalized.win->landmarks()) EXPECT_NE(l.anchor_frame, first) << id;
-  // Reported: every one a later frame still saw (also those seen only once more, which re-anchoring marginalizes
-  // too), so every re-anchored one among them.
+  // Reported: every landmark anchored there (also those no later keyframe saw twice, which re-anchoring
+  // marginalizes too), so every re-anchored one among them.
   const std::set<uint64_t> reported(marginalized.st.landmarks_marginalized.begin(),
                                     marginalized.st.landmarks_marginalized.end());
   for (const auto& [id, l] : moved.win->landmarks()) {

@@ -40,33 +40,35 @@ tools::GinsSeedFigures runPerfectlyTracked(const std::string& mode) {
   return f;
 }
 
+/// The error bounds of one noise-free run: ATE (m, after the mode's alignment), largest unaligned position error
+/// (m), ARE (deg) and the final td error (ms).
+void expectOnTheTruth(const tools::GinsSeedFigures& f, double ate_m, double max_m, double are_deg, double td_ms) {
+  EXPECT_EQ(f.run.status, GinsStatus::kRunning);
+  EXPECT_LT(f.ate_m, ate_m);
+  EXPECT_LT(f.max_position_error_m, max_m);
+  EXPECT_LT(f.are_deg, are_deg);
+  ASSERT_FALSE(f.td_error_ms.empty());
+  EXPECT_LT(std::abs(f.td_error_ms.back()), td_ms);
+}
+
 // Measured (seed 11): ATE 0.2 mm, largest error 1 mm, td 0.02 ms off.
 TEST(NoiseFreeCameraRun, GvinsStaysOnTheTruthToTheMillimetre) {
   GVINS_REQUIRE_GL();
   const tools::GinsSeedFigures f = runPerfectlyTracked("gvins");
-  EXPECT_EQ(f.run.status, GinsStatus::kRunning);
-  EXPECT_LT(f.ate_m, 0.001);
-  EXPECT_LT(f.max_position_error_m, 0.003);
-  EXPECT_LT(f.are_deg, 0.01);
-  ASSERT_FALSE(f.td_error_ms.empty());
-  EXPECT_LT(std::abs(f.td_error_ms.back()), 0.2);
+  expectOnTheTruth(f, 0.001, 0.003, 0.01, 0.2);
+  ASSERT_FALSE(f.extrinsic_translation_error_m.empty());
   EXPECT_LT(f.extrinsic_translation_error_m.back(), 0.002);
 }
 
 // IC-VINS: GNSS for the first 5 s only, then the camera and the ideal IMU alone (scored after posyaw alignment).
-// Measured (seed 11): ATE 6.1 mm, ARE 0.003°, td 0.05 ms off; with the calibration held at the truth ATE 2.7 mm.
-// Driving straight, an along-track shift of every camera is a td change plus a shift of the landmarks, which the
-// free calibration takes up a little. Before the stillness test used a quantile (GinsConfig::zupt_still_quantile)
-// a false zero-velocity update at the final deceleration moved this run by 20 cm (ATE 4.4 cm).
+// Measured (seed 11): ATE 6.1 mm, largest error 13 mm, ARE 0.003°, td 0.05 ms off; with the calibration held at the
+// truth ATE 2.7 mm. Driving straight, an along-track shift of every camera is a td change plus a shift of the
+// landmarks, which the free calibration takes up a little. Before the stillness test used a quantile
+// (GinsConfig::zupt_still_quantile) a false zero-velocity update at the final deceleration moved this run by 20 cm
+// (ATE 4.4 cm).
 TEST(NoiseFreeCameraRun, VinsStaysOnTheTruthToTheCentimetre) {
   GVINS_REQUIRE_GL();
-  const tools::GinsSeedFigures f = runPerfectlyTracked("vins");
-  EXPECT_EQ(f.run.status, GinsStatus::kRunning);
-  EXPECT_LT(f.ate_m, 0.01);
-  EXPECT_LT(f.max_position_error_m, 0.03);
-  EXPECT_LT(f.are_deg, 0.01);
-  ASSERT_FALSE(f.td_error_ms.empty());
-  EXPECT_LT(std::abs(f.td_error_ms.back()), 0.2);
+  expectOnTheTruth(runPerfectlyTracked("vins"), 0.01, 0.03, 0.01, 0.2);
 }
 
 }  // namespace

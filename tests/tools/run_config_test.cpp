@@ -2,6 +2,7 @@
 // and the user's file can switch them off; the assumed IMU noise reaches the estimator whole (gyro scale factor
 // and misalignment included); the file has the sections estimator and frontend, and config.yaml loads back.
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -88,53 +89,48 @@ TEST(RunConfig, ModeVinsLeavesTheOdometerOutUnlessTheFileAsksForIt) {
   EXPECT_TRUE(gvins.estimator.odometer_enabled);
 }
 
-// What the estimator's front-end ends up with: the estimator resolves the unset flag by its mode, so a run and a
+// What the estimator's front-end ends up with: the estimator resolves the unset flags by its mode, so a run and a
 // program that builds the estimator itself get the same.
 FrontendConfig resolvedFrontend(const RunConfig& c) {
   GinsEstimator est(c.estimator);
   est.enableCamera(c.camera->model, c.camera->T_b_c, c.camera->td_s, c.frontend);
   return est.frontend()->config();
 }
-std::optional<bool> frontendUsesBackendPoses(const RunConfig& c) { return resolvedFrontend(c).keyframe.use_backend_poses; }
-std::optional<bool> frontendRefines(const RunConfig& c) { return resolvedFrontend(c).refine.enabled; }
 
-TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesUnlessTheFileSaysSo) {
-  for (const char* mode : {"vins", "gvins"}) {
-    RunConfig plain = runConfigForDataset(sensorsWith(true, true));
-    applyMode(&plain, mode, true);
-    EXPECT_FALSE(plain.frontend.keyframe.use_backend_poses.has_value()) << mode;  // config.yaml leaves it out
-    EXPECT_EQ(frontendUsesBackendPoses(plain), std::string(mode) == "vins") << mode;
-    FrontendConfig library;  // the library's default, without a run configuration
-    EXPECT_FALSE(library.keyframe.use_backend_poses.has_value());
-    for (const bool asked : {false, true}) {
-      RunConfig c = runConfigForDataset(
-          sensorsWith(true, true),
-          writeFile("poses.yaml", std::string("frontend:\n  keyframe: {use_backend_poses: ") + (asked ? "true" : "false") + "}\n"));
-      applyMode(&c, mode, true);
-      EXPECT_EQ(c.frontend.keyframe.use_backend_poses, asked) << mode;
-      EXPECT_EQ(frontendUsesBackendPoses(c), asked) << mode;
-      // Written back and read again: the same choice (an optional key round-trips).
-      EXPECT_NE(runConfigToYaml(c).find(std::string("use_backend_poses: ") + (asked ? "true" : "false")),
-                std::string::npos);
+// The front-end flags left to the mode: triangulating with the back-end's poses (keyframe.use_backend_poses) and
+// refining the tracks (refine.enabled), both on in mode vins only unless the file says otherwise.
+TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesAndRefinesItsTracksUnlessTheFileSaysSo) {
+  struct Flag {
+    const char* section;
+    const char* key;
+    std::function<std::optional<bool>(const FrontendConfig&)> of;
+  };
+  const std::vector<Flag> flags = {
+      {"keyframe", "use_backend_poses", [](const FrontendConfig& f) { return f.keyframe.use_backend_poses; }},
+      {"refine", "enabled", [](const FrontendConfig& f) { return f.refine.enabled; }}};
+  for (const Flag& flag : flags) {
+    const std::string name = std::string(flag.section) + "." + flag.key;
+    EXPECT_FALSE(flag.of(FrontendConfig{}).has_value()) << name;  // the library's default, without a run config
+    for (const char* mode : {"vins", "gvins"}) {
+      RunConfig plain = runConfigForDataset(sensorsWith(true, true));
+      applyMode(&plain, mode, true);
+      EXPECT_FALSE(flag.of(plain.frontend).has_value()) << name << " " << mode;  // config.yaml leaves it out
+      EXPECT_EQ(flag.of(resolvedFrontend(plain)), std::string(mode) == "vins") << name << " " << mode;
+      for (const bool asked : {false, true}) {
+        const std::string value = asked ? "true" : "false";
+        RunConfig c = runConfigForDataset(
+            sensorsWith(true, true),
+            writeFile("flag.yaml", std::string("frontend:\n  ") + flag.section + ": {" + flag.key + ": " + value + "}\n"));
+        applyMode(&c, mode, true);
+        EXPECT_EQ(flag.of(c.frontend), asked) << name << " " << mode;
+        EXPECT_EQ(flag.of(resolvedFrontend(c)), asked) << name << " " << mode;
+        // Written back and read again: the same choice (an optional key round-trips).
+        const RunConfig back = runConfigForDataset(sensorsWith(true, true), writeFile("back.yaml", runConfigToYaml(c)));
+        EXPECT_EQ(flag.of(back.frontend), asked) << name << " " << mode;
+      }
     }
   }
-}
-
-TEST(RunConfig, OnlyModeVinsRefinesItsTracksUnlessTheFileSaysSo) {
-  for (const char* mode : {"vins", "gvins"}) {
-    RunConfig plain = runConfigForDataset(sensorsWith(true, true));
-    applyMode(&plain, mode, true);
-    EXPECT_FALSE(plain.frontend.refine.enabled.has_value()) << mode;  // config.yaml leaves it out
-    EXPECT_EQ(frontendRefines(plain), std::string(mode) == "vins") << mode;
-    EXPECT_FALSE(FrontendConfig{}.refine.on());  // a front-end built without the estimator: off
-    for (const bool asked : {false, true}) {
-      RunConfig c = runConfigForDataset(
-          sensorsWith(true, true),
-          writeFile("refine.yaml", std::string("frontend:\n  refine: {enabled: ") + (asked ? "true" : "false") + "}\n"));
-      applyMode(&c, mode, true);
-      EXPECT_EQ(frontendRefines(c), asked) << mode;
-    }
-  }
+  EXPECT_FALSE(FrontendConfig{}.refine.on());  // a front-end built without the estimator does not refine
 }
 
 TEST(RunConfig, AssumedImuNoiseReachesTheEstimatorWhole) {

@@ -70,9 +70,10 @@ RunConfig scenarioRunConfig(const sim::Simulator& sim, const GinsConfigAdjust& a
 }
 
 /// Runs `rc` on `stream` and scores it against `sim`'s truth (the configuration is built once, by the caller):
-/// from the kept records after the run, or (`streaming`, modes without alignment) as the run goes.
+/// from the kept records after the run, or (`streaming`, modes without alignment) as the run goes. `track_oracle`:
+/// the perfect-tracking ablation, or nullptr.
 GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s,
-                            bool streaming = false);
+                            bool streaming = false, TrackOracle* track_oracle = nullptr);
 
 }  // namespace
 
@@ -110,19 +111,17 @@ GinsSeedFigures runGinsScenarioStreaming(const sim::Scenario& sc, const GinsConf
 GinsSeedFigures runGinsScenario(const sim::Simulator& sim, MeasurementStream& stream, const GinsConfigAdjust& adjust,
                                 double skip_s, const std::optional<std::string>& mode,
                                 const std::optional<std::string>& config_file, TrackOracle* track_oracle) {
-  const RunConfig rc = scenarioRunConfig(sim, adjust, mode, config_file);
-  GinsRunOptions options;
-  options.track_oracle = track_oracle;
-  return scoreGinsRun(sim, runGins(stream, rc, options), rc.estimator.mode, skip_s);
+  return runAndScore(sim, stream, scenarioRunConfig(sim, adjust, mode, config_file), skip_s, false, track_oracle);
 }
 
 namespace {
 
 GinsSeedFigures runAndScore(const sim::Simulator& sim, MeasurementStream& stream, const RunConfig& rc, double skip_s,
-                            bool streaming) {
-  if (!streaming) return scoreGinsRun(sim, runGins(stream, rc), rc.estimator.mode, skip_s);
-  GinsRunScorer scorer(sim, skip_s, rc.estimator.mode);
+                            bool streaming, TrackOracle* track_oracle) {
   GinsRunOptions options;
+  options.track_oracle = track_oracle;
+  if (!streaming) return scoreGinsRun(sim, runGins(stream, rc, options), rc.estimator.mode, skip_s);
+  GinsRunScorer scorer(sim, skip_s, rc.estimator.mode);
   options.keep_records = false;
   options.observer = &scorer;
   return scorer.finish(runGins(stream, rc, options));

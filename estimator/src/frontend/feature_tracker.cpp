@@ -156,9 +156,6 @@ std::vector<TrackStatus> FeatureTracker::track(const ImagePyramid& prev, const I
 
   // Tracks that failed or left the image (minus the border) are lost whatever the backward pass says: it runs
   // on the others only.
-  const float b = static_cast<float>(config_.border_px);
-  const float max_x = static_cast<float>(cur.size.width - 1) - b;
-  const float max_y = static_cast<float>(cur.size.height - 1) - b;
   std::vector<size_t> checked;
   std::vector<cv::Point2f> from_px, back_px;
   checked.reserve(prev_px.size());
@@ -167,7 +164,7 @@ std::vector<TrackStatus> FeatureTracker::track(const ImagePyramid& prev, const I
   for (size_t i = 0; i < prev_px.size(); ++i) {
     if (!forward_ok[i]) continue;
     const cv::Point2f& p = cur_px[i];
-    if (!(p.x >= b && p.y >= b && p.x <= max_x && p.y <= max_y)) {  // also rejects NaN
+    if (!insideBorder(p, cur.size)) {
       status[i] = TrackStatus::kBorder;
       continue;
     }

@@ -221,9 +221,7 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
       }
       if (rr.status != RefineStatus::kOk) continue;  // window outside the image: keep the LK result
       const cv::Point2f refined(static_cast<float>(rr.warp.t.x()), static_cast<float>(rr.warp.t.y()));
-      const float b = static_cast<float>(config_.tracker.border_px);
-      if (!(refined.x >= b && refined.y >= b && refined.x <= static_cast<float>(image.cols - 1) - b &&
-            refined.y <= static_cast<float>(image.rows - 1) - b)) {
+      if (!tracker_.insideBorder(refined, image.size())) {
         status[i] = TrackStatus::kBorder;
         continue;
       }
@@ -237,18 +235,16 @@ void VisualFrontend::trackFeatures(const ImagePyramid& pyramid, const cv::Mat& i
   if (oracle_ != nullptr) {
     // Perfect tracking (the ablation of track_oracle.h): the track lives as long as the images let it, at the
     // true pixel.
-    const float b = static_cast<float>(config_.tracker.border_px);
     for (size_t i = 0; i < tracks_.size(); ++i) {
       if (status[i] != TrackStatus::kOk) continue;
       const std::optional<Eigen::Vector2d> truth = oracle_->truePixel(tracks_[i].id, t);
       const cv::Point2f p = truth ? cv::Point2f(static_cast<float>(truth->x()), static_cast<float>(truth->y()))
-                                  : cv::Point2f(-1.0F, -1.0F);
-      if (!truth || !(p.x >= b && p.y >= b && p.x <= static_cast<float>(image.cols - 1) - b &&
-                      p.y <= static_cast<float>(image.rows - 1) - b)) {
+                                  : cv::Point2f(NAN, NAN);
+      if (tracker_.insideBorder(p, image.size())) {
+        cur_px[i] = p;
+      } else {
         status[i] = TrackStatus::kLost;
-        continue;
       }
-      cur_px[i] = p;
     }
   }
 

@@ -124,7 +124,8 @@ struct GinsConfig {
   /// median: driving towards distant features (an avenue, a corridor, the horizon) most of them hardly move, so
   /// the median read "still" at 1 m/s while decelerating, and the zero-velocity factor then pulled the estimate back
   /// by 20 cm at a stop (noise-free ci_camera, mode vins, tests/scenario/noise_free_camera_test.cpp). The near
-  /// features at the image's edge move most, and 90 % of the features must stand still.
+  /// features at the image's edge move most, and 90 % of the features must stand still. In [0.5, 1): the maximum
+  /// would let one feature on a passing car veto every stop.
   double zupt_still_quantile = 0.9;
   /// Zero-rotation factor between nodes at rest (YAML zupt.zero_rotation). Off by default: a vehicle creeping to
   /// a stop (a few mm/s, still turning slowly) passes the still test, and a tight zero rotation then moves the

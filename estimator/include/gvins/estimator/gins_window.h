@@ -123,8 +123,8 @@ struct OptimizationStats {
   int observations_culled = 0;       ///< observations marked outlier after the second pass
   double reprojection_rms_px = 0.0;  ///< RMS reprojection error of the valid observations after the solve (px)
   std::vector<uint64_t> landmarks_removed;  ///< landmark ids culled from the map (the front-end is told)
-  /// Landmark ids marginalized with the oldest keyframe while later ones still saw them (visual
-  /// reanchor_landmarks false; the front-end is told to drop their tracks).
+  /// Landmark ids marginalized with the oldest keyframe, their anchor (visual reanchor_landmarks false; the
+  /// front-end is told to drop their tracks).
   std::vector<uint64_t> landmarks_marginalized;
   std::vector<ReprojectionRecord> reprojections;  ///< with GinsConfig::record_reprojections only
   /// The camera-IMU extrinsic T_b_c and time offset td (s) after the solve and the jump guard (camera only), and
@@ -260,8 +260,8 @@ class GinsWindow {
   std::vector<WindowFactor> buildProblem(ceres::Problem* problem, bool first_pass,
                                          std::vector<std::pair<WindowNode*, ceres::ResidualBlockId>>* gnss_blocks,
                                          std::vector<std::pair<size_t, ceres::ResidualBlockId>>* visual_blocks);
-  /// Marginalizes the oldest node; the ids of landmarks that left the map with it while still seen are appended to
-  /// `marginalized`.
+  /// Marginalizes the oldest node; with visual reanchor_landmarks false the ids of the landmarks anchored in it,
+  /// which leave the map with it, are appended to `marginalized`.
   void marginalizeOldest(std::vector<uint64_t>* marginalized);
   /// Adds the slowly varying part of the GNSS error (config gnss_correlated_variance_fraction) to the position
   /// block of a newest-pose covariance [δp, δθ].

@@ -70,6 +70,13 @@ class FeatureTracker {
                                   const std::vector<cv::Point2f>& cur_undistorted) const;
 
   const TrackerConfig& config() const { return config_; }
+  /// Whether `p` lies in an image of `size` minus config().border_px on every side (false for NaN): where a track
+  /// may continue, whoever moved it (LK, the refinement, the perfect-tracking ablation).
+  bool insideBorder(const cv::Point2f& p, cv::Size size) const {
+    const float b = static_cast<float>(config_.border_px);
+    return p.x >= b && p.y >= b && p.x <= static_cast<float>(size.width - 1) - b &&
+           p.y <= static_cast<float>(size.height - 1) - b;
+  }
 
  private:
   /// Fills the derivatives of `pyramid` that LK windows centred on `px` (base-level px) read on levels
