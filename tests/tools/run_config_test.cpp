@@ -89,9 +89,19 @@ TEST(RunConfig, ModeVinsLeavesTheOdometerOutUnlessTheFileAsksForIt) {
   EXPECT_TRUE(gvins.estimator.odometer_enabled);
 }
 
+// A dataset with a camera (the front-end flags below only matter when one is fused).
+SensorsConfig sensorsWithCamera() {
+  SensorsConfig s = sensorsWith(true, true);
+  CameraConfig camera;
+  camera.intrinsics = CameraIntrinsics{.width = 640, .height = 512, .fx = 400.0, .fy = 400.0, .cx = 320.0, .cy = 256.0};
+  s.camera = camera;
+  return s;
+}
+
 // What the estimator's front-end ends up with: the estimator resolves the unset flags by its mode, so a run and a
 // program that builds the estimator itself get the same.
 FrontendConfig resolvedFrontend(const RunConfig& c) {
+  GVINS_ASSERT(c.camera.has_value(), "the run config has no camera");
   GinsEstimator est(c.estimator);
   est.enableCamera(c.camera->model, c.camera->T_b_c, c.camera->td_s, c.frontend);
   return est.frontend()->config();
@@ -112,20 +122,20 @@ TEST(RunConfig, OnlyModeVinsTriangulatesWithTheBackEndsPosesAndRefinesItsTracksU
     const std::string name = std::string(flag.section) + "." + flag.key;
     EXPECT_FALSE(flag.of(FrontendConfig{}).has_value()) << name;  // the library's default, without a run config
     for (const char* mode : {"vins", "gvins"}) {
-      RunConfig plain = runConfigForDataset(sensorsWith(true, true));
+      RunConfig plain = runConfigForDataset(sensorsWithCamera());
       applyMode(&plain, mode, true);
       EXPECT_FALSE(flag.of(plain.frontend).has_value()) << name << " " << mode;  // config.yaml leaves it out
       EXPECT_EQ(flag.of(resolvedFrontend(plain)), std::string(mode) == "vins") << name << " " << mode;
       for (const bool asked : {false, true}) {
         const std::string value = asked ? "true" : "false";
         RunConfig c = runConfigForDataset(
-            sensorsWith(true, true),
+            sensorsWithCamera(),
             writeFile("flag.yaml", std::string("frontend:\n  ") + flag.section + ": {" + flag.key + ": " + value + "}\n"));
         applyMode(&c, mode, true);
         EXPECT_EQ(flag.of(c.frontend), asked) << name << " " << mode;
         EXPECT_EQ(flag.of(resolvedFrontend(c)), asked) << name << " " << mode;
         // Written back and read again: the same choice (an optional key round-trips).
-        const RunConfig back = runConfigForDataset(sensorsWith(true, true), writeFile("back.yaml", runConfigToYaml(c)));
+        const RunConfig back = runConfigForDataset(sensorsWithCamera(), writeFile("back.yaml", runConfigToYaml(c)));
         EXPECT_EQ(flag.of(back.frontend), asked) << name << " " << mode;
       }
     }
