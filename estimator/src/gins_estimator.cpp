@@ -320,14 +320,33 @@ bool GinsEstimator::passesOutlierGate(TimeNs t_node, const NodeGnss& g) {
 }
 
 void GinsEstimator::createDueNodes() {
-  processFrames();
+  processFrames(next_node_t_);
   while (initialized_ && !imu_.empty() && imu_.endTime() >= next_node_t_) {
     const bool has_gnss = pending_gnss_.count(next_node_t_) > 0;
     const TimeNs latency = secondsToNs(config_.node_latency_s);
     if (!has_gnss && imu_.endTime() < next_node_t_ + latency) break;
+    if (!has_gnss && frontend_) {
+      // A second without a fix needs no node of its own when a camera node lies within node_min_spacing_s of it:
+      // the frames exposed up to that long after the second are processed first, and if one of them (or one
+      // just before the second) became a node, the second is skipped. Two nodes a few milliseconds apart make
+      // the preintegration between them all but rigid (position information ~1e18 /m² over 4 ms), and the
+      // marginalization's Schur complement then loses the small information of the unobservable directions to
+      // rounding: on ci_camera mode vins one marginalization cut the newest node's east σ from 0.23 m to 0.013 m
+      // at the same estimate. IC-GVINS keeps its nodes 25 ms apart the same way (it attaches a fix within
+      // 25 ms of a keyframe to that keyframe).
+      const TimeNs spacing = secondsToNs(config_.node_min_spacing_s);
+      processFrames(next_node_t_ + spacing);
+      if (!initialized_) break;
+      if (window_.newest().t > next_node_t_ - spacing) {
+        ++counters_.second_nodes_skipped;
+        next_node_t_ += kSecond;
+        processFrames(next_node_t_);
+        continue;
+      }
+    }
     createNode(next_node_t_);
     next_node_t_ += kSecond;
-    processFrames();
+    processFrames(next_node_t_);
   }
 }
 
@@ -508,14 +527,14 @@ void GinsEstimator::addImage(const ImageFrame& frame) {
   if (!frames_.empty() && frame.t <= frames_.back().t)
     throw InputError("camera frame at SOW " + sow(frame.t) + ": time does not increase");
   frames_.push_back(frame);
-  processFrames();
+  processFrames(next_node_t_);
 }
 
-void GinsEstimator::processFrames() {
+void GinsEstimator::processFrames(TimeNs before) {
   while (frontend_ && initialized_ && !frames_.empty()) {
     const TimeNs t_imu = frames_.front().t + td_ns_;
     if (imu_.empty() || imu_.endTime() < t_imu) break;  // the INS has not reached the exposure yet
-    if (t_imu >= next_node_t_) break;                   // the GNSS-second node before it comes first
+    if (t_imu >= before) break;                         // the GNSS-second node before it comes first
     const ImageFrame frame = frames_.front();
     frames_.pop_front();
     processFrame(frame);

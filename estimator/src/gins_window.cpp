@@ -56,6 +56,7 @@ void GinsWindow::start(TimeNs t, const NavState& state, const ImuBias& bias, con
   nodes_.clear();
   pre_.clear();
   marg_ = MarginalizationPrior();
+  first_estimates_.clear();
   landmarks_.clear();
   chi2_rejected_.clear();
   estimating_calibration_ = false;
@@ -226,6 +227,7 @@ std::vector<WindowFactor> GinsWindow::buildProblem(
       problem->SetParameterBlockConstant(td_.data());
   }
   std::vector<WindowFactor> factors = listFactors(first_pass);
+  for (WindowFactor& f : factors) f.cost = linearizedAtFirstEstimates(f);
   for (size_t k = 0; k < factors.size(); ++k) {
     const WindowFactor& f = factors[k];
     const bool gnss = f.kind == WindowFactor::Kind::kGnss;
@@ -420,6 +422,19 @@ double GinsWindow::keyframeRotationRad() const {
   return total;
 }
 
+std::shared_ptr<ceres::CostFunction> GinsWindow::linearizedAtFirstEstimates(const WindowFactor& f) const {
+  if (first_estimates_.empty() || f.kind == WindowFactor::Kind::kMarginalization) return f.cost;
+  std::vector<FirstEstimate> estimates(f.blocks.size());
+  bool any = false;
+  for (size_t i = 0; i < f.blocks.size(); ++i) {
+    const auto it = first_estimates_.find(f.blocks[i]);
+    if (it == first_estimates_.end()) continue;
+    estimates[i] = it->second;
+    any = true;
+  }
+  return any ? std::make_shared<FirstEstimateFactor>(f.cost, std::move(estimates)) : f.cost;
+}
+
 void GinsWindow::marginalizeOldest(std::vector<uint64_t>* marginalized) {
   GVINS_ASSERT(nodes_.size() >= 2 && !pre_.empty(), "marginalization needs two nodes");
   WindowNode& n0 = *nodes_[0];
@@ -444,7 +459,7 @@ void GinsWindow::marginalizeOldest(std::vector<uint64_t>* marginalized) {
     if (visual && std::find(drop.begin(), drop.end(), f.blocks[3]) == drop.end())
       drop.push_back(f.blocks[3]);  // the inverse depth of a landmark anchored here
     // The reprojections carry their Huber loss in both passes (buildProblem), so also into the prior.
-    res.push_back({std::move(f.cost), std::move(f.blocks), visual ? camera_->config.huber_delta : 0.0});
+    res.push_back({linearizedAtFirstEstimates(f), std::move(f.blocks), visual ? camera_->config.huber_delta : 0.0});
   }
   std::vector<double*> poses;
   for (auto& n : nodes_) poses.push_back(n->pose.data());
@@ -452,6 +467,22 @@ void GinsWindow::marginalizeOldest(std::vector<uint64_t>* marginalized) {
   MarginalizationPrior next;
   const bool ok = next.compute(res, drop, poses);
   GVINS_ASSERT(ok, "marginalization failed to evaluate a residual");
+  if (config_.firstEstimateJacobians()) {
+    // A block keeps the linearization point it had when it first entered the prior; one entering now gets its
+    // current value; a block the prior no longer keeps (the dropped node's) leaves the list.
+    std::map<const double*, FirstEstimate> kept;
+    for (size_t k = 0; k < next.keptBlocks().size(); ++k) {
+      const double* b = next.keptBlocks()[k];
+      const auto it = first_estimates_.find(b);
+      if (it != first_estimates_.end()) {
+        kept.emplace(b, it->second);
+      } else {
+        const bool pose = std::find(poses.begin(), poses.end(), b) != poses.end();
+        kept.emplace(b, FirstEstimate{std::vector<double>(b, b + next.keptAmbientSizes()[k]), pose});
+      }
+    }
+    first_estimates_ = std::move(kept);
+  }
   marg_ = std::move(next);
   initial_prior_.reset();
   if (n0.frame) {

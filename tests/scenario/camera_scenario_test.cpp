@@ -45,9 +45,9 @@ const Rendered& rendered() {
   return r;
 }
 
-tools::GinsSeedFigures runMode(const std::string& mode) {
+tools::GinsSeedFigures runMode(const std::string& mode, const tools::GinsConfigAdjust& adjust = {}) {
   VectorStream stream(rendered().measurements);
-  return tools::runGinsScenario(*rendered().sim, stream, {}, 0.0, mode);
+  return tools::runGinsScenario(*rendered().sim, stream, adjust, 0.0, mode);
 }
 
 /// The run covers the data and the camera took part: keyframes became nodes, landmarks and reprojection factors
@@ -86,6 +86,23 @@ TEST(CameraCiScenario, VinsLeavesGnssAfterFiveSecondsAndMeetsBoundsFromSeedDistr
   EXPECT_GT(f.run.counters.gnss_unused_vins, 20);
   EXPECT_LT(f.run.counters.gnss_used, 20);
   testing_bounds::expectWithinStoredBounds(f, "ci_camera.yaml", "vins");
+}
+
+// Mode vins's covariance covers its error (issue #12, consistency): without GNSS the window has unobservable
+// directions, and a GNSS second without a fix a few milliseconds from a keyframe (frames on the 0.1 s grid, td
+// a few ms) made the marginalization invent information along them (rounding against the near-rigid 4 ms
+// preintegration): this seed's mean position NEES was 41.9, its σ 5x too small. Such seconds now get no node
+// (gnss.node_min_spacing_s, 25 ms as IC-GVINS): mean NEES 1.13 (ideal 3).
+TEST(CameraCiScenario, VinsCovarianceCoversItsErrorWithoutNodesCrowdingTheKeyframes) {
+  GVINS_REQUIRE_GL();
+  const tools::GinsSeedFigures f =
+      runMode("vins", [](tools::RunConfig& rc) { rc.estimator.compute_covariance = true; });
+  EXPECT_GT(f.run.counters.second_nodes_skipped, 0);  // a second next to a keyframe went without a node (3)
+  ASSERT_GT(f.nees_pos.size(), 50u);
+  double sum = 0.0;
+  for (double n : f.nees_pos) sum += n;
+  // The upper 95 % bound of the mean of 10 runs' χ²(3) (1.68..4.70) taken for this one run's mean over its nodes.
+  EXPECT_LT(sum / static_cast<double>(f.nees_pos.size()), 4.70);
 }
 
 }  // namespace

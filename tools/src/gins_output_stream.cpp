@@ -86,9 +86,10 @@ void writeStatistics(StreamedOutputFile& f, std::FILE* lines, const GinsRunResul
   if (config.mode != EstimatorMode::kGins)
     put(std::snprintf(line, sizeof line,
                       "# camera: frames_received %d processed %d before_init %d keyframes %d keyframes_dropped %d "
-                      "observation_frames %d observation_nodes %d observation_nodes_removed %d\n",
+                      "observation_frames %d observation_nodes %d observation_nodes_removed %d "
+                      "second_nodes_skipped %d\n",
                       c.frames_received, c.frames_processed, c.frames_before_init, c.keyframes, c.keyframes_dropped,
-                      c.observation_frames, c.observation_nodes, c.observation_nodes_removed));
+                      c.observation_frames, c.observation_nodes, c.observation_nodes_removed, c.second_nodes_skipped));
   put(std::snprintf(line, sizeof line,
                     "# imu: rejected_implausible %d duplicates_skipped %d lost_samples %d lost_s %.3f "
                     "gaps_not_bridged %d reinitializations %d reinit_gnss_disagreement %d\n",

@@ -49,6 +49,12 @@ struct GinsConfig {
   double chi2_threshold = 7.815;       ///< 3 DoF, 95 %
   double huber_delta = 1.0;            ///< Huber loss on GNSS in the first pass (whitened units)
   double reintegration_sigmas = 6.0;   ///< re-integrate when a bias moved > this many GM σ from its linearization
+  /// First-Estimate Jacobians (first_estimate_factor.h): every factor's Jacobian with respect to a block the
+  /// marginalization prior keeps is taken at the value the block had when it entered the prior. Unset: on in mode
+  /// vins (without GNSS the window has unobservable directions, along which the re-linearized factors and the
+  /// prior otherwise invent information), off in gins and gvins. YAML window.first_estimate_jacobians.
+  std::optional<bool> first_estimate_jacobians;
+  bool firstEstimateJacobians() const { return first_estimate_jacobians.value_or(mode == EstimatorMode::kVins); }
 
   // GNSS
   bool gnss_enabled = true;            ///< use GNSS fixes (a run on a dataset: on when it has GNSS; YAML gnss.enabled)
@@ -56,6 +62,9 @@ struct GinsConfig {
   double gnss_max_std_m = 20.0;        ///< reject fixes with any σ above this (m); σ = 0 and NaN always rejected
   double gnss_snap_s = 0.025;          ///< fixes within this of an integer second attach to that node
   double node_latency_s = 0.2;         ///< a node without GNSS is created this long after its second
+  /// A second without a fix gets no node when a camera node lies within this of it (s; IC-GVINS: 25 ms): two
+  /// nodes milliseconds apart make the marginalization lose the weak directions to rounding (GinsEstimator).
+  double node_min_spacing_s = 0.025;
   /// Floor on the reported position σ (m): a smaller σ (a receiver's 1e-10, a denormal) is raised to it before
   /// anything uses it (factor weights, chi-square tests, initialization). 5 mm is below any RTK fix's real
   /// accuracy and keeps the whitened residuals finite. YAML gnss.min_std_m.

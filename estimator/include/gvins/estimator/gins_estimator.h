@@ -76,6 +76,8 @@ struct GinsCounters {
   /// Of which merged away after their optimization (the others stayed and were marginalized: GinsWindow::addNode).
   int observation_nodes_removed = 0;
   int gnss_unused_vins = 0;          ///< mode vins: fixes after the initial GNSS period, not used
+  /// Integer seconds without a fix that got no node because a camera node lay within node_min_spacing_s.
+  int second_nodes_skipped = 0;
 };
 
 /// The estimator.
@@ -140,9 +142,9 @@ class GinsEstimator {
   /// Creates the node at t and optimizes; with `frame`, the node is a keyframe or an observation-frame node with
   /// that front-end result.
   void createNode(TimeNs t, const FrameResult* frame = nullptr);
-  /// Gives the waiting frames whose exposure the IMU covers and that come before the next GNSS-second node to
-  /// the front-end; keyframes and observation frames become nodes.
-  void processFrames();
+  /// Gives the waiting frames whose exposure the IMU covers and that come before `before` (normally the next
+  /// GNSS-second node) to the front-end; keyframes and observation frames become nodes.
+  void processFrames(TimeNs before);
   void processFrame(const ImageFrame& frame);
   /// After a keyframe optimization: landmark positions, culled landmarks and the calibration to the front-end.
   void feedBackToFrontend(const OptimizationStats& st);

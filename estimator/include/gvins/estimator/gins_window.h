@@ -22,6 +22,7 @@
 #include "gvins/common/nav_state.h"
 #include "gvins/estimator/gins_config.h"
 #include "gvins/estimator/initial_prior.h"
+#include "gvins/estimator/first_estimate_factor.h"
 #include "gvins/estimator/marginalization.h"
 #include "gvins/estimator/pose_manifold.h"
 #include "gvins/estimator/preintegration.h"
@@ -263,6 +264,9 @@ class GinsWindow {
   /// Marginalizes the oldest node; with visual reanchor_landmarks false the ids of the landmarks anchored in it,
   /// which leave the map with it, are appended to `marginalized`.
   void marginalizeOldest(std::vector<uint64_t>* marginalized);
+  /// f's cost function, wrapped (FirstEstimateFactor) so that its Jacobians with respect to the blocks in
+  /// first_estimates_ are taken at those values when config first_estimate_jacobians is on and f touches one.
+  std::shared_ptr<ceres::CostFunction> linearizedAtFirstEstimates(const WindowFactor& f) const;
   /// Adds the slowly varying part of the GNSS error (config gnss_correlated_variance_fraction) to the position
   /// block of a newest-pose covariance [δp, δθ].
   void addCorrelatedGnssVariance(Eigen::Matrix<double, 6, 6>* pose_covariance) const;
@@ -298,6 +302,8 @@ class GinsWindow {
   NavState prior_state_;
   ImuBias prior_bias_;
   MarginalizationPrior marg_;
+  /// First-Estimate Jacobians: each block the prior keeps, at the value it had when it first entered the prior.
+  std::map<const double*, FirstEstimate> first_estimates_;
   bool newest_optimized_ = false;       ///< optimize() ran since the newest node was appended
   int observation_nodes_removed_ = 0;   ///< since the previous optimize()
   // Camera
