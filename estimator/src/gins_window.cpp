@@ -441,8 +441,9 @@ void GinsWindow::marginalizeOldest(std::vector<uint64_t>* marginalized) {
   // Landmarks anchored here that later keyframes still see move their anchor first (their node-0 factors then
   // are no longer listed with node 0), unless the configuration marginalizes them; the others are marginalized
   // with the node.
-  if (camera_ && camera_->config.reanchor_landmarks) reanchorLandmarksOfOldest();
-  if (camera_ && !camera_->config.reanchor_landmarks && n0.frame) {
+  const bool reanchor = camera_ && camera_->config.reanchorLandmarks(config_.mode);
+  if (reanchor) reanchorLandmarksOfOldest();
+  if (camera_ && !reanchor && n0.frame) {
     // Every one leaves the map; the front-end drops its track, which would otherwise go on without a landmark.
     for (const auto& [id, l] : landmarks_)
       if (l.anchor_frame == n0.frame->frame_id) marginalized->push_back(id);

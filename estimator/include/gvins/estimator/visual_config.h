@@ -2,6 +2,7 @@
 /// Settings of the visual part of the sliding window (IC-GVINS paper §III.D–E; values from the paper and the
 /// public implementation where they exist). SI inside; the YAML keys (section `estimator.visual`) carry units.
 
+#include <optional>
 #include <string>
 
 #include "gvins/common/io/config_fields.h"
@@ -53,8 +54,11 @@ struct VisualConfig {
   /// keyframes still see it. true: it moves its anchor to the next keyframe that sees it and stays in the window;
   /// its observation in the marginalized keyframe is dropped, not marginalized, so the prior keeps nothing of it.
   /// false (IC-GVINS, ic_gvins.cc): it is marginalized with all its observations and leaves the map (the front-end
-  /// drops the track), so what it said about the scale stays in the prior.
-  bool reanchor_landmarks = true;
+  /// drops the track), so what it said about the scale stays in the prior. Unset: false in mode vins, where the
+  /// scale has nothing else to hold it (open_sky_loop_world seed 1: ATE 7.2 m against 31.4 m re-anchored), true
+  /// in gvins, where GNSS holds it and the long tracks pulled td (open sky: ATE 0.016 against 0.033 m).
+  std::optional<bool> reanchor_landmarks;
+  bool reanchorLandmarks(EstimatorMode mode) const { return reanchor_landmarks.value_or(mode != EstimatorMode::kVins); }
 
   /// Throws InputError naming `source` for values out of range.
   void validate(const std::string& source) const;
