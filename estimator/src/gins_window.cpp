@@ -468,7 +468,7 @@ void GinsWindow::marginalizeOldest(std::vector<uint64_t>* marginalized) {
   MarginalizationPrior next;
   const bool ok = next.compute(res, drop, poses);
   GVINS_ASSERT(ok, "marginalization failed to evaluate a residual");
-  if (config_.firstEstimateJacobians()) {
+  if (config_.first_estimate_jacobians) {
     // A block keeps the linearization point it had when it first entered the prior; one entering now gets its
     // current value; a block the prior no longer keeps (the dropped node's) leaves the list.
     std::map<const double*, FirstEstimate> kept;

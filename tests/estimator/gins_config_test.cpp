@@ -102,33 +102,21 @@ TEST(GinsConfig, WrittenYamlLoadsBack) {
   EXPECT_NEAR(d.zupt_rotation_std, 2e-4, 1e-15);
 }
 
-// The two settings left to the mode unless the file gives them: re-anchoring (off in vins, the IC-GVINS way, where
-// the marginalized tracks hold the scale) and First-Estimate Jacobians (on in vins, whose window has unobservable
-// directions); both written back only when set, and read back as set.
-TEST(GinsConfig, ReanchoringAndFirstEstimateJacobiansFollowTheModeUnlessTheFileSetsThem) {
-  const GinsConfig plain;
-  EXPECT_FALSE(plain.visual.reanchor_landmarks.has_value());
-  EXPECT_FALSE(plain.first_estimate_jacobians.has_value());
+// Re-anchoring is left to the mode unless the file gives it: off in vins (the IC-GVINS way, where the marginalized
+// tracks hold the scale), on otherwise; written back only when set, and read back as set.
+TEST(GinsConfig, ReanchoringFollowsTheModeUnlessTheFileSetsIt) {
+  EXPECT_FALSE(GinsConfig{}.visual.reanchor_landmarks.has_value());
   for (const EstimatorMode mode : {EstimatorMode::kGins, EstimatorMode::kVins, EstimatorMode::kGvins}) {
     GinsConfig c;
     c.mode = mode;
-    const bool vins = mode == EstimatorMode::kVins;
-    EXPECT_EQ(c.visual.reanchorLandmarks(mode), !vins) << toString(mode);
-    EXPECT_EQ(c.firstEstimateJacobians(), vins) << toString(mode);
+    EXPECT_EQ(c.visual.reanchorLandmarks(mode), mode != EstimatorMode::kVins) << toString(mode);
     for (const bool asked : {false, true}) {
-      const std::string v = asked ? "true" : "false";
-      GinsConfig d = parseGinsConfig("visual: {reanchor_landmarks: " + v + "}\nwindow: {first_estimate_jacobians: " + v + "}\n",
-                                     "test.yaml");
-      d.mode = mode;
+      const GinsConfig d =
+          parseGinsConfig(std::string("visual: {reanchor_landmarks: ") + (asked ? "true" : "false") + "}\n", "test.yaml");
       EXPECT_EQ(d.visual.reanchorLandmarks(mode), asked) << toString(mode);
-      EXPECT_EQ(d.firstEstimateJacobians(), asked) << toString(mode);
-      GinsConfig back = parseGinsConfig(ginsConfigToYaml(d), "config.yaml");
-      EXPECT_EQ(back.visual.reanchor_landmarks, std::optional<bool>(asked));
-      EXPECT_EQ(back.first_estimate_jacobians, std::optional<bool>(asked));
+      EXPECT_EQ(parseGinsConfig(ginsConfigToYaml(d), "config.yaml").visual.reanchor_landmarks, std::optional<bool>(asked));
     }
-    const GinsConfig unset = parseGinsConfig(ginsConfigToYaml(c), "config.yaml");
-    EXPECT_FALSE(unset.visual.reanchor_landmarks.has_value());
-    EXPECT_FALSE(unset.first_estimate_jacobians.has_value());
+    EXPECT_FALSE(parseGinsConfig(ginsConfigToYaml(c), "config.yaml").visual.reanchor_landmarks.has_value());
   }
 }
 

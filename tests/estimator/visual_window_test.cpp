@@ -931,6 +931,56 @@ TEST(VisualWindowMarginalization, WithoutReanchoringTheLongTracksStayInThePrior)
   EXPECT_LT(marginalized.position_variance, moved.position_variance);
 }
 
+// window.first_estimate_jacobians: the blocks the prior keeps get their linearization point when they enter it
+// (their values at that marginalization) and keep it while the estimate moves on; without the option there are
+// none. On these nearly exact measurements both ways reach the same estimate.
+TEST(VisualWindowMarginalization, FirstEstimatesAreTheKeptBlocksAtTheirFirstMarginalization) {
+  const World w = marginalizationWorld();
+  std::mt19937 rng(3);
+  Scene s = exactScene(w);
+  addPixelNoise(&s, 0.5, &rng);
+  GinsConfig cfg = windowConfig(12);  // 13 keyframes: the first is marginalized at the end of the solve
+  cfg.visual.reanchor_landmarks = false;
+  cfg.first_estimate_jacobians = true;
+  auto win = buildWindow(w, s, cfg);
+  win->optimize();
+  const std::vector<WindowFactor> f = win->factors();
+  ASSERT_FALSE(f.empty());
+  ASSERT_EQ(f.front().kind, WindowFactor::Kind::kMarginalization);
+  const std::vector<double*>& kept = f.front().blocks;
+  ASSERT_EQ(win->firstEstimates().size(), kept.size());
+  const WindowBlocks b = blocksOf(win.get());
+  for (double* block : kept) {
+    const auto it = win->firstEstimates().find(block);
+    ASSERT_NE(it, win->firstEstimates().end());
+    ASSERT_TRUE(it->second.value.has_value());
+    const std::vector<double>& v = *it->second.value;
+    EXPECT_EQ(v, std::vector<double>(block, block + v.size()));  // taken at the marginalization, nothing moved since
+    const bool pose = std::find(b.pose.begin(), b.pose.end(), block) != b.pose.end() || block == b.ext;
+    EXPECT_EQ(it->second.pose, pose);
+  }
+  // The estimate moves on (a second solve from a displaced newest node); the linearization points do not.
+  std::map<const double*, std::vector<double>> before;
+  for (const auto& [block, e] : win->firstEstimates()) before[block] = *e.value;
+  win->mutableNode(win->size() - 1).pose[0] += 0.05;
+  win->optimize();
+  for (const auto& [block, v] : before) {
+    const auto it = win->firstEstimates().find(block);
+    if (it == win->firstEstimates().end()) continue;  // left the prior with a later marginalization
+    EXPECT_EQ(*it->second.value, v);
+  }
+  // Without the option: no first estimates, and the same estimate to a millimetre.
+  cfg.first_estimate_jacobians = false;
+  auto plain = buildWindow(w, s, cfg);
+  plain->optimize();
+  EXPECT_TRUE(plain->firstEstimates().empty());
+  plain->mutableNode(plain->size() - 1).pose[0] += 0.05;
+  plain->optimize();
+  ASSERT_EQ(plain->size(), win->size());
+  for (size_t i = 0; i < win->size(); ++i)
+    EXPECT_LT((win->node(i).nav().p_w_b - plain->node(i).nav().p_w_b).norm(), 1e-3) << i;
+}
+
 TEST(VisualWindowMarginalization, ReducedProblemTakesTheGaussNewtonStepOfTheFullOne) {
   // The linear case of "the marginalized problem gives the solution of the full one": from x*, with new
   // information (a GNSS fix on the newest node 3–4 cm off its estimate, σ 1 cm), the Gauss-Newton step of the

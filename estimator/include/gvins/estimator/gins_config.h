@@ -50,11 +50,12 @@ struct GinsConfig {
   double huber_delta = 1.0;            ///< Huber loss on GNSS in the first pass (whitened units)
   double reintegration_sigmas = 6.0;   ///< re-integrate when a bias moved > this many GM σ from its linearization
   /// First-Estimate Jacobians (first_estimate_factor.h): every factor's Jacobian with respect to a block the
-  /// marginalization prior keeps is taken at the value the block had when it entered the prior. Unset: on in mode
-  /// vins (without GNSS the window has unobservable directions, along which the re-linearized factors and the
-  /// prior otherwise invent information), off in gins and gvins. YAML window.first_estimate_jacobians.
-  std::optional<bool> first_estimate_jacobians;
-  bool firstEstimateJacobians() const { return first_estimate_jacobians.value_or(mode == EstimatorMode::kVins); }
+  /// marginalization prior keeps is taken at the value the block had when it entered the prior. Off by default:
+  /// in mode vins it changed neither the consistency (ci_camera position ANEES 1.49 with, 1.52 without) nor the
+  /// accuracy beyond the seed-to-seed spread (open_sky_loop_world ATE 7.2 / 11.6 m with, 11.7 / 8.1 m without,
+  /// seeds 1 / 2), for 80 % more CPU per optimization (23.8 against 13.1 ms median on ci_camera seed 11): every
+  /// factor is evaluated twice. YAML window.first_estimate_jacobians.
+  bool first_estimate_jacobians = false;
 
   // GNSS
   bool gnss_enabled = true;            ///< use GNSS fixes (a run on a dataset: on when it has GNSS; YAML gnss.enabled)

@@ -241,6 +241,9 @@ class GinsWindow {
   /// at this window's parameter blocks. For covariance and consistency checks, e.g. comparing the prior a
   /// marginalization leaves with the problem it replaced.
   std::vector<WindowFactor> factors() const;
+  /// The linearization points of the first-estimate Jacobians (config first_estimate_jacobians): each block the
+  /// marginalization prior keeps, at its value when it first entered the prior. Empty with the option off.
+  const std::map<const double*, FirstEstimate>& firstEstimates() const { return first_estimates_; }
   /// The preintegration from node i to node i + 1 (i < size() − 1).
   const Preintegration& interval(size_t i) const { return *pre_[i]; }
   /// Odometer scale factor of the newest node.

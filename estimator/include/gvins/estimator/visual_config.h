@@ -55,7 +55,7 @@ struct VisualConfig {
   /// its observation in the marginalized keyframe is dropped, not marginalized, so the prior keeps nothing of it.
   /// false (IC-GVINS, ic_gvins.cc): it is marginalized with all its observations and leaves the map (the front-end
   /// drops the track), so what it said about the scale stays in the prior. Unset: false in mode vins, where the
-  /// scale has nothing else to hold it (open_sky_loop_world seed 1: ATE 7.2 m against 31.4 m re-anchored), true
+  /// scale has nothing else to hold it (open_sky_loop_world seed 1: ATE 11.7 m against 29.0 m re-anchored), true
   /// in gvins, where GNSS holds it and the long tracks pulled td (open sky: ATE 0.016 against 0.033 m).
   std::optional<bool> reanchor_landmarks;
   bool reanchorLandmarks(EstimatorMode mode) const { return reanchor_landmarks.value_or(mode != EstimatorMode::kVins); }
