@@ -174,6 +174,21 @@ TEST(ReportData, NodesCsvHoldsSigmaAndNeesWhereACovarianceWasComputed) {
     EXPECT_EQ(c.at(col)[1], "nan") << col;
 }
 
+// The NEES column is the unaligned one (the estimator's covariance is of its own state, as in gvins montecarlo),
+// while the error columns follow the report's alignment: with an alignment that takes out the whole position
+// error, the errors are zero and the NEES is what it was.
+TEST(ReportData, NodesCsvNeesIsTheUnalignedOneWhateverTheAlignment) {
+  ReportInput in = handMadeReport();
+  in.options.alignment = AlignmentMode::kPosYaw;  // as mode vins; the estimate is the truth shifted: all taken out
+  in.result = evaluateTrajectories(in.truth, in.est, in.options);
+  const fs::path dir = freshDir("nodes_aligned");
+  writeReportData(dir.string(), in);
+  const auto c = readCsv(dir / "nodes.csv", nullptr);
+  ASSERT_EQ(c.at("t_s").size(), 2u);
+  EXPECT_LT(std::abs(std::stod(c.at("err_x_m")[0])), 1e-9);  // aligned away
+  expectPrinted(c.at("nees_position")[0], 25.0 + 1.5625 + 1.0 / 0.09);
+}
+
 TEST(ReportData, GnssAndFramesCsvListEveryEpochAndFrame) {
   const fs::path dir = freshDir("gnss_frames");
   writeReportData(dir.string(), handMadeReport());

@@ -348,8 +348,11 @@ std::string nodesCsvHeader() {
 }
 
 std::string nodesCsvRow(TimeNs t0, const Sim3Transform& T, const ReportNode& n) {
-  // Nodes are aligned like the poses (p' = R s p + t, R' = R R_est): the position covariance turns with R, the
-  // body-frame attitude covariance does not change.
+  // Errors and σ are aligned like the poses (p' = R s p + t, R' = R R_est): the position covariance turns with R,
+  // the body-frame attitude covariance does not change. The NEES is not: the covariance is the estimator's, of its
+  // own unaligned state, and an alignment fitted to the whole run (posyaw in mode vins) takes out errors the
+  // covariance rightly holds (the absolute position and yaw vins cannot observe). So it is computed on the
+  // unaligned node, as gvins montecarlo's ANEES (tools/gins_scenario.cpp scoreOptimization) does.
   const StampedPose est = T.apply(n.est);
   const Eigen::Vector3d d = est.p - n.truth.p;
   const Eigen::Vector3d axis = attitudeAxisError(n.truth, est);
@@ -370,7 +373,7 @@ std::string nodesCsvRow(TimeNs t0, const Sim3Transform& T, const ReportNode& n) 
     C.bottomLeftCorner<3, 3>() = C.topRightCorner<3, 3>().transpose();
     sigma_p = C.diagonal().head<3>().cwiseSqrt();
     sigma_a = C.diagonal().tail<3>().cwiseSqrt() * kRadToDeg;
-    nees = poseNees(est, n.truth, C);
+    nees = poseNees(n.est, n.truth, *n.covariance);
   }
   for (int k = 0; k < 3; ++k) cell(s, sigma_p[k]);
   for (int k = 0; k < 3; ++k) cell(s, sigma_a[k]);
