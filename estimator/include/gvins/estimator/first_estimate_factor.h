@@ -6,13 +6,14 @@
 /// prior built from visual-inertial factors has no information along the system's unobservable directions
 /// (global position and yaw once GNSS is gone: the zero eigenvalues the prior's guard drops), but those
 /// directions depend on the state (a yaw turns every position about the vertical), so once the other factors
-/// are re-linearized at newer estimates their null space and the prior's no longer match and the sum holds
-/// information along directions nothing observes. Measured on ci_camera mode vins without re-anchoring: the
-/// east σ of the newest node fell from 0.23 m to 0.013 m in one solve while the error stayed at 0.19 m (position
-/// NEES 100–400). Evaluating every factor's Jacobian with respect to a block the prior keeps at the value the
-/// block had when it first entered the prior keeps one linearization point per state, and the null space
-/// with it (Huang, Mourikis, Roumeliotis, "A First-Estimates Jacobian EKF for Improving SLAM Consistency",
-/// ISER 2008; Dong-Si, Mourikis, "Consistency Analysis for Sliding-Window Visual Odometry", ICRA 2012).
+/// are re-linearized at newer estimates their null space and the prior's no longer match and the sum can hold
+/// information along directions nothing observes. Evaluating every factor's Jacobian with respect to a block the
+/// prior keeps at the value the block had when it first entered the prior keeps one linearization point per
+/// state, and the null space with it (Huang, Mourikis, Roumeliotis, "A First-Estimates Jacobian EKF for Improving
+/// SLAM Consistency", ISER 2008; Dong-Si, Mourikis, "Consistency Analysis for Sliding-Window Visual Odometry",
+/// ICRA 2012). Opt-in (GinsConfig::first_estimate_jacobians): on our runs the over-confidence it was built for
+/// came from nodes milliseconds apart instead (GinsEstimator::createDueNodes), and with that fixed it changed
+/// neither the consistency nor the accuracy measurably, at 80 % more CPU (doc/visual_estimator.md).
 ///
 /// Pose blocks (PoseManifold, 7 ambient / 6 tangent): the inner factor's ambient Jacobian at the first estimate
 /// x_f is turned back into its tangent Jacobian there (· PlusJacobian(x_f)) and then into the ambient Jacobian
