@@ -50,11 +50,9 @@ bool FirstEstimateFactor::Evaluate(double const* const* parameters, double* resi
     Eigen::Map<RowMajor> ambient(jacobians[i], rows, kPoseAmbientSize);
     Eigen::Matrix<double, 7, 6, Eigen::RowMajor> plus_f;
     manifold.PlusJacobian(e.value->data(), plus_f.data());
-    const Eigen::MatrixXd tangent = ambient * plus_f;
+    const Eigen::Matrix<double, Eigen::Dynamic, 6> tangent = ambient * plus_f;
     const Eigen::Quaterniond q(parameters[i][6], parameters[i][3], parameters[i][4], parameters[i][5]);
-    const Eigen::Matrix<double, 4, 3> plus_q = quaternionPlusJacobian(q.normalized());
-    ambient.leftCols<3>() = tangent.leftCols<3>();
-    ambient.rightCols<4>() = tangent.rightCols<3>() * (4.0 * plus_q.transpose());
+    poseTangentToAmbient<Eigen::Dynamic>(tangent, q.normalized(), jacobians[i]);
   }
   return true;
 }

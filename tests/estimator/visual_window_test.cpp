@@ -27,6 +27,8 @@
 #include <ceres/loss_function.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
+#include <functional>
+
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -233,8 +235,10 @@ NodeGnss exactFix(const World& w, int k) {
 /// The window fed with the world's nodes and the scene's frames: start at the truth (the initial priors are
 /// centred on it), then preintegrations from the samples; each keyframe brings the landmarks it is the first to see.
 /// `assumed_td_s`: the td the window starts from (the truth is 0).
+/// `after_node` (optional) runs after each node is appended and its frame attached, as a run optimizes per node.
 std::unique_ptr<GinsWindow> buildWindow(const World& w, const Scene& s, const GinsConfig& cfg,
-                                        double assumed_td_s = 0.0) {
+                                        double assumed_td_s = 0.0,
+                                        const std::function<void(GinsWindow&)>& after_node = {}) {
   auto win = std::make_unique<GinsWindow>(cfg);
   win->enableCamera(cameraSetup(w, cfg, assumed_td_s));
   std::set<uint64_t> known;
@@ -257,6 +261,7 @@ std::unique_ptr<GinsWindow> buildWindow(const World& w, const Scene& s, const Gi
     for (int i = a; i < b; ++i) pre->integrate(w.run.samples[static_cast<size_t>(i)]);
     win->addNode(pre, World::hasGnss(b) ? std::optional<NodeGnss>(exactFix(w, b)) : std::nullopt);
     attach(b);
+    if (after_node) after_node(*win);
   }
   return win;
 }
@@ -932,53 +937,73 @@ TEST(VisualWindowMarginalization, WithoutReanchoringTheLongTracksStayInThePrior)
 }
 
 // window.first_estimate_jacobians: the blocks the prior keeps get their linearization point when they enter it
-// (their values at that marginalization) and keep it while the estimate moves on; without the option there are
-// none. On these nearly exact measurements both ways reach the same estimate.
+// (their values at that marginalization) and keep it through later solves and marginalizations while the estimate
+// moves on; without the option there are none. The window is solved after every node, as a run does, with a
+// camera window of 6 keyframes, so that it marginalizes many times. On these nearly exact measurements both ways
+// reach the same estimate.
 TEST(VisualWindowMarginalization, FirstEstimatesAreTheKeptBlocksAtTheirFirstMarginalization) {
   const World w = marginalizationWorld();
   std::mt19937 rng(3);
   Scene s = exactScene(w);
   addPixelNoise(&s, 0.5, &rng);
-  GinsConfig cfg = windowConfig(12);  // 13 keyframes: the first is marginalized at the end of the solve
+  GinsConfig cfg = windowConfig(6);
   cfg.visual.reanchor_landmarks = false;
   cfg.first_estimate_jacobians = true;
-  auto win = buildWindow(w, s, cfg);
-  win->optimize();
-  const std::vector<WindowFactor> f = win->factors();
-  ASSERT_FALSE(f.empty());
-  ASSERT_EQ(f.front().kind, WindowFactor::Kind::kMarginalization);
-  const std::vector<double*>& kept = f.front().blocks;
-  ASSERT_EQ(win->firstEstimates().size(), kept.size());
+  std::map<const double*, std::vector<double>> first_seen;  // each block's first estimate when it appeared
+  int marginalizations = 0, kept_through = 0, moved = 0;
+  const auto check = [&](GinsWindow& win) {
+    if (win.size() < 2) return;
+    win.optimize();
+    const std::vector<WindowFactor> f = win.factors();
+    if (f.empty() || f.front().kind != WindowFactor::Kind::kMarginalization) {
+      EXPECT_TRUE(win.firstEstimates().empty());
+      return;
+    }
+    ++marginalizations;
+    // Exactly the prior's blocks.
+    const std::set<const double*> kept(f.front().blocks.begin(), f.front().blocks.end());
+    ASSERT_EQ(win.firstEstimates().size(), kept.size());
+    for (const auto& [block, e] : win.firstEstimates()) {
+      ASSERT_EQ(kept.count(block), 1u);
+      ASSERT_TRUE(e.value.has_value());
+      const auto it = first_seen.find(block);
+      if (it == first_seen.end()) {
+        first_seen.emplace(block, *e.value);
+      } else {
+        EXPECT_EQ(*e.value, it->second);  // unchanged since it entered the prior
+        ++kept_through;
+      }
+      if (*e.value != std::vector<double>(block, block + e.value->size())) ++moved;
+    }
+    // A block that left the prior left with its node, whose memory a later node may reuse: forget it.
+    for (auto it = first_seen.begin(); it != first_seen.end();)
+      it = win.firstEstimates().count(it->first) == 0 ? first_seen.erase(it) : std::next(it);
+  };
+  auto win = buildWindow(w, s, cfg, 0.0, check);
+  EXPECT_GT(marginalizations, 5);
+  EXPECT_GT(kept_through, 20);  // blocks stayed in the prior over several marginalizations
+  EXPECT_GT(moved, 20);         // and their estimates moved away from the linearization point meanwhile
+  // Pose flags: every node pose the prior keeps, and the extrinsic (the one other pose block); no other block.
   const WindowBlocks b = blocksOf(win.get());
-  for (double* block : kept) {
-    const auto it = win->firstEstimates().find(block);
-    ASSERT_NE(it, win->firstEstimates().end());
-    ASSERT_TRUE(it->second.value.has_value());
-    const std::vector<double>& v = *it->second.value;
-    EXPECT_EQ(v, std::vector<double>(block, block + v.size()));  // taken at the marginalization, nothing moved since
-    const bool pose = std::find(b.pose.begin(), b.pose.end(), block) != b.pose.end() || block == b.ext;
-    EXPECT_EQ(it->second.pose, pose);
+  int other_poses = 0;
+  for (const auto& [block, e] : win->firstEstimates()) {
+    const bool node_pose = std::find(b.pose.begin(), b.pose.end(), block) != b.pose.end();
+    if (node_pose) {
+      EXPECT_TRUE(e.pose);
+    }
+    if (e.pose && !node_pose) ++other_poses;
   }
-  // The estimate moves on (a second solve from a displaced newest node); the linearization points do not.
-  std::map<const double*, std::vector<double>> before;
-  for (const auto& [block, e] : win->firstEstimates()) before[block] = *e.value;
-  win->mutableNode(win->size() - 1).pose[0] += 0.05;
-  win->optimize();
-  for (const auto& [block, v] : before) {
-    const auto it = win->firstEstimates().find(block);
-    if (it == win->firstEstimates().end()) continue;  // left the prior with a later marginalization
-    EXPECT_EQ(*it->second.value, v);
-  }
-  // Without the option: no first estimates, and the same estimate to a millimetre.
+  EXPECT_EQ(other_poses, 1);
+  // Without the option: no first estimates, and nearly the same estimate (measured: 1.1 mm apart at most after the
+  // ~25 marginalizations, against errors of a few mm from the truth).
   cfg.first_estimate_jacobians = false;
-  auto plain = buildWindow(w, s, cfg);
-  plain->optimize();
-  EXPECT_TRUE(plain->firstEstimates().empty());
-  plain->mutableNode(plain->size() - 1).pose[0] += 0.05;
-  plain->optimize();
+  auto plain = buildWindow(w, s, cfg, 0.0, [](GinsWindow& x) {
+    if (x.size() >= 2) x.optimize();
+    EXPECT_TRUE(x.firstEstimates().empty());
+  });
   ASSERT_EQ(plain->size(), win->size());
   for (size_t i = 0; i < win->size(); ++i)
-    EXPECT_LT((win->node(i).nav().p_w_b - plain->node(i).nav().p_w_b).norm(), 1e-3) << i;
+    EXPECT_LT((win->node(i).nav().p_w_b - plain->node(i).nav().p_w_b).norm(), 5e-3) << i;
 }
 
 TEST(VisualWindowMarginalization, ReducedProblemTakesTheGaussNewtonStepOfTheFullOne) {

@@ -37,11 +37,12 @@ class PoseManifold final : public ceres::Manifold {
 Eigen::Matrix<double, 4, 3> quaternionPlusJacobian(const Eigen::Quaterniond& q);
 
 /// Converts an n×6 Jacobian with respect to the pose tangent [δp, δθ] at q into the n×7 ambient Jacobian
-/// (row-major, as Ceres hands it out) with ambient · PlusJacobian == tangent. `ambient` has n rows.
+/// (row-major, as Ceres hands it out) with ambient · PlusJacobian == tangent. `ambient` has n rows (Rows may be
+/// Eigen::Dynamic). `tangent` must not alias `ambient`.
 template <int Rows>
 void poseTangentToAmbient(const Eigen::Matrix<double, Rows, 6>& tangent, const Eigen::Quaterniond& q,
                           double* ambient) {
-  Eigen::Map<Eigen::Matrix<double, Rows, 7, Eigen::RowMajor>> out(ambient);
+  Eigen::Map<Eigen::Matrix<double, Rows, 7, Eigen::RowMajor>> out(ambient, tangent.rows(), 7);
   out.template leftCols<3>() = tangent.template leftCols<3>();
   // PlusJacobian's quaternion block is ½ M with orthonormal columns M (unit q), so its pseudo-inverse is 2 Mᵀ.
   const Eigen::Matrix<double, 4, 3> plus_q = quaternionPlusJacobian(q);
