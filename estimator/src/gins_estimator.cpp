@@ -165,7 +165,7 @@ void GinsEstimator::addGnss(const GnssFix& fix) {
   if (!config_.gnss_enabled) return;  // switched off by the configuration: received, never used
   // Mode vins: GNSS sets up the w frame and the heading, then the camera and the IMU go on alone.
   if (config_.mode == EstimatorMode::kVins && initialized_ &&
-      fix.t > window_start_t_ + secondsToNs(config_.visual.vins_gnss_s)) {
+      fix.t > init_t_ + secondsToNs(config_.visual.vins_gnss_s)) {
     ++counters_.gnss_unused_vins;
     return;
   }
@@ -251,7 +251,11 @@ void GinsEstimator::processInitEpochs() {
     const auto it0 = init_gnss_.find(t0);
     GVINS_ASSERT(it0 != init_gnss_.end(), "initial node at an epoch without a stored fix");
     window_.start(t0, init->state, init->bias, init->prior, it0->second);
-    window_start_t_ = t0;
+    // Mode vins's GNSS period runs from here, the epoch that gave the heading, not from t0: a start from rest
+    // puts t0 at the last static epoch, up to init.max_backtrack_s earlier, and counted from there the period
+    // could end before the vehicle had moved far enough to pin the heading (ci_corridor_tunnel_world seed 15:
+    // GNSS float, the heading epoch 7 s after t0, no fix used after it, yaw off by 30 degrees).
+    init_t_ = t_node;
     initialized_ = true;
     ++counters_.gnss_used;
     ++counters_.nodes;

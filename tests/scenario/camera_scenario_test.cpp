@@ -85,6 +85,15 @@ TEST(CameraCiScenario, VinsLeavesGnssAfterFiveSecondsAndMeetsBoundsFromSeedDistr
   // GNSS only at the start: the fixes after the first 5 s reached the estimator and were left out.
   EXPECT_GT(f.run.counters.gnss_unused_vins, 20);
   EXPECT_LT(f.run.counters.gnss_used, 20);
+  // Those 5 s run from the initialization (the epoch that gave the heading, where the output starts), not from
+  // the window's first node: from rest that node is the last static epoch, seconds earlier, and the period
+  // then ended before the vehicle had moved far enough to pin the heading. The newest fix used is the last
+  // optimization that brought one more GNSS factor into the window.
+  ASSERT_FALSE(f.run.trajectory.empty());
+  TimeNs last_fix = 0;
+  for (size_t i = 1; i < f.run.stats.size(); ++i)
+    if (f.run.stats[i].gnss_factors > f.run.stats[i - 1].gnss_factors) last_fix = f.run.stats[i].t;
+  EXPECT_GE(nsToSeconds(last_fix - f.run.trajectory.front().t), 4.5);
   testing_bounds::expectWithinStoredBounds(f, "ci_camera.yaml", "vins");
 }
 
