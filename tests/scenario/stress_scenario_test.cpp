@@ -20,7 +20,7 @@ constexpr uint64_t kSeed = 11;
 
 struct StressCase {
   const char* file;   ///< scenarios/FILE
-  const char* mode;   ///< gins, or gvins for the rendered ones
+  const char* mode;   ///< gins, or gvins (or vins) for the rendered ones
   const char* what;   ///< the stress it stands for
 };
 
@@ -67,8 +67,8 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // Camera scenarios on worlds generated along their route (doc/world_generator.md): turns, bumps in the geometry.
-// The CI cuts of the paper routes' camera worlds run in mode gvins only (CI time; their vins bounds, where stored,
-// are checked by `gvins scenario --mode vins`). ci_campus_2554_world joined in session 13: with the estimator since
+// The CI cuts of the paper routes' camera worlds run in mode gvins (CI time; the other vins bounds are checked by
+// `gvins scenario --mode vins`), and the exp-2 and exp-1 cuts in mode vins too (WorldVins below). ci_campus_2554_world joined in session 13: with the estimator since
 // the marginalization guard's fix, its seeds 11..20 all hold the bounds regenerated from seeds 1..10 (before, seeds
 // 11 and 15 missed them; doc/scenario_library.md). ci_wuhan_world (the recorded Wuhan track's shipped excerpt on its
 // urban world) took 36 s in ctest before the renderer's exact cell culls (doc/camera_pipeline.md "Third round");
@@ -81,6 +81,20 @@ INSTANTIATE_TEST_SUITE_P(
                       StressCase{"ci_campus_2554_world.yaml", "gvins", "exp-3b cut: campus, stop, turn, canopy over a bump"},
                       StressCase{"ci_corridor_tunnel_world.yaml", "gvins", "exp-1 cut: corridor, turn, tunnel without GNSS"},
                       StressCase{"ci_wuhan_world.yaml", "gvins", "Wuhan replay cut: stop, two turns, canopy GNSS float"}),
+    [](const ::testing::TestParamInfo<StressCase>& i) {
+      std::string n = i.param.file;
+      return n.substr(0, n.size() - 5);
+    });
+
+// IC-VINS (GNSS for the first 5 s after the initialization only) on the exp-2 cut (open field, a turn, the hill)
+// and the exp-1 cut (float GNSS in the corridor, so the heading comes from the first metres; then the turn and the
+// dark tunnel): the paper's exp-1 is about exactly this, visual-inertial navigation through degenerate scenes
+// without GNSS. Until session 18 a vins run ended its GNSS period at the initialization from rest, and one of 10
+// seeds of each went more than 10 m off (no bound was stored); since then none of 20 (exp-1) or 10 (exp-2) does.
+INSTANTIATE_TEST_SUITE_P(
+    WorldVins, StressScenario,
+    ::testing::Values(StressCase{"ci_open_sky_world.yaml", "vins", "exp-2 cut without GNSS after the start"},
+                      StressCase{"ci_corridor_tunnel_world.yaml", "vins", "exp-1 cut without GNSS after the start"}),
     [](const ::testing::TestParamInfo<StressCase>& i) {
       std::string n = i.param.file;
       return n.substr(0, n.size() - 5);
