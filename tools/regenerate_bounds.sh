@@ -34,6 +34,7 @@ library=(
   ci_camera.yaml:gvins:10
   ci_camera.yaml:vins:10
   ci_camera_calibration.yaml:gvins:10
+  ci_camera_calibration.yaml:vins:10
   consistency_matched_camera.yaml:gvins:10
   ci_darkness.yaml:gvins:10
   ci_textureless.yaml:gvins:10
