@@ -50,6 +50,7 @@ library=(
   ci_campus_1535_world.yaml:vins:10
   ci_open_sky_world.yaml:vins:10
   ci_corridor_tunnel_world.yaml:vins:10
+  ci_campus_2554_world.yaml:vins:10
   bumps_camera.yaml:gvins:10
   campus_traffic_camera.yaml:gvins:10
   tunnel_camera.yaml:gvins:10
