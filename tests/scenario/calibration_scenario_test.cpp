@@ -1,7 +1,7 @@
 // CI scenario test (label "scenario") of the online camera calibration: scenarios/ci_camera_calibration.yaml is
 // ci_camera with sensors.yaml off the true calibration (the one the frames are rendered with) by 2 cm, 0.5 deg and
-// 5 ms (sensors.camera.assumed). Modes gvins and vins, seed 11 (outside the stored distributions' seeds 1..10). The estimator
-// starts from the assumed values, holds them until the window is full, then estimates T_b_c and td; the final
+// 5 ms (sensors.camera.assumed). Modes gvins and vins, seed 11 (outside the stored distributions' seeds 1..10). The
+// estimator starts from the assumed values, holds them until the window is full, then estimates T_b_c and td; the final
 // calibration errors (extrinsic_translation_error_m, extrinsic_rotation_error_deg, td_abs_error_ms) are metrics of
 // the stored distribution (scenarios/bounds/ci_camera_calibration.MODE.yaml) and bounded by it like the accuracy.
 // What the distribution says about discovery (doc/visual_estimator.md, "Online calibration"): the rotation error

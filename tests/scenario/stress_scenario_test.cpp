@@ -68,9 +68,10 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Camera scenarios on worlds generated along their route (doc/world_generator.md): turns, bumps in the geometry.
 // The CI cuts of the paper routes' camera worlds run in mode gvins (CI time; the other vins bounds are checked by
-// `gvins scenario --mode vins`), and the exp-2 and exp-1 cuts in mode vins too (WorldVins below). ci_campus_2554_world joined in session 13: with the estimator since
-// the marginalization guard's fix, its seeds 11..20 all hold the bounds regenerated from seeds 1..10 (before, seeds
-// 11 and 15 missed them; doc/scenario_library.md). ci_wuhan_world (the recorded Wuhan track's shipped excerpt on its
+// `gvins scenario --mode vins`), and the exp-2 and exp-1 cuts in mode vins too (WorldVins below).
+// ci_campus_2554_world joined in session 13: with the estimator since the marginalization guard's fix, its seeds
+// 11..20 all hold the bounds regenerated from seeds 1..10 (before, seeds 11 and 15 missed them;
+// doc/scenario_library.md). ci_wuhan_world (the recorded Wuhan track's shipped excerpt on its
 // urban world) took 36 s in ctest before the renderer's exact cell culls (doc/camera_pipeline.md "Third round");
 // 16 s alone after.
 INSTANTIATE_TEST_SUITE_P(
