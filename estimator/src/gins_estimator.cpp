@@ -330,16 +330,19 @@ void GinsEstimator::createDueNodes() {
     const TimeNs latency = secondsToNs(config_.node_latency_s);
     if (!has_gnss && imu_.endTime() < next_node_t_ + latency) break;
     if (!has_gnss && frontend_) {
-      // A second without a fix needs no node of its own when a camera node lies within node_min_spacing_s of it:
-      // the frames exposed up to that long after the second are processed first, and if one of them (or one
-      // just before the second) became a node, the second is skipped. Two nodes a few milliseconds apart make
-      // the preintegration between them all but rigid (position information ~1e18 /m² over 4 ms), and the
-      // marginalization's Schur complement then loses the small information of the unobservable directions to
-      // rounding: on ci_camera mode vins one marginalization cut the newest node's east σ from 0.23 m to 0.013 m
-      // at the same estimate. IC-GVINS keeps its nodes 25 ms apart the same way (it attaches a fix within
-      // 25 ms of a keyframe to that keyframe).
+      // A second without a fix needs no node of its own when a camera node lies within node_min_spacing_s before
+      // it or among the frames exposed up to min(node_min_spacing_s, node_latency_s) after it (processed first).
+      // Two nodes a few milliseconds apart make the preintegration between them all but rigid (position
+      // information ~1e18 /m² over 4 ms), and the marginalization's Schur complement then loses the small
+      // information of the unobservable directions to rounding: on ci_camera mode vins one marginalization cut the
+      // newest node's east σ from 0.23 m to 0.013 m at the same estimate. IC-GVINS keeps its nodes 25 ms apart the
+      // same way (it attaches a fix within 25 ms of a keyframe to that keyframe). A larger spacing (0.49 s: every
+      // second the camera's nodes cover) makes mode vins's window leaner and faster (ci_camera seed 11: 18 -> 11
+      // nodes, FGO median 11.8 -> 7.9 ms) but drifted more on the full-length open field (doc/visual_estimator.md,
+      // "Seconds the camera covers"); looking no further ahead than the latency keeps the frames from waiting
+      // longer for the decision than they do for the latency.
       const TimeNs spacing = secondsToNs(config_.node_min_spacing_s);
-      processFrames(next_node_t_ + spacing);
+      processFrames(next_node_t_ + std::min(spacing, latency));
       if (!initialized_) break;
       if (window_.newest().t > next_node_t_ - spacing) {
         ++counters_.second_nodes_skipped;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "gvins/common/error.h"
@@ -45,8 +46,9 @@ const Rendered& rendered() {
   return r;
 }
 
-tools::GinsSeedFigures runMode(const std::string& mode, const tools::GinsConfigAdjust& adjust = {}) {
-  VectorStream stream(rendered().measurements);
+tools::GinsSeedFigures runMode(const std::string& mode, const tools::GinsConfigAdjust& adjust = {},
+                               const std::vector<Measurement>* measurements = nullptr) {
+  VectorStream stream(measurements != nullptr ? *measurements : rendered().measurements);
   return tools::runGinsScenario(*rendered().sim, stream, adjust, 0.0, mode);
 }
 
@@ -100,18 +102,43 @@ TEST(CameraCiScenario, VinsLeavesGnssAfterFiveSecondsAndMeetsBoundsFromSeedDistr
 // Mode vins's covariance covers its error (issue #12, consistency): without GNSS the window has unobservable
 // directions, and a GNSS second without a fix a few milliseconds from a keyframe (frames on the 0.1 s grid, td
 // a few ms) made the marginalization invent information along them (rounding against the near-rigid 4 ms
-// preintegration): this seed's mean position NEES was 41.9, its σ 5x too small. Such seconds now get no node
-// (gnss.node_min_spacing_s, 25 ms as IC-GVINS): mean NEES 1.13 (ideal 3).
+// preintegration): this seed's mean position NEES was 41.9, its σ 5x too small. Such seconds get no node
+// (gnss.node_min_spacing_s; 25 ms in session 17: mean NEES 1.13, ideal 3).
 TEST(CameraCiScenario, VinsCovarianceCoversItsErrorWithoutNodesCrowdingTheKeyframes) {
   GVINS_REQUIRE_GL();
   const tools::GinsSeedFigures f =
       runMode("vins", [](tools::RunConfig& rc) { rc.estimator.compute_covariance = true; });
-  EXPECT_GT(f.run.counters.second_nodes_skipped, 0);  // a second next to a keyframe went without a node (3)
+  EXPECT_GT(f.run.counters.second_nodes_skipped, 0);  // a second next to a camera node went without a node
   ASSERT_GT(f.nees_pos.size(), 50u);
   double sum = 0.0;
   for (double n : f.nees_pos) sum += n;
   // The upper 95 % bound of the mean of 10 runs' χ²(3) (1.68..4.70) taken for this one run's mean over its nodes.
   EXPECT_LT(sum / static_cast<double>(f.nees_pos.size()), 4.70);
+}
+
+// With gnss.node_min_spacing_s at 0.49 s (opt-in; doc/visual_estimator.md "Seconds the camera covers") the
+// camera's keyframes and observation frames (at most ~0.5 s apart) cover every second while frames arrive: a second
+// without a fix (here every one after mode vins's 5 s of GNSS) gets no node of its own, and the window holds camera
+// nodes only (with the default 25 ms, 23 such nodes are made on this seed). When the frames stop, the seconds get
+// their nodes again, so the IMU intervals stay bounded through a camera outage.
+TEST(CameraCiScenario, VinsSecondsGetNodesOnlyWhereTheCameraGivesNoneWithTheWideSpacing) {
+  GVINS_REQUIRE_GL();
+  const tools::GinsConfigAdjust wide = [](tools::RunConfig& rc) { rc.estimator.node_min_spacing_s = 0.49; };
+  const tools::GinsSeedFigures covered = runMode("vins", wide);
+  EXPECT_EQ(covered.run.counters.nodes_without_gnss, 0);
+  EXPECT_GT(covered.run.counters.second_nodes_skipped, 20);
+  // The same run with the frames of 35..41 s (moving, after the GNSS period) taken out.
+  const TimeNs t_start = measurementTime(rendered().measurements.front());
+  std::vector<Measurement> outage;
+  for (const Measurement& m : rendered().measurements) {
+    const double t = nsToSeconds(measurementTime(m) - t_start);
+    if (std::holds_alternative<ImageFrame>(m) && t > 35.0 && t < 41.0) continue;
+    outage.push_back(m);
+  }
+  const tools::GinsSeedFigures dark = runMode("vins", wide, &outage);
+  EXPECT_EQ(dark.run.status, GinsStatus::kRunning);
+  EXPECT_GE(dark.run.counters.nodes_without_gnss, 4);  // the seconds 36..40 at least, minus the edges
+  EXPECT_LE(dark.run.counters.nodes_without_gnss, 7);
 }
 
 }  // namespace
