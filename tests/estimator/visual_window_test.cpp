@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -27,8 +28,6 @@
 #include <ceres/loss_function.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
-#include <functional>
-
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -994,8 +993,9 @@ TEST(VisualWindowMarginalization, FirstEstimatesAreTheKeptBlocksAtTheirFirstMarg
     if (e.pose && !node_pose) ++other_poses;
   }
   EXPECT_EQ(other_poses, 1);
-  // Without the option: no first estimates, and nearly the same estimate (measured: 1.1 mm apart at most after the
-  // ~25 marginalizations, against errors of a few mm from the truth).
+  // Without the option: no first estimates, and nearly the same estimate (measured: 1.08 mm apart at most after the
+  // ~25 marginalizations, against errors of a few mm from the truth; the bound leaves room for other compilers'
+  // rounding, not for a different solution).
   cfg.first_estimate_jacobians = false;
   auto plain = buildWindow(w, s, cfg, 0.0, [](GinsWindow& x) {
     if (x.size() >= 2) x.optimize();
@@ -1003,7 +1003,7 @@ TEST(VisualWindowMarginalization, FirstEstimatesAreTheKeptBlocksAtTheirFirstMarg
   });
   ASSERT_EQ(plain->size(), win->size());
   for (size_t i = 0; i < win->size(); ++i)
-    EXPECT_LT((win->node(i).nav().p_w_b - plain->node(i).nav().p_w_b).norm(), 5e-3) << i;
+    EXPECT_LT((win->node(i).nav().p_w_b - plain->node(i).nav().p_w_b).norm(), 2e-3) << i;
 }
 
 TEST(VisualWindowMarginalization, ReducedProblemTakesTheGaussNewtonStepOfTheFullOne) {

@@ -6,8 +6,8 @@
 //
 // ci_camera, shortened (30 m at 2.5 m/s after a 10 s static start) and at half its resolution (320x256, same field
 // of view) so that rendering it twice stays cheap; 10 Hz, and the front-end's pixel thresholds halved with the
-// resolution (by both routes alike), so that the camera takes part in the window as in ci_camera. Mode gvins: the
-// modes differ in the configuration only, which is compared too.
+// resolution (by both routes alike), so that the camera takes part in the window as in ci_camera. Modes gvins and
+// vins (vins resolves the front-end's settings and its GNSS period differently), the configurations compared too.
 //
 // By hand, every shipped camera scenario at full length and resolution (minutes each):
 //   GVINS_ROUTE_FULL_LENGTH=1 build/release/tests/gvins_camera_scenario_tests --gtest_filter='*CameraRoute*'
@@ -86,51 +86,54 @@ class CameraRouteEquivalence : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CameraRouteEquivalence, InProcessAndThroughPngsGiveBitIdenticalTrajectories) {
   GVINS_REQUIRE_GL();
-  const std::string mode = "gvins";
   const std::string name = GetParam();
   const bool short_ci = name == kShortCiCamera;
   const sim::Simulator simulator(
       short_ci ? shortCiCamera()
                : sim::loadScenario(std::string(GVINS_SOURCE_DIR) + "/scenarios/" + name + ".yaml", GVINS_SOURCE_DIR));
-
-  // In-process (gvins scenario).
-  tools::RunConfig config_mem = tools::runConfigForDataset(simulator.sensors());
-  tools::applyMode(&config_mem, mode, config_mem.camera.has_value());
-  if (short_ci) halfResolutionThresholds(&config_mem.frontend);
-  sim::CameraMeasurementStream mem(simulator);
-  const tools::GinsRunResult a = tools::runGins(mem, config_mem);
-
-  // Through the disk (gvins simulate + gvins run).
+  // Through the disk (gvins simulate), written once for both modes.
   const std::string dir = test::scratchPath("camera_route_" + name);
   std::filesystem::remove_all(dir);
   sim::writeDataset(simulator, dir);
-  // As `gvins run` reads it: every file streamed, configured by the reader's checks.
-  DatasetReaderOptions streamed;
-  streamed.keep_samples = false;
-  DatasetReader reader(dir, streamed);
-  tools::RunConfig config_disk = tools::runConfigForDataset(reader, std::nullopt);
-  tools::applyMode(&config_disk, mode, reader.imageSummary().count > 0);
-  if (short_ci) halfResolutionThresholds(&config_disk.frontend);
-  const tools::GinsRunResult b = tools::runGins(reader, config_disk);
-  std::filesystem::remove_all(dir);
 
-  EXPECT_EQ(tools::runConfigToYaml(config_mem), tools::runConfigToYaml(config_disk));
-  EXPECT_EQ(a.status, GinsStatus::kRunning);
-  // The camera took part, by both routes alike.
-  EXPECT_GT(a.counters.keyframes, 5) << a.counters.frames_received << " frames, " << a.counters.frames_processed
-                                     << " processed, " << a.counters.frames_before_init << " before init, "
-                                     << a.counters.observation_frames << " observation frames";
-  EXPECT_EQ(a.counters.keyframes, b.counters.keyframes);
-  int factors = 0;
-  for (const OptimizationStats& st : a.stats) factors += st.visual_factors;
-  EXPECT_GT(factors, 100);
-  EXPECT_EQ(a.counters.frames_processed, b.counters.frames_processed);
-  EXPECT_EQ(b.images_unreadable, 0);
-  EXPECT_EQ(a.counters.optimizations, b.counters.optimizations);
-  ASSERT_GT(a.trajectory.size(), 300u);
-  expectBitIdentical(a, b);
-  std::printf("%s, mode %s: %zu poses, %d keyframes bit-identical in-process and through the PNGs\n", name.c_str(),
-              mode.c_str(), a.trajectory.size(), a.counters.keyframes);
+  for (const std::string mode : {"gvins", "vins"}) {
+    SCOPED_TRACE("mode " + mode);
+    // In-process (gvins scenario).
+    tools::RunConfig config_mem = tools::runConfigForDataset(simulator.sensors());
+    tools::applyMode(&config_mem, mode, config_mem.camera.has_value());
+    if (short_ci) halfResolutionThresholds(&config_mem.frontend);
+    sim::CameraMeasurementStream mem(simulator);
+    const tools::GinsRunResult a = tools::runGins(mem, config_mem);
+
+    // Through the disk (gvins run), as it reads a dataset: every file streamed, configured by the reader's checks.
+    DatasetReaderOptions streamed;
+    streamed.keep_samples = false;
+    DatasetReader reader(dir, streamed);
+    tools::RunConfig config_disk = tools::runConfigForDataset(reader, std::nullopt);
+    tools::applyMode(&config_disk, mode, reader.imageSummary().count > 0);
+    if (short_ci) halfResolutionThresholds(&config_disk.frontend);
+    const tools::GinsRunResult b = tools::runGins(reader, config_disk);
+
+    EXPECT_EQ(tools::runConfigToYaml(config_mem), tools::runConfigToYaml(config_disk));
+    EXPECT_EQ(a.status, GinsStatus::kRunning);
+    // The camera took part, by both routes alike.
+    EXPECT_GT(a.counters.keyframes, 5) << a.counters.frames_received << " frames, " << a.counters.frames_processed
+                                       << " processed, " << a.counters.frames_before_init << " before init, "
+                                       << a.counters.observation_frames << " observation frames";
+    EXPECT_EQ(a.counters.keyframes, b.counters.keyframes);
+    int factors = 0;
+    for (const OptimizationStats& st : a.stats) factors += st.visual_factors;
+    EXPECT_GT(factors, 100);
+    EXPECT_EQ(a.counters.frames_processed, b.counters.frames_processed);
+    EXPECT_EQ(a.counters.gnss_used, b.counters.gnss_used);  // mode vins: the same GNSS period
+    EXPECT_EQ(b.images_unreadable, 0);
+    EXPECT_EQ(a.counters.optimizations, b.counters.optimizations);
+    ASSERT_GT(a.trajectory.size(), 300u);
+    expectBitIdentical(a, b);
+    std::printf("%s, mode %s: %zu poses, %d keyframes bit-identical in-process and through the PNGs\n", name.c_str(),
+                mode.c_str(), a.trajectory.size(), a.counters.keyframes);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, CameraRouteEquivalence, ::testing::ValuesIn(cameraScenarios()),

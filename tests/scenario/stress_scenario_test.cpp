@@ -26,6 +26,12 @@ struct StressCase {
 
 void PrintTo(const StressCase& c, std::ostream* os) { *os << c.file << " (" << c.mode << ")"; }
 
+/// The test name of a case: its file without ".yaml" (the suite names the mode).
+std::string caseName(const ::testing::TestParamInfo<StressCase>& i) {
+  const std::string n = i.param.file;
+  return n.substr(0, n.size() - 5);
+}
+
 class StressScenario : public ::testing::TestWithParam<StressCase> {};
 
 TEST_P(StressScenario, MeetsTheBoundsOfItsStoredDistribution) {
@@ -49,10 +55,7 @@ INSTANTIATE_TEST_SUITE_P(
                       StressCase{"ci_gins_offgrid.yaml", "gins", "IMU clock jitter, one lost block"},
                       StressCase{"ci_imu_gaps.yaml", "gins", "IMU gaps and clock jitter"},
                       StressCase{"ci_bumps.yaml", "gins", "speed bumps and potholes"}),
-    [](const ::testing::TestParamInfo<StressCase>& i) {
-      std::string n = i.param.file;
-      return n.substr(0, n.size() - 5);
-    });
+    caseName);
 
 INSTANTIATE_TEST_SUITE_P(
     Camera, StressScenario,
@@ -61,10 +64,7 @@ INSTANTIATE_TEST_SUITE_P(
                       StressCase{"ci_facade.yaml", "gvins", "repetitive facade"},
                       StressCase{"ci_traffic.yaml", "gvins", "heavy traffic"},
                       StressCase{"ci_camera_blackout.yaml", "gvins", "camera blackout"}),
-    [](const ::testing::TestParamInfo<StressCase>& i) {
-      std::string n = i.param.file;
-      return n.substr(0, n.size() - 5);
-    });
+    caseName);
 
 // Camera scenarios on worlds generated along their route (doc/world_generator.md): turns, bumps in the geometry.
 // The CI cuts of the paper routes' camera worlds run in mode gvins (CI time; the other vins bounds are checked by
@@ -82,10 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
                       StressCase{"ci_campus_2554_world.yaml", "gvins", "exp-3b cut: campus, stop, turn, canopy over a bump"},
                       StressCase{"ci_corridor_tunnel_world.yaml", "gvins", "exp-1 cut: corridor, turn, tunnel without GNSS"},
                       StressCase{"ci_wuhan_world.yaml", "gvins", "Wuhan replay cut: stop, two turns, canopy GNSS float"}),
-    [](const ::testing::TestParamInfo<StressCase>& i) {
-      std::string n = i.param.file;
-      return n.substr(0, n.size() - 5);
-    });
+    caseName);
 
 // IC-VINS (GNSS for the first 5 s after the initialization only) on the exp-2 cut (open field, a turn, the hill)
 // and the exp-1 cut (float GNSS in the corridor, so the heading comes from the first metres; then the turn and the
@@ -96,10 +93,7 @@ INSTANTIATE_TEST_SUITE_P(
     WorldVins, StressScenario,
     ::testing::Values(StressCase{"ci_open_sky_world.yaml", "vins", "exp-2 cut without GNSS after the start"},
                       StressCase{"ci_corridor_tunnel_world.yaml", "vins", "exp-1 cut without GNSS after the start"}),
-    [](const ::testing::TestParamInfo<StressCase>& i) {
-      std::string n = i.param.file;
-      return n.substr(0, n.size() - 5);
-    });
+    caseName);
 
 }  // namespace
 }  // namespace gvins

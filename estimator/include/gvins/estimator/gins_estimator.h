@@ -196,7 +196,7 @@ class GinsEstimator {
   ImageStillness image_stillness_;      ///< tracked pixels of recent frames: the camera's "still" test for ZUPT
   std::deque<ImageFrame> frames_;        ///< waiting for the IMU to pass t + td
   TimeNs td_ns_ = 0;
-  TimeNs init_t_ = 0;  ///< epoch at which the initializer gave the current window its heading (mode vins: GNSS period start)
+  TimeNs init_t_ = 0;  ///< epoch the initializer took the window's heading from (mode vins: GNSS period start)
 };
 
 }  // namespace gvins
