@@ -326,23 +326,38 @@ bool GinsEstimator::passesOutlierGate(TimeNs t_node, const NodeGnss& g) {
 void GinsEstimator::createDueNodes() {
   processFrames(next_node_t_);
   while (initialized_ && !imu_.empty() && imu_.endTime() >= next_node_t_) {
-    const bool has_gnss = pending_gnss_.count(next_node_t_) > 0;
+    const auto fix = pending_gnss_.find(next_node_t_);
+    const bool has_gnss = fix != pending_gnss_.end();
     const TimeNs latency = secondsToNs(config_.node_latency_s);
     if (!has_gnss && imu_.endTime() < next_node_t_ + latency) break;
-    if (!has_gnss && frontend_) {
-      // A second without a fix needs no node of its own when a camera node lies within node_min_spacing_s before
-      // it or among the frames exposed up to min(node_min_spacing_s, node_latency_s) after it (processed first).
-      // Two nodes a few milliseconds apart make the preintegration between them all but rigid (position
-      // information ~1e18 /m² over 4 ms), and the marginalization's Schur complement then loses the small
-      // information of the unobservable directions to rounding: on ci_camera mode vins one marginalization cut the
-      // newest node's east σ from 0.23 m to 0.013 m at the same estimate. IC-GVINS keeps its nodes 25 ms apart the
-      // same way (it attaches a fix within 25 ms of a keyframe to that keyframe). A larger spacing (0.49 s: every
-      // second the camera's nodes cover) makes mode vins's window leaner and faster (ci_camera seed 11: 18 -> 11
-      // nodes, FGO median 11.8 -> 7.9 ms) but drifted more on the full-length open field (doc/visual_estimator.md,
-      // "Seconds the camera covers"); looking no further ahead than the latency keeps the frames from waiting
-      // longer for the decision than they do for the latency.
+    if (frontend_) {
+      // No two nodes closer than node_min_spacing_s around a second: two nodes a few milliseconds apart make the
+      // preintegration between them all but rigid (position information ~1e18 /m² over 4 ms), and the
+      // marginalization's Schur complement then loses the small information of the unobservable directions to
+      // rounding (on ci_camera mode vins one marginalization cut the newest node's east σ from 0.23 m to 0.013 m
+      // at the same estimate). The frames exposed up to min(node_min_spacing_s, node_latency_s) after the second
+      // are processed first to know; looking no further ahead than the latency keeps them from waiting longer for
+      // the decision than they do for the latency.
       const TimeNs spacing = secondsToNs(config_.node_min_spacing_s);
-      processFrames(next_node_t_ + std::min(spacing, latency));
+      const TimeNs ahead = std::min(spacing, latency);
+      if (has_gnss) {
+        // A fix within the spacing of a keyframe goes to that keyframe, as IC-GVINS attaches it (MINMUM_SYNC_
+        // INTERVAL, 25 ms); before, a keyframe at the second itself found the second's node there and was dropped.
+        if (imu_.endTime() < next_node_t_ + ahead) break;  // the frames within `ahead` need the IMU there
+        const NodeGnss g = fix->second;
+        pending_gnss_.erase(pending_gnss_.begin(), std::next(fix));
+        if (!placeFixNearCameraNode(next_node_t_, g, ahead)) createNode(next_node_t_, nullptr, g);
+        if (!initialized_) break;
+        next_node_t_ += kSecond;
+        processFrames(next_node_t_);
+        continue;
+      }
+      // A second without a fix needs no node of its own when a camera node lies within the spacing before it or
+      // among the frames exposed within `ahead` after it. A larger spacing (0.49 s: every second the camera's
+      // nodes cover) makes mode vins's window leaner and faster (ci_camera seed 11: 18 -> 11 nodes, FGO median
+      // 11.8 -> 7.9 ms) but drifted more on the full-length open field (doc/visual_estimator.md, "Seconds the
+      // camera covers").
+      processFrames(next_node_t_ + ahead);
       if (!initialized_) break;
       if (window_.newest().t > next_node_t_ - spacing) {
         ++counters_.second_nodes_skipped;
@@ -351,10 +366,67 @@ void GinsEstimator::createDueNodes() {
         continue;
       }
     }
-    createNode(next_node_t_);
+    createSecondNode(next_node_t_);
     next_node_t_ += kSecond;
     processFrames(next_node_t_);
   }
+}
+
+bool GinsEstimator::placeFixNearCameraNode(TimeNs t, const NodeGnss& g, TimeNs ahead) {
+  const TimeNs spacing = secondsToNs(config_.node_min_spacing_s);
+  const WindowNode& newest = window_.newest();
+  // An observation-frame node is merged away after its optimization and would take the fix with it; one just
+  // before t is merged when the second's node is appended, so the pair does not last.
+  if (newest.t > t - spacing && newest.frame && !newest.frame->observation && !newest.gnss) {
+    window_.mutableNode(window_.size() - 1).gnss = fixAtNodeTime(g, t, newest.t);
+    ++counters_.gnss_used;
+    ++counters_.gnss_attached;
+    optimizeAndFeedBack(window_.newest().gnss, t);
+    return true;
+  }
+  while (frontend_ && initialized_ && !frames_.empty()) {
+    const TimeNs t_imu = frames_.front().t + td_ns_;
+    if (t_imu >= t + ahead || imu_.endTime() < t_imu) break;
+    const ImageFrame frame = frames_.front();
+    frames_.pop_front();
+    const FrameResult r = trackFrame(frame);
+    if (!frameMakesNode(r, t_imu)) continue;
+    if (r.type == FrameType::kKeyframe && t_imu >= t) {
+      ++counters_.gnss_attached;
+      createNode(t_imu, &r, fixAtNodeTime(g, t, t_imu), t);
+      return true;
+    }
+    if (t_imu < t) {  // before the second (td moved since the frames before it were processed): a node as usual
+      createNode(t_imu, &r, std::nullopt);
+      continue;
+    }
+    // An observation frame within the spacing after the second: the second's node first, then the frame's; the
+    // frame's node is merged away after its one optimization, so the near pair lasts for one solve only. One at
+    // the second itself has no node (no two nodes at one time), as before.
+    createNode(t, nullptr, g);
+    if (!initialized_) return true;
+    if (t_imu > window_.newest().t)
+      createNode(t_imu, &r, std::nullopt);
+    else
+      ++counters_.keyframes_dropped;
+    return true;
+  }
+  return false;
+}
+
+NodeGnss GinsEstimator::fixAtNodeTime(const NodeGnss& g, TimeNs t_fix, TimeNs t_node) const {
+  NodeGnss moved = g;
+  if (t_node == t_fix) return moved;
+  moved.p_ant_w += ins_.v_w_b * nsToSeconds(t_node - t_fix);
+  moved.std_w *= 1.2;
+  return moved;
+}
+
+void GinsEstimator::createSecondNode(TimeNs t) {
+  std::optional<NodeGnss> g;
+  if (auto it = pending_gnss_.find(t); it != pending_gnss_.end()) g = it->second;
+  pending_gnss_.erase(pending_gnss_.begin(), pending_gnss_.upper_bound(t));
+  createNode(t, nullptr, g);
 }
 
 bool GinsEstimator::intervalAtRest(const ImuInterval& iv, const WindowNode& last, const std::optional<NodeGnss>& g,
@@ -380,7 +452,8 @@ bool GinsEstimator::intervalAtRest(const ImuInterval& iv, const WindowNode& last
   return true;
 }
 
-void GinsEstimator::createNode(TimeNs t, const FrameResult* frame) {
+void GinsEstimator::createNode(TimeNs t, const FrameResult* frame, std::optional<NodeGnss> g,
+                               std::optional<TimeNs> g_second) {
   const WindowNode& last = window_.newest();
   const std::optional<ImuInterval> iv = imu_.extract(last.t, t);
   GVINS_ASSERT(iv.has_value(), "IMU buffer does not cover the node interval");
@@ -400,18 +473,13 @@ void GinsEstimator::createNode(TimeNs t, const FrameResult* frame) {
     const double angle = so3Log(pre->deltaQ().toRotationMatrix()).norm();
     pre->addUncertainty(0.0, 0.0, k2 * angle * angle);
   }
-  std::optional<NodeGnss> g;
   const bool observation = frame != nullptr && frame->type == FrameType::kObservation;
-  if (frame != nullptr) {
-    // A keyframe or observation-frame node between GNSS seconds: no fix of its own.
-    ++(observation ? counters_.observation_nodes : counters_.keyframes);
-  } else if (auto it = pending_gnss_.find(t); it != pending_gnss_.end()) {
-    g = it->second;
+  GVINS_ASSERT(!(observation && g), "a fix on an observation-frame node would be merged away with it");
+  if (frame != nullptr) ++(observation ? counters_.observation_nodes : counters_.keyframes);
+  if (g)
     ++counters_.gnss_used;
-  } else {
+  else if (frame == nullptr)
     ++counters_.nodes_without_gnss;
-  }
-  if (frame == nullptr) pending_gnss_.erase(pending_gnss_.begin(), pending_gnss_.upper_bound(t));
   const bool interval_static = config_.zupt_enabled && !across_gap && intervalAtRest(*iv, last, g, t);
   // The node between two static intervals is at rest (a static interval alone may hold a motion onset or the
   // end of a deceleration at one of its ends). Marked before the next node is appended: addNode does not merge
@@ -448,7 +516,14 @@ void GinsEstimator::createNode(TimeNs t, const FrameResult* frame) {
   last_interval_static_ = newest_static;
   last_interval_across_gap_ = across_gap || (merged && last_interval_across_gap_);
   ++counters_.nodes;
+  if (frame == nullptr) g_second = t;
+  optimizeAndFeedBack(g, g_second);
+  imu_.discardBefore(t);
+}
+
+void GinsEstimator::optimizeAndFeedBack(const std::optional<NodeGnss>& g, std::optional<TimeNs> second) {
   OptimizationStats st = window_.optimize();
+  st.gnss_second = second;
   ++counters_.optimizations;
   counters_.gnss_downweighted += st.gnss_downweighted;
   const WindowNode& newest = window_.newest();
@@ -456,7 +531,6 @@ void GinsEstimator::createNode(TimeNs t, const FrameResult* frame) {
   // Feedback: the newest node state into the INS, re-mechanized to the newest IMU sample.
   remechanizeFrom(newest.nav(), newest.bias());
   if (frontend_) feedBackToFrontend(st);
-  imu_.discardBefore(t);
   // Persistent disagreement with GNSS (a corrupted increment that got through, a bad start): the window cannot
   // recover on its own, because the chi-square test keeps down-weighting the fixes that would correct it.
   if (config_.reinit_enabled && g) {
@@ -550,21 +624,30 @@ void GinsEstimator::processFrames(TimeNs before) {
 }
 
 void GinsEstimator::processFrame(const ImageFrame& frame) {
-  const FrameResult r = frontend_->processFrame(frame, ins_poses_);
+  const FrameResult r = trackFrame(frame);
+  const TimeNs t = frame.t + td_ns_;
+  if (frameMakesNode(r, t)) createNode(t, &r, std::nullopt);
+}
+
+FrameResult GinsEstimator::trackFrame(const ImageFrame& frame) {
+  FrameResult r = frontend_->processFrame(frame, ins_poses_);
   ++counters_.frames_processed;
   if (on_frame) on_frame(r);
   if (r.observations.size() < kFewFeatures) ++counters_.frames_few_features;
   image_stillness_.addFrame(frame.t + td_ns_, r.observations);
   if (r.type == FrameType::kObservation) ++counters_.observation_frames;
+  return r;
+}
+
+bool GinsEstimator::frameMakesNode(const FrameResult& r, TimeNs t) {
   // Keyframes and observation frames with a pose become nodes; an observation-frame node is merged away again
   // after its optimization (GinsWindow::addNode).
-  if ((r.type != FrameType::kKeyframe && r.type != FrameType::kObservation) || !r.has_pose) return;
-  const TimeNs t = frame.t + td_ns_;
+  if ((r.type != FrameType::kKeyframe && r.type != FrameType::kObservation) || !r.has_pose) return false;
   if (t <= window_.newest().t) {
     ++counters_.keyframes_dropped;
-    return;
+    return false;
   }
-  createNode(t, &r);
+  return true;
 }
 
 void GinsEstimator::feedBackToFrontend(const OptimizationStats& st) {

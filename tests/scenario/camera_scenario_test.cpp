@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <variant>
@@ -75,6 +76,35 @@ TEST(CameraCiScenario, GvinsFusesTheCameraAndMeetsBoundsFromSeedDistribution) {
   const tools::GinsSeedFigures f = runMode("gvins");
   expectRunningWithTheCamera(f);
   testing_bounds::expectWithinStoredBounds(f, "ci_camera.yaml", "gvins");
+}
+
+// A fix within gnss.node_min_spacing_s (25 ms) of a keyframe goes to that keyframe, moved along the velocity (σ ×
+// 1.2), as IC-GVINS attaches it, instead of a node of its own milliseconds from the keyframe (a near-rigid pair
+// whose marginalization loses the weak directions to rounding). The frames lie on the 0.1 s grid, so with td near
+// 0 a keyframe often falls on a second: before, it found the second's node there and was dropped (1 on this seed).
+TEST(CameraCiScenario, GvinsAttachesAFixToAKeyframeWithinTheSpacingInsteadOfANodeMillisecondsAway) {
+  GVINS_REQUIRE_GL();
+  const tools::GinsSeedFigures f = runMode("gvins");
+  EXPECT_EQ(f.run.counters.keyframes_dropped, 0);
+  EXPECT_GT(f.run.counters.gnss_attached, 0);
+  const TimeNs spacing = secondsToNs(0.025);
+  int attached = 0, seconds = 0;
+  for (size_t i = 0; i < f.run.stats.size(); ++i) {
+    const OptimizationStats& s = f.run.stats[i];
+    if (!s.gnss_second) continue;
+    ++seconds;
+    EXPECT_EQ(*s.gnss_second % kNsPerSecond, 0) << "optimization " << i;  // the epoch is an integer second
+    if (s.t == *s.gnss_second) continue;  // the second's own node
+    ++attached;
+    EXPECT_LT(std::abs(s.t - *s.gnss_second), spacing) << "optimization " << i;
+  }
+  // The counter also holds fixes given to a keyframe exactly at their second.
+  EXPECT_GT(attached, 0);
+  EXPECT_LE(attached, f.run.counters.gnss_attached);
+  // Every second of the output has its optimization, with or without a fix.
+  ASSERT_FALSE(f.run.trajectory.empty());
+  const double span_s = nsToSeconds(f.run.trajectory.back().t - f.run.trajectory.front().t);
+  EXPECT_GE(seconds, static_cast<int>(span_s) - 1);
 }
 
 // Mode vins: GNSS for the first 5 s after initialization, then camera + IMU; scored after a position + yaw

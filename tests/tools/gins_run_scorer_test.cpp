@@ -162,6 +162,33 @@ TEST(GinsRunScorer, AlignedScoresFromTheTruthTakenDuringTheRun) {
   }
 }
 
+// A study averages NEES per epoch over seeds (AneesAccumulator keys on the time). An optimization that served a
+// GNSS second at a keyframe node a few ms from it (the fix attached there, GinsEstimator) is keyed by the second, so
+// that it meets the other seeds' nodes of that second; the error is still the node's, against the truth at its time.
+TEST(ScoreOptimization, NeesOfAFixAttachedToAKeyframeIsKeyedByItsSecond) {
+  const sim::Simulator& sim = twoLaps();
+  const TimeNs second = sim.scenario().start_time + 30 * kNsPerSecond;
+  const TimeNs keyframe = second + 4'000'000;  // 4 ms after it
+  const sim::TruthState tr = sim.truth().atTime(keyframe);
+  NavState node;
+  node.t = keyframe;
+  node.p_w_b = tr.p_w + Eigen::Vector3d(0.1, 0.0, 0.0);  // 0.1 m off the truth at the node's own time
+  node.q_w_b = tr.q_w_b();
+  OptimizationStats st;
+  st.t = keyframe;
+  st.newest_pose_covariance = Eigen::Matrix<double, 6, 6>::Identity() * 0.01;  // σ 0.1 m, 0.1 rad
+  GinsSeedFigures f;
+  tools::scoreOptimization(st, node, sim, std::nullopt, &f);  // a keyframe's own optimization: its time
+  st.gnss_second = second;
+  tools::scoreOptimization(st, node, sim, std::nullopt, &f);  // the same node serving the second
+  ASSERT_EQ(f.nees_time_s.size(), 2u);
+  EXPECT_EQ(f.nees_time_s[0], tr.time);
+  EXPECT_EQ(f.nees_time_s[1], sim.truth().atTime(second).time);
+  EXPECT_NEAR(f.nees_time_s[0] - f.nees_time_s[1], 0.004, 1e-9);
+  EXPECT_NEAR(f.nees_pos[0], 1.0, 1e-9);  // (0.1 m / 0.1 m)²: the error at the node's time, not the second's
+  EXPECT_EQ(f.nees_pos[1], f.nees_pos[0]);
+}
+
 TEST(DistancePairFinder, StreamedPairsAreThoseOfTheLinearScan) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> step(0.0, 3.0);

@@ -87,9 +87,10 @@ void writeStatistics(StreamedOutputFile& f, std::FILE* lines, const GinsRunResul
     put(std::snprintf(line, sizeof line,
                       "# camera: frames_received %d processed %d before_init %d keyframes %d keyframes_dropped %d "
                       "observation_frames %d observation_nodes %d observation_nodes_removed %d "
-                      "second_nodes_skipped %d\n",
+                      "second_nodes_skipped %d gnss_attached %d\n",
                       c.frames_received, c.frames_processed, c.frames_before_init, c.keyframes, c.keyframes_dropped,
-                      c.observation_frames, c.observation_nodes, c.observation_nodes_removed, c.second_nodes_skipped));
+                      c.observation_frames, c.observation_nodes, c.observation_nodes_removed, c.second_nodes_skipped,
+                      c.gnss_attached));
   put(std::snprintf(line, sizeof line,
                     "# imu: rejected_implausible %d duplicates_skipped %d lost_samples %d lost_s %.3f "
                     "gaps_not_bridged %d reinitializations %d reinit_gnss_disagreement %d\n",

@@ -149,7 +149,9 @@ void scoreOptimization(const OptimizationStats& st, const NavState& node, const 
   if (!st.newest_pose_covariance) return;
   const sim::TruthState tr = sim.truth().atTime(node.t);
   const PoseNees n = poseNees({node.t, node.p_w_b, node.q_w_b}, {tr.t, tr.p_w, tr.q_w_b()}, *st.newest_pose_covariance);
-  f->nees_time_s.push_back(tr.time);
+  // The epoch a study averages over seeds: the GNSS second the optimization served, where its fix went to a
+  // keyframe node a few ms away (whose time differs between seeds), else the node's own time.
+  f->nees_time_s.push_back(st.gnss_second ? sim.truth().atTime(*st.gnss_second).time : tr.time);
   f->nees_pos.push_back(n.position);
   f->nees_att.push_back(n.attitude);
   f->nees_yaw.push_back(n.yaw);

@@ -78,6 +78,9 @@ struct GinsCounters {
   int gnss_unused_vins = 0;          ///< mode vins: fixes after the initial GNSS period, not used
   /// Integer seconds without a fix that got no node because a camera node lay within node_min_spacing_s.
   int second_nodes_skipped = 0;
+  /// Fixes attached to a keyframe node within node_min_spacing_s of their second instead of a node of their own
+  /// (moved along the velocity, σ × 1.2; also counted in gnss_used).
+  int gnss_attached = 0;
 };
 
 /// The estimator.
@@ -139,13 +142,31 @@ class GinsEstimator {
   /// the lost time); returns whether the interval holds a gap.
   bool addGapUncertainty(Preintegration* pre, TimeNs t0, TimeNs t1) const;
   void createDueNodes();
+  /// With a camera, the fix of second t goes to a keyframe node within node_min_spacing_s of t instead of a node
+  /// of its own: the newest node if it is one, else the first frame exposed in [t, t + ahead) that the front-end
+  /// makes a keyframe (IC-GVINS's attach). Returns whether the second is done (attached, or its node created ahead
+  /// of an observation-frame node); false: it needs its own node.
+  bool placeFixNearCameraNode(TimeNs t, const NodeGnss& g, TimeNs ahead);
+  /// `g` moved from its second t_fix to node time t_node along the INS velocity, σ × 1.2 when they differ.
+  NodeGnss fixAtNodeTime(const NodeGnss& g, TimeNs t_fix, TimeNs t_node) const;
   /// Creates the node at t and optimizes; with `frame`, the node is a keyframe or an observation-frame node with
-  /// that front-end result.
-  void createNode(TimeNs t, const FrameResult* frame = nullptr);
+  /// that front-end result; `g` is the node's fix, measured at second `g_second` (default: t).
+  void createNode(TimeNs t, const FrameResult* frame, std::optional<NodeGnss> g,
+                  std::optional<TimeNs> g_second = std::nullopt);
+  /// Creates the node of GNSS second t, with its fix if one is pending (the pending fixes up to t are consumed).
+  void createSecondNode(TimeNs t);
+  /// The window's optimization after a node was added or a fix attached, and its feedback (INS, front-end,
+  /// re-initialization on persistent disagreement with `g`); `second`: the GNSS second it is run for.
+  void optimizeAndFeedBack(const std::optional<NodeGnss>& g, std::optional<TimeNs> second);
   /// Gives the waiting frames whose exposure the IMU covers and that come before `before` (normally the next
   /// GNSS-second node) to the front-end; keyframes and observation frames become nodes.
   void processFrames(TimeNs before);
   void processFrame(const ImageFrame& frame);
+  /// The front-end's result for `frame`, counted and given to the stillness test; no node.
+  FrameResult trackFrame(const ImageFrame& frame);
+  /// Whether a posed keyframe or observation frame at IMU time t can become a node (after the newest one);
+  /// counts keyframes_dropped otherwise.
+  bool frameMakesNode(const FrameResult& r, TimeNs t);
   /// After a keyframe optimization: landmark positions, culled landmarks and the calibration to the front-end.
   void feedBackToFrontend(const OptimizationStats& st);
   /// The node interval [last.t, t] is at rest (ZUPT): static by the IMU test and still by GNSS or odometer.

@@ -95,6 +95,10 @@ struct ReprojectionRecord {
 /// What one optimization did (one line of statistics.txt).
 struct OptimizationStats {
   TimeNs t = 0;                 ///< newest node time
+  /// The integer GNSS second this optimization was run for, set by GinsEstimator: a second's own node, or the
+  /// keyframe node its fix was attached to (within node_min_spacing_s of it). The epoch by which a study averages
+  /// NEES over seeds whose keyframes differ; empty for a keyframe's or observation frame's own optimization.
+  std::optional<TimeNs> gnss_second;
   int nodes = 0;
   int gnss_factors = 0;
   int gnss_downweighted = 0;    ///< fixes whose σ the chi-square test inflated in this optimization
