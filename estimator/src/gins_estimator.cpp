@@ -256,6 +256,7 @@ void GinsEstimator::processInitEpochs() {
     // could end before the vehicle had moved far enough to pin the heading (ci_corridor_tunnel_world seed 15:
     // GNSS float, the heading epoch 7 s after t0, no fix used after it, yaw off by 30 degrees).
     init_t_ = t_node;
+    last_fix_second_ = t0;
     initialized_ = true;
     ++counters_.gnss_used;
     ++counters_.nodes;
@@ -295,6 +296,7 @@ void GinsEstimator::reinitialize() {
   last_interval_across_gap_ = false;
   disagreeing_fixes_ = 0;
   ins_prev_.dt = 0.0;
+  last_fix_second_.reset();
 }
 
 bool GinsEstimator::disagreesWithGnss(const NodeGnss& g) const {
@@ -343,10 +345,17 @@ void GinsEstimator::createDueNodes() {
       if (has_gnss) {
         // A fix within the spacing of a keyframe goes to that keyframe, as IC-GVINS attaches it (MINMUM_SYNC_
         // INTERVAL, 25 ms); before, a keyframe at the second itself found the second's node there and was dropped.
-        if (imu_.endTime() < next_node_t_ + ahead) break;  // the frames within `ahead` need the IMU there
+        // Looking ahead only while the fixes are continuous: the first fix after seconds without one can carry a
+        // large correction (an outage's drift: ci_darkness 0.5 m), and waiting for the frames within `ahead`
+        // would leave up to 25 ms of output uncorrected (horizontal RMS 0.016 -> 0.037 m on its seed 1); that
+        // fix goes to a keyframe just before the second, else to a node of its own at once.
+        const bool continuous = last_fix_second_ && *last_fix_second_ == next_node_t_ - kSecond;
+        const TimeNs look = continuous ? ahead : 0;
+        if (imu_.endTime() < next_node_t_ + look) break;  // the frames within `look` need the IMU there
         const NodeGnss g = fix->second;
         pending_gnss_.erase(pending_gnss_.begin(), std::next(fix));
-        if (!placeFixNearCameraNode(next_node_t_, g, ahead)) createNode(next_node_t_, nullptr, g);
+        last_fix_second_ = next_node_t_;
+        if (!placeFixNearCameraNode(next_node_t_, g, look)) createNode(next_node_t_, nullptr, g);
         if (!initialized_) break;
         next_node_t_ += kSecond;
         processFrames(next_node_t_);

@@ -218,6 +218,9 @@ class GinsEstimator {
   std::deque<ImageFrame> frames_;        ///< waiting for the IMU to pass t + td
   TimeNs td_ns_ = 0;
   TimeNs init_t_ = 0;  ///< epoch the initializer took the window's heading from (mode vins: GNSS period start)
+  /// The newest second whose fix went to the window with a camera (GinsEstimator::createDueNodes looks ahead for
+  /// a keyframe only when the fix of the second before it went too).
+  std::optional<TimeNs> last_fix_second_;
 };
 
 }  // namespace gvins
