@@ -348,7 +348,8 @@ void GinsEstimator::createDueNodes() {
         // Looking ahead only while the fixes are continuous: the first fix after seconds without one can carry a
         // large correction (an outage's drift: ci_darkness 0.5 m), and waiting for the frames within `ahead`
         // would leave up to 25 ms of output uncorrected (horizontal RMS 0.016 -> 0.037 m on its seed 1); that
-        // fix goes to a keyframe just before the second, else to a node of its own at once.
+        // fix goes to a keyframe just before the second, else to a node of its own at once, and a keyframe within
+        // the spacing after that node is dropped (frameMakesNode), once per gap.
         const bool continuous = last_fix_second_ && *last_fix_second_ == next_node_t_ - kSecond;
         const TimeNs look = continuous ? ahead : 0;
         if (imu_.endTime() < next_node_t_ + look) break;  // the frames within `look` need the IMU there
@@ -652,7 +653,12 @@ bool GinsEstimator::frameMakesNode(const FrameResult& r, TimeNs t) {
   // Keyframes and observation frames with a pose become nodes; an observation-frame node is merged away again
   // after its optimization (GinsWindow::addNode).
   if ((r.type != FrameType::kKeyframe && r.type != FrameType::kObservation) || !r.has_pose) return false;
-  if (t <= window_.newest().t) {
+  const WindowNode& newest = window_.newest();
+  // Not at or before the newest node, and not within node_min_spacing_s after a second's node (a fix after a
+  // gap gets its node at once, without looking ahead for a keyframe: createDueNodes): a node milliseconds after
+  // another makes the near-rigid pair the spacing rule is there to avoid (corridor_tunnel_camera, the first fix
+  // after its tunnel: position ANEES 3.6 -> 9.3 over 10 seeds with the pair kept).
+  if (t <= newest.t || (!newest.frame && t - newest.t < secondsToNs(config_.node_min_spacing_s))) {
     ++counters_.keyframes_dropped;
     return false;
   }

@@ -69,7 +69,8 @@ struct GinsCounters {
   /// view, in which the camera constrains little.
   int frames_few_features = 0;
   int keyframes = 0;                 ///< keyframe nodes created
-  /// Keyframes and observation frames whose time was not after the newest node (negative td): no node.
+  /// Keyframes and observation frames with no node: not after the newest node (negative td), or within
+  /// node_min_spacing_s after a second's node (the first fix after a gap, which does not wait for them).
   int keyframes_dropped = 0;
   int observation_frames = 0;        ///< observation frames from the front-end (with or without a pose)
   int observation_nodes = 0;         ///< observation-frame nodes created (posed observation frames)
