@@ -107,6 +107,39 @@ TEST(CameraCiScenario, GvinsAttachesAFixToAKeyframeWithinTheSpacingInsteadOfANod
   EXPECT_GE(seconds, static_cast<int>(span_s) - 1);
 }
 
+// The first fix after seconds without one can carry a large correction, so it does not wait the 25 ms for a
+// keyframe to attach to: it goes at once, to a keyframe just before its second or to a node at the second, and no
+// camera node follows within the spacing (it would make the near-rigid pair). Here the five fixes before 43 s
+// (moving) are taken out of the same run: 13 ms after that second comes a frame that became a node before (a 13 ms
+// pair; with the look-ahead as well), now dropped.
+TEST(CameraCiScenario, GvinsTheFirstFixAfterAGapIsUsedAtOnceAndNoNodeFollowsWithinTheSpacing) {
+  GVINS_REQUIRE_GL();
+  const TimeNs t_start = measurementTime(rendered().measurements.front());
+  std::vector<Measurement> gap;
+  for (const Measurement& m : rendered().measurements) {
+    const double t = nsToSeconds(measurementTime(m) - t_start);
+    if (std::holds_alternative<GnssFix>(m) && t > 37.5 && t < 42.5) continue;
+    gap.push_back(m);
+  }
+  const tools::GinsSeedFigures f = runMode("gvins", {}, &gap);
+  EXPECT_EQ(f.run.status, GinsStatus::kRunning);
+  // t_start is the first IMU sample, just after the scenario's start second: the first fix after the gap.
+  const TimeNs first_after = (t_start / kNsPerSecond + 43) * kNsPerSecond;
+  const TimeNs spacing = secondsToNs(0.025);
+  bool found = false;
+  for (size_t i = 0; i < f.run.stats.size(); ++i) {
+    const OptimizationStats& s = f.run.stats[i];
+    if (!s.gnss_second || *s.gnss_second != first_after) continue;
+    found = true;
+    EXPECT_LE(s.t, first_after);  // at the second or at a keyframe before it: not looked ahead for
+    EXPECT_GT(s.t, first_after - spacing);
+    ASSERT_LT(i + 1, f.run.stats.size());
+    EXPECT_GE(f.run.stats[i + 1].t - s.t, spacing);  // the next node is not milliseconds after it
+  }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(f.run.counters.keyframes_dropped, 1);
+}
+
 // Mode vins: GNSS for the first 5 s after initialization, then camera + IMU; scored after a position + yaw
 // alignment, as the paper scores IC-VINS. Wide on this straight 45 m route: the online extrinsic and td estimation
 // absorbs drift (doc/visual_estimator.md).
