@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the stored Monte Carlo distributions of the scenario library and the accuracy bounds derived from
 # them (scenarios/bounds/NAME.MODE.yaml, read by `gvins scenario` and the CI scenario tests; doc/scenario_library.md).
-# For each entry FILE:MODE:RUNS it runs `gvins montecarlo scenarios/FILE --mode MODE --runs RUNS` (resumable, in
+# For each entry FILE:MODE:RUNS[:FIRST] it runs `gvins montecarlo scenarios/FILE --mode MODE --runs RUNS` (seeds
+# 1..RUNS; with FIRST, seeds FIRST..FIRST+RUNS-1, which must not hold the CI seed 11) (resumable, in
 # WORK/NAME.MODE) and then `gvins montecarlo --derive-bounds WORK/NAME.MODE --write scenarios/bounds/NAME.MODE.yaml`
 # with the rule worst seed × 1.5 and the commit of this source tree.
 #
@@ -49,7 +50,9 @@ library=(
   ci_wuhan_world.yaml:gvins:10
   ci_campus_1535_world.yaml:vins:10
   ci_open_sky_world.yaml:vins:10
-  ci_corridor_tunnel_world.yaml:vins:10
+  # 20 seeds from 12: seeds 1..10 under-sampled the tail of the online extrinsic rotation of vins on this straight
+  # cut (worst 0.39 deg; seeds 11..20 reach 0.85 deg; doc/scenario_library.md, session 19).
+  ci_corridor_tunnel_world.yaml:vins:20:12
   ci_campus_2554_world.yaml:vins:10
   bumps_camera.yaml:gvins:10
   campus_traffic_camera.yaml:gvins:10
@@ -96,7 +99,9 @@ if [ -n "$(git status --porcelain -- . ':(exclude)scenarios/bounds' ':(exclude)o
 mkdir -p "$work" scenarios/bounds
 
 for e in "${entries[@]}"; do
-  IFS=: read -r file mode runs <<<"$e"
+  IFS=: read -r file mode runs first <<<"$e"
+  seeds=(--runs "$runs")
+  [ -n "$first" ] && seeds=(--seeds "$first:$((first + runs - 1))")
   [ -f "scenarios/$file" ] || { echo "regenerate_bounds.sh: no scenarios/$file" >&2; exit 2; }
   name="${file%.yaml}"
   dir="$work/$name.$mode"
@@ -104,12 +109,12 @@ for e in "${entries[@]}"; do
   echo "== $file, mode $mode, $runs seeds -> scenarios/bounds/$name.$mode.yaml"
   # A study of an older version of the scenario is refused (exit 2): start that one afresh.
   status=0
-  "$gvins" montecarlo "scenarios/$file" --mode "$mode" --runs "$runs" --jobs "$jobs" --no-plots \
+  "$gvins" montecarlo "scenarios/$file" --mode "$mode" "${seeds[@]}" --jobs "$jobs" --no-plots \
     --render-cache "$work/render_cache" --out "$dir" >/dev/null || status=$?
   if [ "$status" = 2 ]; then
     echo "   the study in $dir is of other settings: starting it afresh"
     rm -rf "$dir"
-    "$gvins" montecarlo "scenarios/$file" --mode "$mode" --runs "$runs" --jobs "$jobs" --no-plots \
+    "$gvins" montecarlo "scenarios/$file" --mode "$mode" "${seeds[@]}" --jobs "$jobs" --no-plots \
       --render-cache "$work/render_cache" --out "$dir" >/dev/null || status=$?
   fi
   # A study with failed or diverged seeds gives no bounds: --derive-bounds says which seeds and stops here.
