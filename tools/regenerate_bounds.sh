@@ -101,7 +101,12 @@ mkdir -p "$work" scenarios/bounds
 for e in "${entries[@]}"; do
   IFS=: read -r file mode runs first <<<"$e"
   seeds=(--runs "$runs")
-  [ -n "$first" ] && seeds=(--seeds "$first:$((first + runs - 1))")
+  if [ -n "$first" ]; then
+    if [ "$first" -le 11 ] && [ $((first + runs - 1)) -ge 11 ]; then
+      echo "regenerate_bounds.sh: $e holds the CI seed 11" >&2; exit 2
+    fi
+    seeds=(--seeds "$first:$((first + runs - 1))")
+  fi
   [ -f "scenarios/$file" ] || { echo "regenerate_bounds.sh: no scenarios/$file" >&2; exit 2; }
   name="${file%.yaml}"
   dir="$work/$name.$mode"

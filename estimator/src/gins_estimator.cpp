@@ -399,16 +399,14 @@ bool GinsEstimator::placeFixNearCameraNode(TimeNs t, const NodeGnss& g, TimeNs a
     if (t_imu >= t + ahead || imu_.endTime() < t_imu) break;
     const ImageFrame frame = frames_.front();
     frames_.pop_front();
+    // createDueNodes processed every frame before t (td has not moved since), so this one is at or after t.
+    GVINS_ASSERT(t_imu >= t, "a frame before the second left for the look-ahead");
     const FrameResult r = trackFrame(frame);
     if (!frameMakesNode(r, t_imu)) continue;
-    if (r.type == FrameType::kKeyframe && t_imu >= t) {
+    if (r.type == FrameType::kKeyframe) {
       ++counters_.gnss_attached;
       createNode(t_imu, &r, fixAtNodeTime(g, t, t_imu), t);
       return true;
-    }
-    if (t_imu < t) {  // before the second (td moved since the frames before it were processed): a node as usual
-      createNode(t_imu, &r, std::nullopt);
-      continue;
     }
     // An observation frame within the spacing after the second: the second's node first, then the frame's; the
     // frame's node is merged away after its one optimization, so the near pair lasts for one solve only. One at

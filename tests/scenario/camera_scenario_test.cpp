@@ -47,6 +47,19 @@ const Rendered& rendered() {
   return r;
 }
 
+/// The rendered run without the measurements of type M stamped within (from_s, to_s) after the first one.
+template <typename M>
+std::vector<Measurement> withoutWithin(double from_s, double to_s) {
+  const TimeNs t_start = measurementTime(rendered().measurements.front());
+  std::vector<Measurement> kept;
+  for (const Measurement& m : rendered().measurements) {
+    const double t = nsToSeconds(measurementTime(m) - t_start);
+    if (std::holds_alternative<M>(m) && t > from_s && t < to_s) continue;
+    kept.push_back(m);
+  }
+  return kept;
+}
+
 tools::GinsSeedFigures runMode(const std::string& mode, const tools::GinsConfigAdjust& adjust = {},
                                const std::vector<Measurement>* measurements = nullptr) {
   VectorStream stream(measurements != nullptr ? *measurements : rendered().measurements);
@@ -114,14 +127,9 @@ TEST(CameraCiScenario, GvinsAttachesAFixToAKeyframeWithinTheSpacingInsteadOfANod
 // pair; with the look-ahead as well), now dropped.
 TEST(CameraCiScenario, GvinsTheFirstFixAfterAGapIsUsedAtOnceAndNoNodeFollowsWithinTheSpacing) {
   GVINS_REQUIRE_GL();
-  const TimeNs t_start = measurementTime(rendered().measurements.front());
-  std::vector<Measurement> gap;
-  for (const Measurement& m : rendered().measurements) {
-    const double t = nsToSeconds(measurementTime(m) - t_start);
-    if (std::holds_alternative<GnssFix>(m) && t > 37.5 && t < 42.5) continue;
-    gap.push_back(m);
-  }
+  const std::vector<Measurement> gap = withoutWithin<GnssFix>(37.5, 42.5);
   const tools::GinsSeedFigures f = runMode("gvins", {}, &gap);
+  const TimeNs t_start = measurementTime(rendered().measurements.front());
   EXPECT_EQ(f.run.status, GinsStatus::kRunning);
   // t_start is the first IMU sample, just after the scenario's start second: the first fix after the gap.
   const TimeNs first_after = (t_start / kNsPerSecond + 43) * kNsPerSecond;
@@ -191,13 +199,7 @@ TEST(CameraCiScenario, VinsSecondsGetNodesOnlyWhereTheCameraGivesNoneWithTheWide
   EXPECT_EQ(covered.run.counters.nodes_without_gnss, 0);
   EXPECT_GT(covered.run.counters.second_nodes_skipped, 20);
   // The same run with the frames of 35..41 s (moving, after the GNSS period) taken out.
-  const TimeNs t_start = measurementTime(rendered().measurements.front());
-  std::vector<Measurement> outage;
-  for (const Measurement& m : rendered().measurements) {
-    const double t = nsToSeconds(measurementTime(m) - t_start);
-    if (std::holds_alternative<ImageFrame>(m) && t > 35.0 && t < 41.0) continue;
-    outage.push_back(m);
-  }
+  const std::vector<Measurement> outage = withoutWithin<ImageFrame>(35.0, 41.0);
   const tools::GinsSeedFigures dark = runMode("vins", wide, &outage);
   EXPECT_EQ(dark.run.status, GinsStatus::kRunning);
   EXPECT_GE(dark.run.counters.nodes_without_gnss, 4);  // the seconds 36..40 at least, minus the edges
